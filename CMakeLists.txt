@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(taskalgebra VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks otherwise: the solvers and benchmarks are the point.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TASKALGEBRA_WERROR "Treat warnings as errors" OFF)
+option(TASKALGEBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(TASKALGEBRA_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(TASKALGEBRA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(doctest REQUIRED)
+
+# Shipped maps are found next to the sources unless TASKALGEBRA_ASSETS says otherwise.
+set(TASKALGEBRA_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,11 @@
+# The headless command-line tool: one file per subcommand over the core library.
+add_executable(taskalgebra-cli
+  main.cpp
+  cli_common.cpp
+  cmd_bench.cpp
+  cmd_demo.cpp
+  cmd_parse.cpp
+  cmd_table.cpp
+  cmd_verify.cpp
+)
+target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core CLI11::CLI11 nlohmann_json::nlohmann_json)

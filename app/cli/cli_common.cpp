@@ -1,0 +1,65 @@
+#include "cli_common.hpp"
+
+#include <iostream>
+
+#include "map_catalog.hpp"
+#include "task_expr.hpp"
+
+namespace ta::cli {
+
+void MapOptions::add_to(CLI::App& cmd, bool required) {
+  auto* by_name = cmd.add_option("--map", name, "a shipped map: " + [] {
+    std::string s;
+    for (const auto& n : shipped_map_names()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }());
+  auto* by_file = cmd.add_option("--map-file", file, "a map file in the taskalgebra map format");
+  by_name->excludes(by_file);
+  by_file->excludes(by_name);
+  if (required) {
+    auto* group = cmd.add_option_group("map", "the map");
+    group->add_option(by_name);
+    group->add_option(by_file);
+    group->require_option(1);
+  }
+}
+
+GridMap MapOptions::load() const {
+  if (!file.empty()) return load_map_file(file);
+  return load_shipped_map(name);
+}
+
+void add_class_option(CLI::App& cmd, std::string& value) {
+  cmd.add_option("--class", value, "task class: dsp (deterministic shortest path) or discounted")
+      ->check(CLI::IsMember({"dsp", "discounted"}))
+      ->capture_default_str();
+}
+
+TaskClass class_from(const std::string& value) {
+  auto c = parse_class(value);
+  if (!c) throw UsageError("unknown task class '" + value + "'; expected dsp or discounted");
+  return *c;
+}
+
+int guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const MapError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const ExprError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kRuntimeFailure;
+  }
+}
+
+}  // namespace ta::cli

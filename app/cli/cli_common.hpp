@@ -1,0 +1,45 @@
+#pragma once
+// What every subcommand shares: the map options, exit codes and error reporting.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "grid_map.hpp"
+#include "task.hpp"
+
+namespace ta::cli {
+
+enum Exit : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2 };
+
+// An input or usage problem (exit 2) that is not a map or expression error.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// --map NAME | --map-file PATH, exactly one when required.
+struct MapOptions {
+  std::string name;
+  std::string file;
+  void add_to(CLI::App& cmd, bool required);
+  bool given() const { return !name.empty() || !file.empty(); }
+  GridMap load() const;
+};
+
+// --class dsp|discounted
+void add_class_option(CLI::App& cmd, std::string& value);
+TaskClass class_from(const std::string& value);
+
+// Runs a subcommand body, turning exceptions into messages on stderr and exit codes.
+int guarded(const std::function<int()>& body);
+
+// Registrations, one per subcommand file.
+void register_verify(CLI::App& app, std::function<int()>& run);
+void register_table(CLI::App& app, std::function<int()>& run);
+void register_parse(CLI::App& app, std::function<int()>& run);
+void register_bench(CLI::App& app, std::function<int()>& run);
+void register_demo(CLI::App& app, std::function<int()>& run);
+
+}  // namespace ta::cli

@@ -1,0 +1,115 @@
+// bench: performance numbers as JSON lines (medians over repeated runs).
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "evf_algebra.hpp"
+#include "exact_solver.hpp"
+#include "map_catalog.hpp"
+#include "rng.hpp"
+
+namespace ta::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <class F>
+double median_seconds(int runs, F&& f) {
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    auto start = Clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+nlohmann::ordered_json bench_solve(const std::string& map_name, const std::string& key, int runs) {
+  const GridMap map = load_shipped_map(map_name);
+  const GridDomain domain(map);
+  const TaskFamily family(domain, RewardSpec::dsp(domain.diameter()));
+  GoalSet desired(domain.goal_count());
+  for (std::size_t g = 0; g < domain.goal_count(); g += 2) desired.insert(g);
+  const Task task = boolean_task(desired, family.spec());
+  double checksum = 0;
+  const double s = median_seconds(runs, [&] { checksum += solve_evf(family, task).q[0]; });
+  nlohmann::ordered_json j;
+  j["name"] = key;
+  j[key + "_ms"] = s * 1e3;
+  j["states"] = domain.state_count();
+  j["goals"] = domain.goal_count();
+  j["entries"] = domain.state_count() * domain.goal_count() * kActions;
+  j["runs"] = runs;
+  j["checksum"] = checksum;
+  return j;
+}
+
+nlohmann::ordered_json bench_compose(int runs) {
+  // a synthetic EVF of 2048 states x 1024 goals x 5 actions = 10.5M entries (84 MB a tensor)
+  const std::size_t states = 2048, goals = 1024;
+  Rng rng(7);
+  auto random_evf = [&] {
+    Evf e(states, goals);
+    for (double& x : e.q) x = rng.uniform() * 2.0 - 1.0;
+    return e;
+  };
+  const Evf a = random_evf(), b = random_evf(), c = random_evf(), sup = random_evf(), inf = random_evf();
+  std::vector<const Evf*> bases{&a, &b, &c};
+  std::vector<std::string> names{"A", "B", "C"};
+  const TaskExpr expr = parse_expr("(A & !B) | (!A & C)", names);  // 5 operators
+  Evf out(states, goals);
+  compose_into(expr, bases, sup, inf, out);  // warm up, touch the pages
+  const double t_compose = median_seconds(runs, [&] { compose_into(expr, bases, sup, inf, out); });
+  // bytes moved: the five input tensors read once and the output written once
+  const double bytes = 6.0 * static_cast<double>(out.q.size() * sizeof(double));
+  // a plain copy moving the same bytes: read half, write half
+  std::vector<char> src(static_cast<std::size_t>(bytes / 2), 1), dst(static_cast<std::size_t>(bytes / 2), 0);
+  std::memcpy(dst.data(), src.data(), src.size());
+  const double t_copy = median_seconds(runs, [&] { std::memcpy(dst.data(), src.data(), src.size()); });
+  nlohmann::ordered_json j;
+  j["name"] = "compose";
+  j["entries"] = out.q.size();
+  j["expression"] = print_expr(expr, names);
+  j["operators"] = expr.operators();
+  j["compose_ms"] = t_compose * 1e3;
+  j["compose_gb_per_s"] = bytes / t_compose / 1e9;
+  j["copy_ms"] = t_copy * 1e3;
+  j["copy_gb_per_s"] = bytes / t_copy / 1e9;
+  j["compose_vs_copy"] = t_copy / t_compose;
+  j["runs"] = runs;
+  j["checksum"] = out.q[12345] + static_cast<double>(dst[99]);
+  return j;
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app, std::function<int()>& run) {
+  struct Args {
+    std::vector<std::string> only;
+    bool json = false;
+    int runs = 0;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose");
+  cmd->add_option("--only", args->only, "run only these benchmarks")
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose"}));
+  cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
+  cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
+      ->check(CLI::Range(1, 1000));
+  cmd->callback([&run, args] {
+    run = [args] {
+      auto wanted = [&](const std::string& n) { return args->only.empty() || std::find(args->only.begin(), args->only.end(), n) != args->only.end(); };
+      if (wanted("solve-four-rooms")) std::cout << bench_solve("four-rooms", "four_rooms_evf", args->runs ? args->runs : 21).dump() << std::endl;
+      if (wanted("solve-forty-goals")) std::cout << bench_solve("four-rooms-40", "forty_goal_evf", args->runs ? args->runs : 21).dump() << std::endl;
+      if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
+      return kOk;
+    };
+  });
+}
+
+}  // namespace ta::cli

@@ -1,0 +1,21 @@
+# The engine: domains, tasks, the expression language, EVFs, solvers. Standard library and Eigen only.
+add_library(taskalgebra_core STATIC
+  boolean_table.cpp
+  domain.cpp
+  evaluation.cpp
+  evf.cpp
+  evf_algebra.cpp
+  exact_solver.cpp
+  goal_set.cpp
+  grid_env.cpp
+  grid_map.cpp
+  map_catalog.cpp
+  minimise.cpp
+  task.cpp
+  task_expr.cpp
+  task_family.cpp
+  verify.cpp
+)
+target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
+target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")

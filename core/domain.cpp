@@ -1,0 +1,68 @@
+#include "domain.hpp"
+
+#include <algorithm>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace ta {
+
+const char* action_name(int action) {
+  static const char* const names[] = {"UP", "RIGHT", "DOWN", "LEFT", "STAY"};
+  return action >= 0 && action < 5 ? names[action] : "?";
+}
+
+GridDomain::GridDomain(GridMap map, double slip) : map_(std::move(map)), slip_(slip) {
+  if (!(slip >= 0.0 && slip <= 1.0)) throw std::invalid_argument("slip must be in [0, 1], got " + std::to_string(slip));
+  state_of_cell_.assign(static_cast<std::size_t>(map_.rows * map_.cols), -1);
+  for (int r = 0; r < map_.rows; ++r)
+    for (int c = 0; c < map_.cols; ++c)
+      if (!map_.is_wall(r, c)) {
+        state_of_cell_[static_cast<std::size_t>(r * map_.cols + c)] = static_cast<int>(cells_.size());
+        cells_.push_back({r, c});
+      }
+  goal_of_state_.assign(cells_.size(), -1);
+  for (std::size_t g = 0; g < map_.goals.size(); ++g) {
+    auto s = static_cast<std::size_t>(state_at(map_.goals[g]));
+    goal_states_.push_back(s);
+    goal_of_state_[s] = static_cast<int>(g);
+  }
+  const int dr[] = {-1, 0, 1, 0}, dc[] = {0, 1, 0, -1};
+  next_.resize(cells_.size() * kActions);
+  for (std::size_t s = 0; s < cells_.size(); ++s) {
+    for (int a = 0; a < 4; ++a) {
+      int to = state_at({cells_[s].row + dr[a], cells_[s].col + dc[a]});
+      next_[s * kActions + static_cast<std::size_t>(a)] = to < 0 ? s : static_cast<std::size_t>(to);
+    }
+    next_[s * kActions + kStay] = s;
+  }
+  // all-pairs BFS: the maps are small (hundreds of cells), and the diameter sets r̄_MIN for DSP
+  const std::size_t n = cells_.size();
+  dist_.assign(n * n, -1);
+  std::vector<std::size_t> frontier;
+  for (std::size_t from = 0; from < n; ++from) {
+    int* row = &dist_[from * n];
+    std::queue<std::size_t> q;
+    row[from] = 0;
+    q.push(from);
+    while (!q.empty()) {
+      std::size_t s = q.front();
+      q.pop();
+      for (int a = 0; a < 4; ++a) {
+        std::size_t t = move(s, a);
+        if (row[t] < 0) {
+          row[t] = row[s] + 1;
+          q.push(t);
+          diameter_ = std::max(diameter_, row[t]);
+        }
+      }
+    }
+  }
+}
+
+int GridDomain::state_at(Cell cell) const {
+  if (cell.row < 0 || cell.col < 0 || cell.row >= map_.rows || cell.col >= map_.cols) return -1;
+  return state_of_cell_[static_cast<std::size_t>(cell.row * map_.cols + cell.col)];
+}
+
+}  // namespace ta

@@ -1,0 +1,38 @@
+#pragma once
+// Greedy rollouts and their returns, judged against the optimal values of the exact solver.
+#include <vector>
+
+#include "evf.hpp"
+#include "rng.hpp"
+#include "task_family.hpp"
+
+namespace ta {
+
+struct Trajectory {
+  std::vector<std::size_t> states;  // from the start, including the last state
+  std::vector<int> actions;
+  double ret = 0.0;                 // discounted return under the task's own rewards
+  bool terminated = false;
+  int goal = -1;                    // the goal where it stopped, or -1
+};
+
+// Follows a deterministic policy (one action per state); with slip, draws outcomes from rng.
+Trajectory rollout(const TaskFamily& family, const Task& task, const std::vector<int>& policy, std::size_t start,
+                   int step_limit, Rng* rng = nullptr);
+
+struct StartEvaluation {
+  std::vector<double> returns;   // per start state
+  std::vector<double> optimal;   // V*(s) of the task
+  std::size_t optimal_starts = 0;
+  double mean_return = 0.0;
+  double optimal_mean_return = 0.0;
+};
+
+// The greedy policy's return from every start state of a deterministic family, against V*.
+StartEvaluation evaluate_from_every_start(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
+                                          const std::vector<double>& optimal_values, int step_limit = 0);
+
+// Tolerance for "as good as optimal" when comparing returns summed in different orders.
+inline constexpr double kReturnTolerance = 1e-9;
+
+}  // namespace ta

@@ -1,0 +1,27 @@
+#pragma once
+// The ground truth: optimal extended Q̄* (thesis eq. 4.7) and standard Q* by value iteration.
+// Gauss-Seidel sweeps start from -inf, so on deterministic maps they are Bellman-Ford on
+// shortest paths and stop at the exact fixed point (no value changes); with slip they stop
+// when no value moves by more than `tolerance`.
+#include <vector>
+
+#include "evf.hpp"
+#include "task_family.hpp"
+
+namespace ta {
+
+struct SolveOptions {
+  double tolerance = 1e-13;
+  int max_sweeps = 200000;
+};
+
+struct SolveStats {
+  int sweeps = 0;  // the most sweeps any goal needed
+  bool converged = true;
+};
+
+Evf solve_evf(const TaskFamily& family, const Task& task, const SolveOptions& opt = {}, SolveStats* stats = nullptr);
+// Standard optimal Q*(s, a), layout [s * 5 + a].
+std::vector<double> solve_q(const TaskFamily& family, const Task& task, const SolveOptions& opt = {}, SolveStats* stats = nullptr);
+
+}  // namespace ta

@@ -1,0 +1,247 @@
+#include "task_expr.hpp"
+
+#include <cctype>
+#include <sstream>
+
+namespace ta {
+
+TaskExpr TaskExpr::top() { return TaskExpr{Op::Top, -1, nullptr, nullptr}; }
+TaskExpr TaskExpr::bottom() { return TaskExpr{Op::Bottom, -1, nullptr, nullptr}; }
+TaskExpr TaskExpr::var(int base) { return TaskExpr{Op::Base, base, nullptr, nullptr}; }
+TaskExpr TaskExpr::negate(TaskExpr e) {
+  return TaskExpr{Op::Not, -1, std::make_shared<const TaskExpr>(std::move(e)), nullptr};
+}
+TaskExpr TaskExpr::binary(Op op, TaskExpr a, TaskExpr b) {
+  return TaskExpr{op, -1, std::make_shared<const TaskExpr>(std::move(a)), std::make_shared<const TaskExpr>(std::move(b))};
+}
+
+int TaskExpr::leaves() const {
+  if (op == Op::Base) return 1;
+  return (lhs ? lhs->leaves() : 0) + (rhs ? rhs->leaves() : 0);
+}
+
+int TaskExpr::operators() const {
+  if (!lhs) return 0;
+  return 1 + lhs->operators() + (rhs ? rhs->operators() : 0);
+}
+
+bool TaskExpr::operator==(const TaskExpr& o) const {
+  if (op != o.op || base != o.base) return false;
+  if (!!lhs != !!o.lhs || !!rhs != !!o.rhs) return false;
+  return (!lhs || *lhs == *o.lhs) && (!rhs || *rhs == *o.rhs);
+}
+
+namespace {
+
+enum class Tok { Name, Top, Bottom, Not, And, Or, Xor, LParen, RParen, End };
+
+struct Token {
+  Tok kind;
+  std::string text;
+  int column;
+};
+
+const char* describe(Tok k) {
+  switch (k) {
+    case Tok::Name: return "a task name";
+    case Tok::Top: case Tok::Bottom: return "a constant";
+    case Tok::Not: return "'!'";
+    case Tok::And: return "'&'";
+    case Tok::Or: return "'|'";
+    case Tok::Xor: return "'^'";
+    case Tok::LParen: return "'('";
+    case Tok::RParen: return "')'";
+    case Tok::End: return "the end of the expression";
+  }
+  return "?";
+}
+
+std::vector<Token> tokenize(const std::string& s) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  int column = 1;
+  auto starts = [&](const char* lit) { return s.compare(i, std::char_traits<char>::length(lit), lit) == 0; };
+  while (i < s.size()) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if (std::isspace(c)) { ++i; ++column; continue; }
+    auto sym = [&](Tok k, std::size_t bytes) {
+      out.push_back({k, s.substr(i, bytes), column});
+      i += bytes;
+      ++column;
+    };
+    if (starts("||")) { out.push_back({Tok::Or, "||", column}); i += 2; column += 2; continue; }
+    if (starts("&&")) { out.push_back({Tok::And, "&&", column}); i += 2; column += 2; continue; }
+    if (starts("∨")) { sym(Tok::Or, 3); continue; }
+    if (starts("∧")) { sym(Tok::And, 3); continue; }
+    if (starts("¬")) { sym(Tok::Not, 2); continue; }
+    if (starts("⊻")) { sym(Tok::Xor, 3); continue; }
+    switch (c) {
+      case '|': sym(Tok::Or, 1); continue;
+      case '&': sym(Tok::And, 1); continue;
+      case '!': case '~': sym(Tok::Not, 1); continue;
+      case '^': sym(Tok::Xor, 1); continue;
+      case '(': sym(Tok::LParen, 1); continue;
+      case ')': sym(Tok::RParen, 1); continue;
+      case '1': sym(Tok::Top, 1); continue;
+      case '0': sym(Tok::Bottom, 1); continue;
+      default: break;
+    }
+    if (std::isalpha(c) || c == '_') {
+      std::size_t j = i;
+      while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
+      std::string word = s.substr(i, j - i);
+      Tok k = Tok::Name;
+      if (word == "or") k = Tok::Or;
+      else if (word == "and") k = Tok::And;
+      else if (word == "not") k = Tok::Not;
+      else if (word == "xor") k = Tok::Xor;
+      else if (word == "true" || word == "top") k = Tok::Top;
+      else if (word == "false" || word == "bottom") k = Tok::Bottom;
+      out.push_back({k, word, column});
+      column += static_cast<int>(j - i);
+      i = j;
+      continue;
+    }
+    // one UTF-8 character, reported whole
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
+    throw ExprError(column, "unexpected character '" + s.substr(i, len) + "' at column " + std::to_string(column) +
+                                "; expected a task name, a constant (0, 1), an operator (| & ^ !) or a parenthesis");
+  }
+  out.push_back({Tok::End, "", column});
+  return out;
+}
+
+class Parser {
+ public:
+  Parser(const std::string& text, std::vector<std::string>& names, bool open)
+      : toks_(tokenize(text)), names_(names), open_(open) {}
+
+  TaskExpr parse() {
+    if (toks_[0].kind == Tok::End) throw ExprError(1, "empty expression: expected a task name, a constant or '(' at column 1");
+    TaskExpr e = parse_or();
+    if (peek().kind != Tok::End) {
+      const Token& t = peek();
+      if (t.kind == Tok::RParen)
+        throw ExprError(t.column, "unmatched ')' at column " + std::to_string(t.column));
+      throw ExprError(t.column, "expected an operator (| & ^) or the end of the expression at column " + std::to_string(t.column) + ", found " + shown(t));
+    }
+    return e;
+  }
+
+ private:
+  const Token& peek() const { return toks_[pos_]; }
+  const Token& take() { return toks_[pos_++]; }
+  static std::string shown(const Token& t) { return t.kind == Tok::End ? "the end" : "'" + t.text + "'"; }
+
+  TaskExpr parse_or() {
+    TaskExpr e = parse_xor();
+    while (peek().kind == Tok::Or) { take(); e = TaskExpr::binary(Op::Or, std::move(e), parse_xor()); }
+    return e;
+  }
+  TaskExpr parse_xor() {
+    TaskExpr e = parse_and();
+    while (peek().kind == Tok::Xor) { take(); e = TaskExpr::binary(Op::Xor, std::move(e), parse_and()); }
+    return e;
+  }
+  TaskExpr parse_and() {
+    TaskExpr e = parse_unary();
+    while (peek().kind == Tok::And) { take(); e = TaskExpr::binary(Op::And, std::move(e), parse_unary()); }
+    return e;
+  }
+  TaskExpr parse_unary() {
+    if (peek().kind == Tok::Not) { take(); return TaskExpr::negate(parse_unary()); }
+    return parse_primary();
+  }
+  TaskExpr parse_primary() {
+    const Token& t = take();
+    switch (t.kind) {
+      case Tok::Top: return TaskExpr::top();
+      case Tok::Bottom: return TaskExpr::bottom();
+      case Tok::Name: return TaskExpr::var(lookup(t));
+      case Tok::LParen: {
+        TaskExpr e = parse_or();
+        if (peek().kind != Tok::RParen)
+          throw ExprError(peek().column, "expected ')' at column " + std::to_string(peek().column) + " to close the '(' at column " +
+                                             std::to_string(t.column) + ", found " + shown(peek()));
+        take();
+        return e;
+      }
+      default:
+        throw ExprError(t.column, "expected a task name, a constant or '(' at column " + std::to_string(t.column) + ", found " +
+                                      (t.kind == Tok::End ? std::string("the end of the expression") : std::string(describe(t.kind)) + " '" + t.text + "'"));
+    }
+  }
+  int lookup(const Token& t) {
+    for (std::size_t i = 0; i < names_.size(); ++i)
+      if (names_[i] == t.text) return static_cast<int>(i);
+    if (open_) {
+      names_.push_back(t.text);
+      return static_cast<int>(names_.size() - 1);
+    }
+    std::string known;
+    for (const auto& n : names_) known += (known.empty() ? "" : ", ") + n;
+    throw ExprError(t.column, "unknown task '" + t.text + "' at column " + std::to_string(t.column) + "; known tasks: " + (known.empty() ? "none" : known));
+  }
+
+  std::vector<Token> toks_;
+  std::size_t pos_ = 0;
+  std::vector<std::string>& names_;
+  bool open_;
+};
+
+int precedence(Op op) {
+  switch (op) {
+    case Op::Or: return 1;
+    case Op::Xor: return 2;
+    case Op::And: return 3;
+    case Op::Not: return 4;
+    default: return 5;
+  }
+}
+
+void print(const TaskExpr& e, const std::vector<std::string>& names, Notation n, std::ostringstream& out) {
+  const bool u = n == Notation::Unicode;
+  auto child = [&](const TaskExpr& c, bool paren) {
+    if (paren) out << "(";
+    print(c, names, n, out);
+    if (paren) out << ")";
+  };
+  switch (e.op) {
+    case Op::Top: out << (u ? "⊤" : "1"); return;
+    case Op::Bottom: out << (u ? "⊥" : "0"); return;
+    case Op::Base:
+      out << (e.base >= 0 && static_cast<std::size_t>(e.base) < names.size() ? names[static_cast<std::size_t>(e.base)] : "?");
+      return;
+    case Op::Not:
+      out << (u ? "¬" : "!");
+      child(*e.lhs, precedence(e.lhs->op) < precedence(Op::Not));
+      return;
+    default: {
+      const int p = precedence(e.op);
+      const char* sym = e.op == Op::Or ? (u ? " ∨ " : " | ") : e.op == Op::And ? (u ? " ∧ " : " & ") : (u ? " ⊻ " : " ^ ");
+      // left-associative: a right operand of equal precedence needs parentheses
+      child(*e.lhs, precedence(e.lhs->op) < p);
+      out << sym;
+      child(*e.rhs, precedence(e.rhs->op) <= p);
+    }
+  }
+}
+
+}  // namespace
+
+TaskExpr parse_expr(const std::string& text, const std::vector<std::string>& names) {
+  std::vector<std::string> copy = names;
+  return Parser(text, copy, false).parse();
+}
+
+TaskExpr parse_expr_open(const std::string& text, std::vector<std::string>& names) {
+  return Parser(text, names, true).parse();
+}
+
+std::string print_expr(const TaskExpr& e, const std::vector<std::string>& names, Notation n) {
+  std::ostringstream out;
+  print(e, names, n, out);
+  return out.str();
+}
+
+}  // namespace ta

@@ -1,0 +1,33 @@
+#include "task_family.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace ta {
+
+TaskFamily::TaskFamily(const GridDomain& domain, RewardSpec spec, std::vector<double> bonus)
+    : domain_(&domain), spec_(spec) {
+  const std::size_t n = domain.state_count();
+  if (!bonus.empty() && bonus.size() != n) throw std::invalid_argument("internal bonus needs one value per state");
+  if (bonus.empty()) bonus.assign(n, 0.0);
+  const double p = domain.slip();
+  begin_.push_back(0);
+  for (std::size_t s = 0; s < n; ++s) {
+    for (int a = 0; a < static_cast<int>(kActions); ++a) {
+      // merge moves that land in the same place (e.g. two blocked moves both stay)
+      std::map<std::size_t, double> dest;
+      if (a == kStay || p == 0.0) {
+        dest[domain.move(s, a)] += 1.0;
+      } else {
+        dest[domain.move(s, a)] += 1.0 - p;
+        for (int other = 0; other < 4; ++other)
+          if (other != a) dest[domain.move(s, other)] += p / 3.0;
+      }
+      for (auto [to, prob] : dest)
+        if (prob > 0.0) outcomes_.push_back({prob, static_cast<std::uint32_t>(to), spec.step_reward + bonus[to]});
+      begin_.push_back(outcomes_.size());
+    }
+  }
+}
+
+}  // namespace ta

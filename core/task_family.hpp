@@ -1,0 +1,44 @@
+#pragma once
+// A family of goal-reaching tasks on one domain: the shared dynamics and internal rewards as
+// explicit outcome lists, which is all the exact solver and the environment need.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "domain.hpp"
+#include "task.hpp"
+
+namespace ta {
+
+struct Outcome {
+  double prob;
+  std::uint32_t next;
+  double reward;  // internal reward for this transition
+};
+
+class TaskFamily {
+ public:
+  // internal_bonus (optional, one per state) is added to the step reward on entering that state:
+  // the dense-reward relaxation of thesis 5.5.1.
+  TaskFamily(const GridDomain& domain, RewardSpec spec, std::vector<double> internal_bonus = {});
+
+  const GridDomain& domain() const { return *domain_; }
+  const RewardSpec& spec() const { return spec_; }
+  std::size_t states() const { return domain_->state_count(); }
+  std::size_t goals() const { return domain_->goal_count(); }
+  bool deterministic() const { return domain_->slip() == 0.0; }
+
+  // The outcomes of a non-terminal (state, action).
+  std::span<const Outcome> outcomes(std::size_t s, int a) const {
+    const auto i = s * kActions + static_cast<std::size_t>(a);
+    return {outcomes_.data() + begin_[i], begin_[i + 1] - begin_[i]};
+  }
+
+ private:
+  const GridDomain* domain_;
+  RewardSpec spec_;
+  std::vector<Outcome> outcomes_;
+  std::vector<std::size_t> begin_;
+};
+
+}  // namespace ta

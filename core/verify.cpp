@@ -1,0 +1,92 @@
+#include "verify.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "boolean_table.hpp"
+#include "evaluation.hpp"
+#include "evf_algebra.hpp"
+#include "exact_solver.hpp"
+#include "rng.hpp"
+
+namespace ta {
+
+VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
+  const GridDomain domain(map);
+  const std::size_t n = domain.goal_count();
+  const TaskFamily family(domain, RewardSpec::for_class(opt.task_class, domain.diameter()));
+  const RewardSpec& spec = family.spec();
+
+  VerifyReport r;
+  r.map = map.name;
+  r.task_class = opt.task_class;
+  r.goals = n;
+  r.diameter = domain.diameter();
+  r.rbar_min = spec.rbar_min;
+
+  BaseTasks named = named_boolean_tasks(map);
+  TaskLattice lattice(n, named);
+  r.generators_named = !named.sets.empty() && lattice.separates_all_goals();
+  if (!r.generators_named) lattice = TaskLattice(n, generators_from_well_order(n));
+  r.generators = lattice.bases().names;
+
+  // the learned-once knowledge: Q̄_SUP, Q̄_INF and one EVF per generator
+  const Evf sup = solve_evf(family, task_sup(n, spec));
+  const Evf inf = solve_evf(family, task_inf(n, spec));
+  std::vector<Evf> generator_evfs;
+  for (const auto& set : lattice.bases().sets) generator_evfs.push_back(solve_evf(family, boolean_task(set, spec)));
+  std::vector<const Evf*> bases;
+  for (const auto& e : generator_evfs) bases.push_back(&e);
+
+  // the tasks to check: all 2^|G|, or a seeded sample plus the bounds and generators
+  std::vector<GoalSet> tasks;
+  if (n <= opt.exhaustive_goals) {
+    for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << n); ++mask) {
+      GoalSet s(n);
+      for (std::size_t g = 0; g < n; ++g)
+        if (mask >> g & 1U) s.insert(g);
+      tasks.push_back(std::move(s));
+    }
+  } else {
+    r.sampled = true;
+    std::set<GoalSet> chosen;
+    tasks.push_back(GoalSet(n, false));
+    tasks.push_back(GoalSet(n, true));
+    for (const auto& s : lattice.bases().sets) tasks.push_back(s);
+    chosen.insert(tasks.begin(), tasks.end());
+    Rng rng(opt.seed);
+    const std::size_t wanted = tasks.size() + opt.sample;
+    while (tasks.size() < wanted) {
+      GoalSet s(n);
+      for (std::size_t g = 0; g < n; ++g)
+        if (rng.below(2)) s.insert(g);
+      if (chosen.insert(s).second) tasks.push_back(std::move(s));
+    }
+  }
+
+  Evf composed;
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const GoalSet& desired = tasks[i];
+    const Expressibility ex = lattice.express(desired);
+    // generators separate every goal, so every goal set is expressible
+    if (!ex.expressible) throw std::logic_error("a generated task is not expressible");
+    r.all_exact_expressions = r.all_exact_expressions && ex.expression->exact;
+    const Task task = boolean_task(desired, spec);
+    compose_into(ex.expression->expr, bases, sup, inf, composed);
+    const Evf direct = solve_evf(family, task);
+    const double err = max_abs_difference(composed.q, direct.q);
+    if (err > r.max_abs_error || r.worst_task.empty()) {
+      r.max_abs_error = std::max(r.max_abs_error, err);
+      r.worst_task = print_expr(ex.expression->expr, lattice.bases().names);
+    }
+    r.isomorphism_max_abs_error = std::max(r.isomorphism_max_abs_error, max_abs_difference(evf_of_goal_set(desired, sup, inf).q, direct.q));
+    // the composed greedy policy against V* of the task (Theorem 4.2.1: V* = max_g V̄*)
+    const StartEvaluation ev = evaluate_from_every_start(family, task, composed.greedy_policy(), direct.values());
+    r.suboptimal_starts += family.states() - ev.optimal_starts;
+    ++r.tasks;
+    if (opt.progress) opt.progress(i + 1, tasks.size());
+  }
+  return r;
+}
+
+}  // namespace ta
