@@ -1,9 +1,31 @@
 #include "evf_algebra.hpp"
 
+#include <cstdint>
 #include <stdexcept>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <string>
 
 namespace ta {
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define TA_MULTIVERSION __attribute__((target_clones("avx2", "default")))
+#else
+#define TA_MULTIVERSION
+#endif
+
+namespace kernels {
+TA_MULTIVERSION void max(const double* a, const double* b, double* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] > b[i] ? a[i] : b[i];
+}
+TA_MULTIVERSION void min(const double* a, const double* b, double* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] < b[i] ? a[i] : b[i];
+}
+TA_MULTIVERSION void negate(const double* sup, const double* inf, const double* a, double* out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = (sup[i] + inf[i]) - a[i];
+}
+}  // namespace kernels
 
 namespace {
 void check_shapes(const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf) {
@@ -14,17 +36,43 @@ void check_shapes(const std::vector<const Evf*>& bases, const Evf& sup, const Ev
 }
 }  // namespace
 
+namespace {
+// The result is written once and not read back soon: streaming stores skip the read-for-ownership
+// of every output line, which is a sixth of the memory traffic of a five-operand expression.
+void store_streaming(const double* from, double* to, std::size_t n) {
+#if defined(__SSE2__)
+  if (reinterpret_cast<std::uintptr_t>(to) % 16 == 0) {
+    std::size_t i = 0;
+    for (; i + 2 <= n; i += 2) _mm_stream_pd(to + i, _mm_loadu_pd(from + i));
+    for (; i < n; ++i) to[i] = from[i];
+    return;
+  }
+#endif
+  std::copy_n(from, n, to);
+}
+void finish_streaming() {
+#if defined(__SSE2__)
+  _mm_sfence();
+#endif
+}
+}  // namespace
+
 void compose_into(const TaskExpr& expr, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf, Evf& out) {
   check_shapes(bases, sup, inf);
   if (out.q.size() != sup.q.size()) out = Evf(sup.states, sup.goals);
-  EvfBlockAlgebra alg{&sup, &inf, &bases};
+  // every operator takes at most one scratch block per evaluation (xor takes four)
+  EvfBlockAlgebra::Scratch scratch;
+  scratch.buffer.resize(4 * static_cast<std::size_t>(expr.operators() + 1) * kEvfBlock);
+  EvfBlockAlgebra alg{&sup, &inf, &bases, &scratch};
   const std::size_t n = sup.q.size();
   for (std::size_t offset = 0; offset < n; offset += kEvfBlock) {
     alg.offset = offset;
     alg.count = std::min(kEvfBlock, n - offset);
+    scratch.used = 0;
     const auto block = evaluate(expr, alg);
-    std::copy_n(block.x.data(), alg.count, out.q.data() + offset);
+    store_streaming(block.x, out.q.data() + offset, alg.count);
   }
+  finish_streaming();
 }
 
 Evf compose(const TaskExpr& expr, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf) {

@@ -3,7 +3,6 @@
 // `compose` evaluates a whole expression in one fused pass: the tensor is cut into blocks that
 // fit in L1 cache and the generic `evaluate` runs once per block, so no operator ever
 // materialises a full-size temporary.
-#include <array>
 #include <vector>
 
 #include "algebra.hpp"
@@ -13,44 +12,56 @@ namespace ta {
 
 inline constexpr std::size_t kEvfBlock = 256;
 
-// The EVF algebra restricted to one block [offset, offset + count) of every tensor.
+// The elementwise loops, built for AVX2 and for the baseline and picked at load time.
+namespace kernels {
+void max(const double* a, const double* b, double* out, std::size_t n);
+void min(const double* a, const double* b, double* out, std::size_t n);
+// out = (sup + inf) - a
+void negate(const double* sup, const double* inf, const double* a, double* out, std::size_t n);
+}  // namespace kernels
+
+// The EVF algebra restricted to one block [offset, offset + count) of every tensor. A value is
+// a pointer to `count` doubles: leaves point into the tensors themselves (no copy), results
+// go to a scratch area that is reused for every block, so the working set stays in L1.
 struct EvfBlockAlgebra {
   struct Value {
-    std::array<double, kEvfBlock> x;
+    const double* x;
+  };
+  struct Scratch {
+    std::vector<double> buffer;
+    std::size_t used = 0;
   };
   const Evf* sup;
   const Evf* inf;
   const std::vector<const Evf*>* bases;
+  Scratch* scratch;
   std::size_t offset = 0;
   std::size_t count = 0;
 
-  Value load(const Evf& e) const {
-    Value v;
-    std::copy_n(e.q.data() + offset, count, v.x.data());
-    // the last block may be short: keep its tail defined
-    if (count < kEvfBlock) std::fill(v.x.begin() + static_cast<std::ptrdiff_t>(count), v.x.end(), 0.0);
-    return v;
+  Value top() const { return {sup->q.data() + offset}; }
+  Value bottom() const { return {inf->q.data() + offset}; }
+  Value base(int i) const { return {bases->at(static_cast<std::size_t>(i))->q.data() + offset}; }
+  Value join(Value a, Value b) const {
+    double* r = fresh();
+    kernels::max(a.x, b.x, r, count);
+    return {r};
   }
-  Value top() const { return load(*sup); }
-  Value bottom() const { return load(*inf); }
-  Value base(int i) const { return load(*bases->at(static_cast<std::size_t>(i))); }
-  Value join(const Value& a, const Value& b) const {
-    Value r;
-    for (std::size_t i = 0; i < kEvfBlock; ++i) r.x[i] = a.x[i] > b.x[i] ? a.x[i] : b.x[i];
-    return r;
+  Value meet(Value a, Value b) const {
+    double* r = fresh();
+    kernels::min(a.x, b.x, r, count);
+    return {r};
   }
-  Value meet(const Value& a, const Value& b) const {
-    Value r;
-    for (std::size_t i = 0; i < kEvfBlock; ++i) r.x[i] = a.x[i] < b.x[i] ? a.x[i] : b.x[i];
-    return r;
+  Value complement(Value a) const {
+    double* r = fresh();
+    kernels::negate(sup->q.data() + offset, inf->q.data() + offset, a.x, r, count);
+    return {r};
   }
-  Value complement(const Value& a) const {
-    Value r;
-    const double* s = sup->q.data() + offset;
-    const double* n = inf->q.data() + offset;
-    for (std::size_t i = 0; i < count; ++i) r.x[i] = (s[i] + n[i]) - a.x[i];
-    std::fill(r.x.begin() + static_cast<std::ptrdiff_t>(count), r.x.end(), 0.0);
-    return r;
+
+ private:
+  double* fresh() const {
+    double* p = scratch->buffer.data() + scratch->used;
+    scratch->used += kEvfBlock;
+    return p;
   }
 };
 

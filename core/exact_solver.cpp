@@ -17,7 +17,10 @@ void solve_one(const TaskFamily& f, const std::vector<double>& terminal_reward, 
   const std::size_t n = f.states();
   const double gamma = f.spec().gamma;
   const bool exact_stop = f.deterministic();
-  std::vector<double> v(n, -std::numeric_limits<double>::infinity());
+  // deterministic: start from -inf so sweeps are Bellman-Ford and end exactly; with slip an
+  // -inf neighbour would poison every expectation, so start from 0 (value iteration converges
+  // from any finite start for discounted and for shortest-path problems with proper policies)
+  std::vector<double> v(n, exact_stop ? -std::numeric_limits<double>::infinity() : 0.0);
   const GridDomain& d = f.domain();
 
   auto q_of = [&](std::size_t s, int a) {

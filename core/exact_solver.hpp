@@ -1,8 +1,8 @@
 #pragma once
 // The ground truth: optimal extended Q̄* (thesis eq. 4.7) and standard Q* by value iteration.
-// Gauss-Seidel sweeps start from -inf, so on deterministic maps they are Bellman-Ford on
-// shortest paths and stop at the exact fixed point (no value changes); with slip they stop
-// when no value moves by more than `tolerance`.
+// Gauss-Seidel sweeps: on deterministic maps they start from -inf, are Bellman-Ford on shortest
+// paths and stop at the exact fixed point (no value changes); with slip they start from 0 and
+// stop when no value moves by more than `tolerance`.
 #include <vector>
 
 #include "evf.hpp"

@@ -1,6 +1,7 @@
 #include "task.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ta {
 
@@ -47,9 +48,11 @@ Task task_inf(std::size_t goals, const RewardSpec& spec) { return Task{std::vect
 
 std::optional<GoalSet> desired_goals(const Task& task, const RewardSpec& spec) {
   GoalSet set(task.goal_reward.size());
+  // rewards made by the algebra (r_U + r_∅ - r) may be off by rounding
+  const double tol = 1e-9 * std::max(1.0, std::abs(spec.r_full) + std::abs(spec.r_empty));
   for (std::size_t g = 0; g < task.goal_reward.size(); ++g) {
-    if (task.goal_reward[g] == spec.r_full) set.insert(g);
-    else if (task.goal_reward[g] != spec.r_empty) return std::nullopt;
+    if (std::abs(task.goal_reward[g] - spec.r_full) <= tol) set.insert(g);
+    else if (std::abs(task.goal_reward[g] - spec.r_empty) > tol) return std::nullopt;
   }
   return set;
 }

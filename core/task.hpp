@@ -43,7 +43,7 @@ Task boolean_task(const GoalSet& desired, const RewardSpec& spec);
 Task dense_task(const std::vector<double>& levels, const RewardSpec& spec);
 Task task_sup(std::size_t goals, const RewardSpec& spec);
 Task task_inf(std::size_t goals, const RewardSpec& spec);
-// The goal set of a Boolean task; nullopt when some goal reward is neither r_∅ nor r_U.
+// The goal set of a Boolean task; nullopt when some goal reward is neither r_∅ nor r_U (to 1e-9).
 std::optional<GoalSet> desired_goals(const Task& task, const RewardSpec& spec);
 
 }  // namespace ta

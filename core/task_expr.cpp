@@ -41,21 +41,6 @@ struct Token {
   int column;
 };
 
-const char* describe(Tok k) {
-  switch (k) {
-    case Tok::Name: return "a task name";
-    case Tok::Top: case Tok::Bottom: return "a constant";
-    case Tok::Not: return "'!'";
-    case Tok::And: return "'&'";
-    case Tok::Or: return "'|'";
-    case Tok::Xor: return "'^'";
-    case Tok::LParen: return "'('";
-    case Tok::RParen: return "')'";
-    case Tok::End: return "the end of the expression";
-  }
-  return "?";
-}
-
 std::vector<Token> tokenize(const std::string& s) {
   std::vector<Token> out;
   std::size_t i = 0;
@@ -75,6 +60,8 @@ std::vector<Token> tokenize(const std::string& s) {
     if (starts("∧")) { sym(Tok::And, 3); continue; }
     if (starts("¬")) { sym(Tok::Not, 2); continue; }
     if (starts("⊻")) { sym(Tok::Xor, 3); continue; }
+    if (starts("⊤")) { sym(Tok::Top, 3); continue; }
+    if (starts("⊥")) { sym(Tok::Bottom, 3); continue; }
     switch (c) {
       case '|': sym(Tok::Or, 1); continue;
       case '&': sym(Tok::And, 1); continue;
@@ -168,7 +155,7 @@ class Parser {
       }
       default:
         throw ExprError(t.column, "expected a task name, a constant or '(' at column " + std::to_string(t.column) + ", found " +
-                                      (t.kind == Tok::End ? std::string("the end of the expression") : std::string(describe(t.kind)) + " '" + t.text + "'"));
+                                      (t.kind == Tok::End ? std::string("the end of the expression") : "'" + t.text + "'"));
     }
   }
   int lookup(const Token& t) {

@@ -1,7 +1,7 @@
 #pragma once
 // The composition language (thesis chapters 3 and 5): one syntax tree over base-task names.
 //   or:  |  ||  or  ∨      and: &  &&  and  ∧      not: !  ~  not  ¬      xor: ^  xor  ⊻
-//   constants: 1 true top (the upper bound M_SUP), 0 false bottom (the lower bound M_INF)
+//   constants: 1 true top ⊤ (the upper bound M_SUP), 0 false bottom ⊥ (the lower bound M_INF)
 // Precedence ! > & > ^ > |; binary operators associate to the left.
 #include <memory>
 #include <optional>

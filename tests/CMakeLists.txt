@@ -1,1 +1,19 @@
+# doctest unit tests of the core, and command-line contract tests of taskalgebra-cli.
+add_executable(core_tests
+  main.cpp
+  test_boolean_table.cpp
+  test_env.cpp
+  test_evf_algebra.cpp
+  test_expr.cpp
+  test_map.cpp
+  test_solver.cpp
+  test_task_algebra.cpp
+)
+target_link_libraries(core_tests PRIVATE taskalgebra_core doctest::doctest)
+target_compile_definitions(core_tests PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 
+include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE doctest_cmake)
+add_test(NAME core_tests COMMAND core_tests)
+
+add_test(NAME cli_contract
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:taskalgebra-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)

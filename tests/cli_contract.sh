@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# The command-line contract of taskalgebra-cli: exit codes, messages and JSON keys.
+set -u
+cli=$1
+data=$2
+failures=0
+pass() { :; }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect CODE CMD...: runs CMD, keeps stdout in $out and stderr in $err
+expect() {
+  local want=$1; shift
+  out=$("$@" 2>/tmp/cli_contract_err.$$); local got=$?
+  err=$(cat /tmp/cli_contract_err.$$)
+  [ "$got" = "$want" ] || fail "exit $got, expected $want: $*  (stderr: $err)"
+}
+contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
+json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
+
+for sub in verify table parse bench demo; do
+  expect 0 "$cli" "$sub" --help
+  contains "$out" "Usage"
+done
+expect 2 "$cli"
+expect 2 "$cli" frobnicate
+
+# verify: the exact contract
+expect 0 "$cli" verify --map four-rooms --json
+json_check "$out" "assert list(d)[:6]==['map','class','goals','tasks','max_abs_error','suboptimal_starts']; assert d['tasks']==16 and d['goals']==4 and d['suboptimal_starts']==0 and d['max_abs_error']<=1e-9 and d['class']=='dsp'"
+expect 0 "$cli" verify --map four-rooms --class discounted --json
+json_check "$out" "assert d['class']=='discounted' and d['tasks']==16"
+expect 0 "$cli" verify --map-file "$data/tiny.map" --json
+json_check "$out" "assert d['goals']==2 and d['tasks']==4 and d['generators_from']=='map'"
+expect 0 "$cli" verify --map four-rooms
+contains "$out" "PASS"
+expect 2 "$cli" verify
+contains "$err" "map"
+expect 2 "$cli" verify --map four-rooms --map-file "$data/tiny.map"
+expect 2 "$cli" verify --map five-rooms
+contains "$err" "unknown map; shipped maps: four-rooms, four-rooms-40, xy-plane"
+expect 2 "$cli" verify --map-file "$data/ragged.map"
+contains "$err" "ragged.map:4:4: grid row has 3 cells, expected 5"
+expect 2 "$cli" verify --map-file "$data/unknown-goal.map"
+contains "$err" "unknown-goal.map:5:12: unknown goal 'z'"
+expect 2 "$cli" verify --map-file /nonexistent.map
+contains "$err" "cannot open"
+expect 2 "$cli" verify --map four-rooms --class average
+
+# parse
+expect 0 "$cli" parse "(T or L) and not (T ∧ L)"
+[ "$out" = "(T | L) & !(T & L)" ] || fail "canonical form: $out"
+expect 0 "$cli" parse --map four-rooms --unicode "T ^ L | 0"
+[ "$out" = "T ⊻ L ∨ ⊥" ] || fail "unicode form: $out"
+expect 2 "$cli" parse --map four-rooms "T & Q"
+contains "$err" "unknown task 'Q' at column 5; known tasks: T, L"
+expect 2 "$cli" parse "T & (L"
+contains "$err" "column 7"
+
+# table
+expect 0 "$cli" table --map four-rooms --json
+json_check "$out" "assert d['generators']==['T','L'] and len(d['tasks'])==16 and len(d['covers'])==32 and d['tasks'][1]['expression']=='T & L'"
+expect 0 "$cli" table --map four-rooms --unicode
+contains "$out" "T ⊻ L"
+expect 0 "$cli" table --map four-rooms-40 --json
+json_check "$out" "assert d['task_count_log2']==40 and d['tasks_listed']==False and len(d['goals'])==40"
+
+# demo and bench
+expect 0 "$cli" demo --class dsp
+contains "$out" "16 of 16 composed tasks act optimally from every start."
+expect 2 "$cli" demo --map four-rooms-40
+expect 0 "$cli" bench --only solve-four-rooms --runs 1 --json
+json_check "$out" "assert d['name']=='four_rooms_evf' and d['four_rooms_evf_ms']>0"
+
+rm -f /tmp/cli_contract_err.$$
+[ "$failures" = 0 ] && echo "cli contract: all checks passed"
+exit $((failures > 0))

@@ -1,0 +1,31 @@
+#pragma once
+// Shared scenarios: the shipped maps, their families and the 16 Four Rooms goal sets.
+#include <vector>
+
+#include "domain.hpp"
+#include "goal_set.hpp"
+#include "map_catalog.hpp"
+#include "task_family.hpp"
+
+namespace ta::test {
+
+inline std::vector<GoalSet> all_goal_sets(std::size_t n) {
+  std::vector<GoalSet> out;
+  for (std::size_t mask = 0; mask < (std::size_t{1} << n); ++mask) {
+    GoalSet s(n);
+    for (std::size_t g = 0; g < n; ++g)
+      if (mask >> g & 1U) s.insert(g);
+    out.push_back(s);
+  }
+  return out;
+}
+
+struct Scenario {
+  GridDomain domain;
+  TaskFamily family;
+  Scenario(const Scenario&) = delete;
+  Scenario(const std::string& map, TaskClass c, double slip = 0.0)
+      : domain(load_shipped_map(map), slip), family(domain, RewardSpec::for_class(c, domain.diameter())) {}
+};
+
+}  // namespace ta::test

@@ -1,0 +1,121 @@
+#include <doctest/doctest.h>
+
+#include "rng.hpp"
+#include "task_expr.hpp"
+
+using namespace ta;
+
+namespace {
+
+const std::vector<std::string> kNames{"L", "T"};
+
+std::string canon(const std::string& s) { return print_expr(parse_expr(s, kNames), kNames); }
+
+ExprError error_of(const std::string& s, const std::vector<std::string>& names = kNames) {
+  try {
+    parse_expr(s, names);
+  } catch (const ExprError& e) {
+    return e;
+  }
+  FAIL("parsed but should not have: " << s);
+  return ExprError(0, "");
+}
+
+TaskExpr random_expr(Rng& rng, int depth) {
+  const auto pick = rng.below(depth <= 0 ? 3 : 7);
+  switch (pick) {
+    case 0: return TaskExpr::var(static_cast<int>(rng.below(3)));
+    case 1: return rng.below(4) == 0 ? TaskExpr::top() : TaskExpr::var(static_cast<int>(rng.below(3)));
+    case 2: return rng.below(4) == 0 ? TaskExpr::bottom() : TaskExpr::var(static_cast<int>(rng.below(3)));
+    case 3: return TaskExpr::negate(random_expr(rng, depth - 1));
+    case 4: return TaskExpr::binary(Op::And, random_expr(rng, depth - 1), random_expr(rng, depth - 1));
+    case 5: return TaskExpr::binary(Op::Or, random_expr(rng, depth - 1), random_expr(rng, depth - 1));
+    default: return TaskExpr::binary(Op::Xor, random_expr(rng, depth - 1), random_expr(rng, depth - 1));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every spelling of every operator") {
+  for (auto s : {"L | T", "L || T", "L or T", "L ∨ T", "L∨T"}) CHECK(canon(s) == "L | T");
+  for (auto s : {"L & T", "L && T", "L and T", "L ∧ T"}) CHECK(canon(s) == "L & T");
+  for (auto s : {"!L", "~L", "not L", "¬L", "! L"}) CHECK(canon(s) == "!L");
+  for (auto s : {"L ^ T", "L xor T", "L ⊻ T"}) CHECK(canon(s) == "L ^ T");
+  for (auto s : {"1", "true", "top"}) CHECK(parse_expr(s, kNames).op == Op::Top);
+  for (auto s : {"0", "false", "bottom"}) CHECK(parse_expr(s, kNames).op == Op::Bottom);
+}
+
+TEST_CASE("precedence: ! over & over ^ over |, left associative") {
+  CHECK(canon("L | T & L") == "L | T & L");
+  CHECK(parse_expr("L | T & L", kNames) == parse_expr("L | (T & L)", kNames));
+  CHECK(parse_expr("L ^ T & L", kNames) == parse_expr("L ^ (T & L)", kNames));
+  CHECK(parse_expr("L | T ^ L", kNames) == parse_expr("L | (T ^ L)", kNames));
+  CHECK(parse_expr("!L & T", kNames) == parse_expr("(!L) & T", kNames));
+  CHECK(parse_expr("L & T & L", kNames) == parse_expr("(L & T) & L", kNames));
+  CHECK(canon("L & (T & L)") == "L & (T & L)");
+  CHECK(canon("(L | T) & !(L & T)") == "(L | T) & !(L & T)");
+  CHECK(canon("((((L))))") == "L");
+  CHECK(canon("!!L") == "!!L");
+  CHECK(canon("!(L ^ T) | 0") == "!(L ^ T) | 0");
+}
+
+TEST_CASE("unicode printing") {
+  const auto e = parse_expr("(T | L) & !(T & L) ^ 1", kNames);
+  CHECK(print_expr(e, kNames, Notation::Unicode) == "(T ∨ L) ∧ ¬(T ∧ L) ⊻ ⊤");
+}
+
+TEST_CASE("canonical printing parses back to the same tree (random expressions)") {
+  Rng rng(42);
+  std::vector<std::string> names{"A", "B_2", "long_name"};
+  for (int i = 0; i < 2000; ++i) {
+    const TaskExpr e = random_expr(rng, 5);
+    const std::string text = print_expr(e, names);
+    CAPTURE(text);
+    CHECK(parse_expr(text, names) == e);
+    CHECK(parse_expr(print_expr(e, names, Notation::Unicode), names) == e);
+  }
+}
+
+TEST_CASE("open parsing collects names in order") {
+  std::vector<std::string> names;
+  const auto e = parse_expr_open("Zed & alpha | Zed", names);
+  CHECK(names == std::vector<std::string>{"Zed", "alpha"});
+  CHECK(print_expr(e, names) == "Zed & alpha | Zed");
+}
+
+TEST_CASE("errors name the column and what was expected") {
+  struct Case {
+    std::string text;
+    int column;
+    std::string words;
+  };
+  const Case cases[] = {
+      {"Q", 1, "unknown task 'Q' at column 1; known tasks: L, T"},
+      {"L & Q", 5, "unknown task 'Q' at column 5"},
+      {"", 1, "empty expression"},
+      {"   ", 1, "empty expression"},
+      {"L &", 4, "expected a task name, a constant or '(' at column 4, found the end"},
+      {"(L | T", 7, "expected ')' at column 7 to close the '(' at column 1"},
+      {"L | T)", 6, "unmatched ')' at column 6"},
+      {"L T", 3, "expected an operator (| & ^) or the end of the expression at column 3, found 'T'"},
+      {"L $ T", 3, "unexpected character '$' at column 3"},
+      {"¬¬Q", 3, "unknown task 'Q' at column 3"},
+      {"L ∨ ∧ T", 5, "expected a task name, a constant or '(' at column 5, found '∧'"},
+      {"L | ()", 6, "found ')'"},
+      {"L é", 3, "unexpected character 'é' at column 3"},
+      {"10", 2, "found '0'"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.text);
+    const ExprError e = error_of(c.text);
+    CHECK(e.column() == c.column);
+    CHECK(std::string(e.what()).find(c.words) != std::string::npos);
+  }
+  CHECK(std::string(error_of("X", {}).what()).find("known tasks: none") != std::string::npos);
+}
+
+TEST_CASE("size measures") {
+  const auto e = parse_expr("(L | T) & !(L & T)", kNames);
+  CHECK(e.leaves() == 4);
+  CHECK(e.operators() == 4);
+}
