@@ -13,6 +13,7 @@ add_library(taskalgebra_core STATIC
   minimise.cpp
   task.cpp
   task_expr.cpp
+  tabular_learner.cpp
   task_family.cpp
   verify.cpp
 )

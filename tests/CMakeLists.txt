@@ -5,6 +5,7 @@ add_executable(core_tests
   test_env.cpp
   test_evf_algebra.cpp
   test_expr.cpp
+  test_learners.cpp
   test_map.cpp
   test_solver.cpp
   test_task_algebra.cpp

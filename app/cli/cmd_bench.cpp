@@ -10,6 +10,7 @@
 #include "exact_solver.hpp"
 #include "map_catalog.hpp"
 #include "rng.hpp"
+#include "tabular_learner.hpp"
 
 namespace ta::cli {
 
@@ -86,6 +87,32 @@ nlohmann::ordered_json bench_compose(int runs) {
   return j;
 }
 
+nlohmann::ordered_json bench_eql(int runs) {
+  // the throughput setting of the reference: uniform random actions, all four goals known, alpha 1
+  const GridMap map = load_shipped_map("four-rooms");
+  const GridDomain domain(map);
+  const TaskFamily family(domain, RewardSpec::dsp(domain.diameter()));
+  const Task task = task_sup(domain.goal_count(), family.spec());
+  const long steps = 2'000'000;
+  double checksum = 0;
+  const double s = median_seconds(runs, [&] {
+    LearnerOptions o;
+    o.all_goals_known = true;
+    ExtendedQLearning learner(family, task, o);
+    learner.step(steps);
+    checksum += learner.evf().q[7];
+  });
+  nlohmann::ordered_json j;
+  j["name"] = "eql";
+  j["eql_steps_per_sec"] = static_cast<double>(steps) / s;
+  j["ns_per_step"] = s / static_cast<double>(steps) * 1e9;
+  j["steps"] = steps;
+  j["goals_updated_per_step"] = domain.goal_count();
+  j["runs"] = runs;
+  j["checksum"] = checksum;
+  return j;
+}
+
 }  // namespace
 
 void register_bench(CLI::App& app, std::function<int()>& run) {
@@ -95,9 +122,9 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     int runs = 0;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose");
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql");
   cmd->add_option("--only", args->only, "run only these benchmarks")
-      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose"}));
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql"}));
   cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
@@ -106,6 +133,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       auto wanted = [&](const std::string& n) { return args->only.empty() || std::find(args->only.begin(), args->only.end(), n) != args->only.end(); };
       if (wanted("solve-four-rooms")) std::cout << bench_solve("four-rooms", "four_rooms_evf", args->runs ? args->runs : 21).dump() << std::endl;
       if (wanted("solve-forty-goals")) std::cout << bench_solve("four-rooms-40", "forty_goal_evf", args->runs ? args->runs : 21).dump() << std::endl;
+      if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
       return kOk;
     };

@@ -1,0 +1,154 @@
+#include "tabular_learner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace ta {
+
+namespace {
+
+// ε-greedy over a row of 5 action values; uniform when the row is not yet meaningful.
+int choose(Rng& rng, double epsilon, const double* values) {
+  if (!values || rng.uniform() < epsilon) return static_cast<int>(rng.below(kActions));
+  return greedy_action(values);
+}
+
+void check_options(const LearnerOptions& o, std::size_t size) {
+  if (!(o.alpha > 0.0 && o.alpha <= 1.0)) throw std::invalid_argument("alpha must be in (0, 1]");
+  if (!(o.epsilon >= 0.0 && o.epsilon <= 1.0)) throw std::invalid_argument("epsilon must be in [0, 1]");
+  if (o.target && o.target->size() != size) throw std::invalid_argument("the convergence target has the wrong size");
+}
+
+}  // namespace
+
+ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, Task task, LearnerOptions opt)
+    : family_(&family), opt_(opt), env_(family, std::move(task), opt.episode_step_limit),
+      q_(family.states(), family.goals()), known_(family.goals(), false) {
+  check_options(opt_, q_.size());
+  if (opt_.target) {
+    wrong_.resize(q_.size());
+    for (std::size_t i = 0; i < q_.size(); ++i) {
+      wrong_[i] = std::abs(q_.q[i] - (*opt_.target)[i]) > opt_.tolerance;
+      wrong_count_ += wrong_[i];
+    }
+  }
+  if (opt_.all_goals_known)
+    for (std::size_t g = 0; g < family.goals(); ++g) {
+      known_[g] = true;
+      known_list_.push_back(g);
+    }
+  state_ = env_.reset(opt_.seed);
+}
+
+void ExtendedQLearning::write(std::size_t i, double v) {
+  q_.q[i] = v;
+  if (!std::isfinite(v)) progress_.diverged = true;
+  if (opt_.target) {
+    const bool wrong = std::abs(v - (*opt_.target)[i]) > opt_.tolerance;
+    wrong_count_ += static_cast<long>(wrong) - static_cast<long>(wrong_[i]);
+    wrong_[i] = wrong;
+  }
+}
+
+LearnerProgress ExtendedQLearning::step(long n) {
+  const GridDomain& d = family_->domain();
+  const RewardSpec& spec = family_->spec();
+  const std::size_t goals = q_.goals;
+  double row[kActions];
+  for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
+    const std::size_t s = state_;
+    // greedy over the goals met so far: max_{g ∈ G} Q̄(s, g, a)
+    const double* values = nullptr;
+    if (!known_list_.empty()) {
+      for (std::size_t a = 0; a < kActions; ++a) row[a] = -INFINITY;
+      for (auto g : known_list_)
+        for (std::size_t a = 0; a < kActions; ++a) row[a] = std::max(row[a], q_.q[(s * goals + g) * kActions + a]);
+      values = row;
+    }
+    const int a = choose(env_.rng(), opt_.epsilon, values);
+    const StepResult r = env_.step(a);
+    ++progress_.steps;
+    for (auto g : known_list_) {
+      const std::size_t i = (s * goals + g) * kActions + static_cast<std::size_t>(a);
+      double target;
+      if (r.terminated) {
+        target = static_cast<std::size_t>(d.goal_of(s)) == g ? r.reward : spec.rbar_min;
+      } else {
+        const double* next = &q_.q[(r.next_state * goals + g) * kActions];
+        double best = next[0];
+        for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
+        target = r.reward + spec.gamma * best;
+      }
+      write(i, q_.q[i] + opt_.alpha * (target - q_.q[i]));
+    }
+    if (opt_.target && wrong_count_ == 0) progress_.converged = true;
+    if (r.terminated || r.truncated) {
+      if (r.terminated) {
+        // G ← G ∪ {s}: the goal joins the set once its episode is over
+        const auto g = static_cast<std::size_t>(d.goal_of(s));
+        if (!known_[g]) {
+          known_[g] = true;
+          known_list_.push_back(g);
+        }
+      }
+      ++progress_.episodes;
+      state_ = env_.reset();
+    } else {
+      state_ = r.next_state;
+    }
+  }
+  return progress_;
+}
+
+QLearning::QLearning(const TaskFamily& family, Task task, LearnerOptions opt)
+    : family_(&family), opt_(opt), env_(family, std::move(task), opt.episode_step_limit),
+      q_(family.states() * kActions, 0.0) {
+  check_options(opt_, q_.size());
+  if (opt_.target) {
+    wrong_.resize(q_.size());
+    for (std::size_t i = 0; i < q_.size(); ++i) {
+      wrong_[i] = std::abs(q_[i] - (*opt_.target)[i]) > opt_.tolerance;
+      wrong_count_ += wrong_[i];
+    }
+  }
+  state_ = env_.reset(opt_.seed);
+}
+
+void QLearning::write(std::size_t i, double v) {
+  q_[i] = v;
+  if (!std::isfinite(v)) progress_.diverged = true;
+  if (opt_.target) {
+    const bool wrong = std::abs(v - (*opt_.target)[i]) > opt_.tolerance;
+    wrong_count_ += static_cast<long>(wrong) - static_cast<long>(wrong_[i]);
+    wrong_[i] = wrong;
+  }
+}
+
+LearnerProgress QLearning::step(long n) {
+  const double gamma = family_->spec().gamma;
+  for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
+    const std::size_t s = state_;
+    const int a = choose(env_.rng(), opt_.epsilon, &q_[s * kActions]);
+    const StepResult r = env_.step(a);
+    ++progress_.steps;
+    const std::size_t i = s * kActions + static_cast<std::size_t>(a);
+    double target = r.reward;
+    if (!r.terminated) {
+      const double* next = &q_[r.next_state * kActions];
+      double best = next[0];
+      for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
+      target += gamma * best;
+    }
+    write(i, q_[i] + opt_.alpha * (target - q_[i]));
+    if (opt_.target && wrong_count_ == 0) progress_.converged = true;
+    if (r.terminated || r.truncated) {
+      ++progress_.episodes;
+      state_ = env_.reset();
+    } else {
+      state_ = r.next_state;
+    }
+  }
+  return progress_;
+}
+
+}  // namespace ta

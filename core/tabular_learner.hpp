@@ -1,0 +1,79 @@
+#pragma once
+// Tabular learners of thesis section 4.3: extended Q-learning (Algorithm 1) and standard
+// Q-learning, its baseline. Each is a small type with step(n) and a snapshot, so a caller (the
+// CLI, a test, a worker thread) can run, pause and resume it between calls.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "evf.hpp"
+#include "grid_env.hpp"
+#include "task_family.hpp"
+
+namespace ta {
+
+struct LearnerOptions {
+  double alpha = 1.0;
+  double epsilon = 1.0;           // probability of a uniform random action
+  std::uint64_t seed = 1;
+  int episode_step_limit = 10000; // truncation of one episode
+  // the reference protocol's convergence test: every entry within `tolerance` of `target`
+  const std::vector<double>* target = nullptr;
+  double tolerance = 1e-5;
+  // start with every goal in G (Algorithm 1 starts empty); used by the throughput benchmark
+  bool all_goals_known = false;
+};
+
+struct LearnerProgress {
+  long steps = 0;       // environment steps so far
+  long episodes = 0;    // finished episodes
+  bool converged = false;
+  bool diverged = false;  // a NaN or infinity appeared
+};
+
+// Algorithm 1: Q̄(s, g, a) for every goal met so far; r̄_MIN for stopping at another goal.
+class ExtendedQLearning {
+ public:
+  ExtendedQLearning(const TaskFamily& family, Task task, LearnerOptions opt);
+  // Runs up to n environment steps; stops early on convergence or divergence.
+  LearnerProgress step(long n);
+  const LearnerProgress& progress() const { return progress_; }
+  const Evf& evf() const { return q_; }
+  Evf snapshot() const { return q_; }
+  const std::vector<bool>& known_goals() const { return known_; }
+
+ private:
+  void write(std::size_t index, double value);
+  const TaskFamily* family_;
+  LearnerOptions opt_;
+  GridEnv env_;
+  Evf q_;
+  std::vector<bool> known_;
+  std::vector<std::size_t> known_list_;
+  std::vector<bool> wrong_;
+  long wrong_count_ = 0;
+  LearnerProgress progress_;
+  std::size_t state_;
+};
+
+// Standard Q-learning on Q(s, a), layout [s * 5 + a].
+class QLearning {
+ public:
+  QLearning(const TaskFamily& family, Task task, LearnerOptions opt);
+  LearnerProgress step(long n);
+  const LearnerProgress& progress() const { return progress_; }
+  const std::vector<double>& q() const { return q_; }
+
+ private:
+  void write(std::size_t index, double value);
+  const TaskFamily* family_;
+  LearnerOptions opt_;
+  GridEnv env_;
+  std::vector<double> q_;
+  std::vector<bool> wrong_;
+  long wrong_count_ = 0;
+  LearnerProgress progress_;
+  std::size_t state_;
+};
+
+}  // namespace ta

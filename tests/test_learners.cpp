@@ -1,0 +1,110 @@
+#include <doctest/doctest.h>
+
+#include "boolean_table.hpp"
+#include "evaluation.hpp"
+#include "evf_algebra.hpp"
+#include "exact_solver.hpp"
+#include "fixtures.hpp"
+#include "tabular_learner.hpp"
+
+using namespace ta;
+using namespace ta::test;
+
+namespace {
+
+// Learns one task's EVF by Algorithm 1 until every entry is within 1e-5 of the exact one.
+Evf learn_evf(const TaskFamily& f, const Task& task, std::uint64_t seed, long* steps = nullptr) {
+  const Evf exact = solve_evf(f, task);
+  LearnerOptions o;
+  o.seed = seed;
+  o.target = &exact.q;
+  ExtendedQLearning learner(f, task, o);
+  const LearnerProgress p = learner.step(5'000'000);
+  REQUIRE(p.converged);
+  CHECK_FALSE(p.diverged);
+  CHECK(max_abs_difference(learner.evf().q, exact.q) <= 1e-5);
+  if (steps) *steps = p.steps;
+  return learner.snapshot();
+}
+
+}  // namespace
+
+TEST_CASE("extended Q-learning converges to the exact EVF; composed learned EVFs act optimally, both classes") {
+  for (TaskClass c : {TaskClass::Dsp, TaskClass::Discounted}) {
+    CAPTURE(class_name(c));
+    Scenario sc("four-rooms", c);
+    const RewardSpec& spec = sc.family.spec();
+    const TaskLattice lattice(4, named_boolean_tasks(sc.domain.map()));
+    const Evf sup = learn_evf(sc.family, task_sup(4, spec), 11);
+    const Evf inf = learn_evf(sc.family, task_inf(4, spec), 12);
+    std::vector<Evf> learned;
+    for (std::size_t j = 0; j < lattice.bases().sets.size(); ++j)
+      learned.push_back(learn_evf(sc.family, boolean_task(lattice.bases().sets[j], spec), 20 + j));
+    const std::vector<const Evf*> ptrs{&learned[0], &learned[1]};
+    for (const auto& t : lattice.enumerate()) {
+      CAPTURE(print_expr(t.expression.expr, lattice.bases().names));
+      const Task task = boolean_task(t.goals, spec);
+      const Evf composed = compose(t.expression.expr, ptrs, sup, inf);
+      const auto ev = evaluate_from_every_start(sc.family, task, composed.greedy_policy(), values_of_q(solve_q(sc.family, task)));
+      CHECK(ev.optimal_starts == sc.domain.state_count());
+    }
+  }
+}
+
+TEST_CASE("the reference protocol: eql needs several times the samples of ql (thesis Fig. 4.5)") {
+  const GridDomain d(load_shipped_map("four-rooms"));
+  const TaskFamily f(d, RewardSpec::dsp(d.diameter(), -0.01, -0.01, 1.0));
+  GoalSet top(4);
+  top.insert(0);
+  top.insert(1);
+  const Task task = boolean_task(top, f.spec());
+  const Evf exact = solve_evf(f, task);
+  const auto q = solve_q(f, task);
+  double eql = 0, ql = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    long steps = 0;
+    learn_evf(f, task, seed, &steps);
+    eql += static_cast<double>(steps);
+    LearnerOptions o;
+    o.seed = seed;
+    o.target = &q;
+    QLearning standard(f, task, o);
+    const auto p = standard.step(5'000'000);
+    REQUIRE(p.converged);
+    CHECK(max_abs_difference(standard.q(), q) <= 1e-5);
+    ql += static_cast<double>(p.steps);
+  }
+  // REFERENCE.md: 46,752 ± 3,256 and 13,242 ± 2,829 steps for task T (n = 10)
+  CHECK(eql / 5 > 30000);
+  CHECK(eql / 5 < 60000);
+  CHECK(ql / 5 > 6000);
+  CHECK(ql / 5 < 20000);
+  CHECK(eql / ql > 2.0);
+}
+
+TEST_CASE("NOT without extra learning: for DSP, Q̄_INF = Q̄_SUP - (r_U - r_∅) except at other goals' STAY") {
+  Scenario sc("four-rooms", TaskClass::Dsp);
+  const RewardSpec& spec = sc.family.spec();
+  const Evf sup = solve_evf(sc.family, task_sup(4, spec));
+  const Evf inf = solve_evf(sc.family, task_inf(4, spec));
+  for (std::size_t s = 0; s < sup.states; ++s)
+    for (std::size_t g = 0; g < 4; ++g)
+      for (int a = 0; a < 5; ++a) {
+        const bool other_goal_stop = sc.domain.is_terminal(s, a) && static_cast<std::size_t>(sc.domain.goal_of(s)) != g;
+        const double shift = other_goal_stop ? 0.0 : spec.r_full - spec.r_empty;
+        CHECK(inf.at(s, g, a) == doctest::Approx(sup.at(s, g, a) - shift).epsilon(1e-12));
+      }
+}
+
+TEST_CASE("learners refuse impossible settings and can be resumed") {
+  Scenario sc("four-rooms", TaskClass::Dsp);
+  LearnerOptions bad;
+  bad.alpha = 0;
+  CHECK_THROWS_AS(ExtendedQLearning(sc.family, task_sup(4, sc.family.spec()), bad), std::invalid_argument);
+  LearnerOptions o;
+  ExtendedQLearning a(sc.family, task_sup(4, sc.family.spec()), o), b(sc.family, task_sup(4, sc.family.spec()), o);
+  a.step(3000);
+  for (int i = 0; i < 30; ++i) b.step(100);
+  CHECK(a.progress().steps == b.progress().steps);
+  CHECK(a.evf().q == b.evf().q);  // stepping in pieces is the same run
+}
