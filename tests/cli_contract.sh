@@ -17,7 +17,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo; do
+for sub in verify table parse bench demo experiment; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -70,6 +70,13 @@ contains "$out" "16 of 16 composed tasks act optimally from every start."
 expect 2 "$cli" demo --map four-rooms-40
 expect 0 "$cli" bench --only solve-four-rooms --runs 1 --json
 json_check "$out" "assert d['name']=='four_rooms_evf' and d['four_rooms_evf_ms']>0"
+
+# experiments
+expect 0 "$cli" experiment samples --runs 2 --json
+json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_task']>0 and len(d['eql_cumulative'])==16"
+expect 2 "$cli" experiment nonsense
+expect 0 "$cli" bench --only eql --runs 1
+json_check "$out" "assert d['eql_steps_per_sec']>0"
 
 rm -f /tmp/cli_contract_err.$$
 [ "$failures" = 0 ] && echo "cli contract: all checks passed"

@@ -4,6 +4,7 @@ add_executable(taskalgebra-cli
   cli_common.cpp
   cmd_bench.cpp
   cmd_demo.cpp
+  cmd_experiment.cpp
   cmd_parse.cpp
   cmd_table.cpp
   cmd_verify.cpp

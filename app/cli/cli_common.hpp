@@ -41,5 +41,6 @@ void register_table(CLI::App& app, std::function<int()>& run);
 void register_parse(CLI::App& app, std::function<int()>& run);
 void register_bench(CLI::App& app, std::function<int()>& run);
 void register_demo(CLI::App& app, std::function<int()>& run);
+void register_experiment(CLI::App& app, std::function<int()>& run);
 
 }  // namespace ta::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   register_parse(app, run);
   register_bench(app, run);
   register_demo(app, run);
+  register_experiment(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
