@@ -23,15 +23,8 @@ void check_options(const LearnerOptions& o, std::size_t size) {
 
 ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, Task task, LearnerOptions opt)
     : family_(&family), opt_(opt), env_(family, std::move(task), opt.episode_step_limit),
-      q_(family.states(), family.goals()), known_(family.goals(), false) {
-  check_options(opt_, q_.size());
-  if (opt_.target) {
-    wrong_.resize(q_.size());
-    for (std::size_t i = 0; i < q_.size(); ++i) {
-      wrong_[i] = std::abs(q_.q[i] - (*opt_.target)[i]) > opt_.tolerance;
-      wrong_count_ += wrong_[i];
-    }
-  }
+      q_(family.states(), family.goals()), known_(family.goals(), false),
+      tracker_((check_options(opt, q_.size()), q_.q), opt.target, opt.tolerance) {
   if (opt_.all_goals_known)
     for (std::size_t g = 0; g < family.goals(); ++g) {
       known_[g] = true;
@@ -40,14 +33,22 @@ ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, Task task, Learne
   state_ = env_.reset(opt_.seed);
 }
 
-void ExtendedQLearning::write(std::size_t i, double v) {
-  q_.q[i] = v;
-  if (!std::isfinite(v)) progress_.diverged = true;
-  if (opt_.target) {
-    const bool wrong = std::abs(v - (*opt_.target)[i]) > opt_.tolerance;
-    wrong_count_ += static_cast<long>(wrong) - static_cast<long>(wrong_[i]);
-    wrong_[i] = wrong;
+ConvergenceTracker::ConvergenceTracker(const std::vector<double>& table, const std::vector<double>* target, double tolerance)
+    : target_(target), tolerance_(tolerance) {
+  if (!target_) return;
+  wrong_.resize(table.size());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    wrong_[i] = std::abs(table[i] - (*target_)[i]) > tolerance_;
+    wrong_count_ += wrong_[i];
   }
+}
+
+void ConvergenceTracker::written(std::size_t i, double v) {
+  if (!std::isfinite(v)) diverged_ = true;
+  if (!target_) return;
+  const bool wrong = std::abs(v - (*target_)[i]) > tolerance_;
+  wrong_count_ += static_cast<long>(wrong) - static_cast<long>(wrong_[i]);
+  wrong_[i] = wrong;
 }
 
 LearnerProgress ExtendedQLearning::step(long n) {
@@ -79,9 +80,11 @@ LearnerProgress ExtendedQLearning::step(long n) {
         for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
         target = r.reward + spec.gamma * best;
       }
-      write(i, q_.q[i] + opt_.alpha * (target - q_.q[i]));
+      q_.q[i] += opt_.alpha * (target - q_.q[i]);
+      tracker_.written(i, q_.q[i]);
     }
-    if (opt_.target && wrong_count_ == 0) progress_.converged = true;
+    progress_.converged = tracker_.converged();
+    progress_.diverged = tracker_.diverged();
     if (r.terminated || r.truncated) {
       if (r.terminated) {
         // G ← G ∪ {s}: the goal joins the set once its episode is over
@@ -102,26 +105,8 @@ LearnerProgress ExtendedQLearning::step(long n) {
 
 QLearning::QLearning(const TaskFamily& family, Task task, LearnerOptions opt)
     : family_(&family), opt_(opt), env_(family, std::move(task), opt.episode_step_limit),
-      q_(family.states() * kActions, 0.0) {
-  check_options(opt_, q_.size());
-  if (opt_.target) {
-    wrong_.resize(q_.size());
-    for (std::size_t i = 0; i < q_.size(); ++i) {
-      wrong_[i] = std::abs(q_[i] - (*opt_.target)[i]) > opt_.tolerance;
-      wrong_count_ += wrong_[i];
-    }
-  }
+      q_(family.states() * kActions, 0.0), tracker_((check_options(opt, q_.size()), q_), opt.target, opt.tolerance) {
   state_ = env_.reset(opt_.seed);
-}
-
-void QLearning::write(std::size_t i, double v) {
-  q_[i] = v;
-  if (!std::isfinite(v)) progress_.diverged = true;
-  if (opt_.target) {
-    const bool wrong = std::abs(v - (*opt_.target)[i]) > opt_.tolerance;
-    wrong_count_ += static_cast<long>(wrong) - static_cast<long>(wrong_[i]);
-    wrong_[i] = wrong;
-  }
 }
 
 LearnerProgress QLearning::step(long n) {
@@ -139,8 +124,10 @@ LearnerProgress QLearning::step(long n) {
       for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
       target += gamma * best;
     }
-    write(i, q_[i] + opt_.alpha * (target - q_[i]));
-    if (opt_.target && wrong_count_ == 0) progress_.converged = true;
+    q_[i] += opt_.alpha * (target - q_[i]);
+    tracker_.written(i, q_[i]);
+    progress_.converged = tracker_.converged();
+    progress_.diverged = tracker_.diverged();
     if (r.terminated || r.truncated) {
       ++progress_.episodes;
       state_ = env_.reset();

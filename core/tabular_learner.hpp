@@ -31,6 +31,23 @@ struct LearnerProgress {
   bool diverged = false;  // a NaN or infinity appeared
 };
 
+// Counts the table entries still farther than the tolerance from the target, updated on every
+// write, so "converged, checked every step" costs O(1) a write; also spots NaN and infinity.
+class ConvergenceTracker {
+ public:
+  ConvergenceTracker(const std::vector<double>& table, const std::vector<double>* target, double tolerance);
+  void written(std::size_t index, double value);
+  bool converged() const { return target_ && wrong_count_ == 0; }
+  bool diverged() const { return diverged_; }
+
+ private:
+  const std::vector<double>* target_;
+  double tolerance_;
+  std::vector<bool> wrong_;
+  long wrong_count_ = 0;
+  bool diverged_ = false;
+};
+
 // Algorithm 1: Q̄(s, g, a) for every goal met so far; r̄_MIN for stopping at another goal.
 class ExtendedQLearning {
  public:
@@ -43,15 +60,13 @@ class ExtendedQLearning {
   const std::vector<bool>& known_goals() const { return known_; }
 
  private:
-  void write(std::size_t index, double value);
   const TaskFamily* family_;
   LearnerOptions opt_;
   GridEnv env_;
   Evf q_;
   std::vector<bool> known_;
   std::vector<std::size_t> known_list_;
-  std::vector<bool> wrong_;
-  long wrong_count_ = 0;
+  ConvergenceTracker tracker_;
   LearnerProgress progress_;
   std::size_t state_;
 };
@@ -65,13 +80,11 @@ class QLearning {
   const std::vector<double>& q() const { return q_; }
 
  private:
-  void write(std::size_t index, double value);
   const TaskFamily* family_;
   LearnerOptions opt_;
   GridEnv env_;
   std::vector<double> q_;
-  std::vector<bool> wrong_;
-  long wrong_count_ = 0;
+  ConvergenceTracker tracker_;
   LearnerProgress progress_;
   std::size_t state_;
 };
