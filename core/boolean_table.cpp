@@ -109,4 +109,13 @@ std::vector<std::pair<std::size_t, std::size_t>> TaskLattice::covers(const std::
   return edges;
 }
 
+MapGenerators map_generators(const GridMap& map) {
+  const std::size_t n = map.goals.size();
+  BaseTasks named = named_boolean_tasks(map);
+  const bool usable = !named.sets.empty();
+  TaskLattice lattice(n, std::move(named));
+  if (usable && lattice.separates_all_goals()) return {std::move(lattice), true};
+  return {TaskLattice(n, generators_from_well_order(n)), false};
+}
+
 }  // namespace ta

@@ -69,4 +69,12 @@ class TaskLattice {
   std::vector<GoalSet> class_goals_;
 };
 
+// The generators a map offers: its named Boolean tasks when they separate every goal, else the
+// Boolean-table ones from the well order of the goals.
+struct MapGenerators {
+  TaskLattice lattice;
+  bool from_map;
+};
+MapGenerators map_generators(const GridMap& map);
+
 }  // namespace ta

@@ -24,10 +24,9 @@ VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
   r.diameter = domain.diameter();
   r.rbar_min = spec.rbar_min;
 
-  BaseTasks named = named_boolean_tasks(map);
-  TaskLattice lattice(n, named);
-  r.generators_named = !named.sets.empty() && lattice.separates_all_goals();
-  if (!r.generators_named) lattice = TaskLattice(n, generators_from_well_order(n));
+  const MapGenerators gens = map_generators(map);
+  const TaskLattice& lattice = gens.lattice;
+  r.generators_named = gens.from_map;
   r.generators = lattice.bases().names;
 
   // the learned-once knowledge: Q̄_SUP, Q̄_INF and one EVF per generator

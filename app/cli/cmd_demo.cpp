@@ -18,9 +18,7 @@ int demo(const GridMap& map, TaskClass task_class) {
   const TaskFamily family(domain, RewardSpec::for_class(task_class, domain.diameter()));
   const RewardSpec& spec = family.spec();
   const std::size_t n = domain.goal_count();
-  BaseTasks bases = named_boolean_tasks(map);
-  TaskLattice lattice(n, bases);
-  if (bases.sets.empty() || !lattice.separates_all_goals()) lattice = TaskLattice(n, generators_from_well_order(n));
+  const TaskLattice lattice = map_generators(map).lattice;
   const auto& names = lattice.bases().names;
 
   std::printf("\n%s, %s tasks: step reward %g, goal rewards %g / %g, gamma %g, rbar_min %g (diameter %d)\n",

@@ -45,10 +45,9 @@ void register_table(CLI::App& app, std::function<int()>& run) {
     run = [args] {
       const GridMap map = args->map.load();
       const std::size_t n = map.goals.size();
-      BaseTasks named = named_boolean_tasks(map);
-      TaskLattice lattice(n, named);
-      const bool from_map = !named.sets.empty() && lattice.separates_all_goals();
-      if (!from_map) lattice = TaskLattice(n, generators_from_well_order(n));
+      const MapGenerators gens = map_generators(map);
+      const TaskLattice& lattice = gens.lattice;
+      const bool from_map = gens.from_map;
       const auto& names = lattice.bases().names;
       const bool listed = lattice.log2_task_count() <= args->max_log2;
       std::vector<GeneratedTask> tasks;
