@@ -39,7 +39,6 @@ GridDomain::GridDomain(GridMap map, double slip) : map_(std::move(map)), slip_(s
   // all-pairs BFS: the maps are small (hundreds of cells), and the diameter sets r̄_MIN for DSP
   const std::size_t n = cells_.size();
   dist_.assign(n * n, -1);
-  std::vector<std::size_t> frontier;
   for (std::size_t from = 0; from < n; ++from) {
     int* row = &dist_[from * n];
     std::queue<std::size_t> q;
