@@ -11,6 +11,7 @@ add_library(taskalgebra_core STATIC
   grid_map.cpp
   map_catalog.cpp
   minimise.cpp
+  model_learner.cpp
   task.cpp
   task_expr.cpp
   tabular_learner.cpp

@@ -22,9 +22,22 @@ void check_options(const LearnerOptions& o, std::size_t size) {
 }  // namespace
 
 ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, Task task, LearnerOptions opt)
-    : family_(&family), opt_(opt), env_(family, std::move(task), opt.episode_step_limit),
-      q_(family.states(), family.goals()), known_(family.goals(), false),
-      tracker_((check_options(opt, q_.size()), q_.q), opt.target, opt.tolerance) {
+    : ExtendedQLearning(family, std::vector<Task>{std::move(task)}, opt,
+                        opt.target ? std::vector<const std::vector<double>*>{opt.target} : std::vector<const std::vector<double>*>{}) {}
+
+ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, std::vector<Task> tasks, LearnerOptions opt,
+                                     std::vector<const std::vector<double>*> targets)
+    : family_(&family), tasks_(std::move(tasks)), opt_(opt),
+      env_(family, tasks_.empty() ? Task{} : tasks_[0], opt.episode_step_limit), known_(family.goals(), false) {
+  if (tasks_.empty()) throw std::invalid_argument("extended Q-learning needs at least one task");
+  if (!targets.empty() && targets.size() != tasks_.size()) throw std::invalid_argument("one convergence target per task");
+  for (std::size_t t = 0; t < tasks_.size(); ++t) {
+    q_.emplace_back(family.states(), family.goals());
+    LearnerOptions check = opt_;
+    check.target = targets.empty() ? nullptr : targets[t];
+    check_options(check, q_.back().size());
+    trackers_.emplace_back(q_.back().q, check.target, opt_.tolerance);
+  }
   if (opt_.all_goals_known)
     for (std::size_t g = 0; g < family.goals(); ++g) {
       known_[g] = true;
@@ -54,45 +67,53 @@ void ConvergenceTracker::written(std::size_t i, double v) {
 LearnerProgress ExtendedQLearning::step(long n) {
   const GridDomain& d = family_->domain();
   const RewardSpec& spec = family_->spec();
-  const std::size_t goals = q_.goals;
+  const std::size_t goals = family_->goals();
   double row[kActions];
   for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
     const std::size_t s = state_;
-    // greedy over the goals met so far: max_{g ∈ G} Q̄(s, g, a)
+    // greedy over the goals met so far, on the first task: max_{g ∈ G} Q̄(s, g, a)
     const double* values = nullptr;
-    if (!known_list_.empty()) {
+    if (!known_list_.empty() && opt_.epsilon < 1.0) {
       for (std::size_t a = 0; a < kActions; ++a) row[a] = -INFINITY;
       for (auto g : known_list_)
-        for (std::size_t a = 0; a < kActions; ++a) row[a] = std::max(row[a], q_.q[(s * goals + g) * kActions + a]);
+        for (std::size_t a = 0; a < kActions; ++a) row[a] = std::max(row[a], q_[0].q[(s * goals + g) * kActions + a]);
       values = row;
     }
-    const int a = choose(env_.rng(), opt_.epsilon, values);
+    const int a = choose(env_.rng(), values ? opt_.epsilon : 1.0, values);
     const StepResult r = env_.step(a);
     ++progress_.steps;
-    for (auto g : known_list_) {
-      const std::size_t i = (s * goals + g) * kActions + static_cast<std::size_t>(a);
-      double target;
-      if (r.terminated) {
-        target = static_cast<std::size_t>(d.goal_of(s)) == g ? r.reward : spec.rbar_min;
-      } else {
-        const double* next = &q_.q[(r.next_state * goals + g) * kActions];
-        double best = next[0];
-        for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
-        target = r.reward + spec.gamma * best;
-      }
-      q_.q[i] += opt_.alpha * (target - q_.q[i]);
-      tracker_.written(i, q_.q[i]);
-    }
-    progress_.converged = tracker_.converged();
-    progress_.diverged = tracker_.diverged();
-    if (r.terminated || r.truncated) {
-      if (r.terminated) {
-        // G ← G ∪ {s}: the goal joins the set once its episode is over
-        const auto g = static_cast<std::size_t>(d.goal_of(s));
-        if (!known_[g]) {
-          known_[g] = true;
-          known_list_.push_back(g);
+    const int stopped_at = r.terminated ? d.goal_of(s) : -1;
+    for (std::size_t k = 0; k < tasks_.size(); ++k) {
+      std::vector<double>& q = q_[k].q;
+      // every task sees the same transition; only a terminal reward is task-specific
+      const double reward = r.terminated ? tasks_[k].goal_reward[static_cast<std::size_t>(stopped_at)] : r.reward;
+      for (auto g : known_list_) {
+        const std::size_t i = (s * goals + g) * kActions + static_cast<std::size_t>(a);
+        double target;
+        if (r.terminated) {
+          target = static_cast<std::size_t>(stopped_at) == g ? reward : spec.rbar_min;
+        } else {
+          const double* next = &q[(r.next_state * goals + g) * kActions];
+          double best = next[0];
+          for (std::size_t b = 1; b < kActions; ++b) best = std::max(best, next[b]);
+          target = reward + spec.gamma * best;
         }
+        q[i] += opt_.alpha * (target - q[i]);
+        trackers_[k].written(i, q[i]);
+      }
+    }
+    bool all = true, bad = false;
+    for (const auto& tr : trackers_) {
+      all = all && tr.converged();
+      bad = bad || tr.diverged();
+    }
+    progress_.converged = all;
+    progress_.diverged = bad;
+    if (r.terminated || r.truncated) {
+      // G ← G ∪ {s}: the goal joins the set once its episode is over
+      if (r.terminated && !known_[static_cast<std::size_t>(stopped_at)]) {
+        known_[static_cast<std::size_t>(stopped_at)] = true;
+        known_list_.push_back(static_cast<std::size_t>(stopped_at));
       }
       ++progress_.episodes;
       state_ = env_.reset();

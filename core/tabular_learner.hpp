@@ -49,24 +49,31 @@ class ConvergenceTracker {
 };
 
 // Algorithm 1: Q̄(s, g, a) for every goal met so far; r̄_MIN for stopping at another goal.
+// Given several tasks it is the `stream` learner: one stream of experience (actions ε-greedy on
+// the first task), and for each transition the off-policy extended update of every task, each
+// with its own reward for that transition (they differ only at goals).
 class ExtendedQLearning {
  public:
   ExtendedQLearning(const TaskFamily& family, Task task, LearnerOptions opt);
+  // targets: one exact EVF per task for the convergence test (all must converge), or empty
+  ExtendedQLearning(const TaskFamily& family, std::vector<Task> tasks, LearnerOptions opt,
+                    std::vector<const std::vector<double>*> targets);
   // Runs up to n environment steps; stops early on convergence or divergence.
   LearnerProgress step(long n);
   const LearnerProgress& progress() const { return progress_; }
-  const Evf& evf() const { return q_; }
-  Evf snapshot() const { return q_; }
+  const Evf& evf(std::size_t task = 0) const { return q_[task]; }
+  Evf snapshot(std::size_t task = 0) const { return q_[task]; }
   const std::vector<bool>& known_goals() const { return known_; }
 
  private:
   const TaskFamily* family_;
+  std::vector<Task> tasks_;
   LearnerOptions opt_;
   GridEnv env_;
-  Evf q_;
+  std::vector<Evf> q_;
   std::vector<bool> known_;
   std::vector<std::size_t> known_list_;
-  ConvergenceTracker tracker_;
+  std::vector<ConvergenceTracker> trackers_;
   LearnerProgress progress_;
   std::size_t state_;
 };

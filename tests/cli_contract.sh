@@ -73,7 +73,7 @@ json_check "$out" "assert d['name']=='four_rooms_evf' and d['four_rooms_evf_ms']
 
 # experiments
 expect 0 "$cli" experiment samples --runs 2 --json
-json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_task']>0 and len(d['eql_cumulative'])==16"
+json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_task']>d['model_mean_samples_per_task']>0 and len(d['eql_cumulative'])==16"
 expect 2 "$cli" experiment nonsense
 expect 0 "$cli" bench --only eql --runs 1
 json_check "$out" "assert d['eql_steps_per_sec']>0"

@@ -5,6 +5,7 @@
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
+#include "model_learner.hpp"
 #include "tabular_learner.hpp"
 
 using namespace ta;
@@ -107,4 +108,52 @@ TEST_CASE("learners refuse impossible settings and can be resumed") {
   for (int i = 0; i < 30; ++i) b.step(100);
   CHECK(a.progress().steps == b.progress().steps);
   CHECK(a.evf().q == b.evf().q);  // stepping in pieces is the same run
+}
+
+TEST_CASE("stream: the base tasks and the bounds learned from one stream reach their exact EVFs") {
+  for (TaskClass c : {TaskClass::Dsp, TaskClass::Discounted}) {
+    CAPTURE(class_name(c));
+    Scenario sc("four-rooms", c);
+    const RewardSpec& spec = sc.family.spec();
+    const TaskLattice lattice(4, named_boolean_tasks(sc.domain.map()));
+    std::vector<Task> tasks{task_sup(4, spec), task_inf(4, spec)};
+    for (const auto& s : lattice.bases().sets) tasks.push_back(boolean_task(s, spec));
+    std::vector<Evf> exact;
+    for (const auto& t : tasks) exact.push_back(solve_evf(sc.family, t));
+    std::vector<const std::vector<double>*> targets;
+    for (const auto& e : exact) targets.push_back(&e.q);
+    LearnerOptions o;
+    o.seed = 3;
+    ExtendedQLearning stream(sc.family, tasks, o, targets);
+    const auto p = stream.step(5'000'000);
+    REQUIRE(p.converged);
+    for (std::size_t k = 0; k < tasks.size(); ++k) CHECK(max_abs_difference(stream.evf(k).q, exact[k].q) <= 1e-5);
+    // one stream for four tasks costs far less than four separate runs (each ~40k steps)
+    CHECK(p.steps < 100000);
+  }
+}
+
+TEST_CASE("model: exact Four Rooms EVFs in at most 5,000 environment steps, every seed") {
+  for (TaskClass c : {TaskClass::Dsp, TaskClass::Discounted}) {
+    Scenario sc("four-rooms", c);
+    GoalSet top(4);
+    top.insert(0);
+    top.insert(1);
+    const Task task = boolean_task(top, sc.family.spec());
+    const Evf exact = solve_evf(sc.family, task);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      LearnerOptions o;
+      o.seed = seed;
+      o.target = &exact.q;
+      ModelBasedExtendedLearner model(sc.family, {task}, o);
+      const auto p = model.step(1'000'000);
+      REQUIRE(p.converged);
+      CHECK(max_abs_difference(model.evf().q, exact.q) <= 1e-5);
+      CHECK(p.steps <= 5000);
+      CHECK(p.steps >= 520);  // 104 states x 5 actions, each tried at least once
+      CHECK(model.tried_pairs() == 520);
+    }
+  }
+  Scenario slip("four-rooms", TaskClass::Dsp, 0.1);
+  CHECK_THROWS_AS(ModelBasedExtendedLearner(slip.family, {task_sup(4, slip.family.spec())}, LearnerOptions{}), std::invalid_argument);
 }

@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "exact_solver.hpp"
 #include "map_catalog.hpp"
+#include "model_learner.hpp"
 #include "tabular_learner.hpp"
 
 namespace ta::cli {
@@ -35,7 +36,7 @@ int samples(int runs, std::uint64_t seed, bool json) {
   const auto tasks = lattice.enumerate();
   const std::size_t n = tasks.size();
   // per learner: runs x tasks steps to converge
-  std::vector<std::vector<double>> eql(static_cast<std::size_t>(runs), std::vector<double>(n)), ql = eql;
+  std::vector<std::vector<double>> eql(static_cast<std::size_t>(runs), std::vector<double>(n)), ql = eql, model = eql;
   for (int r = 0; r < runs; ++r) {
     for (std::size_t t = 0; t < n; ++t) {
       const Task task = boolean_task(tasks[t].goals, family.spec());
@@ -49,7 +50,11 @@ int samples(int runs, std::uint64_t seed, bool json) {
       o.target = &q;
       QLearning s(family, task, o);
       const auto ps = s.step(50'000'000);
-      if (!pe.converged || !ps.converged) throw std::runtime_error("a learner did not converge within 5e7 steps");
+      o.target = &exact.q;
+      ModelBasedExtendedLearner m(family, {task}, o);
+      const auto pm = m.step(50'000'000);
+      if (!pe.converged || !ps.converged || !pm.converged) throw std::runtime_error("a learner did not converge within 5e7 steps");
+      model[static_cast<std::size_t>(r)][t] = static_cast<double>(pm.steps);
       eql[static_cast<std::size_t>(r)][t] = static_cast<double>(pe.steps);
       ql[static_cast<std::size_t>(r)][t] = static_cast<double>(ps.steps);
     }
@@ -79,19 +84,23 @@ int samples(int runs, std::uint64_t seed, bool json) {
   j["tasks"] = n;
   j["eql_mean_samples_per_task"] = per_task_mean(eql);
   j["ql_mean_samples_per_task"] = per_task_mean(ql);
+  j["model_mean_samples_per_task"] = per_task_mean(model);
   j["ratio"] = per_task_mean(eql) / per_task_mean(ql);
   j["eql_cumulative"] = curve(eql);
   j["ql_cumulative"] = curve(ql);
+  j["model_cumulative"] = curve(model);
   j["per_task"] = nlohmann::json::array();
   for (std::size_t t = 0; t < n; ++t) {
-    std::vector<double> a, b;
+    std::vector<double> a, b, c;
     for (int r = 0; r < runs; ++r) {
       a.push_back(eql[static_cast<std::size_t>(r)][t]);
       b.push_back(ql[static_cast<std::size_t>(r)][t]);
+      c.push_back(model[static_cast<std::size_t>(r)][t]);
     }
     j["per_task"].push_back({{"expression", print_expr(tasks[t].expression.expr, lattice.bases().names)},
                              {"eql_mean", mean_sd(a).mean}, {"eql_sd", mean_sd(a).sd},
-                             {"ql_mean", mean_sd(b).mean}, {"ql_sd", mean_sd(b).sd}});
+                             {"ql_mean", mean_sd(b).mean}, {"ql_sd", mean_sd(b).sd},
+                             {"model_mean", mean_sd(c).mean}, {"model_sd", mean_sd(c).sd}});
   }
   if (json) {
     std::cout << j.dump() << "\n";
@@ -99,6 +108,7 @@ int samples(int runs, std::uint64_t seed, bool json) {
     std::cout << "Four Rooms, all 16 tasks, " << runs << " runs each (reference protocol)\n"
               << "extended Q-learning: " << j["eql_mean_samples_per_task"].get<double>() << " steps per task\n"
               << "standard Q-learning: " << j["ql_mean_samples_per_task"].get<double>() << " steps per task\n"
+              << "model-based extended: " << j["model_mean_samples_per_task"].get<double>() << " steps per task\n"
               << "ratio: " << j["ratio"].get<double>() << "\n";
   }
   return kOk;
