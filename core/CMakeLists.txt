@@ -9,6 +9,7 @@ add_library(taskalgebra_core STATIC
   goal_set.cpp
   grid_env.cpp
   grid_map.cpp
+  learning.cpp
   map_catalog.cpp
   minimise.cpp
   model_learner.cpp
@@ -21,3 +22,9 @@ add_library(taskalgebra_core STATIC
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
+
+# File formats that need more than the standard library: saved models (.npz with JSON metadata).
+find_package(ZLIB REQUIRED)
+add_library(taskalgebra_io STATIC io/npz.cpp io/evf_file.cpp)
+target_include_directories(taskalgebra_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
+target_link_libraries(taskalgebra_io PUBLIC taskalgebra_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <bit>
+#include <set>
 #include <stdexcept>
+
+#include "rng.hpp"
 
 namespace ta {
 
@@ -116,6 +119,34 @@ MapGenerators map_generators(const GridMap& map) {
   TaskLattice lattice(n, std::move(named));
   if (usable && lattice.separates_all_goals()) return {std::move(lattice), true};
   return {TaskLattice(n, generators_from_well_order(n)), false};
+}
+
+std::vector<GoalSet> goal_sets_to_check(const TaskLattice& lattice, std::uint64_t seed, std::size_t sample,
+                                        std::size_t exhaustive_goals) {
+  const std::size_t n = lattice.goal_count();
+  std::vector<GoalSet> out;
+  if (n <= exhaustive_goals) {
+    for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << n); ++mask) {
+      GoalSet s(n);
+      for (std::size_t g = 0; g < n; ++g)
+        if (mask >> g & 1U) s.insert(g);
+      out.push_back(std::move(s));
+    }
+    return out;
+  }
+  out.push_back(GoalSet(n, false));
+  out.push_back(GoalSet(n, true));
+  for (const auto& s : lattice.bases().sets) out.push_back(s);
+  std::set<GoalSet> chosen(out.begin(), out.end());
+  Rng rng(seed);
+  const std::size_t wanted = out.size() + sample;
+  while (out.size() < wanted) {
+    GoalSet s(n);
+    for (std::size_t g = 0; g < n; ++g)
+      if (rng.below(2)) s.insert(g);
+    if (chosen.insert(s).second) out.push_back(std::move(s));
+  }
+  return out;
 }
 
 }  // namespace ta

@@ -77,4 +77,9 @@ struct MapGenerators {
 };
 MapGenerators map_generators(const GridMap& map);
 
+// The goal sets a check covers: every one when |G| <= exhaustive_goals, else a seeded sample of
+// `sample` distinct sets plus the bounds and the generators (which come first).
+std::vector<GoalSet> goal_sets_to_check(const TaskLattice& lattice, std::uint64_t seed, std::size_t sample = 256,
+                                        std::size_t exhaustive_goals = 10);
+
 }  // namespace ta

@@ -49,10 +49,13 @@ StartEvaluation evaluate_from_every_start(const TaskFamily& f, const Task& task,
   e.optimal = optimal;
   for (std::size_t s = 0; s < f.states(); ++s) {
     const Trajectory t = rollout(f, task, policy, s, step_limit);
-    // a policy that never stops earns nothing in the discounted class and -inf in DSP
-    const double r = t.terminated || f.spec().gamma < 1.0 ? t.ret : -INFINITY;
+    const double r = t.ret;
     e.returns.push_back(r);
-    if (r >= optimal[s] - kReturnTolerance * std::max(1.0, std::abs(optimal[s]))) ++e.optimal_starts;
+    e.failures += !t.terminated;
+    // never stopping is optimal only when nothing can be earned (discounted, V* = 0); in DSP it is
+    // an improper policy, worth -inf
+    const bool proper = t.terminated || f.spec().gamma < 1.0;
+    if (proper && r >= optimal[s] - kReturnTolerance * std::max(1.0, std::abs(optimal[s]))) ++e.optimal_starts;
     e.mean_return += r / static_cast<double>(f.states());
     e.optimal_mean_return += optimal[s] / static_cast<double>(f.states());
   }

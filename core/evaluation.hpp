@@ -21,9 +21,10 @@ Trajectory rollout(const TaskFamily& family, const Task& task, const std::vector
                    int step_limit, Rng* rng = nullptr);
 
 struct StartEvaluation {
-  std::vector<double> returns;   // per start state
+  std::vector<double> returns;   // per start state (a truncated episode keeps its partial return)
   std::vector<double> optimal;   // V*(s) of the task
   std::size_t optimal_starts = 0;
+  std::size_t failures = 0;      // episodes that never stopped within the step limit
   double mean_return = 0.0;
   double optimal_mean_return = 0.0;
 };

@@ -1,7 +1,6 @@
 #include "verify.hpp"
 
 #include <algorithm>
-#include <set>
 
 #include "boolean_table.hpp"
 #include "evaluation.hpp"
@@ -38,30 +37,8 @@ VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
   for (const auto& e : generator_evfs) bases.push_back(&e);
 
   // the tasks to check: all 2^|G|, or a seeded sample plus the bounds and generators
-  std::vector<GoalSet> tasks;
-  if (n <= opt.exhaustive_goals) {
-    for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << n); ++mask) {
-      GoalSet s(n);
-      for (std::size_t g = 0; g < n; ++g)
-        if (mask >> g & 1U) s.insert(g);
-      tasks.push_back(std::move(s));
-    }
-  } else {
-    r.sampled = true;
-    std::set<GoalSet> chosen;
-    tasks.push_back(GoalSet(n, false));
-    tasks.push_back(GoalSet(n, true));
-    for (const auto& s : lattice.bases().sets) tasks.push_back(s);
-    chosen.insert(tasks.begin(), tasks.end());
-    Rng rng(opt.seed);
-    const std::size_t wanted = tasks.size() + opt.sample;
-    while (tasks.size() < wanted) {
-      GoalSet s(n);
-      for (std::size_t g = 0; g < n; ++g)
-        if (rng.below(2)) s.insert(g);
-      if (chosen.insert(s).second) tasks.push_back(std::move(s));
-    }
-  }
+  const std::vector<GoalSet> tasks = goal_sets_to_check(lattice, opt.seed, opt.sample, opt.exhaustive_goals);
+  r.sampled = n > opt.exhaustive_goals;
 
   Evf composed;
   for (std::size_t i = 0; i < tasks.size(); ++i) {

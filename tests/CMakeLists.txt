@@ -7,10 +7,11 @@ add_executable(core_tests
   test_expr.cpp
   test_learners.cpp
   test_map.cpp
+  test_model_file.cpp
   test_solver.cpp
   test_task_algebra.cpp
 )
-target_link_libraries(core_tests PRIVATE taskalgebra_core doctest::doctest)
+target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest)
 target_compile_definitions(core_tests PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 
 include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE doctest_cmake)

@@ -17,7 +17,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo experiment; do
+for sub in verify table parse bench demo experiment learn compose; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -77,6 +77,44 @@ json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_
 expect 2 "$cli" experiment nonsense
 expect 0 "$cli" bench --only eql --runs 1
 json_check "$out" "assert d['eql_steps_per_sec']>0"
+
+# learn, save, load, compose; numpy reads what we write and we read what numpy writes
+tmp=$(mktemp -d)
+py=/usr/bin/python3; [ -x "$py" ] || py=python3
+expect 0 "$cli" learn --map four-rooms --task T --learner eql --seed 2 --out "$tmp/T.npz"
+json_check "$out" "assert d['converged'] and d['max_abs_error']<=1e-5 and d['samples']>0"
+expect 0 "$cli" learn --map four-rooms --task L --learner model --out "$tmp/L.npz"
+expect 0 "$cli" compose --load "$tmp/T.npz" --load "$tmp/L.npz" --expr "T ^ L" --out "$tmp/X.npz" --json
+json_check "$out" "assert d['optimal_starts']==104 and d['max_abs_error']<=1e-5"
+"$py" -c "
+import numpy as np, json, sys
+d = np.load('$tmp/T.npz', allow_pickle=False)
+assert d['Q'].shape == (104, 4, 5) and d['Q'].dtype == np.float64, d['Q'].shape
+assert d['cells'].shape == (104, 2) and d['goals'].tolist() == [[3, 3], [3, 9], [9, 3], [9, 9]]
+assert d['walls'].shape == (13, 13) and d['walls'].dtype == np.bool_
+m = json.loads(str(d['meta']))
+assert m['task_name'] == 'T' and m['learner'] == 'eql' and m['class'] == 'dsp' and m['format_version'] == 1
+np.savez_compressed('$tmp/Tc.npz', **{k: d[k] for k in d.files})
+" || fail "numpy round trip"
+expect 0 "$cli" compose --load "$tmp/Tc.npz" --load "$tmp/L.npz" --expr "T & !L" --json
+json_check "$out" "assert d['optimal_starts']==104"
+head -c 300 "$tmp/T.npz" > "$tmp/cut.npz"
+expect 2 "$cli" compose --load "$tmp/cut.npz" --expr "T"
+contains "$err" "cut.npz"
+expect 2 "$cli" compose --load "$tmp/T.npz" --expr "T & Q"
+contains "$err" "unknown task 'Q' at column 5; known tasks: T"
+expect 2 "$cli" learn --map four-rooms --task "T & L" --learner eql --out "$tmp/bad.npz"
+contains "$err" "--name"
+expect 2 "$cli" learn --map four-rooms --task T --learner ql --out "$tmp/bad.npz"
+[ -e "$tmp/bad.npz" ] && fail "a refused learn left a file"
+expect 0 "$cli" compose --map four-rooms --learner model --seed 1 --all --json
+json_check "$(echo "$out" | tail -1)" "assert d['totals']['tasks']==16 and d['totals']['all_optimal']==16"
+[ "$(echo "$out" | wc -l)" = 17 ] || fail "compose --all prints 16 task lines and the totals"
+json_check "$(echo "$out" | head -1)" "assert list(d)[:5]==['expr','starts','optimal_starts','mean_return','optimal_mean_return']"
+expect 0 "$cli" compose --map four-rooms --learner ql --seed 1 --all --json
+json_check "$(echo "$out" | tail -1)" "assert d['totals']['all_optimal']<16"
+expect 2 "$cli" compose --map four-rooms --all
+rm -rf "$tmp"
 
 rm -f /tmp/cli_contract_err.$$
 [ "$failures" = 0 ] && echo "cli contract: all checks passed"

@@ -4,9 +4,11 @@ add_executable(taskalgebra-cli
   cli_common.cpp
   cmd_bench.cpp
   cmd_demo.cpp
+  cmd_compose.cpp
   cmd_experiment.cpp
+  cmd_learn.cpp
   cmd_parse.cpp
   cmd_table.cpp
   cmd_verify.cpp
 )
-target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io CLI11::CLI11 nlohmann_json::nlohmann_json)

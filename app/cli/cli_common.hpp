@@ -42,5 +42,7 @@ void register_parse(CLI::App& app, std::function<int()>& run);
 void register_bench(CLI::App& app, std::function<int()>& run);
 void register_demo(CLI::App& app, std::function<int()>& run);
 void register_experiment(CLI::App& app, std::function<int()>& run);
+void register_learn(CLI::App& app, std::function<int()>& run);
+void register_compose(CLI::App& app, std::function<int()>& run);
 
 }  // namespace ta::cli

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   register_bench(app, run);
   register_demo(app, run);
   register_experiment(app, run);
+  register_learn(app, run);
+  register_compose(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,130 @@
+#include "evf_file.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "npz.hpp"
+
+namespace ta::io {
+
+namespace {
+
+NpyArray evf_array(const Evf& e) { return NpyArray::f8({e.states, e.goals, kActions}, e.q); }
+
+}  // namespace
+
+void save_evf_model(const std::string& path, const EvfModel& m) {
+  const GridDomain domain(parse_map(m.map_text, path));
+  if (m.q.states != domain.state_count() || m.q.goals != domain.goal_count())
+    throw std::invalid_argument("the EVF does not fit the map it is saved with");
+  nlohmann::ordered_json meta;
+  meta["format_version"] = kModelFormatVersion;
+  meta["map_text"] = m.map_text;
+  meta["task_name"] = m.task_name;
+  meta["task"] = m.task;
+  meta["class"] = class_name(m.spec.task_class);
+  meta["constants"] = {{"step_reward", m.spec.step_reward}, {"r_empty", m.spec.r_empty}, {"r_full", m.spec.r_full},
+                       {"gamma", m.spec.gamma}, {"rbar_min", m.spec.rbar_min}, {"diameter", m.spec.diameter}};
+  meta["learner"] = m.learner;
+  meta["seed"] = m.seed;
+  meta["samples"] = m.samples;
+  meta["layout"] = "Q[state, goal, action]; states are the free cells in row-major order (see cells), goals in the map's "
+                   "row-major well order (see goals), actions UP RIGHT DOWN LEFT STAY";
+  NpzArchive a;
+  a["Q"] = evf_array(m.q);
+  if (m.sup) a["Q_sup"] = evf_array(*m.sup);
+  if (m.inf) a["Q_inf"] = evf_array(*m.inf);
+  std::vector<std::int64_t> cells, goals;
+  for (std::size_t s = 0; s < domain.state_count(); ++s) {
+    cells.push_back(domain.cell_of(s).row);
+    cells.push_back(domain.cell_of(s).col);
+  }
+  for (const Cell g : domain.map().goals) {
+    goals.push_back(g.row);
+    goals.push_back(g.col);
+  }
+  std::vector<bool> walls;
+  for (int r = 0; r < domain.map().rows; ++r)
+    for (int c = 0; c < domain.map().cols; ++c) walls.push_back(domain.map().is_wall(r, c));
+  a["cells"] = NpyArray::i8({domain.state_count(), 2}, cells);
+  a["goals"] = NpyArray::i8({domain.goal_count(), 2}, goals);
+  a["walls"] = NpyArray::b1({static_cast<std::size_t>(domain.map().rows), static_cast<std::size_t>(domain.map().cols)}, walls);
+  a["meta"] = NpyArray::unicode(meta.dump());
+  write_file_atomically(path, encode_npz(a));
+}
+
+EvfModel load_evf_model(const std::string& path) {
+  NpzArchive a;
+  try {
+    a = decode_npz(read_file(path));
+  } catch (const NpzError& e) {
+    throw ModelFileError(path, e.what());
+  }
+  auto entry = [&](const char* name) -> const NpyArray& {
+    auto it = a.find(name);
+    if (it == a.end()) throw ModelFileError(path, std::string("missing entry '") + name + "'; is this a taskalgebra model?");
+    return it->second;
+  };
+  EvfModel m;
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(entry("meta").as_unicode());
+    if (meta.at("format_version").get<int>() != kModelFormatVersion)
+      throw ModelFileError(path, "format version " + meta.at("format_version").dump() + ", this build reads version " + std::to_string(kModelFormatVersion));
+    m.map_text = meta.at("map_text").get<std::string>();
+    m.task_name = meta.at("task_name").get<std::string>();
+    m.task = meta.at("task").get<std::string>();
+    m.learner = meta.at("learner").get<std::string>();
+    m.seed = meta.at("seed").get<std::uint64_t>();
+    m.samples = meta.at("samples").get<long>();
+    const auto cls = parse_class(meta.at("class").get<std::string>());
+    if (!cls) throw ModelFileError(path, "unknown task class " + meta.at("class").dump());
+    const auto& k = meta.at("constants");
+    m.spec = RewardSpec{*cls, k.at("step_reward"), k.at("r_empty"), k.at("r_full"), k.at("gamma"), k.at("rbar_min"), k.at("diameter")};
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
+  } catch (const NpzError& e) {
+    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
+  }
+  if (!is_valid_task_name(m.task_name)) throw ModelFileError(path, "task name '" + m.task_name + "' is not a valid name");
+  GridMap map;
+  try {
+    map = parse_map(m.map_text, path + " (meta.map_text)");
+  } catch (const MapError& e) {
+    throw ModelFileError(path, std::string("its map does not load: ") + e.what());
+  }
+  const GridDomain domain(map);
+  const std::size_t S = domain.state_count(), G = domain.goal_count();
+  auto load_evf = [&](const NpyArray& x, const char* name) {
+    if (x.descr != "<f8") throw ModelFileError(path, std::string(name) + " must be float64, found '" + x.descr + "'");
+    if (x.shape != std::vector<std::size_t>{S, G, kActions})
+      throw ModelFileError(path, std::string(name) + " has the wrong shape for its map (expected [" + std::to_string(S) + ", " + std::to_string(G) + ", 5])");
+    Evf e(S, G);
+    e.q = x.as_f8();
+    for (double v : e.q)
+      if (!std::isfinite(v)) throw ModelFileError(path, std::string(name) + " holds a NaN or infinite value");
+    return e;
+  };
+  m.q = load_evf(entry("Q"), "Q");
+  if (a.count("Q_sup")) m.sup = load_evf(a.at("Q_sup"), "Q_sup");
+  if (a.count("Q_inf")) m.inf = load_evf(a.at("Q_inf"), "Q_inf");
+  try {
+    const auto cells = entry("cells").as_i8();
+    const auto goals = entry("goals").as_i8();
+    if (cells.size() != 2 * S || goals.size() != 2 * G) throw ModelFileError(path, "cells or goals do not match the map");
+    for (std::size_t s = 0; s < S; ++s)
+      if (cells[2 * s] != domain.cell_of(s).row || cells[2 * s + 1] != domain.cell_of(s).col) throw ModelFileError(path, "cells do not match the map");
+    for (std::size_t g = 0; g < G; ++g)
+      if (goals[2 * g] != map.goals[g].row || goals[2 * g + 1] != map.goals[g].col) throw ModelFileError(path, "goals do not match the map");
+  } catch (const NpzError& e) {
+    throw ModelFileError(path, e.what());
+  }
+  const RewardSpec expected = m.spec.task_class == TaskClass::Dsp
+                                  ? RewardSpec::dsp(m.spec.diameter, m.spec.step_reward, m.spec.r_empty, m.spec.r_full)
+                                  : RewardSpec::discounted(m.spec.gamma, m.spec.r_full);
+  if (m.spec.rbar_min != expected.rbar_min || !(m.spec.gamma > 0 && m.spec.gamma <= 1))
+    throw ModelFileError(path, "its reward constants are inconsistent");
+  return m;
+}
+
+}  // namespace ta::io

@@ -1,0 +1,276 @@
+#include "npz.hpp"
+
+#include <zlib.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace ta::io {
+
+namespace {
+
+void put16(std::vector<std::uint8_t>& b, std::uint32_t v) {
+  b.push_back(static_cast<std::uint8_t>(v));
+  b.push_back(static_cast<std::uint8_t>(v >> 8));
+}
+void put32(std::vector<std::uint8_t>& b, std::uint32_t v) {
+  put16(b, v & 0xFFFF);
+  put16(b, v >> 16);
+}
+std::uint32_t get16(const std::vector<std::uint8_t>& b, std::size_t at) {
+  if (at + 2 > b.size()) throw NpzError("truncated file");
+  return static_cast<std::uint32_t>(b[at] | b[at + 1] << 8);
+}
+std::uint32_t get32(const std::vector<std::uint8_t>& b, std::size_t at) { return get16(b, at) | get16(b, at + 2) << 16; }
+
+std::size_t element_size(const std::string& descr) {
+  if (descr == "<f8" || descr == "<i8") return 8;
+  if (descr == "|b1") return 1;
+  if (descr.rfind("<U", 0) == 0) {
+    const std::size_t n = std::stoul(descr.substr(2));
+    return 4 * n;
+  }
+  throw NpzError("unsupported dtype '" + descr + "'");
+}
+
+std::vector<std::uint8_t> encode_npy(const NpyArray& a) {
+  std::ostringstream h;
+  h << "{'descr': '" << a.descr << "', 'fortran_order': False, 'shape': (";
+  for (std::size_t i = 0; i < a.shape.size(); ++i) h << a.shape[i] << (a.shape.size() == 1 || i + 1 < a.shape.size() ? "," : "") << (i + 1 < a.shape.size() ? " " : "");
+  h << "), }";
+  std::string header = h.str();
+  // magic (6) + version (2) + length (2) + header + '\n' is a multiple of 64
+  while ((10 + header.size() + 1) % 64 != 0) header += ' ';
+  header += '\n';
+  std::vector<std::uint8_t> out{0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0};
+  put16(out, static_cast<std::uint32_t>(header.size()));
+  out.insert(out.end(), header.begin(), header.end());
+  out.insert(out.end(), a.data.begin(), a.data.end());
+  return out;
+}
+
+NpyArray decode_npy(const std::vector<std::uint8_t>& b, const std::string& name) {
+  if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0) throw NpzError("entry '" + name + "' is not a .npy array");
+  std::size_t header_len = 0, at = 0;
+  if (b[6] == 1) { header_len = get16(b, 8); at = 10; }
+  else if (b[6] == 2 || b[6] == 3) { header_len = get32(b, 8); at = 12; }
+  else throw NpzError("entry '" + name + "': unsupported .npy version");
+  if (at + header_len > b.size()) throw NpzError("entry '" + name + "': truncated header");
+  const std::string h(b.begin() + static_cast<std::ptrdiff_t>(at), b.begin() + static_cast<std::ptrdiff_t>(at + header_len));
+  auto field = [&](const std::string& key) {
+    auto p = h.find("'" + key + "':");
+    if (p == std::string::npos) throw NpzError("entry '" + name + "': header lacks '" + key + "'");
+    return p + key.size() + 3;
+  };
+  NpyArray a;
+  std::size_t p = h.find('\'', field("descr"));
+  std::size_t q = h.find('\'', p + 1);
+  if (p == std::string::npos || q == std::string::npos) throw NpzError("entry '" + name + "': bad descr");
+  a.descr = h.substr(p + 1, q - p - 1);
+  if (h.find("False", field("fortran_order")) != h.find_first_not_of(' ', field("fortran_order")))
+    throw NpzError("entry '" + name + "': Fortran order is not supported");
+  p = h.find('(', field("shape"));
+  q = h.find(')', p);
+  if (p == std::string::npos || q == std::string::npos) throw NpzError("entry '" + name + "': bad shape");
+  std::stringstream dims(h.substr(p + 1, q - p - 1));
+  std::string dim;
+  while (std::getline(dims, dim, ',')) {
+    const auto first = dim.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    try {
+      a.shape.push_back(std::stoul(dim.substr(first)));
+    } catch (const std::exception&) {
+      throw NpzError("entry '" + name + "': bad shape");
+    }
+  }
+  const std::size_t bytes = a.count() * element_size(a.descr);
+  if (b.size() - at - header_len != bytes)
+    throw NpzError("entry '" + name + "' holds " + std::to_string(b.size() - at - header_len) + " data bytes, its shape needs " + std::to_string(bytes));
+  a.data.assign(b.begin() + static_cast<std::ptrdiff_t>(at + header_len), b.end());
+  return a;
+}
+
+}  // namespace
+
+std::size_t NpyArray::count() const {
+  std::size_t n = 1;
+  for (auto d : shape) n *= d;
+  return n;
+}
+
+NpyArray NpyArray::f8(std::vector<std::size_t> shape, const std::vector<double>& v) {
+  NpyArray a{"<f8", std::move(shape), std::vector<std::uint8_t>(v.size() * 8)};
+  std::memcpy(a.data.data(), v.data(), a.data.size());  // x86-64 and aarch64 are little-endian
+  return a;
+}
+NpyArray NpyArray::i8(std::vector<std::size_t> shape, const std::vector<std::int64_t>& v) {
+  NpyArray a{"<i8", std::move(shape), std::vector<std::uint8_t>(v.size() * 8)};
+  std::memcpy(a.data.data(), v.data(), a.data.size());
+  return a;
+}
+NpyArray NpyArray::b1(std::vector<std::size_t> shape, const std::vector<bool>& v) {
+  NpyArray a{"|b1", std::move(shape), {}};
+  for (bool x : v) a.data.push_back(x ? 1 : 0);
+  return a;
+}
+NpyArray NpyArray::unicode(const std::string& s) {
+  // UTF-8 to UTF-32LE code points
+  std::vector<std::uint32_t> cps;
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const int len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : 4;
+    std::uint32_t cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
+    for (int k = 1; k < len && i + static_cast<std::size_t>(k) < s.size(); ++k) cp = cp << 6 | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3F);
+    cps.push_back(cp);
+    i += static_cast<std::size_t>(len);
+  }
+  std::string descr = "<U";
+  descr += std::to_string(std::max<std::size_t>(1, cps.size()));
+  NpyArray a{descr, {}, std::vector<std::uint8_t>(4 * std::max<std::size_t>(1, cps.size()), 0)};
+  std::memcpy(a.data.data(), cps.data(), cps.size() * 4);
+  return a;
+}
+
+std::vector<double> NpyArray::as_f8() const {
+  if (descr != "<f8") throw NpzError("expected float64 data, found dtype '" + descr + "'");
+  std::vector<double> v(count());
+  std::memcpy(v.data(), data.data(), v.size() * 8);
+  return v;
+}
+std::vector<std::int64_t> NpyArray::as_i8() const {
+  if (descr != "<i8") throw NpzError("expected int64 data, found dtype '" + descr + "'");
+  std::vector<std::int64_t> v(count());
+  std::memcpy(v.data(), data.data(), v.size() * 8);
+  return v;
+}
+std::string NpyArray::as_unicode() const {
+  if (descr.rfind("<U", 0) != 0 || !shape.empty()) throw NpzError("expected a string, found dtype '" + descr + "'");
+  std::string out;
+  for (std::size_t i = 0; i + 4 <= data.size(); i += 4) {
+    std::uint32_t cp;
+    std::memcpy(&cp, &data[i], 4);
+    if (cp == 0) break;
+    if (cp < 0x80) out += static_cast<char>(cp);
+    else if (cp < 0x800) { out += static_cast<char>(0xC0 | cp >> 6); out += static_cast<char>(0x80 | (cp & 0x3F)); }
+    else if (cp < 0x10000) { out += static_cast<char>(0xE0 | cp >> 12); out += static_cast<char>(0x80 | (cp >> 6 & 0x3F)); out += static_cast<char>(0x80 | (cp & 0x3F)); }
+    else { out += static_cast<char>(0xF0 | cp >> 18); out += static_cast<char>(0x80 | (cp >> 12 & 0x3F)); out += static_cast<char>(0x80 | (cp >> 6 & 0x3F)); out += static_cast<char>(0x80 | (cp & 0x3F)); }
+  }
+  return out;
+}
+
+std::vector<std::uint8_t> encode_npz(const NpzArchive& arrays) {
+  std::vector<std::uint8_t> out, central;
+  std::uint32_t entries = 0;
+  for (const auto& [name, array] : arrays) {
+    const std::string file = name + ".npy";
+    const auto body = encode_npy(array);
+    if (body.size() >= 0xFFFFFFFFULL) throw NpzError("array '" + name + "' is too large for a ZIP entry");
+    const auto crc = static_cast<std::uint32_t>(crc32(0L, body.data(), static_cast<uInt>(body.size())));
+    const auto offset = static_cast<std::uint32_t>(out.size());
+    const auto size = static_cast<std::uint32_t>(body.size());
+    // local file header, method 0 (stored), fixed date 1980-01-01 so output is reproducible
+    put32(out, 0x04034b50); put16(out, 20); put16(out, 0); put16(out, 0); put16(out, 0); put16(out, 0x21);
+    put32(out, crc); put32(out, size); put32(out, size); put16(out, static_cast<std::uint32_t>(file.size())); put16(out, 0);
+    out.insert(out.end(), file.begin(), file.end());
+    out.insert(out.end(), body.begin(), body.end());
+    put32(central, 0x02014b50); put16(central, 20); put16(central, 20); put16(central, 0); put16(central, 0); put16(central, 0);
+    put16(central, 0x21); put32(central, crc); put32(central, size); put32(central, size);
+    put16(central, static_cast<std::uint32_t>(file.size())); put16(central, 0); put16(central, 0); put16(central, 0); put16(central, 0);
+    put32(central, 0); put32(central, offset);
+    central.insert(central.end(), file.begin(), file.end());
+    ++entries;
+  }
+  const auto central_offset = static_cast<std::uint32_t>(out.size());
+  out.insert(out.end(), central.begin(), central.end());
+  put32(out, 0x06054b50); put16(out, 0); put16(out, 0); put16(out, entries); put16(out, entries);
+  put32(out, static_cast<std::uint32_t>(central.size())); put32(out, central_offset); put16(out, 0);
+  return out;
+}
+
+NpzArchive decode_npz(const std::vector<std::uint8_t>& b) {
+  if (b.size() < 22) throw NpzError("not an .npz file (too short to be a ZIP archive)");
+  // the end-of-central-directory record, searched from the end (it may carry a comment)
+  std::size_t eocd = std::string::npos;
+  for (std::size_t i = b.size() - 22 + 1; i-- > 0 && b.size() - i <= 22 + 0xFFFF;)
+    if (get32(b, i) == 0x06054b50) { eocd = i; break; }
+  if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
+  const std::uint32_t entries = get16(b, eocd + 10);
+  std::size_t at = get32(b, eocd + 16);
+  NpzArchive out;
+  for (std::uint32_t e = 0; e < entries; ++e) {
+    if (get32(b, at) != 0x02014b50) throw NpzError("corrupt ZIP directory");
+    const std::uint32_t method = get16(b, at + 10), crc = get32(b, at + 16);
+    const std::uint32_t packed = get32(b, at + 20), size = get32(b, at + 24);
+    const std::uint32_t name_len = get16(b, at + 28), extra = get16(b, at + 30), comment = get16(b, at + 32);
+    const std::uint32_t local = get32(b, at + 42);
+    if (at + 46 + name_len > b.size()) throw NpzError("truncated file");
+    std::string name(b.begin() + static_cast<std::ptrdiff_t>(at + 46), b.begin() + static_cast<std::ptrdiff_t>(at + 46 + name_len));
+    at += 46 + name_len + extra + comment;
+    if (get32(b, local) != 0x04034b50) throw NpzError("corrupt ZIP entry '" + name + "'");
+    const std::size_t start = local + 30 + get16(b, local + 26) + get16(b, local + 28);
+    if (start + packed > b.size()) throw NpzError("entry '" + name + "' is truncated");
+    std::vector<std::uint8_t> body;
+    if (method == 0) {
+      body.assign(b.begin() + static_cast<std::ptrdiff_t>(start), b.begin() + static_cast<std::ptrdiff_t>(start + packed));
+    } else if (method == 8) {
+      body.resize(size);
+      z_stream z{};
+      if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw NpzError("zlib failed to start");
+      z.next_in = const_cast<Bytef*>(b.data() + start);
+      z.avail_in = packed;
+      z.next_out = body.data();
+      z.avail_out = size;
+      const int rc = inflate(&z, Z_FINISH);
+      inflateEnd(&z);
+      if (rc != Z_STREAM_END || z.total_out != size) throw NpzError("entry '" + name + "' does not inflate");
+    } else {
+      throw NpzError("entry '" + name + "' uses an unsupported ZIP compression method");
+    }
+    if (static_cast<std::uint32_t>(crc32(0L, body.data(), static_cast<uInt>(body.size()))) != crc)
+      throw NpzError("entry '" + name + "' fails its CRC check (the file is damaged)");
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
+    out[name] = decode_npy(body, name);
+  }
+  return out;
+}
+
+void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::string tmp_name = ".";
+  tmp_name += target.filename().string();
+  tmp_name += ".tmp";
+  tmp_name += std::to_string(::getpid());
+  const fs::path tmp = dir / tmp_name;
+  {
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
+    const bool closed = std::fclose(f) == 0;
+    if (!ok || !closed) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw std::runtime_error("cannot replace " + path + ": " + ec.message());
+  }
+}
+
+std::vector<std::uint8_t> read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw NpzError(path + ": cannot open");
+  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace ta::io

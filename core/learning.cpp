@@ -1,0 +1,105 @@
+#include "learning.hpp"
+
+#include <stdexcept>
+
+#include "exact_solver.hpp"
+#include "model_learner.hpp"
+#include "tabular_learner.hpp"
+
+namespace ta {
+
+const char* learner_name(LearnerKind k) {
+  switch (k) {
+    case LearnerKind::Exact: return "exact";
+    case LearnerKind::Eql: return "eql";
+    case LearnerKind::Ql: return "ql";
+    case LearnerKind::Stream: return "stream";
+    case LearnerKind::Model: return "model";
+  }
+  return "?";
+}
+
+std::optional<LearnerKind> parse_learner(const std::string& s) {
+  for (auto k : {LearnerKind::Exact, LearnerKind::Eql, LearnerKind::Ql, LearnerKind::Stream, LearnerKind::Model})
+    if (s == learner_name(k)) return k;
+  return std::nullopt;
+}
+
+LearnedTables learn_tables(const TaskFamily& f, const std::vector<Task>& tasks, LearnerKind kind, const LearnOptions& opt) {
+  LearnedTables out;
+  LearnerOptions lo;
+  lo.seed = opt.seed;
+  lo.epsilon = opt.epsilon;
+  lo.alpha = opt.alpha;
+  std::vector<Evf> exact;
+  if (kind != LearnerKind::Ql)
+    for (const auto& t : tasks) exact.push_back(solve_evf(f, t));
+  std::vector<const std::vector<double>*> targets;
+  for (const auto& e : exact) targets.push_back(&e.q);
+  switch (kind) {
+    case LearnerKind::Exact:
+      out.evfs = exact;
+      break;
+    case LearnerKind::Eql:
+      for (std::size_t i = 0; i < tasks.size(); ++i) {
+        lo.seed = opt.seed + i;
+        lo.target = targets[i];
+        ExtendedQLearning l(f, tasks[i], lo);
+        const auto p = l.step(opt.max_steps);
+        out.samples += p.steps;
+        out.converged = out.converged && p.converged;
+        out.evfs.push_back(l.snapshot());
+      }
+      break;
+    case LearnerKind::Ql:
+      for (std::size_t i = 0; i < tasks.size(); ++i) {
+        const auto q = solve_q(f, tasks[i]);
+        lo.seed = opt.seed + i;
+        lo.target = &q;
+        QLearning l(f, tasks[i], lo);
+        const auto p = l.step(opt.max_steps);
+        out.samples += p.steps;
+        out.converged = out.converged && p.converged;
+        Evf table(f.states(), 1);
+        table.q = l.q();
+        out.evfs.push_back(std::move(table));
+      }
+      break;
+    case LearnerKind::Stream: {
+      ExtendedQLearning l(f, tasks, lo, targets);
+      const auto p = l.step(opt.max_steps);
+      out.samples = p.steps;
+      out.converged = p.converged;
+      for (std::size_t i = 0; i < tasks.size(); ++i) out.evfs.push_back(l.snapshot(i));
+      break;
+    }
+    case LearnerKind::Model: {
+      ModelBasedExtendedLearner l(f, tasks, lo, targets);
+      const auto p = l.step(opt.max_steps);
+      out.samples = p.steps;
+      out.converged = p.converged;
+      for (std::size_t i = 0; i < tasks.size(); ++i) out.evfs.push_back(l.evf(i));
+      break;
+    }
+  }
+  return out;
+}
+
+Evf inf_from_sup(const TaskFamily& f, const Evf& sup) {
+  const RewardSpec& spec = f.spec();
+  const GridDomain& d = f.domain();
+  Evf inf = sup;
+  for (std::size_t s = 0; s < sup.states; ++s)
+    for (std::size_t g = 0; g < sup.goals; ++g)
+      for (int a = 0; a < static_cast<int>(kActions); ++a) {
+        double& x = inf.at(s, g, a);
+        // a goal out of reach ends every path at another goal: r̄_MIN in both bounds
+        if (d.distance(s, d.goal_state(g)) < 0) continue;
+        if (d.is_terminal(s, a) && static_cast<std::size_t>(d.goal_of(s)) != g) x = spec.rbar_min;
+        else if (spec.task_class == TaskClass::Dsp) x -= spec.r_full - spec.r_empty;
+        else x *= spec.r_empty / spec.r_full;
+      }
+  return inf;
+}
+
+}  // namespace ta

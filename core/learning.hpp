@@ -1,0 +1,39 @@
+#pragma once
+// One entry point to every learner, for the CLI, the experiments and (later) the app's worker:
+// learn the EVFs of some tasks of a family and say what it cost in environment steps.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evf.hpp"
+#include "task_family.hpp"
+
+namespace ta {
+
+enum class LearnerKind { Exact, Eql, Ql, Stream, Model };
+const char* learner_name(LearnerKind k);
+std::optional<LearnerKind> parse_learner(const std::string& s);
+
+struct LearnOptions {
+  std::uint64_t seed = 1;
+  long max_steps = 20'000'000;  // per learning run (per task for eql and ql)
+  double epsilon = 1.0;
+  double alpha = 1.0;
+};
+
+struct LearnedTables {
+  std::vector<Evf> evfs;  // one per task; for ql a standard Q stored as an Evf with one "goal"
+  long samples = 0;       // environment steps, all runs together
+  bool converged = true;  // every run reached the exact table (1e-5) within its budget
+};
+
+// Runs until every table is within 1e-5 of the exact one (the reference protocol) or the budget
+// is spent. exact: solved, 0 samples. eql, ql: one run per task. stream, model: one run for all.
+LearnedTables learn_tables(const TaskFamily& family, const std::vector<Task>& tasks, LearnerKind kind, const LearnOptions& opt);
+
+// NOT without extra learning: Q̄_INF from Q̄_SUP. In both classes the two differ only by the goal
+// reward at the end of the same path: DSP Q̄_INF = Q̄_SUP - (r_U - r_∅), discounted
+// Q̄_INF = Q̄_SUP r_∅ / r_U, except at STAY on a goal other than g, where both are r̄_MIN.
+Evf inf_from_sup(const TaskFamily& family, const Evf& sup);
+
+}  // namespace ta
