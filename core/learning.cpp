@@ -31,6 +31,7 @@ LearnedTables learn_tables(const TaskFamily& f, const std::vector<Task>& tasks, 
   lo.seed = opt.seed;
   lo.epsilon = opt.epsilon;
   lo.alpha = opt.alpha;
+  lo.episode_budget = opt.max_episodes;
   std::vector<Evf> exact;
   if (kind != LearnerKind::Ql)
     for (const auto& t : tasks) exact.push_back(solve_evf(f, t));

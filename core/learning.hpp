@@ -17,6 +17,7 @@ std::optional<LearnerKind> parse_learner(const std::string& s);
 struct LearnOptions {
   std::uint64_t seed = 1;
   long max_steps = 20'000'000;  // per learning run (per task for eql and ql)
+  long max_episodes = 0;        // the episode-budget mode (0: run to convergence or max_steps)
   double epsilon = 1.0;
   double alpha = 1.0;
 };

@@ -92,7 +92,7 @@ void ModelBasedExtendedLearner::plan() {
 
 LearnerProgress ModelBasedExtendedLearner::step(long n) {
   const GridDomain& d = family_->domain();
-  for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
+  for (long t = 0; t < n && may_continue(progress_, opt_); ++t) {
     const std::size_t s = state_;
     const int a = explore_action(s);
     const StepResult r = env_.step(a);

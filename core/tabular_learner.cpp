@@ -69,7 +69,7 @@ LearnerProgress ExtendedQLearning::step(long n) {
   const RewardSpec& spec = family_->spec();
   const std::size_t goals = family_->goals();
   double row[kActions];
-  for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
+  for (long t = 0; t < n && may_continue(progress_, opt_); ++t) {
     const std::size_t s = state_;
     // greedy over the goals met so far, on the first task: max_{g ∈ G} Q̄(s, g, a)
     const double* values = nullptr;
@@ -132,7 +132,7 @@ QLearning::QLearning(const TaskFamily& family, Task task, LearnerOptions opt)
 
 LearnerProgress QLearning::step(long n) {
   const double gamma = family_->spec().gamma;
-  for (long t = 0; t < n && !progress_.converged && !progress_.diverged; ++t) {
+  for (long t = 0; t < n && may_continue(progress_, opt_); ++t) {
     const std::size_t s = state_;
     const int a = choose(env_.rng(), opt_.epsilon, &q_[s * kActions]);
     const StepResult r = env_.step(a);

@@ -17,6 +17,7 @@ struct LearnerOptions {
   double epsilon = 1.0;           // probability of a uniform random action
   std::uint64_t seed = 1;
   int episode_step_limit = 10000; // truncation of one episode
+  long episode_budget = 0;        // the episode-budget mode: stop after this many episodes (0: no limit)
   // the reference protocol's convergence test: every entry within `tolerance` of `target`
   const std::vector<double>* target = nullptr;
   double tolerance = 1e-5;
@@ -30,6 +31,11 @@ struct LearnerProgress {
   bool converged = false;
   bool diverged = false;  // a NaN or infinity appeared
 };
+
+// True while a learner may take another step.
+inline bool may_continue(const LearnerProgress& p, const LearnerOptions& o) {
+  return !p.converged && !p.diverged && (o.episode_budget <= 0 || p.episodes < o.episode_budget);
+}
 
 // Counts the table entries still farther than the tolerance from the target, updated on every
 // write, so "converged, checked every step" costs O(1) a write; also spots NaN and infinity.

@@ -75,6 +75,10 @@ json_check "$out" "assert d['name']=='four_rooms_evf' and d['four_rooms_evf_ms']
 expect 0 "$cli" experiment samples --runs 2 --json
 json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_task']>d['model_mean_samples_per_task']>0 and len(d['eql_cumulative'])==16"
 expect 2 "$cli" experiment nonsense
+expect 0 "$cli" experiment forty-goals --runs 1 --json
+json_check "$out" "assert d['all_converged'] and d['model_samples'] < d['stream_samples'] < d['boolean_cumulative_samples'] and len(d['boolean_curve'])==7 and len(d['disjunctive_curve'])==40 and d['boolean_curve'][-1]['solvable_tasks_log2']==40"
+expect 0 "$cli" experiment solvable --json
+json_check "$out" "assert d['solvable'][2]['boolean_log10'] > 2.4 and [r['boolean'] for r in d['base_tasks_needed'] if r['goals']==40] == [] and d['base_tasks_needed'][-1]=={'goals':1024,'boolean':10,'disjunction':1024}"
 expect 0 "$cli" bench --only eql --runs 1
 json_check "$out" "assert d['eql_steps_per_sec']>0"
 

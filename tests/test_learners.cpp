@@ -5,6 +5,7 @@
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
+#include "learning.hpp"
 #include "model_learner.hpp"
 #include "tabular_learner.hpp"
 
@@ -156,4 +157,35 @@ TEST_CASE("model: exact Four Rooms EVFs in at most 5,000 environment steps, ever
   }
   Scenario slip("four-rooms", TaskClass::Dsp, 0.1);
   CHECK_THROWS_AS(ModelBasedExtendedLearner(slip.family, {task_sup(4, slip.family.spec())}, LearnerOptions{}), std::invalid_argument);
+}
+
+TEST_CASE("episode-budget mode stops after exactly that many episodes") {
+  Scenario sc("four-rooms", TaskClass::Dsp);
+  LearnerOptions o;
+  o.episode_budget = 25;
+  ExtendedQLearning e(sc.family, task_sup(4, sc.family.spec()), o);
+  e.step(100'000'000);
+  CHECK(e.progress().episodes == 25);
+  QLearning q(sc.family, task_sup(4, sc.family.spec()), o);
+  q.step(100'000'000);
+  CHECK(q.progress().episodes == 25);
+  // the reference's 500-episode protocol (rewards 2 / -0.1): composition of T, L and the bounds
+  const TaskLattice lattice(4, named_boolean_tasks(sc.domain.map()));
+  std::vector<Task> tasks;
+  for (const auto& s : lattice.bases().sets) tasks.push_back(boolean_task(s, sc.family.spec()));
+  tasks.push_back(task_sup(4, sc.family.spec()));
+  LearnOptions lo;
+  lo.max_episodes = 500;
+  lo.seed = 5;
+  const LearnedTables t = learn_tables(sc.family, tasks, LearnerKind::Eql, lo);
+  const Evf inf = inf_from_sup(sc.family, t.evfs[2]);
+  const std::vector<const Evf*> ptrs{&t.evfs[0], &t.evfs[1]};
+  std::size_t optimal = 0;
+  for (const auto& task : lattice.enumerate()) {
+    const Task tk = boolean_task(task.goals, sc.family.spec());
+    const auto ev = evaluate_from_every_start(sc.family, tk, compose(task.expression.expr, ptrs, t.evfs[2], inf).greedy_policy(),
+                                              values_of_q(solve_q(sc.family, tk)));
+    optimal += ev.optimal_starts == sc.domain.state_count();
+  }
+  CHECK(optimal == 16);
 }

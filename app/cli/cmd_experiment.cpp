@@ -6,6 +6,7 @@
 #include "boolean_table.hpp"
 #include "cli_common.hpp"
 #include "exact_solver.hpp"
+#include "learning.hpp"
 #include "map_catalog.hpp"
 #include "model_learner.hpp"
 #include "tabular_learner.hpp"
@@ -114,6 +115,133 @@ int samples(int runs, std::uint64_t seed, bool json) {
   return kOk;
 }
 
+// Thesis Fig. 5.18: cumulative samples until every task of the 40-goal map is solvable. Boolean:
+// Q̄_SUP (Q̄_INF follows from it) then the 6 generators, by extended Q-learning; disjunction only:
+// the 40 single-goal tasks by Q-learning (their standard Q functions compose by max only);
+// and the same 7 tables from one stream, and by the model-based learner.
+int forty_goals(int runs, std::uint64_t seed, bool json) {
+  const GridMap map = load_shipped_map("four-rooms-40");
+  const GridDomain domain(map);
+  const TaskFamily family(domain, RewardSpec::dsp(domain.diameter(), -0.01, -0.01, 1.0));
+  const RewardSpec& spec = family.spec();
+  const std::size_t n = domain.goal_count();
+  const TaskLattice lattice = map_generators(map).lattice;
+  std::vector<Task> boolean{task_sup(n, spec)};
+  for (const auto& s : lattice.bases().sets) boolean.push_back(boolean_task(s, spec));
+  std::vector<Task> single;
+  for (std::size_t g = 0; g < n; ++g) {
+    GoalSet s(n);
+    s.insert(g);
+    single.push_back(boolean_task(s, spec));
+  }
+  // per run, the samples of each learned table in order
+  std::vector<std::vector<double>> b_runs, d_runs;
+  std::vector<double> stream, model;
+  bool converged = true;
+  for (int r = 0; r < runs; ++r) {
+    LearnOptions opt;
+    opt.seed = seed + static_cast<std::uint64_t>(r) * 1000;
+    std::vector<double> b, d;
+    for (std::size_t i = 0; i < boolean.size(); ++i) {
+      opt.seed += 1;
+      const auto t = learn_tables(family, {boolean[i]}, LearnerKind::Eql, opt);
+      converged = converged && t.converged;
+      b.push_back(static_cast<double>(t.samples));
+    }
+    for (std::size_t i = 0; i < single.size(); ++i) {
+      opt.seed += 1;
+      const auto t = learn_tables(family, {single[i]}, LearnerKind::Ql, opt);
+      converged = converged && t.converged;
+      d.push_back(static_cast<double>(t.samples));
+    }
+    const auto st = learn_tables(family, boolean, LearnerKind::Stream, opt);
+    const auto mo = learn_tables(family, boolean, LearnerKind::Model, opt);
+    converged = converged && st.converged && mo.converged;
+    stream.push_back(static_cast<double>(st.samples));
+    model.push_back(static_cast<double>(mo.samples));
+    b_runs.push_back(b);
+    d_runs.push_back(d);
+    std::cerr << "forty-goals: run " << r + 1 << "/" << runs << " done\n";
+  }
+  // cumulative curves, and how many tasks the learned tables solve after each one (log2)
+  auto curve = [&](const std::vector<std::vector<double>>& x, auto solvable_log2) {
+    nlohmann::ordered_json c = nlohmann::json::array();
+    std::vector<double> cum(x.size(), 0.0);
+    for (std::size_t t = 0; t < x[0].size(); ++t) {
+      for (std::size_t r = 0; r < x.size(); ++r) cum[r] += x[r][t];
+      const MeanSd m = mean_sd(cum);
+      c.push_back({{"tables", t + 1}, {"mean", m.mean}, {"sd", m.sd}, {"solvable_tasks_log2", solvable_log2(t + 1)}});
+    }
+    return c;
+  };
+  const auto b_curve = curve(b_runs, [&](std::size_t learned) {
+    // Q̄_SUP first (then ⊤ and ⊥ are solvable), then k generators: 2^(2^k) tasks, at most 2^|G|
+    const std::size_t k = learned - 1;
+    return static_cast<double>(std::min<std::size_t>(k >= 6 ? n : std::size_t{1} << k, n));
+  });
+  const auto d_curve = curve(d_runs, [](std::size_t learned) {
+    return std::log2(std::pow(2.0, static_cast<double>(learned)) - 1.0);  // non-empty unions
+  });
+  nlohmann::ordered_json j;
+  j["experiment"] = "forty-goals";
+  j["map"] = map.name;
+  j["runs"] = runs;
+  j["boolean_cumulative_samples"] = b_curve.back()["mean"];
+  j["disjunctive_cumulative_samples"] = d_curve.back()["mean"];
+  j["stream_samples"] = mean_sd(stream).mean;
+  j["model_samples"] = mean_sd(model).mean;
+  j["all_converged"] = converged;
+  j["boolean_curve"] = b_curve;
+  j["disjunctive_curve"] = d_curve;
+  if (json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "40-goal Four Rooms, " << runs << " runs: samples until all 2^40 tasks are solvable\n"
+              << "Boolean (Q_SUP + 6 generators, eql): " << j["boolean_cumulative_samples"].get<double>() << "\n"
+              << "disjunction only (40 single-goal tasks, ql): " << j["disjunctive_cumulative_samples"].get<double>() << "\n"
+              << "the 7 Boolean tables from one stream: " << j["stream_samples"].get<double>() << "\n"
+              << "the 7 Boolean tables, model-based: " << j["model_samples"].get<double>() << "\n";
+  }
+  return kOk;
+}
+
+// Thesis Fig. 5.5: (a) tasks solvable after learning n tasks, (b) tasks to learn for |G| goals.
+// The Boolean counts come from the lattice the generators actually produce.
+int solvable(bool json) {
+  nlohmann::ordered_json j;
+  j["experiment"] = "solvable";
+  j["solvable"] = nlohmann::json::array();
+  for (std::size_t k = 1; k <= 10; ++k) {
+    const std::size_t goals = std::size_t{1} << k;  // k generators separate at most 2^k goals
+    const TaskLattice lattice(goals, generators_from_well_order(goals));
+    // log10 of 2^(classes): Boolean; 2^k - 1 non-empty unions: disjunction; k: no transfer
+    j["solvable"].push_back({{"learned", k},
+                             {"boolean_log10", static_cast<double>(lattice.log2_task_count()) * std::log10(2.0)},
+                             {"disjunction_log10", std::log10(std::pow(2.0, static_cast<double>(k)) - 1.0)},
+                             {"no_transfer_log10", std::log10(static_cast<double>(k))}});
+  }
+  j["base_tasks_needed"] = nlohmann::json::array();
+  for (std::size_t goals = 2; goals <= 1024; goals *= 2) {
+    // just below and at each power of two, where the Boolean count steps up
+    for (std::size_t g = goals > 2 ? goals - 1 : goals; g <= goals; ++g) {
+      const TaskLattice lattice(g, generators_from_well_order(g));
+      if (!lattice.separates_all_goals()) throw std::logic_error("generators do not separate the goals");
+      j["base_tasks_needed"].push_back({{"goals", g}, {"boolean", lattice.k()}, {"disjunction", g}});
+    }
+  }
+  if (json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << "learned  log10 solvable: Boolean  disjunction  no transfer\n";
+    for (const auto& r : j["solvable"])
+      std::cout << r["learned"] << "\t" << r["boolean_log10"].get<double>() << "\t" << r["disjunction_log10"].get<double>() << "\t"
+                << r["no_transfer_log10"].get<double>() << "\n";
+    std::cout << "\ngoals  base tasks needed: Boolean  disjunction\n";
+    for (const auto& r : j["base_tasks_needed"]) std::cout << r["goals"] << "\t" << r["boolean"] << "\t" << r["disjunction"] << "\n";
+  }
+  return kOk;
+}
+
 }  // namespace
 
 void register_experiment(CLI::App& app, std::function<int()>& run) {
@@ -124,13 +252,17 @@ void register_experiment(CLI::App& app, std::function<int()>& run) {
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("experiment", "the thesis's experiments: samples (Fig. 4.5)");
-  cmd->add_option("NAME", args->name, "the experiment")->required()->check(CLI::IsMember({"samples"}));
+  auto* cmd = app.add_subcommand("experiment", "the thesis's experiments: samples (Fig. 4.5), forty-goals (Fig. 5.18), solvable (Fig. 5.5)");
+  cmd->add_option("NAME", args->name, "the experiment")->required()->check(CLI::IsMember({"samples", "forty-goals", "solvable"}));
   cmd->add_option("--runs", args->runs, "independent runs")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed")->capture_default_str();
   cmd->add_flag("--json", args->json, "JSON output");
   cmd->callback([&run, args] {
-    run = [args] { return samples(args->runs, args->seed, args->json); };
+    run = [args] {
+      if (args->name == "forty-goals") return forty_goals(args->runs, args->seed, args->json);
+      if (args->name == "solvable") return solvable(args->json);
+      return samples(args->runs, args->seed, args->json);
+    };
   });
 }
 
