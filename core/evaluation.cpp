@@ -1,5 +1,6 @@
 #include "evaluation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,7 +17,7 @@ Trajectory rollout(const TaskFamily& f, const Task& task, const std::vector<int>
   for (int step = 0; step < step_limit; ++step) {
     const int a = policy[s];
     t.actions.push_back(a);
-    if (d.is_terminal(s, a)) {
+    if (f.ends_episode(task, s, a)) {
       t.goal = d.goal_of(s);
       t.ret += discount * task.goal_reward[static_cast<std::size_t>(t.goal)];
       t.terminated = true;
@@ -39,6 +40,60 @@ Trajectory rollout(const TaskFamily& f, const Task& task, const std::vector<int>
     t.states.push_back(s);
   }
   return t;
+}
+
+EpisodeOutcome run_episode(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t s, int step_limit,
+                           Rng& rng) {
+  double ret = 0.0, discount = 1.0;
+  for (int step = 0; step < step_limit; ++step) {
+    const int a = policy[s];
+    if (f.ends_episode(task, s, a)) return {ret + discount * task.goal_reward[static_cast<std::size_t>(f.domain().goal_of(s))], true};
+    const auto outs = f.outcomes(s, a);
+    const Outcome* pick = &outs[0];
+    if (outs.size() > 1) {
+      double u = rng.uniform(), acc = 0.0;
+      for (const Outcome& o : outs) {
+        acc += o.prob;
+        pick = &o;
+        if (u < acc) break;
+      }
+    }
+    ret += discount * pick->reward;
+    discount *= f.spec().gamma;
+    s = pick->next;
+  }
+  return {ret, false};
+}
+
+ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t episodes,
+                                      int step_limit, Rng& rng) {
+  if (episodes == 0) throw std::invalid_argument("at least one episode is needed");
+  std::vector<double> r(episodes);
+  ReturnSummary out;
+  out.episodes = episodes;
+  for (std::size_t i = 0; i < episodes; ++i) {
+    const auto e = run_episode(f, task, policy, static_cast<std::size_t>(rng.below(f.states())), step_limit, rng);
+    r[i] = e.ret;
+    out.failures += !e.terminated;
+    out.mean += e.ret / static_cast<double>(episodes);
+  }
+  std::sort(r.begin(), r.end());
+  // quartiles by linear interpolation between order statistics (numpy's default)
+  auto quantile = [&](double p) {
+    const double pos = p * static_cast<double>(episodes - 1);
+    const auto lo = static_cast<std::size_t>(pos);
+    const double frac = pos - static_cast<double>(lo);
+    return lo + 1 < episodes ? r[lo] + frac * (r[lo + 1] - r[lo]) : r[lo];
+  };
+  out.q1 = quantile(0.25);
+  out.median = quantile(0.5);
+  out.q3 = quantile(0.75);
+  out.min = r.front();
+  out.max = r.back();
+  const double iqr = out.q3 - out.q1;
+  out.whisker_low = *std::lower_bound(r.begin(), r.end(), out.q1 - 1.5 * iqr);
+  out.whisker_high = *(std::upper_bound(r.begin(), r.end(), out.q3 + 1.5 * iqr) - 1);
+  return out;
 }
 
 StartEvaluation evaluate_from_every_start(const TaskFamily& f, const Task& task, const std::vector<int>& policy,

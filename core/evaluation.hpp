@@ -20,6 +20,23 @@ struct Trajectory {
 Trajectory rollout(const TaskFamily& family, const Task& task, const std::vector<int>& policy, std::size_t start,
                    int step_limit, Rng* rng = nullptr);
 
+// One episode's return and whether it ended within the limit, without recording the path.
+struct EpisodeOutcome {
+  double ret;
+  bool terminated;
+};
+EpisodeOutcome run_episode(const TaskFamily& family, const Task& task, const std::vector<int>& policy, std::size_t start,
+                           int step_limit, Rng& rng);
+
+// Returns of many episodes from uniform random starts, summarised for a box plot: quartiles,
+// whiskers at the furthest returns within 1.5 IQR of the box, and the failures (timeouts).
+struct ReturnSummary {
+  std::size_t episodes = 0, failures = 0;
+  double mean = 0, median = 0, q1 = 0, q3 = 0, whisker_low = 0, whisker_high = 0, min = 0, max = 0;
+};
+ReturnSummary summarise_random_starts(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
+                                      std::size_t episodes, int step_limit, Rng& rng);
+
 struct StartEvaluation {
   std::vector<double> returns;   // per start state (a truncated episode keeps its partial return)
   std::vector<double> optimal;   // V*(s) of the task

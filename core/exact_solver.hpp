@@ -24,4 +24,13 @@ Evf solve_evf(const TaskFamily& family, const Task& task, const SolveOptions& op
 // Standard optimal Q*(s, a), layout [s * 5 + a].
 std::vector<double> solve_q(const TaskFamily& family, const Task& task, const SolveOptions& opt = {}, SolveStats* stats = nullptr);
 
+// V^π(s) of a deterministic policy (one action per state) by iterative policy evaluation: the
+// exact expected return, also under slip. A policy that cannot stop from some state (improper)
+// gets -inf there in DSP; `proper` says whether every value converged.
+struct PolicyValues {
+  std::vector<double> v;
+  bool proper = true;
+};
+PolicyValues evaluate_policy(const TaskFamily& family, const Task& task, const std::vector<int>& policy, const SolveOptions& opt = {});
+
 }  // namespace ta

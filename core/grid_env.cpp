@@ -30,7 +30,7 @@ StepResult GridEnv::step(int action) {
   if (action < 0 || action >= static_cast<int>(kActions)) throw std::out_of_range("action out of range");
   ++steps_;
   const GridDomain& d = family_->domain();
-  if (d.is_terminal(state_, action)) {
+  if (family_->ends_episode(task_, state_, action)) {
     done_ = true;
     return {state_, task_.goal_reward[static_cast<std::size_t>(d.goal_of(state_))], true, false};
   }

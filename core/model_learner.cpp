@@ -14,6 +14,8 @@ ModelBasedExtendedLearner::ModelBasedExtendedLearner(const TaskFamily& family, s
       model_(family.states() * kActions), known_goal_(family.goals(), false) {
   if (tasks_.empty()) throw std::invalid_argument("the model learner needs at least one task");
   if (!family.deterministic()) throw std::invalid_argument("the model learner needs deterministic dynamics (slip 0)");
+  for (const auto& t : tasks_)
+    if (!t.stops.empty()) throw std::invalid_argument("the model learner needs the shared absorbing set");
   if (targets.empty() && opt_.target) targets.push_back(opt_.target);
   if (!targets.empty() && targets.size() != tasks_.size()) throw std::invalid_argument("one convergence target per task");
   for (std::size_t t = 0; t < tasks_.size(); ++t) {

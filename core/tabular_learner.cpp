@@ -31,6 +31,8 @@ ExtendedQLearning::ExtendedQLearning(const TaskFamily& family, std::vector<Task>
       env_(family, tasks_.empty() ? Task{} : tasks_[0], opt.episode_step_limit), known_(family.goals(), false) {
   if (tasks_.empty()) throw std::invalid_argument("extended Q-learning needs at least one task");
   if (!targets.empty() && targets.size() != tasks_.size()) throw std::invalid_argument("one convergence target per task");
+  for (const auto& t : tasks_)
+    if (t.stops != tasks_[0].stops) throw std::invalid_argument("tasks learned from one stream must share their absorbing set");
   for (std::size_t t = 0; t < tasks_.size(); ++t) {
     q_.emplace_back(family.states(), family.goals());
     LearnerOptions check = opt_;

@@ -34,6 +34,10 @@ struct RewardSpec {
 
 struct Task {
   std::vector<double> goal_reward;  // goal index -> r(g, STAY)
+  // Which goals end an episode. Empty: all of them, the shared absorbing set of Assumption
+  // 3.3.1. The "different absorbing set" relaxation of thesis 5.5.1 lets only desired goals stop.
+  std::vector<bool> stops = {};
+  bool stops_at(std::size_t goal) const { return stops.empty() || stops[goal]; }
   bool operator==(const Task&) const = default;
 };
 

@@ -1,9 +1,23 @@
 #include "task_family.hpp"
 
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
 namespace ta {
+
+std::vector<double> dense_internal_bonus(const GridDomain& d) {
+  std::vector<double> bonus(d.state_count(), 0.0);
+  for (std::size_t s = 0; s < d.state_count(); ++s) {
+    for (std::size_t g = 0; g < d.goal_count(); ++g) {
+      const Cell a = d.cell_of(s), b = d.map().goals[g];
+      const double dr = a.row - b.row, dc = a.col - b.col;
+      bonus[s] += std::exp(-(dr * dr + dc * dc) / 4.0);
+    }
+    bonus[s] *= 0.1 / static_cast<double>(d.goal_count());
+  }
+  return bonus;
+}
 
 TaskFamily::TaskFamily(const GridDomain& domain, RewardSpec spec, std::vector<double> bonus)
     : domain_(&domain), spec_(spec) {

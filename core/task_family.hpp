@@ -16,6 +16,10 @@ struct Outcome {
   double reward;  // internal reward for this transition
 };
 
+// The dense internal reward of thesis 5.5.1 (after Peng et al. 2019): on entering s',
+// 0.1 / |G| * sum over goals of exp(-|s' - g|^2 / 4), |.| the Euclidean distance in cells.
+std::vector<double> dense_internal_bonus(const GridDomain& domain);
+
 class TaskFamily {
  public:
   // internal_bonus (optional, one per state) is added to the step reward on entering that state:
@@ -27,6 +31,10 @@ class TaskFamily {
   std::size_t states() const { return domain_->state_count(); }
   std::size_t goals() const { return domain_->goal_count(); }
   bool deterministic() const { return domain_->slip() == 0.0; }
+  // STAY on a goal where this task's episodes end.
+  bool ends_episode(const Task& task, std::size_t s, int a) const {
+    return domain_->is_terminal(s, a) && task.stops_at(static_cast<std::size_t>(domain_->goal_of(s)));
+  }
 
   // The outcomes of a non-terminal (state, action).
   std::span<const Outcome> outcomes(std::size_t s, int a) const {

@@ -77,6 +77,12 @@ json_check "$out" "assert d['eql_mean_samples_per_task']>d['ql_mean_samples_per_
 expect 2 "$cli" experiment nonsense
 expect 0 "$cli" experiment forty-goals --runs 1 --json
 json_check "$out" "assert d['all_converged'] and d['model_samples'] < d['stream_samples'] < d['boolean_cumulative_samples'] and len(d['boolean_curve'])==7 and len(d['disjunctive_curve'])==40 and d['boolean_curve'][-1]['solvable_tasks_log2']==40"
+expect 0 "$cli" experiment relaxed --episodes 300 --json
+json_check "$out" "
+s = d['settings']; assert len(s) == 4 and all(len(x['tasks']) == 16 for x in s)
+assert s[0]['failed_episodes'] == 0 and s[1]['tasks'][0]['failed_episodes'] == 300 and s[1]['tasks'][0]['optimal_mean_return'] is None
+assert all(k in s[0]['tasks'][3] for k in ['median', 'q1', 'q3', 'whisker_low', 'whisker_high', 'failed_episodes'])
+assert d['slip'][0]['worst_task_gap'] == 0 and len(d['slip']) == 7 and d['slip'][-1]['slip'] > 0.29"
 expect 0 "$cli" experiment solvable --json
 json_check "$out" "assert d['solvable'][2]['boolean_log10'] > 2.4 and [r['boolean'] for r in d['base_tasks_needed'] if r['goals']==40] == [] and d['base_tasks_needed'][-1]=={'goals':1024,'boolean':10,'disjunction':1024}"
 expect 0 "$cli" bench --only eql --runs 1

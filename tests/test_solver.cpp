@@ -99,3 +99,34 @@ TEST_CASE("rollouts follow the dynamics and collect the task's rewards") {
   CHECK(t.states.size() == 5);  // four moves to (3,3)
   CHECK(t.ret == doctest::Approx(4 * -0.1 + 2.0));
 }
+
+TEST_CASE("policy evaluation: the optimal policy's value is V*, also under slip; an improper policy is -inf in DSP") {
+  for (double slip : {0.0, 0.2}) {
+    Scenario sc("four-rooms", TaskClass::Dsp, slip);
+    const Task task = boolean_task(all_goal_sets(4)[0b0110], sc.family.spec());
+    const auto q = solve_q(sc.family, task);
+    const PolicyValues pv = evaluate_policy(sc.family, task, greedy_policy_of_q(q));
+    CHECK(pv.proper);
+    CHECK(max_abs_difference(pv.v, values_of_q(q)) < 1e-9);
+  }
+  Scenario sc("four-rooms", TaskClass::Dsp);
+  const std::vector<int> always_up(sc.domain.state_count(), kUp);
+  const PolicyValues pv = evaluate_policy(sc.family, task_sup(4, sc.family.spec()), always_up);
+  CHECK_FALSE(pv.proper);
+  CHECK(std::isinf(pv.v[0]));
+}
+
+TEST_CASE("a task with its own absorbing set: STAY at an undesired goal does not end the episode") {
+  Scenario sc("four-rooms", TaskClass::Dsp);
+  Task task = boolean_task(all_goal_sets(4)[0b0001], sc.family.spec());  // only a
+  task.stops = {true, false, false, false};
+  const auto b = sc.domain.goal_state(1);
+  CHECK_FALSE(sc.family.ends_episode(task, b, kStay));
+  CHECK(sc.family.ends_episode(task, sc.domain.goal_state(0), kStay));
+  const auto q = solve_q(sc.family, task);
+  // staying on b costs a step and leaves the agent where it was
+  CHECK(q[b * 5 + kStay] == doctest::Approx(-0.1 + values_of_q(q)[b]));
+  Task nothing = task_inf(4, sc.family.spec());
+  nothing.stops = {false, false, false, false};
+  CHECK_THROWS_AS(solve_q(sc.family, nothing), std::runtime_error);
+}

@@ -5,7 +5,10 @@
 
 #include "boolean_table.hpp"
 #include "cli_common.hpp"
+#include "evaluation.hpp"
+#include "evf_algebra.hpp"
 #include "exact_solver.hpp"
+#include "rng.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 #include "model_learner.hpp"
@@ -242,18 +245,144 @@ int solvable(bool json) {
   return kOk;
 }
 
+nlohmann::ordered_json summary_json(const ReturnSummary& s) {
+  return {{"episodes", s.episodes}, {"failed_episodes", s.failures}, {"mean", s.mean}, {"median", s.median}, {"q1", s.q1}, {"q3", s.q3},
+          {"whisker_low", s.whisker_low}, {"whisker_high", s.whisker_high}, {"min", s.min}, {"max", s.max}};
+}
+
+// Thesis Fig. 5.17 and a slip sweep: what breaks when the assumptions are relaxed. Base EVFs
+// are the exact optima of each relaxed setting (so learning noise is not mixed in), Q̄_INF comes
+// from Q̄_SUP as it would without extra learning, and every composed policy is run from random
+// starts in the sparse-reward version of its task.
+int relaxed(std::size_t episodes, std::uint64_t seed, bool json) {
+  const GridMap map = load_shipped_map("four-rooms");
+  const GridDomain domain(map);
+  const std::size_t n = domain.goal_count();
+  const RewardSpec spec = RewardSpec::dsp(domain.diameter());
+  const TaskFamily sparse(domain, spec);
+  const TaskFamily dense(domain, spec, dense_internal_bonus(domain));
+  const TaskLattice lattice = map_generators(map).lattice;
+  const auto tasks = lattice.enumerate();
+  const int step_limit = 200;
+  Rng rng(seed);
+  nlohmann::ordered_json j;
+  j["experiment"] = "relaxed";
+  j["map"] = map.name;
+  j["episodes_per_task"] = episodes;
+  j["step_limit"] = step_limit;
+  j["settings"] = nlohmann::json::array();
+  struct Setting {
+    const char* name;
+    bool dense, own_absorbing;
+  };
+  for (const Setting st : {Setting{"sparse reward, same absorbing set", false, false}, Setting{"sparse reward, different absorbing set", false, true},
+                           Setting{"dense reward, same absorbing set", true, false}, Setting{"dense reward, different absorbing set", true, true}}) {
+    const TaskFamily& learn_in = st.dense ? dense : sparse;
+    auto make_task = [&](const GoalSet& goals) {
+      Task t = boolean_task(goals, spec);
+      if (st.own_absorbing) for (std::size_t g = 0; g < n; ++g) t.stops.push_back(goals.contains(g));
+      return t;
+    };
+    std::vector<Evf> base;
+    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(learn_in, make_task(s)));
+    const Evf sup = solve_evf(learn_in, make_task(GoalSet(n, true)));
+    const Evf inf = inf_from_sup(learn_in, sup);
+    std::vector<const Evf*> ptrs;
+    for (const auto& e : base) ptrs.push_back(&e);
+    nlohmann::ordered_json setting;
+    setting["name"] = st.name;
+    setting["tasks"] = nlohmann::json::array();
+    std::size_t failed = 0;
+    for (const auto& t : tasks) {
+      const Task task = make_task(t.goals);
+      const auto policy = compose(t.expression.expr, ptrs, sup, inf).greedy_policy();
+      const ReturnSummary s = summarise_random_starts(sparse, task, policy, episodes, step_limit, rng);
+      auto row = summary_json(s);
+      row["expr"] = print_expr(t.expression.expr, lattice.bases().names);
+      // the optimum of the same task; a task with no absorbing goal has none
+      try {
+        const auto v = values_of_q(solve_q(sparse, task));
+        double m = 0;
+        for (double x : v) m += x / static_cast<double>(v.size());
+        row["optimal_mean_return"] = m;
+      } catch (const std::runtime_error&) {
+        row["optimal_mean_return"] = nullptr;
+      }
+      failed += s.failures;
+      setting["tasks"].push_back(row);
+    }
+    setting["failed_episodes"] = failed;
+    j["settings"].push_back(setting);
+    std::cerr << "relaxed: " << st.name << " done\n";
+  }
+  // slip: the dynamics stop being deterministic (Theorem 4.2.1 and Corollary 4.2.2.1 need them)
+  j["slip"] = nlohmann::json::array();
+  for (int step = 0; step <= 6; ++step) {
+    const double p = 0.05 * step;
+    const GridDomain slippery(map, p);
+    const TaskFamily f(slippery, spec);
+    std::vector<Evf> base;
+    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(f, boolean_task(s, spec)));
+    const Evf sup = solve_evf(f, task_sup(n, spec));
+    const Evf inf = solve_evf(f, task_inf(n, spec));
+    std::vector<const Evf*> ptrs;
+    for (const auto& e : base) ptrs.push_back(&e);
+    // expected returns from a uniform start, computed exactly (policy evaluation), not sampled
+    double composed = 0, optimal = 0, worst_gap = 0;
+    std::size_t improper = 0;
+    std::string worst;
+    for (const auto& t : tasks) {
+      const Task task = boolean_task(t.goals, spec);
+      const PolicyValues pv = evaluate_policy(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
+      const auto v = values_of_q(solve_q(f, task));
+      double m = 0, c = 0;
+      for (std::size_t s = 0; s < v.size(); ++s) {
+        m += v[s] / static_cast<double>(v.size());
+        c += pv.v[s] / static_cast<double>(v.size());
+      }
+      improper += !pv.proper;
+      composed += c / static_cast<double>(tasks.size());
+      optimal += m / static_cast<double>(tasks.size());
+      if (m - c > worst_gap || worst.empty()) {
+        worst_gap = std::max(worst_gap, m - c);
+        worst = print_expr(t.expression.expr, lattice.bases().names);
+      }
+    }
+    j["slip"].push_back({{"slip", p}, {"composed_mean_return", composed}, {"optimal_mean_return", optimal},
+                         {"worst_task_gap", worst_gap}, {"worst_task", worst}, {"improper_policies", improper}});
+    std::cerr << "relaxed: slip " << p << " done\n";
+  }
+  if (json) {
+    std::cout << j.dump() << "\n";
+  } else {
+    for (const auto& s : j["settings"]) {
+      std::cout << s["name"].get<std::string>() << " (" << s["failed_episodes"] << " failed episodes)\n";
+      for (const auto& t : s["tasks"])
+        std::cout << "  " << t["expr"].get<std::string>() << ": median " << t["median"] << ", q1 " << t["q1"] << ", q3 " << t["q3"]
+                  << ", failed " << t["failed_episodes"] << ", optimal mean " << t["optimal_mean_return"] << "\n";
+    }
+    std::cout << "slip  composed  optimal  worst gap\n";
+    for (const auto& s : j["slip"])
+      std::cout << s["slip"] << "  " << s["composed_mean_return"] << "  " << s["optimal_mean_return"] << "  " << s["worst_task_gap"] << "\n";
+  }
+  return kOk;
+}
+
 }  // namespace
 
 void register_experiment(CLI::App& app, std::function<int()>& run) {
   struct Args {
     std::string name;
     int runs = 10;
+    long episodes = 100000;
     std::uint64_t seed = 1;
     bool json = false;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("experiment", "the thesis's experiments: samples (Fig. 4.5), forty-goals (Fig. 5.18), solvable (Fig. 5.5)");
-  cmd->add_option("NAME", args->name, "the experiment")->required()->check(CLI::IsMember({"samples", "forty-goals", "solvable"}));
+  auto* cmd = app.add_subcommand("experiment",
+      "the thesis's experiments: samples (Fig. 4.5), forty-goals (Fig. 5.18), solvable (Fig. 5.5), relaxed (Fig. 5.17 and a slip sweep)");
+  cmd->add_option("NAME", args->name, "the experiment")->required()->check(CLI::IsMember({"samples", "forty-goals", "solvable", "relaxed"}));
+  cmd->add_option("--episodes", args->episodes, "relaxed: random-start episodes per task")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   cmd->add_option("--runs", args->runs, "independent runs")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed")->capture_default_str();
   cmd->add_flag("--json", args->json, "JSON output");
@@ -261,6 +390,7 @@ void register_experiment(CLI::App& app, std::function<int()>& run) {
     run = [args] {
       if (args->name == "forty-goals") return forty_goals(args->runs, args->seed, args->json);
       if (args->name == "solvable") return solvable(args->json);
+      if (args->name == "relaxed") return relaxed(static_cast<std::size_t>(args->episodes), args->seed, args->json);
       return samples(args->runs, args->seed, args->json);
     };
   });
