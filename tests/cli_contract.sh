@@ -124,6 +124,9 @@ json_check "$(echo "$out" | head -1)" "assert list(d)[:5]==['expr','starts','opt
 expect 0 "$cli" compose --map four-rooms --learner ql --seed 1 --all --json
 json_check "$(echo "$out" | tail -1)" "assert d['totals']['all_optimal']<16"
 expect 2 "$cli" compose --map four-rooms --all
+expect 0 "$cli" experiment compose --map four-rooms --class discounted --learner stream --seed 2 --all --json
+json_check "$(echo "$out" | tail -1)" "assert d['totals']['all_optimal']==16 and d['totals']['class']=='discounted'"
+expect 2 "$cli" experiment
 rm -rf "$tmp"
 
 rm -f /tmp/cli_contract_err.$$

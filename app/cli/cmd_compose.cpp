@@ -179,6 +179,9 @@ void register_compose(CLI::App& app, std::function<int()>& run) {
     });
   };
   register_on(app.add_subcommand("compose", "zero-shot composition of learned EVFs: --all --learner L, or --load FILE ... --expr EXPR"));
+  // the same command is also one of the experiments: `experiment compose ...`
+  for (CLI::App* sub : app.get_subcommands([](CLI::App* a) { return a->get_name() == "experiment"; }))
+    register_on(sub->add_subcommand("compose", "the compose command as an experiment (same options)"));
 }
 
 }  // namespace ta::cli

@@ -381,12 +381,14 @@ void register_experiment(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("experiment",
       "the thesis's experiments: samples (Fig. 4.5), forty-goals (Fig. 5.18), solvable (Fig. 5.5), relaxed (Fig. 5.17 and a slip sweep)");
-  cmd->add_option("NAME", args->name, "the experiment")->required()->check(CLI::IsMember({"samples", "forty-goals", "solvable", "relaxed"}));
+  cmd->add_option("NAME", args->name, "the experiment (or the subcommand compose)")->check(CLI::IsMember({"samples", "forty-goals", "solvable", "relaxed"}));
   cmd->add_option("--episodes", args->episodes, "relaxed: random-start episodes per task")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   cmd->add_option("--runs", args->runs, "independent runs")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--seed", args->seed, "base seed")->capture_default_str();
   cmd->add_flag("--json", args->json, "JSON output");
-  cmd->callback([&run, args] {
+  cmd->callback([&run, args, cmd] {
+    if (cmd->get_subcommands().size() > 0) return;  // experiment compose: its own callback runs
+    if (args->name.empty()) throw CLI::RequiredError("NAME (samples, forty-goals, solvable, relaxed or compose)");
     run = [args] {
       if (args->name == "forty-goals") return forty_goals(args->runs, args->seed, args->json);
       if (args->name == "solvable") return solvable(args->json);
