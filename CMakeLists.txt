@@ -36,6 +36,7 @@ find_package(doctest REQUIRED)
 set(TASKALGEBRA_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 enable_testing()

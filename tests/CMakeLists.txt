@@ -17,5 +17,11 @@ target_compile_definitions(core_tests PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEB
 include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE doctest_cmake)
 add_test(NAME core_tests COMMAND core_tests)
 
+# figures, through OSMesa: their own executable (no libGL anywhere near it)
+add_executable(figure_tests test_figures.cpp)
+target_link_libraries(figure_tests PRIVATE taskalgebra_headless doctest::doctest)
+add_test(NAME figure_tests COMMAND figure_tests)
+set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
+
 add_test(NAME cli_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:taskalgebra-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -17,7 +17,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo experiment learn compose; do
+for sub in verify table parse bench demo experiment learn compose figures render; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -127,6 +127,28 @@ expect 2 "$cli" compose --map four-rooms --all
 expect 0 "$cli" experiment compose --map four-rooms --class discounted --learner stream --seed 2 --all --json
 json_check "$(echo "$out" | tail -1)" "assert d['totals']['all_optimal']==16 and d['totals']['class']=='discounted'"
 expect 2 "$cli" experiment
+rm -rf "$tmp"
+
+# figures (headless, OSMesa)
+tmp=$(mktemp -d)
+expect 0 "$cli" figures --list
+contains "$out" "evf-dsp"
+expect 0 "$cli" figures --out "$tmp" --only four-rooms-layout policy
+[ -s "$tmp/four-rooms-layout.png" ] && [ -s "$tmp/policy.png" ] || fail "figures did not write the PNGs"
+[ "$(ls "$tmp" | wc -l)" = 2 ] || fail "figures --only wrote other files: $(ls "$tmp")"
+expect 2 "$cli" figures --out "$tmp" --only nonsense
+contains "$err" "unknown figure 'nonsense'"
+expect 0 "$cli" render --map four-rooms --expr "T ^ L" --view evf --out "$tmp/x.png"
+expect 0 "$cli" render --map four-rooms --expr "!T" --view policy --learner model --out "$tmp/y.png"
+expect 0 "$cli" render --map xy-plane --expr "Left_dense & Down_dense" --view rewards --scale 2 --out "$tmp/z.png"
+"$py" -c "
+import struct,sys
+for f, w in [('x', 760), ('y', 640), ('z', 1280)]:
+    b = open('$tmp/' + f + '.png', 'rb').read(24)
+    assert b[:8] == b'\x89PNG\r\n\x1a\n' and struct.unpack('>I', b[16:20])[0] == w, (f, b)
+" || fail "render wrote bad PNGs"
+expect 2 "$cli" render --map four-rooms --expr "T & Q" --view evf --out "$tmp/bad.png"
+[ -e "$tmp/bad.png" ] && fail "a refused render left a file"
 rm -rf "$tmp"
 
 rm -f /tmp/cli_contract_err.$$

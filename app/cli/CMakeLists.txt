@@ -6,9 +6,10 @@ add_executable(taskalgebra-cli
   cmd_demo.cpp
   cmd_compose.cpp
   cmd_experiment.cpp
+  cmd_figures.cpp
   cmd_learn.cpp
   cmd_parse.cpp
   cmd_table.cpp
   cmd_verify.cpp
 )
-target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -44,5 +44,7 @@ void register_demo(CLI::App& app, std::function<int()>& run);
 void register_experiment(CLI::App& app, std::function<int()>& run);
 void register_learn(CLI::App& app, std::function<int()>& run);
 void register_compose(CLI::App& app, std::function<int()>& run);
+void register_figures(CLI::App& app, std::function<int()>& run);
+void register_render(CLI::App& app, std::function<int()>& run);
 
 }  // namespace ta::cli

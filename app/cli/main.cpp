@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   register_experiment(app, run);
   register_learn(app, run);
   register_compose(app, run);
+  register_figures(app, run);
+  register_render(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

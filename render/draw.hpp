@@ -1,0 +1,44 @@
+#pragma once
+// Drawers: one per figure kind, each drawing plain figure data inside a given rectangle of an
+// ImDrawList. The same calls serve the desktop app and the headless PNG renderer.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "figure_data.hpp"
+
+namespace ta::render {
+
+struct Style {
+  ImFont* font = nullptr;
+  float scale = 1.0f;  // multiplies every size below
+  float text = 15.0f;
+  float title = 17.0f;
+  float size(float base) const { return base * scale; }
+};
+
+// Where a grid's cells fall inside a rectangle: square cells, centred.
+struct GridLayout {
+  ImVec2 origin;
+  float cell = 0;
+  int rows = 0, cols = 0;
+  ImVec2 cell_min(int r, int c) const { return {origin.x + static_cast<float>(c) * cell, origin.y + static_cast<float>(r) * cell}; }
+  ImVec2 cell_centre(int r, int c) const { return {origin.x + (static_cast<float>(c) + 0.5f) * cell, origin.y + (static_cast<float>(r) + 0.5f) * cell}; }
+};
+GridLayout layout_grid(ImVec2 min, ImVec2 max, int rows, int cols);
+
+void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x = 0.0f);
+
+// Heatmap of a grid: walls, values through the scale, goals outlined in green with their letters.
+void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellGrid& grid, const Scale& scale, bool letters = true);
+// Greedy actions: an arrow per cell, a dot for STAY.
+void draw_policy(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<int>& action);
+// A vertical colour bar with labelled ticks, and a marked box for clipped values.
+void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Scale& scale, const std::string& label);
+// Where each goal's panel of the per-goal EVF figure goes (same order as data.panels).
+std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data);
+// The per-goal EVF figure in a rectangle.
+void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale);
+
+}  // namespace ta::render

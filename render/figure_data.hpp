@@ -1,0 +1,70 @@
+#pragma once
+// Plain figure data made from core results by pure functions; the drawers in draw.hpp turn it
+// into ImDrawList calls. Nothing here learns, opens windows or chooses files.
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "colormap.hpp"
+#include "domain.hpp"
+#include "evf.hpp"
+#include "task.hpp"
+
+namespace ta::render {
+
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+enum class CellKind : std::uint8_t { Free, Wall, Goal };
+
+// One value per grid cell (NaN where there is none) and what each cell is.
+struct CellGrid {
+  int rows = 0, cols = 0;
+  std::vector<double> value;
+  std::vector<CellKind> kind;
+  std::vector<char> label;  // a goal's letter, or 0
+  double at(int r, int c) const { return value[static_cast<std::size_t>(r * cols + c)]; }
+};
+
+// How values map to colours. Values at or below `clip` (the r̄_MIN of wrong goals) are drawn in
+// their own colour and marked on the colour bar instead of stretching the scale.
+struct Scale {
+  double lo = 0, hi = 1;
+  bool has_clip = false;
+  double clip = 0;
+  ColorMap map = ColorMap::Viridis;
+  Rgba color(double v) const;
+  bool clipped(double v) const { return has_clip && v <= clip + 1e-9; }
+};
+
+CellGrid empty_grid(const GridDomain& d);
+// A value per state (e.g. V or V̄(·, g)).
+CellGrid state_values(const GridDomain& d, const std::vector<double>& per_state);
+// The goal rewards of a task at the goal cells (thesis Figs. 3.1-3.5).
+CellGrid goal_rewards(const GridDomain& d, const Task& task);
+
+// The scale of several grids together; clip marks values at r̄_MIN (pass NaN for none).
+Scale scale_of(const std::vector<const CellGrid*>& grids, ColorMap map, double clip = kNoValue);
+
+// The per-goal EVF figure: one small value map per goal, placed at the goal's position among
+// the goals' distinct rows and columns.
+struct GoalPanel {
+  int panel_row = 0, panel_col = 0;
+  std::string label;
+  Cell goal;
+  CellGrid values;  // V̄(s, g) = max_a Q̄(s, g, a)
+};
+struct EvfGridData {
+  int panel_rows = 0, panel_cols = 0;
+  std::vector<GoalPanel> panels;
+};
+EvfGridData evf_grid(const GridDomain& d, const Evf& evf);
+
+// Values V(s) = max_g max_a Q̄ with the greedy action of every free cell (thesis Fig. 4.3c).
+struct PolicyData {
+  CellGrid values;
+  std::vector<int> action;  // per cell, -1 for walls
+};
+PolicyData policy_of(const GridDomain& d, const Evf& evf);
+
+}  // namespace ta::render

@@ -1,0 +1,31 @@
+#pragma once
+// The canonical figures (Four Rooms with T and L, the xy-plane), each a name, a caption naming the
+// thesis figure it reproduces, a fixed size and a draw call. Their data come from the exact solver.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "draw.hpp"
+
+namespace ta::render {
+
+struct Figure {
+  std::string name;
+  std::string caption;
+  int width = 0, height = 0;  // at scale 1
+  std::function<void(ImDrawList*, const Style&, ImVec2 size)> draw;
+};
+
+std::vector<Figure> canonical_figures();
+
+// One panel of a row: a grid with its title, optionally with policy arrows.
+struct Panel {
+  std::string title;
+  CellGrid grid;
+  std::vector<int> arrows;
+};
+// Panels side by side under a title, sharing one scale and one colour bar.
+void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,
+                    const Scale& scale, const std::string& bar_label);
+
+}  // namespace ta::render

@@ -1,0 +1,42 @@
+#pragma once
+// Headless rendering: an OSMesa context the program owns (compatibility profile, so ImGui's
+// OpenGL2 backend works), one ImGui context with the shipped TTF font, and PNG encoding with
+// stb_image_write. Links libOSMesa, so only the headless executable may use it, never the GUI.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "draw.hpp"
+
+namespace ta::render {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgba;  // rows top first
+  Rgba at(int x, int y) const;
+};
+
+class OffscreenRenderer {
+ public:
+  // scale multiplies font and line sizes (fixed DPI: the output depends on nothing else)
+  OffscreenRenderer(const std::string& font_path, float scale);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  const Style& style() const { return style_; }
+  // Draws one frame of width x height pixels on a white background.
+  Image render(int width, int height, const std::function<void(ImDrawList*, const Style&, ImVec2 size)>& draw);
+
+ private:
+  void* osmesa_ = nullptr;
+  ImGuiContext* imgui_ = nullptr;
+  std::vector<std::uint8_t> buffer_;
+  Style style_;
+};
+
+std::vector<std::uint8_t> encode_png(const Image& image);
+Image decode_png(const std::vector<std::uint8_t>& png);
+
+}  // namespace ta::render

@@ -1,0 +1,127 @@
+// Figures render headless through OSMesa; pixels are checked against the data they show.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <set>
+
+#include "exact_solver.hpp"
+#include "figures.hpp"
+#include "map_catalog.hpp"
+#include "offscreen.hpp"
+
+using namespace ta;
+using namespace ta::render;
+
+namespace {
+
+OffscreenRenderer& renderer() {
+  static OffscreenRenderer r(asset_dir() + "/fonts/DejaVuSans.ttf", 1.0f);
+  return r;
+}
+
+std::size_t distinct_colours(const Image& img) {
+  std::set<std::uint32_t> c;
+  for (int y = 0; y < img.height; y += 3)
+    for (int x = 0; x < img.width; x += 3) c.insert(img.at(x, y).packed());
+  return c.size();
+}
+
+}  // namespace
+
+TEST_CASE("every canonical figure renders to a PNG of its size that is not blank") {
+  for (const Figure& f : canonical_figures()) {
+    CAPTURE(f.name);
+    const Image img = renderer().render(f.width, f.height, f.draw);
+    const Image back = decode_png(encode_png(img));
+    CHECK(back.width == f.width);
+    CHECK(back.height == f.height);
+    CHECK(back.rgba == img.rgba);
+    CHECK(distinct_colours(img) > 20);
+    CHECK_FALSE(f.caption.empty());
+  }
+}
+
+TEST_CASE("two renders of a figure are byte-identical") {
+  const Figure f = canonical_figures()[3];
+  CHECK(encode_png(renderer().render(f.width, f.height, f.draw)) == encode_png(renderer().render(f.width, f.height, f.draw)));
+}
+
+TEST_CASE("evf-dsp: each goal cell shows the colour map's colour for its exact value") {
+  const GridDomain d(load_shipped_map("four-rooms"));
+  const TaskFamily family(d, RewardSpec::dsp(d.diameter()));
+  GoalSet left(4);
+  left.insert(0);
+  left.insert(2);
+  const Evf evf = solve_evf(family, boolean_task(left, family.spec()));
+  const EvfGridData data = evf_grid(d, evf);
+  std::vector<const CellGrid*> grids;
+  for (const auto& p : data.panels) grids.push_back(&p.values);
+  const Scale scale = scale_of(grids, ColorMap::Viridis, family.spec().rbar_min);
+  const ImVec2 lo{10, 10}, hi{610, 610};
+  const Image img = renderer().render(620, 620, [&](ImDrawList* dl, const Style& st, ImVec2) { draw_evf_grid(dl, st, lo, hi, data, scale); });
+  const auto layouts = layout_evf_grid(renderer().style(), lo, hi, data);
+  const auto v = evf.goal_values();
+  int checked = 0;
+  for (std::size_t p = 0; p < data.panels.size(); ++p)
+    for (std::size_t g = 0; g < 4; ++g) {
+      const Cell c = d.map().goals[g];
+      const ImVec2 m = layouts[p].cell_centre(c.row, c.col);
+      const double value = v[static_cast<std::size_t>(d.state_at(c)) * 4 + p];
+      CAPTURE(p);
+      CAPTURE(g);
+      CHECK(img.at(static_cast<int>(m.x), static_cast<int>(m.y)) == scale.color(value));
+      ++checked;
+    }
+  CHECK(checked == 16);
+  // and a wall is drawn in the wall colour
+  const ImVec2 wall = layouts[0].cell_centre(0, 0);
+  CHECK(img.at(static_cast<int>(wall.x), static_cast<int>(wall.y)) == kWall);
+}
+
+TEST_CASE("policy arrows and STAY dots are where the policy says") {
+  const GridDomain d(load_shipped_map("four-rooms"));
+  const TaskFamily family(d, RewardSpec::dsp(d.diameter()));
+  GoalSet a(4);
+  a.insert(0);
+  const PolicyData p = policy_of(d, solve_evf(family, boolean_task(a, family.spec())));
+  const Scale scale = scale_of({&p.values}, ColorMap::Viridis);
+  const Image img = renderer().render(540, 540, [&](ImDrawList* dl, const Style& st, ImVec2) {
+    const GridLayout g = layout_grid({10, 10}, {530, 530}, p.values.rows, p.values.cols);
+    draw_grid(dl, st, g, p.values, scale, false);
+    draw_policy(dl, st, g, p.action);
+  });
+  const GridLayout g = layout_grid({10, 10}, {530, 530}, p.values.rows, p.values.cols);
+  int arrows = 0;
+  for (int r = 0; r < p.values.rows; ++r)
+    for (int c = 0; c < p.values.cols; ++c) {
+      const int act = p.action[static_cast<std::size_t>(r * p.values.cols + c)];
+      if (act < 0) continue;
+      const ImVec2 m = g.cell_centre(r, c);
+      const float dx[] = {0, 1, 0, -1, 0}, dy[] = {-1, 0, 1, 0, 0};
+      // ink just short of the arrow's tip (or at the dot), the cell's own colour on the far side
+      const Rgba near = img.at(static_cast<int>(m.x + dx[act] * g.cell * 0.2f), static_cast<int>(m.y + dy[act] * g.cell * 0.2f));
+      CHECK(near == kInk);
+      if (act != kStay) {
+        const Rgba far = img.at(static_cast<int>(m.x - dy[act] * g.cell * 0.3f), static_cast<int>(m.y + dx[act] * g.cell * 0.3f));
+        CHECK(far == scale.color(p.values.at(r, c)));
+      }
+      ++arrows;
+    }
+  CHECK(arrows == 104);
+  const Cell goal = d.map().goals[0];
+  CHECK(p.action[static_cast<std::size_t>(goal.row * p.values.cols + goal.col)] == kStay);
+}
+
+TEST_CASE("colour maps: ends and middle") {
+  CHECK(sample(ColorMap::Viridis, 0.0) == Rgba{68, 1, 84, 255});
+  CHECK(sample(ColorMap::Viridis, 1.0) == Rgba{253, 231, 37, 255});
+  CHECK(sample(ColorMap::Diverging, 0.5) == Rgba{247, 247, 247, 255});
+  CHECK(sample(ColorMap::YlOrRd, 2.0) == Rgba{128, 0, 38, 255});
+  Scale s;
+  s.lo = 0;
+  s.hi = 2;
+  s.has_clip = true;
+  s.clip = -42;
+  CHECK(s.color(-42) == kClipped);
+  CHECK(s.color(1.0) == sample(ColorMap::Viridis, 0.5));
+}
