@@ -145,3 +145,153 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
 }
 
 }  // namespace ta::render
+
+namespace ta::render {
+
+void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const ActionValueData& data, const Scale& scale) {
+  for (int r = 0; r < data.rows; ++r)
+    for (int c = 0; c < data.cols; ++c) {
+      const auto i = static_cast<std::size_t>(r * data.cols + c);
+      const ImVec2 a = g.cell_min(r, c), b{a.x + g.cell, a.y + g.cell}, m = g.cell_centre(r, c);
+      if (data.kind[i] == CellKind::Wall) {
+        dl->AddRectFilled(a, b, kWall.packed());
+        continue;
+      }
+      const double* q = &data.q[i * kActions];
+      const ImVec2 corner[4] = {a, {b.x, a.y}, b, {a.x, b.y}};  // top-left, top-right, bottom-right, bottom-left
+      for (int k = 0; k < 4; ++k)  // wedge k lies between corners k and k+1: UP, RIGHT, DOWN, LEFT
+        dl->AddTriangleFilled(m, corner[k], corner[(k + 1) % 4], scale.color(q[k]).packed());
+      dl->AddLine(a, b, Rgba{255, 255, 255, 90}.packed());
+      dl->AddLine(corner[1], corner[3], Rgba{255, 255, 255, 90}.packed());
+      dl->AddCircleFilled(m, g.cell * 0.18f, scale.color(q[kStay]).packed(), 16);
+      dl->AddCircle(m, g.cell * 0.18f, Rgba{255, 255, 255, 160}.packed(), 16, 1.0f);
+    }
+}
+
+void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot) {
+  const float text = st.text * 0.85f;
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  auto ty = [&](double y) { return plot.log_y ? std::log10(std::max(y, 1e-300)) : y; };
+  for (const auto& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double band = s.band.empty() ? 0.0 : s.band[i];
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, ty(s.y[i] - band));
+      y1 = std::max(y1, ty(s.y[i] + band));
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  if (!plot.log_y && y0 > 0 && y0 < 0.3 * y1) y0 = 0;
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.title, kInk, plot.title, 0.5f);
+  const ImVec2 a{min.x + st.size(70), min.y + st.size(st.title) * 1.6f + st.size(st.text) * 1.6f}, b{max.x - st.size(10), max.y - st.size(48)};
+  auto px = [&](double x, double y) {
+    return ImVec2{a.x + static_cast<float>((x - x0) / (x1 - x0)) * (b.x - a.x), b.y - static_cast<float>((ty(y) - y0) / (y1 - y0)) * (b.y - a.y)};
+  };
+  dl->AddRect(a, b, kInk.packed());
+  for (int k = 0; k <= 5; ++k) {
+    const double xv = x0 + (x1 - x0) * k / 5, yv = y0 + (y1 - y0) * k / 5;
+    const float x = a.x + (b.x - a.x) * static_cast<float>(k) / 5, y = b.y - (b.y - a.y) * static_cast<float>(k) / 5;
+    dl->AddLine({x, b.y}, {x, b.y + st.size(4)}, kInk.packed());
+    dl->AddLine({a.x - st.size(4), y}, {a.x, y}, kInk.packed());
+    dl->AddLine({a.x, y}, {b.x, y}, Rgba{225, 225, 225, 255}.packed());
+    char buf[32];
+    std::snprintf(buf, sizeof buf, std::abs(xv) >= 10000 ? "%.2g" : "%.3g", xv);
+    draw_text(dl, st, {x, b.y + st.size(6)}, text, kInk, buf, 0.5f);
+    std::snprintf(buf, sizeof buf, plot.log_y ? "1e%.0f" : (std::abs(yv) >= 10000 ? "%.2g" : "%.3g"), yv);
+    draw_text(dl, st, {a.x - st.size(6), y - st.size(text) / 2}, text, kInk, buf, 1.0f);
+  }
+  draw_text(dl, st, {(a.x + b.x) / 2, b.y + st.size(26)}, st.text, kInk, plot.x_label, 0.5f);
+  draw_text(dl, st, {min.x, a.y - st.size(st.text) * 1.4f}, st.text, kInk, plot.y_label);
+  for (const auto& s : plot.series) {
+    if (!s.band.empty())
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+        const ImVec2 p0 = px(s.x[i], s.y[i] + s.band[i]), p1 = px(s.x[i + 1], s.y[i + 1] + s.band[i + 1]);
+        const ImVec2 q0 = px(s.x[i], s.y[i] - s.band[i]), q1 = px(s.x[i + 1], s.y[i + 1] - s.band[i + 1]);
+        Rgba light = s.color;
+        light.a = 60;
+        dl->AddQuadFilled(p0, p1, q1, q0, light.packed());
+      }
+    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dl->AddLine(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color.packed(), st.size(2));
+    for (std::size_t i = 0; i < s.x.size(); ++i) dl->AddCircleFilled(px(s.x[i], s.y[i]), st.size(3), s.color.packed());
+  }
+  // legend, top left inside the axes
+  float ly = a.y + st.size(8);
+  for (const auto& s : plot.series) {
+    dl->AddLine({a.x + st.size(10), ly + st.size(8)}, {a.x + st.size(34), ly + st.size(8)}, s.color.packed(), st.size(3));
+    draw_text(dl, st, {a.x + st.size(40), ly}, text, kInk, s.name);
+    ly += st.size(20);
+  }
+}
+
+}  // namespace ta::render
+
+namespace ta::render {
+
+namespace {
+void draw_bits(ImDrawList* dl, ImVec2 at, float box, const std::vector<bool>& bits) {
+  for (std::size_t g = 0; g < bits.size(); ++g) {
+    const ImVec2 a{at.x + static_cast<float>(g) * box * 1.15f, at.y};
+    dl->AddRectFilled(a, {a.x + box, a.y + box}, (bits[g] ? kGoal : Rgba{235, 235, 235, 255}).packed());
+    dl->AddRect(a, {a.x + box, a.y + box}, kInk.packed());
+  }
+}
+}  // namespace
+
+void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
+  const float row = std::min(st.size(26), (max.y - min.y) / static_cast<float>(data.nodes.size() + data.base_names.size() + 4));
+  const float box = row * 0.7f;
+  const float bits_w = static_cast<float>(data.goal_labels.size()) * box * 1.15f;
+  float y = min.y;
+  // the generators: one row per base task, its goals' bits
+  draw_text(dl, st, {min.x, y}, st.text, kInk, "goals:");
+  for (std::size_t g = 0; g < data.goal_labels.size(); ++g)
+    draw_text(dl, st, {min.x + st.size(90) + (static_cast<float>(g) + 0.5f) * box * 1.15f, y}, st.text, kInk, data.goal_labels[g], 0.5f);
+  y += row;
+  for (std::size_t b = 0; b < data.base_names.size(); ++b) {
+    draw_text(dl, st, {min.x, y}, st.text, kInk, data.base_names[b]);
+    draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, data.base_bits[b]);
+    y += row;
+  }
+  y += row * 0.6f;
+  dl->AddLine({min.x, y - row * 0.3f}, {max.x, y - row * 0.3f}, kInk.packed());
+  for (const auto& n : data.nodes) {
+    draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, n.bits);
+    draw_text(dl, st, {min.x + st.size(90) + bits_w + st.size(20), y + (row - st.size(st.text)) / 2}, st.text, kInk, n.expression);
+    y += row;
+  }
+}
+
+void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale) {
+  int top_rank = 0;
+  for (const auto& n : data.nodes) top_rank = std::max(top_rank, n.rank);
+  std::vector<int> per_rank(static_cast<std::size_t>(top_rank + 1), 0), slot(data.nodes.size());
+  for (std::size_t i = 0; i < data.nodes.size(); ++i) slot[i] = per_rank[static_cast<std::size_t>(data.nodes[i].rank)]++;
+  int widest = 1;
+  for (int c : per_rank) widest = std::max(widest, c);
+  const float level_h = (max.y - min.y) / static_cast<float>(top_rank + 1);
+  const float text = st.size(st.text * 0.8f);
+  const float thumb = std::min((max.x - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
+  std::vector<ImVec2> centre(data.nodes.size());
+  for (std::size_t i = 0; i < data.nodes.size(); ++i) {
+    const int r = data.nodes[i].rank, k = per_rank[static_cast<std::size_t>(r)];
+    // the top of the lattice on top
+    centre[i] = {min.x + (max.x - min.x) * (static_cast<float>(slot[i]) + 0.5f) / static_cast<float>(k),
+                 max.y - level_h * (static_cast<float>(r) + 0.5f)};
+  }
+  for (auto [lo, hi] : data.edges)
+    dl->AddLine({centre[lo].x, centre[lo].y - thumb / 2 - text * 0.2f}, {centre[hi].x, centre[hi].y + thumb / 2 + text * 2.4f},
+                Rgba{120, 120, 130, 255}.packed(), st.size(1.2f));
+  for (std::size_t i = 0; i < data.nodes.size(); ++i) {
+    const LatticeNode& n = data.nodes[i];
+    const ImVec2 c = centre[i];
+    const GridLayout g = layout_grid({c.x - thumb / 2, c.y - thumb / 2}, {c.x + thumb / 2, c.y + thumb / 2}, n.thumbnail.rows, n.thumbnail.cols);
+    draw_grid(dl, st, g, n.thumbnail, scale, false);
+    std::string bits;
+    for (bool b : n.bits) bits += b ? '1' : '0';
+    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * 0.8f, kInk, bits, 0.5f);
+    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 1.2f}, st.text * 0.8f, kInk, n.expression, 0.5f);
+  }
+}
+
+}  // namespace ta::render

@@ -42,3 +42,19 @@ std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max,
 void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale);
 
 }  // namespace ta::render
+
+namespace ta::render {
+
+// Each cell split into four wedges (UP RIGHT DOWN LEFT) and a circle for STAY (thesis Fig. 4.3b).
+void draw_action_values(ImDrawList* dl, const Style& st, const GridLayout& g, const ActionValueData& data, const Scale& scale);
+// A line plot with axes, ticks, a legend and ± bands; log_y plots log10 of y.
+void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot);
+
+}  // namespace ta::render
+
+namespace ta::render {
+
+void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
+void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale);
+
+}  // namespace ta::render

@@ -96,3 +96,18 @@ PolicyData policy_of(const GridDomain& d, const Evf& evf) {
 }
 
 }  // namespace ta::render
+
+namespace ta::render {
+
+ActionValueData action_values(const GridDomain& d, const Evf& evf) {
+  const GridMap& m = d.map();
+  ActionValueData out{m.rows, m.cols, std::vector<double>(static_cast<std::size_t>(m.rows * m.cols) * kActions, kNoValue), empty_grid(d).kind};
+  const auto q = evf.max_over_goals();
+  for (std::size_t s = 0; s < d.state_count(); ++s) {
+    const Cell c = d.cell_of(s);
+    for (std::size_t a = 0; a < kActions; ++a) out.q[static_cast<std::size_t>(c.row * m.cols + c.col) * kActions + a] = q[s * kActions + a];
+  }
+  return out;
+}
+
+}  // namespace ta::render

@@ -68,3 +68,46 @@ struct PolicyData {
 PolicyData policy_of(const GridDomain& d, const Evf& evf);
 
 }  // namespace ta::render
+
+namespace ta::render {
+
+// Q(s, a) = max_g Q̄(s, g, a) per cell and action, for the wedge figure (thesis Fig. 4.3b).
+struct ActionValueData {
+  int rows = 0, cols = 0;
+  std::vector<double> q;  // [cell * 5 + a], NaN for walls
+  std::vector<CellKind> kind;
+};
+ActionValueData action_values(const GridDomain& d, const Evf& evf);
+
+// A line plot: named series of (x, y) with optional ± bands.
+struct Series {
+  std::string name;
+  std::vector<double> x, y, band;  // band: ± half-width per point, or empty
+  Rgba color;
+};
+struct PlotData {
+  std::string title, x_label, y_label;
+  bool log_y = false;
+  std::vector<Series> series;
+};
+
+}  // namespace ta::render
+
+namespace ta::render {
+
+// The Boolean table and Hasse diagram of the generated tasks (thesis Figs. 3.6, 5.10, 5.11).
+struct LatticeNode {
+  std::vector<bool> bits;  // per goal, in the well order
+  std::string expression;  // unicode
+  CellGrid thumbnail;      // rewards or composed values
+  int rank = 0;            // number of desired goals
+};
+struct LatticeData {
+  std::vector<std::string> goal_labels;
+  std::vector<std::string> base_names;
+  std::vector<std::vector<bool>> base_bits;  // [base][goal]
+  std::vector<LatticeNode> nodes;
+  std::vector<std::pair<std::size_t, std::size_t>> edges;  // covers (lower, upper)
+};
+
+}  // namespace ta::render

@@ -10,20 +10,20 @@
 namespace ta::render {
 
 void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,
-                    const Scale& scale, const std::string& bar_label) {
+                    const Scale& scale, const std::string& bar_label, ImVec2 origin) {
   const float pad = st.size(12), bar = st.size(90), head = st.size(st.title) * 1.6f, sub = st.size(st.text) * 1.5f;
-  draw_text(dl, st, {size.x / 2, pad * 0.5f}, st.title, kInk, title, 0.5f);
+  draw_text(dl, st, {origin.x + size.x / 2, origin.y + pad * 0.5f}, st.title, kInk, title, 0.5f);
   const auto n = static_cast<float>(panels.size());
   const float w = (size.x - 2 * pad - bar - pad * (n - 1)) / n;
-  const float top = pad + head, bottom = size.y - pad;
+  const float top = origin.y + pad + head, bottom = origin.y + size.y - pad;
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const float x = pad + static_cast<float>(i) * (w + pad);
+    const float x = origin.x + pad + static_cast<float>(i) * (w + pad);
     draw_text(dl, st, {x + w / 2, top}, st.text, kInk, panels[i].title, 0.5f);
     const GridLayout g = layout_grid({x, top + sub}, {x + w, bottom}, panels[i].grid.rows, panels[i].grid.cols);
     draw_grid(dl, st, g, panels[i].grid, scale);
     if (!panels[i].arrows.empty()) draw_policy(dl, st, g, panels[i].arrows);
   }
-  draw_colorbar(dl, st, {size.x - bar, top + sub}, {size.x - pad, bottom}, scale, bar_label);
+  draw_colorbar(dl, st, {origin.x + size.x - bar, top + sub}, {origin.x + size.x - pad, bottom}, scale, bar_label);
 }
 
 namespace {
@@ -142,11 +142,135 @@ Figure policy_figure() {
           }};
 }
 
+Figure action_values_figure() {
+  const FourRooms fr(TaskClass::Dsp);
+  const ActionValueData data = action_values(fr.domain, fr.evf_of("L"));
+  CellGrid all = empty_grid(fr.domain);
+  all.value = data.q;  // the scale over every action value
+  const Scale scale = scale_of({&all}, ColorMap::Viridis);
+  return {"action-values", "Action values Q(s, a) = max_g Q̄(s, g, a) of L: four wedges per cell for UP RIGHT DOWN LEFT and a circle for STAY (thesis Fig. 4.3b).",
+          700, 620, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, "Action values of L (DSP)", 0.5f);
+            const GridLayout g = layout_grid({st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data.rows, data.cols);
+            draw_action_values(dl, st, g, data, scale);
+            draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), size.y - st.size(12)}, scale, "Q(s, a)");
+          }};
+}
+
+LatticeData lattice_data(const FourRooms& fr, bool evfs) {
+  const TaskLattice lattice = map_generators(fr.domain.map()).lattice;
+  LatticeData data;
+  for (std::size_t g = 0; g < 4; ++g) data.goal_labels.push_back(fr.domain.map().goal_label(g));
+  data.base_names = lattice.bases().names;
+  for (const auto& s : lattice.bases().sets) {
+    std::vector<bool> bits;
+    for (std::size_t g = 0; g < 4; ++g) bits.push_back(s.contains(g));
+    data.base_bits.push_back(bits);
+  }
+  const auto tasks = lattice.enumerate();
+  for (const auto& t : tasks) {
+    LatticeNode n;
+    for (std::size_t g = 0; g < 4; ++g) n.bits.push_back(t.goals.contains(g));
+    n.rank = static_cast<int>(t.goals.count());
+    n.expression = print_expr(t.expression.expr, lattice.bases().names, Notation::Unicode);
+    const Task task = boolean_task(t.goals, fr.family.spec());
+    n.thumbnail = evfs ? state_values(fr.domain, fr.evf_of(print_expr(t.expression.expr, lattice.bases().names)).values()) : goal_rewards(fr.domain, task);
+    data.nodes.push_back(std::move(n));
+  }
+  data.edges = lattice.covers(tasks);
+  return data;
+}
+
+Figure boolean_table_figure() {
+  const FourRooms fr(TaskClass::Dsp);
+  const LatticeData data = lattice_data(fr, false);
+  return {"boolean-table", "The Boolean table: the goals' bits in the generators T and L, and the bits and minimal expression of all 16 tasks they generate (thesis Figs. 3.6a, 5.10a).",
+          520, 640, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, "Boolean table of Four Rooms", 0.5f);
+            draw_boolean_table(dl, st, {st.size(20), st.size(44)}, {size.x - st.size(20), size.y - st.size(12)}, data);
+          }};
+}
+
+Figure hasse_figure(bool evfs) {
+  const FourRooms fr(TaskClass::Dsp);
+  const LatticeData data = lattice_data(fr, evfs);
+  std::vector<const CellGrid*> grids;
+  for (const auto& n : data.nodes) grids.push_back(&n.thumbnail);
+  const Scale scale = scale_of(grids, ColorMap::Viridis);
+  return {evfs ? "hasse-evfs" : "hasse-tasks",
+          evfs ? "The Hasse diagram of the 16 composed EVFs: each node the value max_g V̄ of a task composed from L and T, with its goal bits and expression (thesis Figs. 5.10b, 5.11b)."
+               : "The Hasse diagram of the Boolean task algebra: each node a task's goal rewards, its goal bits and its expression; edges are the cover relation (thesis Fig. 3.6b).",
+          1300, 900, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, evfs ? "The lattice of composed EVFs (DSP)" : "The lattice of tasks (DSP goal rewards)", 0.5f);
+            draw_hasse(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(110), size.y - st.size(8)}, data, scale);
+            draw_colorbar(dl, st, {size.x - st.size(95), st.size(60)}, {size.x - st.size(8), st.size(420)}, scale, evfs ? "value" : "goal reward");
+          }};
+}
+
+Figure avg_vs_min_figure() {
+  const GridDomain d(load_shipped_map("xy-plane"));
+  const RewardSpec spec = RewardSpec::dsp(d.diameter());
+  const MapTasks named(d.map(), spec);
+  auto r = [&](const char* n) { return named.task_of(named.parse(n)).goal_reward; };
+  const auto L = r("Left_dense"), D = r("Down_dense"), T = r("Top_dense"), R = r("Right_dense");
+  auto zip = [](const std::vector<double>& a, const std::vector<double>& b, bool avg) {
+    std::vector<double> out(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) out[i] = avg ? 0.5 * (a[i] + b[i]) : std::min(a[i], b[i]);
+    return out;
+  };
+  auto grid = [&](const std::vector<double>& g) { return goal_rewards(d, Task{g}); };
+  const auto avgLD = zip(L, D, true), avgTR = zip(T, R, true), minLD = zip(L, D, false), minTR = zip(T, R, false);
+  const std::vector<Panel> top{{"½(L + D)", grid(avgLD), {}}, {"½(T + R)", grid(avgTR), {}}, {"½(½(L + D) + ½(T + R))", grid(zip(avgLD, avgTR, true)), {}}};
+  const std::vector<Panel> bottom{{"min(L, D)", grid(minLD), {}}, {"min(T, R)", grid(minTR), {}}, {"min(min(L, D), min(T, R))", grid(zip(minLD, minTR, false)), {}}};
+  std::vector<const CellGrid*> grids;
+  for (const auto& p : top) grids.push_back(&p.grid);
+  for (const auto& p : bottom) grids.push_back(&p.grid);
+  const Scale scale = scale_of(grids, ColorMap::Viridis);
+  return {"avg-vs-min", "Averaging rewards is not conjunction: after three averages every goal is rewarded alike (top), while min keeps the meaning (bottom) (thesis Fig. 3.7).",
+          900, 640, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_panel_row(dl, st, {size.x, size.y / 2}, "Average of rewards", top, scale, "goal reward");
+            draw_panel_row(dl, st, {size.x, size.y / 2}, "Minimum of rewards (conjunction)", bottom, scale, "goal reward", {0, size.y / 2});
+          }};
+}
+
+Figure solvable_figure() {
+  PlotData plot{"Tasks solvable without further learning (thesis Fig. 5.5a)", "tasks learned", "log10 tasks solvable", false, {}};
+  Series b{"Boolean task algebra", {}, {}, {}, sample(ColorMap::Viridis, 0.15)}, d{"Disjunction only", {}, {}, {}, Rgba{230, 120, 30, 255}},
+      n{"No transfer", {}, {}, {}, Rgba{120, 120, 120, 255}};
+  for (std::size_t k = 1; k <= 10; ++k) {
+    const TaskLattice lattice(std::size_t{1} << k, generators_from_well_order(std::size_t{1} << k));
+    const double x = static_cast<double>(k);
+    b.x.push_back(x);
+    b.y.push_back(static_cast<double>(lattice.log2_task_count()) * std::log10(2.0));
+    d.x.push_back(x);
+    d.y.push_back(std::log10(std::pow(2.0, x) - 1.0));
+    n.x.push_back(x);
+    n.y.push_back(std::log10(x));
+  }
+  plot.series = {b, d, n};
+  PlotData need{"Base tasks needed (thesis Fig. 5.5b)", "number of goals", "tasks to learn", false, {}};
+  Series nb{"Boolean task algebra", {}, {}, {}, sample(ColorMap::Viridis, 0.15)}, nd{"Disjunction only", {}, {}, {}, Rgba{230, 120, 30, 255}};
+  for (std::size_t g = 2; g <= 64; ++g) {
+    nb.x.push_back(static_cast<double>(g));
+    nb.y.push_back(TaskLattice(g, generators_from_well_order(g)).k());
+    nd.x.push_back(static_cast<double>(g));
+    nd.y.push_back(static_cast<double>(g));
+  }
+  need.series = {nb, nd};
+  return {"solvable", "Tasks solvable after learning n base tasks, on a log scale (Boolean 2^(2^n), disjunction 2^n - 1, no transfer n), and base tasks needed for |G| goals (thesis Fig. 5.5).",
+          1200, 460, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x / 2 - st.size(10), size.y - st.size(4)}, plot);
+            draw_plot(dl, st, {size.x / 2 + st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, need);
+          }};
+}
+
 }  // namespace
 
 std::vector<Figure> canonical_figures() {
-  return {layout_figure(), rewards_boolean(), rewards_dense(), evf_figure(TaskClass::Dsp), evf_figure(TaskClass::Discounted),
-          policy_figure(), compose_figure(TaskClass::Dsp), compose_figure(TaskClass::Discounted)};
+  return {layout_figure(),          rewards_boolean(),    rewards_dense(),         boolean_table_figure(),
+          hasse_figure(false),      hasse_figure(true),   avg_vs_min_figure(),     evf_figure(TaskClass::Dsp),
+          evf_figure(TaskClass::Discounted), action_values_figure(), policy_figure(), compose_figure(TaskClass::Dsp),
+          compose_figure(TaskClass::Discounted), solvable_figure()};
 }
 
 }  // namespace ta::render

@@ -26,6 +26,6 @@ struct Panel {
 };
 // Panels side by side under a title, sharing one scale and one colour bar.
 void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,
-                    const Scale& scale, const std::string& bar_label);
+                    const Scale& scale, const std::string& bar_label, ImVec2 origin = {0, 0});
 
 }  // namespace ta::render
