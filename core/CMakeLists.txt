@@ -6,6 +6,7 @@ add_library(taskalgebra_core STATIC
   evf.cpp
   evf_algebra.cpp
   exact_solver.cpp
+  experiments.cpp
   goal_set.cpp
   grid_env.cpp
   grid_map.cpp

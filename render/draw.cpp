@@ -189,16 +189,26 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
     return ImVec2{a.x + static_cast<float>((x - x0) / (x1 - x0)) * (b.x - a.x), b.y - static_cast<float>((ty(y) - y0) / (y1 - y0)) * (b.y - a.y)};
   };
   dl->AddRect(a, b, kInk.packed());
-  for (int k = 0; k <= 5; ++k) {
-    const double xv = x0 + (x1 - x0) * k / 5, yv = y0 + (y1 - y0) * k / 5;
-    const float x = a.x + (b.x - a.x) * static_cast<float>(k) / 5, y = b.y - (b.y - a.y) * static_cast<float>(k) / 5;
+  // ticks at round steps (1, 2 or 5 times a power of ten), at most about six per axis
+  auto step_of = [](double span) {
+    const double raw = span / 5, p = std::pow(10.0, std::floor(std::log10(raw)));
+    return raw <= p ? p : raw <= 2 * p ? 2 * p : raw <= 5 * p ? 5 * p : 10 * p;
+  };
+  const double xs = step_of(x1 - x0), ys = step_of(y1 - y0);
+  char buf[32];
+  for (double xv = std::ceil(x0 / xs - 1e-9) * xs; xv <= x1 + 1e-9 * xs; xv += xs) {
+    const float x = px(xv, plot.log_y ? std::pow(10.0, y0) : y0).x;
     dl->AddLine({x, b.y}, {x, b.y + st.size(4)}, kInk.packed());
+    std::snprintf(buf, sizeof buf, "%g", std::abs(xv) < 1e-12 * xs ? 0.0 : xv);
+    draw_text(dl, st, {x, b.y + st.size(6)}, text, kInk, buf, 0.5f);
+  }
+  for (double yv = std::ceil(y0 / ys - 1e-9) * ys; yv <= y1 + 1e-9 * ys; yv += ys) {
+    const float y = b.y - static_cast<float>((yv - y0) / (y1 - y0)) * (b.y - a.y);
     dl->AddLine({a.x - st.size(4), y}, {a.x, y}, kInk.packed());
     dl->AddLine({a.x, y}, {b.x, y}, Rgba{225, 225, 225, 255}.packed());
-    char buf[32];
-    std::snprintf(buf, sizeof buf, std::abs(xv) >= 10000 ? "%.2g" : "%.3g", xv);
-    draw_text(dl, st, {x, b.y + st.size(6)}, text, kInk, buf, 0.5f);
-    std::snprintf(buf, sizeof buf, plot.log_y ? "1e%.0f" : (std::abs(yv) >= 10000 ? "%.2g" : "%.3g"), yv);
+    if (std::abs(yv) < 1e-12 * ys) yv = 0;  // no "-0"
+    if (plot.log_y) std::snprintf(buf, sizeof buf, "1e%g", yv);
+    else std::snprintf(buf, sizeof buf, std::abs(yv) >= 100000 ? "%.3g" : "%g", yv);
     draw_text(dl, st, {a.x - st.size(6), y - st.size(text) / 2}, text, kInk, buf, 1.0f);
   }
   draw_text(dl, st, {(a.x + b.x) / 2, b.y + st.size(26)}, st.text, kInk, plot.x_label, 0.5f);

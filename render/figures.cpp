@@ -4,6 +4,7 @@
 #include "boolean_table.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
+#include "experiments.hpp"
 #include "map_catalog.hpp"
 #include "map_tasks.hpp"
 
@@ -264,13 +265,53 @@ Figure solvable_figure() {
           }};
 }
 
+Series cumulative_series(const std::string& name, const std::vector<std::vector<double>>& runs, Rgba color) {
+  Series s{name, {}, {}, {}, color};
+  const auto cum = cumulative(runs);
+  for (std::size_t i = 0; i < cum.size(); ++i) {
+    s.x.push_back(static_cast<double>(i + 1));
+    s.y.push_back(cum[i].mean);
+    s.band.push_back(cum[i].sd);
+  }
+  return s;
+}
+
+const Rgba kEvfColor = sample(ColorMap::Viridis, 0.15), kStandardColor{230, 120, 30, 255}, kModelColor{40, 150, 90, 255};
+
+Figure samples_figure() {
+  const SampleCounts c = sample_counts(10, 1);
+  PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
+  plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
+                 cumulative_series("model-based EVFs", c.model, kModelColor)};
+  return {"samples", "Cumulative environment steps to learn the 16 Four Rooms tasks to 1e-5 of the exact tables, mean ± sd of 10 seeded runs: EVFs cost more per task than standard value functions, the model-based learner far less (thesis Fig. 4.5).",
+          760, 520, [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, plot); }};
+}
+
+Figure forty_goals_figure() {
+  const FortyGoalSamples f = forty_goal_samples(3, 1);
+  PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
+  Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
+  for (int x = 8; x <= 40; ++x) {  // every task is solvable after 7 tables: the curve stays flat
+    b.x.push_back(x);
+    b.y.push_back(b.y.back());
+    b.band.push_back(b.band.back());
+  }
+  Series d = cumulative_series("Disjunction only: 40 single-goal tasks (ql)", f.disjunctive, kStandardColor);
+  const MeanSd st_mean = mean_sd(f.stream), mo_mean = mean_sd(f.model);
+  Series st{"the 7 Boolean tables from one stream", {7}, {st_mean.mean}, {st_mean.sd}, Rgba{120, 60, 160, 255}};
+  Series mo{"the 7 Boolean tables, model-based", {7}, {mo_mean.mean}, {mo_mean.sd}, kModelColor};
+  plot.series = {b, d, st, mo};
+  return {"forty-goals", "Cumulative steps, mean ± sd of 3 runs, until all 2^40 tasks of the 40-goal map are solvable: 7 Boolean tables against 40 disjunctive ones, and the same 7 tables from one stream or by the model-based learner (thesis Fig. 5.18).",
+          860, 520, [=](ImDrawList* dl, const Style& s, ImVec2 size) { draw_plot(dl, s, {s.size(10), s.size(8)}, {size.x - s.size(10), size.y - s.size(4)}, plot); }};
+}
+
 }  // namespace
 
 std::vector<Figure> canonical_figures() {
   return {layout_figure(),          rewards_boolean(),    rewards_dense(),         boolean_table_figure(),
           hasse_figure(false),      hasse_figure(true),   avg_vs_min_figure(),     evf_figure(TaskClass::Dsp),
           evf_figure(TaskClass::Discounted), action_values_figure(), policy_figure(), compose_figure(TaskClass::Dsp),
-          compose_figure(TaskClass::Discounted), solvable_figure()};
+          compose_figure(TaskClass::Discounted), solvable_figure(), samples_figure(), forty_goals_figure()};
 }
 
 }  // namespace ta::render

@@ -8,6 +8,7 @@
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
+#include "experiments.hpp"
 #include "rng.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
@@ -18,61 +19,20 @@ namespace ta::cli {
 
 namespace {
 
-struct MeanSd {
-  double mean = 0, sd = 0;
-};
-
-MeanSd mean_sd(const std::vector<double>& x) {
-  MeanSd m;
-  for (double v : x) m.mean += v / static_cast<double>(x.size());
-  for (double v : x) m.sd += (v - m.mean) * (v - m.mean) / static_cast<double>(x.size() > 1 ? x.size() - 1 : 1);
-  m.sd = std::sqrt(m.sd);
-  return m;
-}
-
 // Thesis Fig. 4.5 with the reference protocol (epsilon 1, alpha 1, gamma 1, goal reward 1, step
 // reward -0.01, converged when every entry is within 1e-5 of the exact table, checked every step).
 int samples(int runs, std::uint64_t seed, bool json) {
-  const GridMap map = load_shipped_map("four-rooms");
-  const GridDomain domain(map);
-  const TaskFamily family(domain, RewardSpec::dsp(domain.diameter(), -0.01, -0.01, 1.0));
-  const TaskLattice lattice(domain.goal_count(), named_boolean_tasks(map));
-  const auto tasks = lattice.enumerate();
-  const std::size_t n = tasks.size();
-  // per learner: runs x tasks steps to converge
-  std::vector<std::vector<double>> eql(static_cast<std::size_t>(runs), std::vector<double>(n)), ql = eql, model = eql;
-  for (int r = 0; r < runs; ++r) {
-    for (std::size_t t = 0; t < n; ++t) {
-      const Task task = boolean_task(tasks[t].goals, family.spec());
-      const Evf exact = solve_evf(family, task);
-      const auto q = solve_q(family, task);
-      LearnerOptions o;
-      o.seed = seed + static_cast<std::uint64_t>(r) * 1000 + t;
-      o.target = &exact.q;
-      ExtendedQLearning e(family, task, o);
-      const auto pe = e.step(50'000'000);
-      o.target = &q;
-      QLearning s(family, task, o);
-      const auto ps = s.step(50'000'000);
-      o.target = &exact.q;
-      ModelBasedExtendedLearner m(family, {task}, o);
-      const auto pm = m.step(50'000'000);
-      if (!pe.converged || !ps.converged || !pm.converged) throw std::runtime_error("a learner did not converge within 5e7 steps");
-      model[static_cast<std::size_t>(r)][t] = static_cast<double>(pm.steps);
-      eql[static_cast<std::size_t>(r)][t] = static_cast<double>(pe.steps);
-      ql[static_cast<std::size_t>(r)][t] = static_cast<double>(ps.steps);
-    }
-    std::cerr << "samples: run " << r + 1 << "/" << runs << " done\n";
-  }
+  const SampleCounts counts = sample_counts(runs, seed, [](int r, int n) { std::cerr << "samples: run " << r << "/" << n << " done\n"; });
+  const std::size_t n = counts.tasks.size();
+  const auto& eql = counts.eql;
+  const auto& ql = counts.ql;
+  const auto& model = counts.model;
+  const std::string map_name = "four-rooms";
   // cumulative samples after learning the first k tasks, mean ± sd over runs
   auto curve = [&](const std::vector<std::vector<double>>& x) {
     nlohmann::ordered_json c = nlohmann::json::array();
-    std::vector<double> cum(static_cast<std::size_t>(runs), 0.0);
-    for (std::size_t t = 0; t < n; ++t) {
-      for (int r = 0; r < runs; ++r) cum[static_cast<std::size_t>(r)] += x[static_cast<std::size_t>(r)][t];
-      const MeanSd m = mean_sd(cum);
-      c.push_back({{"tasks", t + 1}, {"mean", m.mean}, {"sd", m.sd}});
-    }
+    const auto cum = cumulative(x);
+    for (std::size_t t = 0; t < cum.size(); ++t) c.push_back({{"tasks", t + 1}, {"mean", cum[t].mean}, {"sd", cum[t].sd}});
     return c;
   };
   auto per_task_mean = [&](const std::vector<std::vector<double>>& x) {
@@ -83,7 +43,7 @@ int samples(int runs, std::uint64_t seed, bool json) {
   };
   nlohmann::ordered_json j;
   j["experiment"] = "samples";
-  j["map"] = map.name;
+  j["map"] = map_name;
   j["runs"] = runs;
   j["tasks"] = n;
   j["eql_mean_samples_per_task"] = per_task_mean(eql);
@@ -101,7 +61,7 @@ int samples(int runs, std::uint64_t seed, bool json) {
       b.push_back(ql[static_cast<std::size_t>(r)][t]);
       c.push_back(model[static_cast<std::size_t>(r)][t]);
     }
-    j["per_task"].push_back({{"expression", print_expr(tasks[t].expression.expr, lattice.bases().names)},
+    j["per_task"].push_back({{"expression", counts.tasks[t]},
                              {"eql_mean", mean_sd(a).mean}, {"eql_sd", mean_sd(a).sd},
                              {"ql_mean", mean_sd(b).mean}, {"ql_sd", mean_sd(b).sd},
                              {"model_mean", mean_sd(c).mean}, {"model_sd", mean_sd(c).sd}});
@@ -123,58 +83,19 @@ int samples(int runs, std::uint64_t seed, bool json) {
 // the 40 single-goal tasks by Q-learning (their standard Q functions compose by max only);
 // and the same 7 tables from one stream, and by the model-based learner.
 int forty_goals(int runs, std::uint64_t seed, bool json) {
-  const GridMap map = load_shipped_map("four-rooms-40");
-  const GridDomain domain(map);
-  const TaskFamily family(domain, RewardSpec::dsp(domain.diameter(), -0.01, -0.01, 1.0));
-  const RewardSpec& spec = family.spec();
-  const std::size_t n = domain.goal_count();
-  const TaskLattice lattice = map_generators(map).lattice;
-  std::vector<Task> boolean{task_sup(n, spec)};
-  for (const auto& s : lattice.bases().sets) boolean.push_back(boolean_task(s, spec));
-  std::vector<Task> single;
-  for (std::size_t g = 0; g < n; ++g) {
-    GoalSet s(n);
-    s.insert(g);
-    single.push_back(boolean_task(s, spec));
-  }
-  // per run, the samples of each learned table in order
-  std::vector<std::vector<double>> b_runs, d_runs;
-  std::vector<double> stream, model;
-  bool converged = true;
-  for (int r = 0; r < runs; ++r) {
-    LearnOptions opt;
-    opt.seed = seed + static_cast<std::uint64_t>(r) * 1000;
-    std::vector<double> b, d;
-    for (std::size_t i = 0; i < boolean.size(); ++i) {
-      opt.seed += 1;
-      const auto t = learn_tables(family, {boolean[i]}, LearnerKind::Eql, opt);
-      converged = converged && t.converged;
-      b.push_back(static_cast<double>(t.samples));
-    }
-    for (std::size_t i = 0; i < single.size(); ++i) {
-      opt.seed += 1;
-      const auto t = learn_tables(family, {single[i]}, LearnerKind::Ql, opt);
-      converged = converged && t.converged;
-      d.push_back(static_cast<double>(t.samples));
-    }
-    const auto st = learn_tables(family, boolean, LearnerKind::Stream, opt);
-    const auto mo = learn_tables(family, boolean, LearnerKind::Model, opt);
-    converged = converged && st.converged && mo.converged;
-    stream.push_back(static_cast<double>(st.samples));
-    model.push_back(static_cast<double>(mo.samples));
-    b_runs.push_back(b);
-    d_runs.push_back(d);
-    std::cerr << "forty-goals: run " << r + 1 << "/" << runs << " done\n";
-  }
+  const FortyGoalSamples res = forty_goal_samples(runs, seed, [](int r, int n) { std::cerr << "forty-goals: run " << r << "/" << n << " done\n"; });
+  const auto& b_runs = res.boolean;
+  const auto& d_runs = res.disjunctive;
+  const auto& stream = res.stream;
+  const auto& model = res.model;
+  const bool converged = res.converged;
+  const std::size_t n = 40;
   // cumulative curves, and how many tasks the learned tables solve after each one (log2)
   auto curve = [&](const std::vector<std::vector<double>>& x, auto solvable_log2) {
     nlohmann::ordered_json c = nlohmann::json::array();
-    std::vector<double> cum(x.size(), 0.0);
-    for (std::size_t t = 0; t < x[0].size(); ++t) {
-      for (std::size_t r = 0; r < x.size(); ++r) cum[r] += x[r][t];
-      const MeanSd m = mean_sd(cum);
-      c.push_back({{"tables", t + 1}, {"mean", m.mean}, {"sd", m.sd}, {"solvable_tasks_log2", solvable_log2(t + 1)}});
-    }
+    const auto cum = cumulative(x);
+    for (std::size_t t = 0; t < cum.size(); ++t)
+      c.push_back({{"tables", t + 1}, {"mean", cum[t].mean}, {"sd", cum[t].sd}, {"solvable_tasks_log2", solvable_log2(t + 1)}});
     return c;
   };
   const auto b_curve = curve(b_runs, [&](std::size_t learned) {
@@ -187,7 +108,7 @@ int forty_goals(int runs, std::uint64_t seed, bool json) {
   });
   nlohmann::ordered_json j;
   j["experiment"] = "forty-goals";
-  j["map"] = map.name;
+  j["map"] = "four-rooms-40";
   j["runs"] = runs;
   j["boolean_cumulative_samples"] = b_curve.back()["mean"];
   j["disjunctive_cumulative_samples"] = d_curve.back()["mean"];
