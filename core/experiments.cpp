@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "boolean_table.hpp"
+#include "evf_algebra.hpp"
+#include "rng.hpp"
 #include "exact_solver.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
@@ -109,6 +111,89 @@ FortyGoalSamples forty_goal_samples(int runs, std::uint64_t seed, const Progress
     out.boolean.push_back(b);
     out.disjunctive.push_back(d);
     if (progress) progress(r + 1, runs);
+  }
+  return out;
+}
+
+RelaxedResult relaxed_experiment(std::size_t episodes, std::uint64_t seed, const std::function<void(const std::string&)>& progress) {
+  const GridMap map = load_shipped_map("four-rooms");
+  const GridDomain domain(map);
+  const std::size_t n = domain.goal_count();
+  const RewardSpec spec = RewardSpec::dsp(domain.diameter());
+  const TaskFamily sparse(domain, spec);
+  const TaskFamily dense(domain, spec, dense_internal_bonus(domain));
+  const TaskLattice lattice = map_generators(map).lattice;
+  const auto tasks = lattice.enumerate();
+  RelaxedResult out;
+  Rng rng(seed);
+  struct Setting {
+    const char* name;
+    bool dense, own_absorbing;
+  };
+  for (const Setting st : {Setting{"sparse reward, same absorbing set", false, false}, Setting{"sparse reward, different absorbing set", false, true},
+                           Setting{"dense reward, same absorbing set", true, false}, Setting{"dense reward, different absorbing set", true, true}}) {
+    const TaskFamily& learn_in = st.dense ? dense : sparse;
+    auto make_task = [&](const GoalSet& goals) {
+      Task t = boolean_task(goals, spec);
+      if (st.own_absorbing) for (std::size_t g = 0; g < n; ++g) t.stops.push_back(goals.contains(g));
+      return t;
+    };
+    std::vector<Evf> base;
+    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(learn_in, make_task(s)));
+    const Evf sup = solve_evf(learn_in, make_task(GoalSet(n, true)));
+    const Evf inf = inf_from_sup(learn_in, sup);
+    std::vector<const Evf*> ptrs;
+    for (const auto& e : base) ptrs.push_back(&e);
+    RelaxedSetting setting{st.name, {}, 0};
+    for (const auto& t : tasks) {
+      const Task task = make_task(t.goals);
+      const auto policy = compose(t.expression.expr, ptrs, sup, inf).greedy_policy();
+      RelaxedTask row{print_expr(t.expression.expr, lattice.bases().names), summarise_random_starts(sparse, task, policy, episodes, out.step_limit, rng)};
+      try {
+        const auto v = values_of_q(solve_q(sparse, task));
+        for (double x : v) row.optimal_mean_return += x / static_cast<double>(v.size());
+      } catch (const std::runtime_error&) {
+        row.has_optimum = false;
+      }
+      setting.failed_episodes += row.returns.failures;
+      setting.tasks.push_back(std::move(row));
+    }
+    out.settings.push_back(std::move(setting));
+    if (progress) progress(st.name);
+  }
+  // slip: the dynamics stop being deterministic (Theorem 4.2.1 and Corollary 4.2.2.1 need them)
+  for (int step = 0; step <= 6; ++step) {
+    const double p = 0.05 * step;
+    const GridDomain slippery(map, p);
+    const TaskFamily f(slippery, spec);
+    std::vector<Evf> base;
+    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(f, boolean_task(s, spec)));
+    const Evf sup = solve_evf(f, task_sup(n, spec));
+    const Evf inf = solve_evf(f, task_inf(n, spec));
+    std::vector<const Evf*> ptrs;
+    for (const auto& e : base) ptrs.push_back(&e);
+    // expected returns from a uniform start, computed exactly (policy evaluation), not sampled
+    SlipPoint point;
+    point.slip = p;
+    for (const auto& t : tasks) {
+      const Task task = boolean_task(t.goals, spec);
+      const PolicyValues pv = evaluate_policy(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
+      const auto v = values_of_q(solve_q(f, task));
+      double m = 0, c = 0;
+      for (std::size_t s = 0; s < v.size(); ++s) {
+        m += v[s] / static_cast<double>(v.size());
+        c += pv.v[s] / static_cast<double>(v.size());
+      }
+      point.improper_policies += !pv.proper;
+      point.composed_mean_return += c / static_cast<double>(tasks.size());
+      point.optimal_mean_return += m / static_cast<double>(tasks.size());
+      if (m - c > point.worst_task_gap || point.worst_task.empty()) {
+        point.worst_task_gap = std::max(point.worst_task_gap, m - c);
+        point.worst_task = print_expr(t.expression.expr, lattice.bases().names);
+      }
+    }
+    out.slip.push_back(point);
+    if (progress) progress("slip " + std::to_string(p));
   }
   return out;
 }

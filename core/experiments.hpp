@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "evaluation.hpp"
+
 namespace ta {
 
 using Progress = std::function<void(int run, int runs)>;
@@ -26,6 +28,32 @@ struct FortyGoalSamples {
   bool converged = true;
 };
 FortyGoalSamples forty_goal_samples(int runs, std::uint64_t seed, const Progress& progress = {});
+
+// Thesis Fig. 5.17 and a slip sweep on Four Rooms (DSP): base EVFs are each relaxed setting's
+// exact optimum, Q̄_INF comes from Q̄_SUP, and every composed policy runs `episodes` random-start
+// episodes in the sparse-reward version of its task.
+struct RelaxedTask {
+  std::string expr;
+  ReturnSummary returns;
+  bool has_optimum = true;  // a task with no absorbing goal has none
+  double optimal_mean_return = 0;
+};
+struct RelaxedSetting {
+  std::string name;
+  std::vector<RelaxedTask> tasks;
+  std::size_t failed_episodes = 0;
+};
+struct SlipPoint {
+  double slip = 0, composed_mean_return = 0, optimal_mean_return = 0, worst_task_gap = 0;
+  std::string worst_task;
+  std::size_t improper_policies = 0;
+};
+struct RelaxedResult {
+  int step_limit = 200;
+  std::vector<RelaxedSetting> settings;
+  std::vector<SlipPoint> slip;
+};
+RelaxedResult relaxed_experiment(std::size_t episodes, std::uint64_t seed, const std::function<void(const std::string&)>& progress = {});
 
 struct MeanSd {
   double mean = 0, sd = 0;

@@ -168,6 +168,46 @@ void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const
     }
 }
 
+void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y0, double y1) {
+  const float text = st.text * 0.75f;
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.text, kInk, plot.title, 0.5f);
+  const ImVec2 a{min.x + st.size(46), min.y + st.size(st.text) * 1.5f + st.size(12)}, b{max.x - st.size(6), max.y - st.size(46)};
+  auto py = [&](double y) { return b.y - static_cast<float>((std::clamp(y, y0, y1) - y0) / (y1 - y0)) * (b.y - a.y); };
+  dl->AddRect(a, b, kInk.packed());
+  for (double y = std::ceil(y0); y <= y1 + 1e-9; y += 1.0) {
+    dl->AddLine({a.x, py(y)}, {b.x, py(y)}, Rgba{225, 225, 225, 255}.packed());
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%g", y);
+    draw_text(dl, st, {a.x - st.size(4), py(y) - st.size(text) / 2}, text, kInk, buf, 1.0f);
+  }
+  draw_text(dl, st, {min.x, a.y - st.size(text) * 1.5f}, text, kInk, plot.y_label);
+  const float w = (b.x - a.x) / static_cast<float>(std::max<std::size_t>(1, plot.boxes.size()));
+  for (std::size_t i = 0; i < plot.boxes.size(); ++i) {
+    const Box& bx = plot.boxes[i];
+    const float cx = a.x + w * (static_cast<float>(i) + 0.5f), hw = w * 0.3f;
+    const ImU32 ink = kInk.packed();
+    dl->AddLine({cx, py(bx.whisker_low)}, {cx, py(bx.q1)}, ink);
+    dl->AddLine({cx, py(bx.q3)}, {cx, py(bx.whisker_high)}, ink);
+    dl->AddLine({cx - hw / 2, py(bx.whisker_low)}, {cx + hw / 2, py(bx.whisker_low)}, ink);
+    dl->AddLine({cx - hw / 2, py(bx.whisker_high)}, {cx + hw / 2, py(bx.whisker_high)}, ink);
+    dl->AddRectFilled({cx - hw, py(bx.q3)}, {cx + hw, py(bx.q1) + 1}, sample(ColorMap::Viridis, 0.55).packed());
+    dl->AddRect({cx - hw, py(bx.q3)}, {cx + hw, py(bx.q1) + 1}, ink);
+    dl->AddLine({cx - hw, py(bx.median)}, {cx + hw, py(bx.median)}, Rgba{250, 250, 250, 255}.packed(), st.size(2));
+    if (bx.has_optimum) {
+      const ImVec2 m{cx, py(bx.optimum)};
+      const float r = st.size(4);
+      dl->AddQuadFilled({m.x, m.y - r}, {m.x + r, m.y}, {m.x, m.y + r}, {m.x - r, m.y}, kGoal.packed());
+    }
+    if (bx.failures > 0) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%zu fail", bx.failures);
+      draw_text(dl, st, {cx, a.y + st.size(2)}, text * 0.9f, Rgba{200, 30, 30, 255}, buf, 0.5f);
+    }
+    // the task's expression under the axis, alternating rows so neighbours do not collide
+    draw_text(dl, st, {cx, b.y + st.size(4) + (i % 2) * st.size(text) * 1.1f}, text, kInk, bx.label, 0.5f);
+  }
+}
+
 void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot) {
   const float text = st.text * 0.85f;
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;

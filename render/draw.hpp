@@ -47,6 +47,9 @@ namespace ta::render {
 
 // Each cell split into four wedges (UP RIGHT DOWN LEFT) and a circle for STAY (thesis Fig. 4.3b).
 void draw_action_values(ImDrawList* dl, const Style& st, const GridLayout& g, const ActionValueData& data, const Scale& scale);
+// Box plots: box q1..q3, median line, whiskers; failures written above the box in red; the
+// optimum as a green diamond. y is clipped to [y_min, y_max].
+void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y_min, double y_max);
 // A line plot with axes, ticks, a legend and ± bands; log_y plots log10 of y.
 void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot);
 

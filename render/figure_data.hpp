@@ -79,6 +79,19 @@ struct ActionValueData {
 };
 ActionValueData action_values(const GridDomain& d, const Evf& evf);
 
+// Box plots of returns, one box per task, with the failures shown and an optional optimum marker.
+struct Box {
+  std::string label;
+  double q1 = 0, median = 0, q3 = 0, whisker_low = 0, whisker_high = 0;
+  std::size_t episodes = 0, failures = 0;
+  bool has_optimum = false;
+  double optimum = 0;
+};
+struct BoxPlotData {
+  std::string title, y_label;
+  std::vector<Box> boxes;
+};
+
 // A line plot: named series of (x, y) with optional ± bands.
 struct Series {
   std::string name;

@@ -305,13 +305,46 @@ Figure forty_goals_figure() {
           860, 520, [=](ImDrawList* dl, const Style& s, ImVec2 size) { draw_plot(dl, s, {s.size(10), s.size(8)}, {size.x - s.size(10), size.y - s.size(4)}, plot); }};
 }
 
+Figure relaxed_figure() {
+  const RelaxedResult res = relaxed_experiment(10000, 1);
+  std::vector<BoxPlotData> plots;
+  for (const auto& s : res.settings) {
+    BoxPlotData p{s.name, "return", {}};
+    for (const auto& t : s.tasks) {
+      std::vector<std::string> names;
+      const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);
+      p.boxes.push_back({label, t.returns.q1, t.returns.median, t.returns.q3, t.returns.whisker_low, t.returns.whisker_high, t.returns.episodes,
+                         t.returns.failures, t.has_optimum, t.optimal_mean_return});
+    }
+    plots.push_back(p);
+  }
+  PlotData slip{"Slip: composed vs optimal expected return", "slip probability", "mean return over starts and tasks", false, {}};
+  Series c{"composed", {}, {}, {}, kEvfColor}, o{"optimal", {}, {}, {}, kModelColor};
+  for (const auto& p : res.slip) {
+    c.x.push_back(p.slip);
+    c.y.push_back(p.composed_mean_return);
+    o.x.push_back(p.slip);
+    o.y.push_back(p.optimal_mean_return);
+  }
+  slip.series = {o, c};
+  return {"relaxed", "Returns of all 16 composed tasks from 10,000 random starts each under four relaxations (box: quartiles; white: median; green diamond: the optimal mean; red: failed episodes), and under slip (thesis Fig. 5.17).",
+          1500, 1000, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            const float h = (size.y - st.size(10)) / 3;
+            for (std::size_t i = 0; i < plots.size(); ++i) {
+              const float x = (i % 2) * size.x / 2, y = static_cast<float>(i / 2) * h;
+              draw_boxplot(dl, st, {x + st.size(8), y + st.size(6)}, {x + size.x / 2 - st.size(8), y + h}, plots[i], -2.0, 2.0);
+            }
+            draw_plot(dl, st, {size.x / 4, 2 * h + st.size(10)}, {size.x * 3 / 4, size.y - st.size(4)}, slip);
+          }};
+}
+
 }  // namespace
 
 std::vector<Figure> canonical_figures() {
   return {layout_figure(),          rewards_boolean(),    rewards_dense(),         boolean_table_figure(),
           hasse_figure(false),      hasse_figure(true),   avg_vs_min_figure(),     evf_figure(TaskClass::Dsp),
           evf_figure(TaskClass::Discounted), action_values_figure(), policy_figure(), compose_figure(TaskClass::Dsp),
-          compose_figure(TaskClass::Discounted), solvable_figure(), samples_figure(), forty_goals_figure()};
+          compose_figure(TaskClass::Discounted), solvable_figure(), samples_figure(), forty_goals_figure(), relaxed_figure()};
 }
 
 }  // namespace ta::render

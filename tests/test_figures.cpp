@@ -41,6 +41,15 @@ TEST_CASE("every canonical figure renders to a PNG of its size that is not blank
   }
 }
 
+TEST_CASE("the figures the headless program promises are all there") {
+  std::set<std::string> names;
+  for (const Figure& f : canonical_figures()) names.insert(f.name);
+  for (const char* n : {"four-rooms-layout", "rewards-boolean", "rewards-dense", "boolean-table", "hasse-tasks", "hasse-evfs", "avg-vs-min",
+                        "evf-dsp", "evf-discounted", "action-values", "policy", "compose-dsp", "compose-discounted", "samples", "solvable",
+                        "forty-goals", "relaxed"})
+    CHECK(names.count(n) == 1);
+}
+
 TEST_CASE("two renders of a figure are byte-identical") {
   const Figure f = canonical_figures()[3];
   CHECK(encode_png(renderer().render(f.width, f.height, f.draw)) == encode_png(renderer().render(f.width, f.height, f.draw)));

@@ -176,103 +176,30 @@ nlohmann::ordered_json summary_json(const ReturnSummary& s) {
 // from Q̄_SUP as it would without extra learning, and every composed policy is run from random
 // starts in the sparse-reward version of its task.
 int relaxed(std::size_t episodes, std::uint64_t seed, bool json) {
-  const GridMap map = load_shipped_map("four-rooms");
-  const GridDomain domain(map);
-  const std::size_t n = domain.goal_count();
-  const RewardSpec spec = RewardSpec::dsp(domain.diameter());
-  const TaskFamily sparse(domain, spec);
-  const TaskFamily dense(domain, spec, dense_internal_bonus(domain));
-  const TaskLattice lattice = map_generators(map).lattice;
-  const auto tasks = lattice.enumerate();
-  const int step_limit = 200;
-  Rng rng(seed);
+  const RelaxedResult res = relaxed_experiment(episodes, seed, [](const std::string& what) { std::cerr << "relaxed: " << what << " done\n"; });
   nlohmann::ordered_json j;
   j["experiment"] = "relaxed";
-  j["map"] = map.name;
+  j["map"] = "four-rooms";
   j["episodes_per_task"] = episodes;
-  j["step_limit"] = step_limit;
+  j["step_limit"] = res.step_limit;
   j["settings"] = nlohmann::json::array();
-  struct Setting {
-    const char* name;
-    bool dense, own_absorbing;
-  };
-  for (const Setting st : {Setting{"sparse reward, same absorbing set", false, false}, Setting{"sparse reward, different absorbing set", false, true},
-                           Setting{"dense reward, same absorbing set", true, false}, Setting{"dense reward, different absorbing set", true, true}}) {
-    const TaskFamily& learn_in = st.dense ? dense : sparse;
-    auto make_task = [&](const GoalSet& goals) {
-      Task t = boolean_task(goals, spec);
-      if (st.own_absorbing) for (std::size_t g = 0; g < n; ++g) t.stops.push_back(goals.contains(g));
-      return t;
-    };
-    std::vector<Evf> base;
-    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(learn_in, make_task(s)));
-    const Evf sup = solve_evf(learn_in, make_task(GoalSet(n, true)));
-    const Evf inf = inf_from_sup(learn_in, sup);
-    std::vector<const Evf*> ptrs;
-    for (const auto& e : base) ptrs.push_back(&e);
+  for (const auto& st : res.settings) {
     nlohmann::ordered_json setting;
     setting["name"] = st.name;
     setting["tasks"] = nlohmann::json::array();
-    std::size_t failed = 0;
-    for (const auto& t : tasks) {
-      const Task task = make_task(t.goals);
-      const auto policy = compose(t.expression.expr, ptrs, sup, inf).greedy_policy();
-      const ReturnSummary s = summarise_random_starts(sparse, task, policy, episodes, step_limit, rng);
-      auto row = summary_json(s);
-      row["expr"] = print_expr(t.expression.expr, lattice.bases().names);
-      // the optimum of the same task; a task with no absorbing goal has none
-      try {
-        const auto v = values_of_q(solve_q(sparse, task));
-        double m = 0;
-        for (double x : v) m += x / static_cast<double>(v.size());
-        row["optimal_mean_return"] = m;
-      } catch (const std::runtime_error&) {
-        row["optimal_mean_return"] = nullptr;
-      }
-      failed += s.failures;
+    for (const auto& t : st.tasks) {
+      auto row = summary_json(t.returns);
+      row["expr"] = t.expr;
+      row["optimal_mean_return"] = t.has_optimum ? nlohmann::json(t.optimal_mean_return) : nlohmann::json(nullptr);
       setting["tasks"].push_back(row);
     }
-    setting["failed_episodes"] = failed;
+    setting["failed_episodes"] = st.failed_episodes;
     j["settings"].push_back(setting);
-    std::cerr << "relaxed: " << st.name << " done\n";
   }
-  // slip: the dynamics stop being deterministic (Theorem 4.2.1 and Corollary 4.2.2.1 need them)
   j["slip"] = nlohmann::json::array();
-  for (int step = 0; step <= 6; ++step) {
-    const double p = 0.05 * step;
-    const GridDomain slippery(map, p);
-    const TaskFamily f(slippery, spec);
-    std::vector<Evf> base;
-    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(f, boolean_task(s, spec)));
-    const Evf sup = solve_evf(f, task_sup(n, spec));
-    const Evf inf = solve_evf(f, task_inf(n, spec));
-    std::vector<const Evf*> ptrs;
-    for (const auto& e : base) ptrs.push_back(&e);
-    // expected returns from a uniform start, computed exactly (policy evaluation), not sampled
-    double composed = 0, optimal = 0, worst_gap = 0;
-    std::size_t improper = 0;
-    std::string worst;
-    for (const auto& t : tasks) {
-      const Task task = boolean_task(t.goals, spec);
-      const PolicyValues pv = evaluate_policy(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
-      const auto v = values_of_q(solve_q(f, task));
-      double m = 0, c = 0;
-      for (std::size_t s = 0; s < v.size(); ++s) {
-        m += v[s] / static_cast<double>(v.size());
-        c += pv.v[s] / static_cast<double>(v.size());
-      }
-      improper += !pv.proper;
-      composed += c / static_cast<double>(tasks.size());
-      optimal += m / static_cast<double>(tasks.size());
-      if (m - c > worst_gap || worst.empty()) {
-        worst_gap = std::max(worst_gap, m - c);
-        worst = print_expr(t.expression.expr, lattice.bases().names);
-      }
-    }
-    j["slip"].push_back({{"slip", p}, {"composed_mean_return", composed}, {"optimal_mean_return", optimal},
-                         {"worst_task_gap", worst_gap}, {"worst_task", worst}, {"improper_policies", improper}});
-    std::cerr << "relaxed: slip " << p << " done\n";
-  }
+  for (const auto& p : res.slip)
+    j["slip"].push_back({{"slip", p.slip}, {"composed_mean_return", p.composed_mean_return}, {"optimal_mean_return", p.optimal_mean_return},
+                         {"worst_task_gap", p.worst_task_gap}, {"worst_task", p.worst_task}, {"improper_policies", p.improper_policies}});
   if (json) {
     std::cout << j.dump() << "\n";
   } else {
