@@ -54,12 +54,22 @@ const std::vector<std::pair<std::string, std::string>> kSix = {
 Figure layout_figure() {
   const GridDomain d(load_shipped_map("four-rooms"));
   CellGrid g = empty_grid(d);
-  return {"four-rooms-layout", "The Four Rooms domain: walls, the four goals a-d and the hallways (thesis Fig. 3.4).", 520, 560,
-          [g](ImDrawList* dl, const Style& st, ImVec2 size) {
+  // hallways: free cells between two walls on opposite sides, inside the outer wall
+  const GridMap& m = d.map();
+  std::vector<Cell> hallways;
+  for (int r = 1; r + 1 < m.rows; ++r)
+    for (int c = 1; c + 1 < m.cols; ++c)
+      if (!m.is_wall(r, c) && ((m.is_wall(r - 1, c) && m.is_wall(r + 1, c)) || (m.is_wall(r, c - 1) && m.is_wall(r, c + 1)))) hallways.push_back({r, c});
+  return {"four-rooms-layout", "The Four Rooms domain: walls, the four goals a-d (green) and the four hallways (blue) (thesis Fig. 3.4).", 520, 560,
+          [g, hallways](ImDrawList* dl, const Style& st, ImVec2 size) {
             draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, "Four Rooms", 0.5f);
             const GridLayout l = layout_grid({st.size(16), st.size(40)}, {size.x - st.size(16), size.y - st.size(16)}, g.rows, g.cols);
             Scale s;
             draw_grid(dl, st, l, g, s);
+            for (const Cell h : hallways) {
+              const ImVec2 a = l.cell_min(h.row, h.col);
+              dl->AddRectFilled({a.x + l.cell * 0.3f, a.y + l.cell * 0.3f}, {a.x + l.cell * 0.7f, a.y + l.cell * 0.7f}, Rgba{120, 150, 210, 255}.packed());
+            }
           }};
 }
 

@@ -14,6 +14,9 @@
 
 namespace ta::cli {
 
+// In cmd_figures.cpp: renders every canonical figure to memory, returns how many.
+std::size_t render_all_figures_for_bench();
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -113,6 +116,18 @@ nlohmann::ordered_json bench_eql(int runs) {
   return j;
 }
 
+nlohmann::ordered_json bench_figures(int runs) {
+  // every canonical figure: computing its data (exact solves and seeded learners) and rendering it
+  std::size_t count = 0;
+  const double s = median_seconds(runs, [&] { count = render_all_figures_for_bench(); });
+  nlohmann::ordered_json j;
+  j["name"] = "figures";
+  j["figures_seconds"] = s;
+  j["figures"] = count;
+  j["runs"] = runs;
+  return j;
+}
+
 }  // namespace
 
 void register_bench(CLI::App& app, std::function<int()>& run) {
@@ -122,9 +137,9 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     int runs = 0;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql");
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures");
   cmd->add_option("--only", args->only, "run only these benchmarks")
-      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql"}));
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures"}));
   cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
@@ -134,6 +149,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       if (wanted("solve-four-rooms")) std::cout << bench_solve("four-rooms", "four_rooms_evf", args->runs ? args->runs : 21).dump() << std::endl;
       if (wanted("solve-forty-goals")) std::cout << bench_solve("four-rooms-40", "forty_goal_evf", args->runs ? args->runs : 21).dump() << std::endl;
       if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
+      if (wanted("figures")) std::cout << bench_figures(args->runs ? args->runs : 3).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
       return kOk;
     };

@@ -30,6 +30,14 @@ void write_png(render::OffscreenRenderer& r, const std::string& path, int w, int
 
 }  // namespace
 
+std::size_t render_all_figures_for_bench() {
+  const auto figures = render::canonical_figures();
+  render::OffscreenRenderer r(font_path(), 1.0f);
+  std::size_t bytes = 0;
+  for (const auto& f : figures) bytes += render::encode_png(r.render(f.width, f.height, f.draw)).size();
+  return bytes > 0 ? figures.size() : 0;
+}
+
 void register_figures(CLI::App& app, std::function<int()>& run) {
   struct Args {
     std::string out;
