@@ -168,6 +168,14 @@ void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const
     }
 }
 
+void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<Cell>& path, Rgba color, bool stopped) {
+  if (path.empty()) return;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    dl->AddLine(g.cell_centre(path[i].row, path[i].col), g.cell_centre(path[i + 1].row, path[i + 1].col), color.packed(), std::max(st.size(2), g.cell * 0.12f));
+  dl->AddCircle(g.cell_centre(path.front().row, path.front().col), g.cell * 0.3f, color.packed(), 20, std::max(st.size(2), g.cell * 0.1f));
+  if (stopped) dl->AddCircleFilled(g.cell_centre(path.back().row, path.back().col), g.cell * 0.25f, color.packed(), 20);
+}
+
 void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y0, double y1) {
   const float text = st.text * 0.75f;
   draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.text, kInk, plot.title, 0.5f);

@@ -23,6 +23,7 @@ void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::str
     const GridLayout g = layout_grid({x, top + sub}, {x + w, bottom}, panels[i].grid.rows, panels[i].grid.cols);
     draw_grid(dl, st, g, panels[i].grid, scale);
     if (!panels[i].arrows.empty()) draw_policy(dl, st, g, panels[i].arrows);
+    for (const Path& p : panels[i].paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped);
   }
   draw_colorbar(dl, st, {origin.x + size.x - bar, top + sub}, {origin.x + size.x - pad, bottom}, scale, bar_label);
 }

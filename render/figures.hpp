@@ -19,10 +19,16 @@ struct Figure {
 std::vector<Figure> canonical_figures();
 
 // One panel of a row: a grid with its title, optionally with policy arrows.
+struct Path {
+  std::vector<Cell> cells;
+  bool stopped = false;
+  Rgba color;
+};
 struct Panel {
   std::string title;
   CellGrid grid;
   std::vector<int> arrows;
+  std::vector<Path> paths = {};
 };
 // Panels side by side under a title, sharing one scale and one colour bar.
 void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,

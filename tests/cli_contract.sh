@@ -147,6 +147,11 @@ for f, w in [('x', 760), ('y', 640), ('z', 1280)]:
     b = open('$tmp/' + f + '.png', 'rb').read(24)
     assert b[:8] == b'\x89PNG\r\n\x1a\n' and struct.unpack('>I', b[16:20])[0] == w, (f, b)
 " || fail "render wrote bad PNGs"
+expect 0 "$cli" render --map four-rooms --expr "T ^ L" --view trajectories --start 1,1 --start 11,11 --out "$tmp/t.png"
+expect 0 "$cli" render --map four-rooms --expr "!T" --view actions --colormap ylorrd --out "$tmp/a.png"
+[ -s "$tmp/t.png" ] && [ -s "$tmp/a.png" ] || fail "render trajectories/actions wrote nothing"
+expect 2 "$cli" render --map four-rooms --expr T --view trajectories --start 0,0 --out "$tmp/bad.png"
+contains "$err" "--start '0,0' is not a free cell"
 expect 2 "$cli" render --map four-rooms --expr "T & Q" --view evf --out "$tmp/bad.png"
 [ -e "$tmp/bad.png" ] && fail "a refused render left a file"
 rm -rf "$tmp"

@@ -2,10 +2,12 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
 #include "evf_algebra.hpp"
+#include "evaluation.hpp"
 #include "exact_solver.hpp"
 #include "figures.hpp"
 #include "learning.hpp"
@@ -88,14 +90,18 @@ void register_figures(CLI::App& app, std::function<int()>& run) {
 void register_render(CLI::App& app, std::function<int()>& run) {
   struct Args {
     MapOptions map;
-    std::string expr, view, learner = "exact", out, task_class = "dsp";
+    std::string expr, view, learner = "exact", out, task_class = "dsp", colormap = "viridis";
+    std::vector<std::string> starts;
     float scale = 1.0f;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("render", "one figure of any expression over the map's named tasks, as PNG");
   args->map.add_to(*cmd, true);
   cmd->add_option("--expr", args->expr, "the expression")->required();
-  cmd->add_option("--view", args->view, "evf, policy or rewards")->required()->check(CLI::IsMember({"evf", "policy", "rewards"}));
+  cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories")->required()
+      ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories"}));
+  cmd->add_option("--start", args->starts, "trajectories: a start cell 'r,c' (repeat; default: one start per room corner)");
+  cmd->add_option("--colormap", args->colormap, "viridis, diverging or ylorrd")->check(CLI::IsMember({"viridis", "diverging", "ylorrd"}))->capture_default_str();
   cmd->add_option("--learner", args->learner, "how the base EVFs are obtained: exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}))->capture_default_str();
   add_class_option(*cmd, args->task_class);
@@ -109,11 +115,22 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       const MapTasks named(map, family.spec());
       const TaskExpr expr = named.parse(args->expr);
       const std::string title = print_expr(expr, named.names, Notation::Unicode);
+      const render::ColorMap cmap = *render::parse_colormap(args->colormap);
+      // start cells for trajectories, checked before anything is computed
+      std::vector<std::size_t> starts;
+      for (const auto& text : args->starts) {
+        int r = -1, c = -1;
+        char comma = 0;
+        std::istringstream in(text);
+        if (!(in >> r >> comma >> c) || comma != ',' || !in.eof() || domain.state_at({r, c}) < 0)
+          throw UsageError("--start '" + text + "' is not a free cell 'row,col' of " + map.name);
+        starts.push_back(static_cast<std::size_t>(domain.state_at({r, c})));
+      }
       render::OffscreenRenderer r(font_path(), args->scale);
       const auto px = [&](int v) { return static_cast<int>(static_cast<float>(v) * args->scale); };
       if (args->view == "rewards") {
         const render::CellGrid g = render::goal_rewards(domain, named.task_of(expr));
-        const render::Scale s = render::scale_of({&g}, render::ColorMap::Viridis);
+        const render::Scale s = render::scale_of({&g}, cmap);
         write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_panel_row(dl, st, size, "Rewards of " + title, {{title, g, {}}}, s, "goal reward");
         });
@@ -129,9 +146,48 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       std::vector<const Evf*> ptrs;
       for (std::size_t i = 0; i + 1 < learned.evfs.size(); ++i) ptrs.push_back(&learned.evfs[i]);
       const Evf evf = compose(expr, ptrs, sup, inf);
-      if (args->view == "policy") {
+      if (args->view == "actions") {
+        const render::ActionValueData data = render::action_values(domain, evf);
+        render::CellGrid all = render::empty_grid(domain);
+        all.value = data.q;
+        const render::Scale s = render::scale_of({&all}, cmap);
+        write_png(r, args->out, px(700), px(620), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
+          render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Action values of " + title, 0.5f);
+          const render::GridLayout g = render::layout_grid({st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data.rows, data.cols);
+          render::draw_action_values(dl, st, g, data, s);
+          render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), size.y - st.size(12)}, s, "Q(s, a)");
+        });
+      } else if (args->view == "trajectories") {
         const render::PolicyData p = render::policy_of(domain, evf);
-        const render::Scale s = render::scale_of({&p.values}, render::ColorMap::Viridis);
+        const render::Scale s = render::scale_of({&p.values}, cmap);
+        if (starts.empty()) {
+          // the free cell nearest each corner of the map
+          for (Cell corner : {Cell{0, 0}, Cell{0, map.cols - 1}, Cell{map.rows - 1, 0}, Cell{map.rows - 1, map.cols - 1}}) {
+            std::size_t best = 0;
+            int best_d = 1 << 30;
+            for (std::size_t st = 0; st < domain.state_count(); ++st) {
+              const Cell c = domain.cell_of(st);
+              const int d = std::abs(c.row - corner.row) + std::abs(c.col - corner.col);
+              if (d < best_d) { best_d = d; best = st; }
+            }
+            starts.push_back(best);
+          }
+        }
+        const Task task = named.task_of(expr);
+        const render::Rgba colors[] = {{220, 40, 60, 255}, {250, 140, 20, 255}, {30, 120, 220, 255}, {150, 60, 200, 255}};
+        render::Panel panel{title, p.values, {}};
+        for (std::size_t i = 0; i < starts.size(); ++i) {
+          const Trajectory t = rollout(family, task, evf.greedy_policy(), starts[i], static_cast<int>(4 * domain.state_count()));
+          render::Path path{{}, t.terminated, colors[i % 4]};
+          for (std::size_t x : t.states) path.cells.push_back(domain.cell_of(x));
+          panel.paths.push_back(std::move(path));
+        }
+        write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
+          render::draw_panel_row(dl, st, size, "Greedy trajectories of " + title, {panel}, s, "value");
+        });
+      } else if (args->view == "policy") {
+        const render::PolicyData p = render::policy_of(domain, evf);
+        const render::Scale s = render::scale_of({&p.values}, cmap);
         write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_panel_row(dl, st, size, "Value and policy of " + title, {{title, p.values, p.action}}, s, "value");
         });
@@ -140,7 +196,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         std::vector<const render::CellGrid*> grids;
         for (const auto& p : data.panels) grids.push_back(&p.values);
         const double clip = family.spec().task_class == TaskClass::Dsp ? family.spec().rbar_min : render::kNoValue;
-        const render::Scale s = render::scale_of(grids, render::ColorMap::Viridis, clip);
+        const render::Scale s = render::scale_of(grids, cmap, clip);
         write_png(r, args->out, px(760), px(700), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "EVF of " + title + " per goal", 0.5f);
           render::draw_evf_grid(dl, st, {st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data, s);
