@@ -328,13 +328,15 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
   int widest = 1;
   for (int c : per_rank) widest = std::max(widest, c);
   const float level_h = (max.y - min.y) / static_cast<float>(top_rank + 1);
+  // room at the right for "… and N more" when neighbours were left out
+  const float right = (data.hidden_lower || data.hidden_upper) ? max.x - st.size(110) : max.x;
   const float text = st.size(st.text * 0.8f);
-  const float thumb = std::min((max.x - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
+  const float thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
   std::vector<ImVec2> centre(data.nodes.size());
   for (std::size_t i = 0; i < data.nodes.size(); ++i) {
     const int r = data.nodes[i].rank, k = per_rank[static_cast<std::size_t>(r)];
     // the top of the lattice on top
-    centre[i] = {min.x + (max.x - min.x) * (static_cast<float>(slot[i]) + 0.5f) / static_cast<float>(k),
+    centre[i] = {min.x + (right - min.x) * (static_cast<float>(slot[i]) + 0.5f) / static_cast<float>(k),
                  max.y - level_h * (static_cast<float>(r) + 0.5f)};
   }
   for (auto [lo, hi] : data.edges)
@@ -347,9 +349,18 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
     draw_grid(dl, st, g, n.thumbnail, scale, false);
     std::string bits;
     for (bool b : n.bits) bits += b ? '1' : '0';
-    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * 0.8f, kInk, bits, 0.5f);
-    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 1.2f}, st.text * 0.8f, kInk, n.expression, 0.5f);
+    const bool short_bits = n.bits.size() <= 12;  // longer bit strings say nothing at a glance
+    if (short_bits) draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * 0.8f, kInk, bits, 0.5f);
+    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * (short_bits ? 1.2f : 0.2f)}, st.text * 0.8f, kInk, n.expression, 0.5f);
   }
+  auto more = [&](std::size_t hidden, int rank) {
+    if (!hidden) return;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "… and %zu more", hidden);
+    draw_text(dl, st, {max.x - st.size(4), max.y - level_h * (static_cast<float>(rank) + 0.5f)}, st.text * 0.8f, kInk, buf, 1.0f);
+  };
+  more(data.hidden_lower, 0);
+  more(data.hidden_upper, top_rank);
 }
 
 }  // namespace ta::render

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "boolean_table.hpp"
 #include "colormap.hpp"
 #include "domain.hpp"
 #include "evf.hpp"
@@ -121,6 +122,14 @@ struct LatticeData {
   std::vector<std::vector<bool>> base_bits;  // [base][goal]
   std::vector<LatticeNode> nodes;
   std::vector<std::pair<std::size_t, std::size_t>> edges;  // covers (lower, upper)
+  std::size_t hidden_lower = 0, hidden_upper = 0;             // neighbours left out for space
 };
+
+// Beyond 5 goals the lattice is too big to draw whole: the neighbourhood of one task, namely the
+// tasks it covers (rank 0), the task (rank 1) and the tasks that cover it (rank 2), each with its
+// goal rewards as thumbnail and its minimal expression.
+// Neighbours are labelled by the goals they add (+) or drop (−); at most max_per_side each way.
+LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattice, const GoalSet& centre, const RewardSpec& spec,
+                                  std::size_t max_per_side = 8);
 
 }  // namespace ta::render

@@ -193,6 +193,21 @@ LatticeData lattice_data(const FourRooms& fr, bool evfs) {
   return data;
 }
 
+Figure hasse_neighbourhood_figure() {
+  const GridDomain d(load_shipped_map("four-rooms-40"));
+  const RewardSpec spec = RewardSpec::dsp(d.diameter());
+  const TaskLattice lattice = map_generators(d.map()).lattice;
+  const LatticeData data = lattice_neighbourhood(d, lattice, lattice.bases().sets[0], spec);
+  std::vector<const CellGrid*> grids;
+  for (const auto& n : data.nodes) grids.push_back(&n.thumbnail);
+  const Scale scale = scale_of(grids, ColorMap::Viridis);
+  return {"hasse-neighbourhood", "Beyond 5 goals the lattice is too large to draw (2^40 tasks here): the neighbourhood of the generator B0 of the 40-goal map, the tasks it covers (below) and those covering it (above).",
+          1800, 620, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, "Around B0 in the lattice of the 40-goal map", 0.5f);
+            draw_hasse(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, data, scale);
+          }};
+}
+
 Figure boolean_table_figure() {
   const FourRooms fr(TaskClass::Dsp);
   const LatticeData data = lattice_data(fr, false);
@@ -355,7 +370,8 @@ std::vector<Figure> canonical_figures() {
   return {layout_figure(),          rewards_boolean(),    rewards_dense(),         boolean_table_figure(),
           hasse_figure(false),      hasse_figure(true),   avg_vs_min_figure(),     evf_figure(TaskClass::Dsp),
           evf_figure(TaskClass::Discounted), action_values_figure(), policy_figure(), compose_figure(TaskClass::Dsp),
-          compose_figure(TaskClass::Discounted), solvable_figure(), samples_figure(), forty_goals_figure(), relaxed_figure()};
+          compose_figure(TaskClass::Discounted), solvable_figure(), samples_figure(), forty_goals_figure(), relaxed_figure(),
+          hasse_neighbourhood_figure()};
 }
 
 }  // namespace ta::render
