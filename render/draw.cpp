@@ -98,7 +98,7 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     const float y0 = top + (bottom - top) * static_cast<float>(i) / steps;
     const float y1 = top + (bottom - top) * static_cast<float>(i + 1) / steps;
     const double t = 1.0 - (i + 0.5) / steps;
-    dl->AddRectFilled({min.x, y0}, {min.x + width, y1 + 0.5f}, col(sample(scale.map, t)));
+    dl->AddRectFilled({min.x, y0}, {min.x + width, y1 + 0.5f}, col(scale.color(scale.lo + t * (scale.hi - scale.lo))));
   }
   dl->AddRect({min.x, top}, {min.x + width, bottom}, col(kInk));
   for (int k = 0; k <= 4; ++k) {

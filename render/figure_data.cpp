@@ -9,7 +9,16 @@ namespace ta::render {
 Rgba Scale::color(double v) const {
   if (std::isnan(v)) return kUnreachable;
   if (clipped(v)) return kClipped;
+  if (centred()) {
+    const double m = std::max(-lo, hi);
+    return sample(map, 0.5 + 0.5 * v / m);
+  }
   return sample(map, hi > lo ? (v - lo) / (hi - lo) : 0.5);
+}
+
+ColorMap default_map_for(const std::vector<const CellGrid*>& grids, double clip) {
+  const Scale s = scale_of(grids, ColorMap::Viridis, clip);
+  return s.lo < 0 && s.hi > 0 ? ColorMap::Diverging : ColorMap::Viridis;
 }
 
 CellGrid empty_grid(const GridDomain& d) {

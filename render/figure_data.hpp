@@ -34,6 +34,8 @@ struct Scale {
   bool has_clip = false;
   double clip = 0;
   ColorMap map = ColorMap::Viridis;
+  // the diverging map puts 0 at its white middle when the values have both signs
+  bool centred() const { return map == ColorMap::Diverging && lo < 0 && hi > 0; }
   Rgba color(double v) const;
   bool clipped(double v) const { return has_clip && v <= clip + 1e-9; }
 };
@@ -46,6 +48,8 @@ CellGrid goal_rewards(const GridDomain& d, const Task& task);
 
 // The scale of several grids together; clip marks values at r̄_MIN (pass NaN for none).
 Scale scale_of(const std::vector<const CellGrid*>& grids, ColorMap map, double clip = kNoValue);
+// Viridis by default, the diverging map for signed values (as the thesis's per-goal EVF figure).
+ColorMap default_map_for(const std::vector<const CellGrid*>& grids, double clip = kNoValue);
 
 // The per-goal EVF figure: one small value map per goal, placed at the goal's position among
 // the goals' distinct rows and columns.

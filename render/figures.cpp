@@ -112,7 +112,7 @@ Figure evf_figure(TaskClass c) {
   std::vector<const CellGrid*> grids;
   for (const auto& p : data.panels) grids.push_back(&p.values);
   const double clip = c == TaskClass::Dsp ? fr.family.spec().rbar_min : kNoValue;
-  const Scale scale = scale_of(grids, ColorMap::Viridis, clip);
+  const Scale scale = scale_of(grids, default_map_for(grids, clip), clip);
   const std::string cls = class_name(c);
   return {std::string("evf-") + cls,
           "The EVF of L (" + std::string(c == TaskClass::Dsp ? "shortest path" : "discounted") +

@@ -90,7 +90,7 @@ void register_figures(CLI::App& app, std::function<int()>& run) {
 void register_render(CLI::App& app, std::function<int()>& run) {
   struct Args {
     MapOptions map;
-    std::string expr, view, learner = "exact", out, task_class = "dsp", colormap = "viridis";
+    std::string expr, view, learner = "exact", out, task_class = "dsp", colormap = "auto";
     std::vector<std::string> starts;
     float scale = 1.0f;
   };
@@ -101,7 +101,8 @@ void register_render(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories")->required()
       ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories"}));
   cmd->add_option("--start", args->starts, "trajectories: a start cell 'r,c' (repeat; default: one start per room corner)");
-  cmd->add_option("--colormap", args->colormap, "viridis, diverging or ylorrd")->check(CLI::IsMember({"viridis", "diverging", "ylorrd"}))->capture_default_str();
+  cmd->add_option("--colormap", args->colormap, "auto (viridis, or diverging for signed values), viridis, diverging or ylorrd")
+      ->check(CLI::IsMember({"auto", "viridis", "diverging", "ylorrd"}))->capture_default_str();
   cmd->add_option("--learner", args->learner, "how the base EVFs are obtained: exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}))->capture_default_str();
   add_class_option(*cmd, args->task_class);
@@ -115,7 +116,12 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       const MapTasks named(map, family.spec());
       const TaskExpr expr = named.parse(args->expr);
       const std::string title = print_expr(expr, named.names, Notation::Unicode);
-      const render::ColorMap cmap = *render::parse_colormap(args->colormap);
+      // auto: chosen per view from its values (viridis, or diverging when they have both signs)
+      const bool auto_map = args->colormap == "auto";
+      const render::ColorMap chosen = auto_map ? render::ColorMap::Viridis : *render::parse_colormap(args->colormap);
+      auto pick = [&](const std::vector<const render::CellGrid*>& grids, double clip = render::kNoValue) {
+        return auto_map ? render::default_map_for(grids, clip) : chosen;
+      };
       // start cells for trajectories, checked before anything is computed
       std::vector<std::size_t> starts;
       for (const auto& text : args->starts) {
@@ -130,7 +136,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       const auto px = [&](int v) { return static_cast<int>(static_cast<float>(v) * args->scale); };
       if (args->view == "rewards") {
         const render::CellGrid g = render::goal_rewards(domain, named.task_of(expr));
-        const render::Scale s = render::scale_of({&g}, cmap);
+        const render::Scale s = render::scale_of({&g}, pick({&g}));
         write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_panel_row(dl, st, size, "Rewards of " + title, {{title, g, {}}}, s, "goal reward");
         });
@@ -150,7 +156,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         const render::ActionValueData data = render::action_values(domain, evf);
         render::CellGrid all = render::empty_grid(domain);
         all.value = data.q;
-        const render::Scale s = render::scale_of({&all}, cmap);
+        const render::Scale s = render::scale_of({&all}, pick({&all}));
         write_png(r, args->out, px(700), px(620), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Action values of " + title, 0.5f);
           const render::GridLayout g = render::layout_grid({st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data.rows, data.cols);
@@ -159,7 +165,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         });
       } else if (args->view == "trajectories") {
         const render::PolicyData p = render::policy_of(domain, evf);
-        const render::Scale s = render::scale_of({&p.values}, cmap);
+        const render::Scale s = render::scale_of({&p.values}, pick({&p.values}));
         if (starts.empty()) {
           // the free cell nearest each corner of the map
           for (Cell corner : {Cell{0, 0}, Cell{0, map.cols - 1}, Cell{map.rows - 1, 0}, Cell{map.rows - 1, map.cols - 1}}) {
@@ -187,7 +193,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         });
       } else if (args->view == "policy") {
         const render::PolicyData p = render::policy_of(domain, evf);
-        const render::Scale s = render::scale_of({&p.values}, cmap);
+        const render::Scale s = render::scale_of({&p.values}, pick({&p.values}));
         write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_panel_row(dl, st, size, "Value and policy of " + title, {{title, p.values, p.action}}, s, "value");
         });
@@ -196,7 +202,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         std::vector<const render::CellGrid*> grids;
         for (const auto& p : data.panels) grids.push_back(&p.values);
         const double clip = family.spec().task_class == TaskClass::Dsp ? family.spec().rbar_min : render::kNoValue;
-        const render::Scale s = render::scale_of(grids, cmap, clip);
+        const render::Scale s = render::scale_of(grids, pick(grids, clip), clip);
         write_png(r, args->out, px(760), px(700), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
           render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "EVF of " + title + " per goal", 0.5f);
           render::draw_evf_grid(dl, st, {st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data, s);
