@@ -24,16 +24,7 @@ Trajectory rollout(const TaskFamily& f, const Task& task, const std::vector<int>
       return t;
     }
     const auto outs = f.outcomes(s, a);
-    const Outcome* pick = &outs[0];
-    if (outs.size() > 1) {
-      if (!rng) throw std::invalid_argument("a stochastic rollout needs a random generator");
-      double u = rng->uniform(), acc = 0.0;
-      for (const Outcome& o : outs) {
-        acc += o.prob;
-        pick = &o;
-        if (u < acc) break;
-      }
-    }
+    const Outcome* pick = &sample_outcome(outs, rng);
     t.ret += discount * pick->reward;
     discount *= f.spec().gamma;
     s = pick->next;
@@ -49,15 +40,7 @@ EpisodeOutcome run_episode(const TaskFamily& f, const Task& task, const std::vec
     const int a = policy[s];
     if (f.ends_episode(task, s, a)) return {ret + discount * task.goal_reward[static_cast<std::size_t>(f.domain().goal_of(s))], true};
     const auto outs = f.outcomes(s, a);
-    const Outcome* pick = &outs[0];
-    if (outs.size() > 1) {
-      double u = rng.uniform(), acc = 0.0;
-      for (const Outcome& o : outs) {
-        acc += o.prob;
-        pick = &o;
-        if (u < acc) break;
-      }
-    }
+    const Outcome* pick = &sample_outcome(outs, &rng);
     ret += discount * pick->reward;
     discount *= f.spec().gamma;
     s = pick->next;

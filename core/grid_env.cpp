@@ -35,15 +35,7 @@ StepResult GridEnv::step(int action) {
     return {state_, task_.goal_reward[static_cast<std::size_t>(d.goal_of(state_))], true, false};
   }
   const auto outs = family_->outcomes(state_, action);
-  const Outcome* pick = &outs[0];
-  if (outs.size() > 1) {
-    double u = rng_.uniform(), acc = 0.0;
-    for (const Outcome& o : outs) {
-      acc += o.prob;
-      pick = &o;
-      if (u < acc) break;
-    }
-  }
+  const Outcome* pick = &sample_outcome(outs, &rng_);
   state_ = pick->next;
   const bool truncated = steps_ >= step_limit_;
   done_ = truncated;

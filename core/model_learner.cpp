@@ -106,13 +106,7 @@ LearnerProgress ModelBasedExtendedLearner::step(long n) {
       if (r.terminated) known_goal_[static_cast<std::size_t>(d.goal_of(s))] = true;
       plan();
     }
-    bool all = true, bad = false;
-    for (const auto& tr : trackers_) {
-      all = all && tr.converged();
-      bad = bad || tr.diverged();
-    }
-    progress_.converged = all;
-    progress_.diverged = bad;
+    update_progress(progress_, trackers_);
     if (r.terminated || r.truncated) {
       ++progress_.episodes;
       state_ = env_.reset();

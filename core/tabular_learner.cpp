@@ -66,6 +66,16 @@ void ConvergenceTracker::written(std::size_t i, double v) {
   wrong_[i] = wrong;
 }
 
+void update_progress(LearnerProgress& p, const std::vector<ConvergenceTracker>& trackers) {
+  bool all = true, bad = false;
+  for (const auto& tr : trackers) {
+    all = all && tr.converged();
+    bad = bad || tr.diverged();
+  }
+  p.converged = all;
+  p.diverged = bad;
+}
+
 LearnerProgress ExtendedQLearning::step(long n) {
   const GridDomain& d = family_->domain();
   const RewardSpec& spec = family_->spec();
@@ -104,13 +114,7 @@ LearnerProgress ExtendedQLearning::step(long n) {
         trackers_[k].written(i, q[i]);
       }
     }
-    bool all = true, bad = false;
-    for (const auto& tr : trackers_) {
-      all = all && tr.converged();
-      bad = bad || tr.diverged();
-    }
-    progress_.converged = all;
-    progress_.diverged = bad;
+    update_progress(progress_, trackers_);
     if (r.terminated || r.truncated) {
       // G ← G ∪ {s}: the goal joins the set once its episode is over
       if (r.terminated && !known_[static_cast<std::size_t>(stopped_at)]) {

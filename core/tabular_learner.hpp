@@ -54,6 +54,9 @@ class ConvergenceTracker {
   bool diverged_ = false;
 };
 
+// Converged when every tracker is; diverged when any is.
+void update_progress(LearnerProgress& p, const std::vector<ConvergenceTracker>& trackers);
+
 // Algorithm 1: Q̄(s, g, a) for every goal met so far; r̄_MIN for stopping at another goal.
 // Given several tasks it is the `stream` learner: one stream of experience (actions ε-greedy on
 // the first task), and for each transition the off-policy extended update of every task, each

@@ -2,9 +2,23 @@
 
 #include <cmath>
 #include <map>
+
+#include "rng.hpp"
 #include <stdexcept>
 
 namespace ta {
+
+const Outcome& sample_outcome(std::span<const Outcome> outs, Rng* rng) {
+  if (outs.size() == 1) return outs[0];
+  if (!rng) throw std::invalid_argument("a stochastic transition needs a random generator");
+  const double u = rng->uniform();
+  double acc = 0.0;
+  for (const Outcome& o : outs) {
+    acc += o.prob;
+    if (u < acc) return o;
+  }
+  return outs.back();  // rounding left the sum a hair below 1
+}
 
 std::vector<double> dense_internal_bonus(const GridDomain& d) {
   std::vector<double> bonus(d.state_count(), 0.0);

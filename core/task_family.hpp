@@ -16,6 +16,10 @@ struct Outcome {
   double reward;  // internal reward for this transition
 };
 
+class Rng;
+// Draws one outcome by its probability; deterministic pairs (one outcome) need no generator.
+const Outcome& sample_outcome(std::span<const Outcome> outcomes, Rng* rng);
+
 // The dense internal reward of thesis 5.5.1 (after Peng et al. 2019): on entering s',
 // 0.1 / |G| * sum over goals of exp(-|s' - g|^2 / 4), |.| the Euclidean distance in cells.
 std::vector<double> dense_internal_bonus(const GridDomain& domain);
