@@ -3,6 +3,9 @@
 #include "algebra.hpp"
 #include "boolean_table.hpp"
 #include "evf_algebra.hpp"
+#include <memory>
+#include <optional>
+
 #include "exact_solver.hpp"
 #include "experiments.hpp"
 #include "map_catalog.hpp"
@@ -304,57 +307,82 @@ Series cumulative_series(const std::string& name, const std::vector<std::vector<
 
 const Rgba kEvfColor = sample(ColorMap::Viridis, 0.15), kStandardColor{230, 120, 30, 255}, kModelColor{40, 150, 90, 255};
 
+// Figures whose data need learning runs compute them on first draw, so listing or rendering
+// other figures does not pay for them.
+template <class T, class Make>
+std::function<const T&()> lazily(Make make) {
+  auto cache = std::make_shared<std::optional<T>>();
+  return [cache, make]() -> const T& {
+    if (!*cache) *cache = make();
+    return **cache;
+  };
+}
+
 Figure samples_figure() {
-  const SampleCounts c = sample_counts(10, 1);
-  PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
-  plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
-                 cumulative_series("model-based EVFs", c.model, kModelColor)};
+  const auto data = lazily<PlotData>([] {
+    const SampleCounts c = sample_counts(10, 1);
+    PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
+    plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
+                   cumulative_series("model-based EVFs", c.model, kModelColor)};
+    return plot;
+  });
   return {"samples", "Cumulative environment steps to learn the 16 Four Rooms tasks to 1e-5 of the exact tables, mean ± sd of 10 seeded runs: EVFs cost more per task than standard value functions, the model-based learner far less (thesis Fig. 4.5).",
-          760, 520, [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, plot); }};
+          760, 520, [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, data()); }};
 }
 
 Figure forty_goals_figure() {
-  const FortyGoalSamples f = forty_goal_samples(3, 1);
-  PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
-  Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
-  for (int x = 8; x <= 40; ++x) {  // every task is solvable after 7 tables: the curve stays flat
-    b.x.push_back(x);
-    b.y.push_back(b.y.back());
-    b.band.push_back(b.band.back());
-  }
-  Series d = cumulative_series("Disjunction only: 40 single-goal tasks (ql)", f.disjunctive, kStandardColor);
-  const MeanSd st_mean = mean_sd(f.stream), mo_mean = mean_sd(f.model);
-  Series st{"the 7 Boolean tables from one stream", {7}, {st_mean.mean}, {st_mean.sd}, Rgba{120, 60, 160, 255}};
-  Series mo{"the 7 Boolean tables, model-based", {7}, {mo_mean.mean}, {mo_mean.sd}, kModelColor};
-  plot.series = {b, d, st, mo};
+  const auto data = lazily<PlotData>([] {
+    const FortyGoalSamples f = forty_goal_samples(3, 1);
+    PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
+    Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
+    for (int x = 8; x <= 40; ++x) {  // every task is solvable after 7 tables: the curve stays flat
+      b.x.push_back(x);
+      b.y.push_back(b.y.back());
+      b.band.push_back(b.band.back());
+    }
+    Series d = cumulative_series("Disjunction only: 40 single-goal tasks (ql)", f.disjunctive, kStandardColor);
+    const MeanSd st_mean = mean_sd(f.stream), mo_mean = mean_sd(f.model);
+    Series st{"the 7 Boolean tables from one stream", {7}, {st_mean.mean}, {st_mean.sd}, Rgba{120, 60, 160, 255}};
+    Series mo{"the 7 Boolean tables, model-based", {7}, {mo_mean.mean}, {mo_mean.sd}, kModelColor};
+    plot.series = {b, d, st, mo};
+    return plot;
+  });
   return {"forty-goals", "Cumulative steps, mean ± sd of 3 runs, until all 2^40 tasks of the 40-goal map are solvable: 7 Boolean tables against 40 disjunctive ones, and the same 7 tables from one stream or by the model-based learner (thesis Fig. 5.18).",
-          860, 520, [=](ImDrawList* dl, const Style& s, ImVec2 size) { draw_plot(dl, s, {s.size(10), s.size(8)}, {size.x - s.size(10), size.y - s.size(4)}, plot); }};
+          860, 520, [=](ImDrawList* dl, const Style& s, ImVec2 size) { draw_plot(dl, s, {s.size(10), s.size(8)}, {size.x - s.size(10), size.y - s.size(4)}, data()); }};
 }
 
 Figure relaxed_figure() {
-  const RelaxedResult res = relaxed_experiment(10000, 1);
-  std::vector<BoxPlotData> plots;
-  for (const auto& s : res.settings) {
-    BoxPlotData p{s.name, "return", {}};
-    for (const auto& t : s.tasks) {
-      std::vector<std::string> names;
-      const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);
-      p.boxes.push_back({label, t.returns.q1, t.returns.median, t.returns.q3, t.returns.whisker_low, t.returns.whisker_high, t.returns.episodes,
-                         t.returns.failures, t.has_optimum, t.optimal_mean_return});
+  struct Data {
+    std::vector<BoxPlotData> plots;
+    PlotData slip;
+  };
+  const auto data = lazily<Data>([] {
+    const RelaxedResult res = relaxed_experiment(10000, 1);
+    std::vector<BoxPlotData> plots;
+    for (const auto& s : res.settings) {
+      BoxPlotData p{s.name, "return", {}};
+      for (const auto& t : s.tasks) {
+        std::vector<std::string> names;
+        const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);
+        p.boxes.push_back({label, t.returns.q1, t.returns.median, t.returns.q3, t.returns.whisker_low, t.returns.whisker_high, t.returns.episodes,
+                           t.returns.failures, t.has_optimum, t.optimal_mean_return});
+      }
+      plots.push_back(p);
     }
-    plots.push_back(p);
-  }
-  PlotData slip{"Slip: composed vs optimal expected return", "slip probability", "mean return over starts and tasks", false, {}};
-  Series c{"composed", {}, {}, {}, kEvfColor}, o{"optimal", {}, {}, {}, kModelColor};
-  for (const auto& p : res.slip) {
-    c.x.push_back(p.slip);
-    c.y.push_back(p.composed_mean_return);
-    o.x.push_back(p.slip);
-    o.y.push_back(p.optimal_mean_return);
-  }
-  slip.series = {o, c};
+    PlotData slip{"Slip: composed vs optimal expected return", "slip probability", "mean return over starts and tasks", false, {}};
+    Series c{"composed", {}, {}, {}, kEvfColor}, o{"optimal", {}, {}, {}, kModelColor};
+    for (const auto& p : res.slip) {
+      c.x.push_back(p.slip);
+      c.y.push_back(p.composed_mean_return);
+      o.x.push_back(p.slip);
+      o.y.push_back(p.optimal_mean_return);
+    }
+    slip.series = {o, c};
+    return Data{plots, slip};
+  });
   return {"relaxed", "Returns of all 16 composed tasks from 10,000 random starts each under four relaxations (box: quartiles; white: median; green diamond: the optimal mean; red: failed episodes), and under slip (thesis Fig. 5.17).",
           1500, 1000, [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+            const auto& [plots, slip] = data();
             const float h = (size.y - st.size(10)) / 3;
             for (std::size_t i = 0; i < plots.size(); ++i) {
               const float x = (i % 2) * size.x / 2, y = static_cast<float>(i / 2) * h;
