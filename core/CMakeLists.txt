@@ -11,6 +11,8 @@ add_library(taskalgebra_core STATIC
   grid_env.cpp
   grid_map.cpp
   learning.cpp
+  learning_run.cpp
+  law_check.cpp
   map_catalog.cpp
   minimise.cpp
   model_learner.cpp

@@ -6,6 +6,8 @@
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
 #include "learning.hpp"
+#include "learning_run.hpp"
+#include "map_tasks.hpp"
 #include "model_learner.hpp"
 #include "tabular_learner.hpp"
 
@@ -188,4 +190,36 @@ TEST_CASE("episode-budget mode stops after exactly that many episodes") {
     optimal += ev.optimal_starts == sc.domain.state_count();
   }
   CHECK(optimal == 16);
+}
+
+TEST_CASE("a learning run stepped in small chunks gives exactly what learn_tables gives, every learner") {
+  const Scenario fr("four-rooms", TaskClass::Dsp);
+  const MapTasks named(fr.domain.map(), fr.family.spec());
+  const std::vector<Task> tasks = {named.tasks[0], named.tasks[1], task_sup(fr.domain.goal_count(), fr.family.spec())};
+  for (LearnerKind kind : {LearnerKind::Exact, LearnerKind::Eql, LearnerKind::Stream, LearnerKind::Model}) {
+    const std::string learner = learner_name(kind);
+    CAPTURE(learner);
+    LearnOptions opt;
+    opt.seed = 7;
+    const LearnedTables whole = learn_tables(fr.family, tasks, kind, opt);
+    LearningRun run(fr.family, tasks, kind, opt);
+    std::size_t chunks = 0;
+    while (!run.finished()) {
+      run.step(97);  // a chunk that divides nothing, so run boundaries fall mid-chunk
+      ++chunks;
+      REQUIRE(run.snapshot().size() == tasks.size());
+    }
+    CHECK(run.samples() == whole.samples);
+    CHECK(run.converged() == whole.converged);
+    const auto evfs = run.snapshot();
+    for (std::size_t i = 0; i < tasks.size(); ++i) CHECK(evfs[i].q == whole.evfs[i].q);
+    if (kind != LearnerKind::Exact) CHECK(chunks > 1);
+  }
+}
+
+TEST_CASE("a learning run refuses standard Q-learning and an empty task list") {
+  const Scenario fr("four-rooms", TaskClass::Dsp);
+  const MapTasks named(fr.domain.map(), fr.family.spec());
+  CHECK_THROWS_AS(LearningRun(fr.family, {named.tasks[0]}, LearnerKind::Ql, {}), std::invalid_argument);
+  CHECK_THROWS_AS(LearningRun(fr.family, {}, LearnerKind::Eql, {}), std::invalid_argument);
 }

@@ -1,0 +1,110 @@
+#pragma once
+// One background thread for everything slow (training, experiments, law checks). The UI thread
+// starts jobs, pauses, resumes and cancels them, and only ever reads what a job published:
+// immutable snapshots behind shared_ptr<const T>, swapped in under a mutex.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+namespace ta::app {
+
+// The latest value a producer published; readers get a shared, never-changing snapshot.
+template <class T>
+class Latest {
+ public:
+  void publish(std::shared_ptr<const T> value) {
+    std::lock_guard lock(mutex_);
+    value_ = std::move(value);
+    ++version_;
+  }
+  std::shared_ptr<const T> get() const {
+    std::lock_guard lock(mutex_);
+    return value_;
+  }
+  std::uint64_t version() const {
+    std::lock_guard lock(mutex_);
+    return version_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::shared_ptr<const T> value_;
+  std::uint64_t version_ = 0;
+};
+
+enum class JobState { Idle, Running, Paused, Finished, Cancelled, Failed };
+const char* job_state_name(JobState s);
+
+struct JobStatus {
+  std::string title;
+  JobState state = JobState::Idle;
+  double fraction = 0;          // 0..1, or < 0 when unknown
+  long samples = 0;             // environment steps so far
+  double samples_per_second = 0;
+  double seconds = 0;           // running time, pauses excluded
+  std::string detail;           // what the job is doing now, or its error
+  std::uint64_t serial = 0;     // which start() this status belongs to
+  bool active() const { return state == JobState::Running || state == JobState::Paused; }
+};
+
+class JobCancelled : public std::exception {
+ public:
+  const char* what() const noexcept override { return "cancelled"; }
+};
+
+// What a job sees of its worker: whether to stop, and where to report progress.
+class JobControl {
+ public:
+  // Blocks while paused; true once the job was cancelled (the job should return).
+  bool stop_requested();
+  // Throws JobCancelled when stop_requested(): for jobs deep inside a loop they do not own.
+  void check();
+  void report(double fraction, long samples, const std::string& detail);
+
+ private:
+  friend class Worker;
+  explicit JobControl(class Worker& w) : worker_(&w) {}
+  Worker* worker_;
+};
+
+class Worker {
+ public:
+  using Job = std::function<void(JobControl&)>;
+  Worker() = default;
+  ~Worker();  // cancels the running job and joins: nothing outlives the window
+  Worker(const Worker&) = delete;
+  Worker& operator=(const Worker&) = delete;
+
+  // Cancels any running job (waiting for it to return), then runs this one on the thread.
+  void start(const std::string& title, Job job);
+  void pause();
+  void resume();
+  void cancel();  // returns once the job has stopped
+  JobStatus status() const;
+  bool busy() const { return status().active(); }
+
+ private:
+  friend class JobControl;
+  void join();
+  void run(Job job, std::uint64_t serial);
+  bool wait_while_paused();  // on the worker thread; true when cancelled
+
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  std::condition_variable resumed_;
+  std::atomic<bool> cancel_{false};
+  bool paused_ = false;
+  JobStatus status_;
+  std::uint64_t serial_ = 0;
+  std::chrono::steady_clock::time_point started_;
+  double paused_seconds_ = 0;
+  std::chrono::steady_clock::time_point pause_began_;
+};
+
+}  // namespace ta::app
