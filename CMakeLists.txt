@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TASKALGEBRA_WERROR "Treat warnings as errors" OFF)
 option(TASKALGEBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TASKALGEBRA_TSAN "Build with ThreadSanitizer (for the worker tests)" OFF)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329)
@@ -25,6 +26,11 @@ endif()
 if(TASKALGEBRA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TASKALGEBRA_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

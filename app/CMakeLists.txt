@@ -1,1 +1,2 @@
+add_subdirectory(worker)
 add_subdirectory(cli)

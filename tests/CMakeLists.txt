@@ -26,3 +26,9 @@ set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${T
 
 add_test(NAME cli_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:taskalgebra-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+# the worker thread and its snapshot handoff (CI also runs it under ThreadSanitizer)
+add_executable(worker_tests test_worker.cpp)
+target_link_libraries(worker_tests PRIVATE taskalgebra_worker doctest::doctest)
+add_test(NAME worker_tests COMMAND worker_tests)
+set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
