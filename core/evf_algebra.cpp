@@ -9,7 +9,8 @@
 
 namespace ta {
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+// ifunc resolvers run before a sanitizer runtime is ready: no clones in sanitizer builds
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define TA_MULTIVERSION __attribute__((target_clones("avx2", "default")))
 #else
 #define TA_MULTIVERSION

@@ -1,6 +1,7 @@
 #include "draw.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace ta::render {
@@ -320,7 +321,7 @@ void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max,
   }
 }
 
-void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale) {
+HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
   int top_rank = 0;
   for (const auto& n : data.nodes) top_rank = std::max(top_rank, n.rank);
   std::vector<int> per_rank(static_cast<std::size_t>(top_rank + 1), 0), slot(data.nodes.size());
@@ -331,14 +332,33 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
   // room at the right for "… and N more" when neighbours were left out
   const float right = (data.hidden_lower || data.hidden_upper) ? max.x - st.size(110) : max.x;
   const float text = st.size(st.text * 0.8f);
-  const float thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
-  std::vector<ImVec2> centre(data.nodes.size());
+  HasseLayout out;
+  out.thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
+  out.centre.resize(data.nodes.size());
   for (std::size_t i = 0; i < data.nodes.size(); ++i) {
     const int r = data.nodes[i].rank, k = per_rank[static_cast<std::size_t>(r)];
     // the top of the lattice on top
-    centre[i] = {min.x + (right - min.x) * (static_cast<float>(slot[i]) + 0.5f) / static_cast<float>(k),
-                 max.y - level_h * (static_cast<float>(r) + 0.5f)};
+    out.centre[i] = {min.x + (right - min.x) * (static_cast<float>(slot[i]) + 0.5f) / static_cast<float>(k),
+                     max.y - level_h * (static_cast<float>(r) + 0.5f)};
   }
+  return out;
+}
+
+int HasseLayout::node_at(ImVec2 p, float label_height) const {
+  for (std::size_t i = 0; i < centre.size(); ++i)
+    if (std::abs(p.x - centre[i].x) <= thumb / 2 && p.y >= centre[i].y - thumb / 2 && p.y <= centre[i].y + thumb / 2 + label_height)
+      return static_cast<int>(i);
+  return -1;
+}
+
+void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale) {
+  int top_rank = 0;
+  for (const auto& n : data.nodes) top_rank = std::max(top_rank, n.rank);
+  const float level_h = (max.y - min.y) / static_cast<float>(top_rank + 1);
+  const float text = st.size(st.text * 0.8f);
+  const HasseLayout layout = layout_hasse(st, min, max, data);
+  const auto& centre = layout.centre;
+  const float thumb = layout.thumb;
   for (auto [lo, hi] : data.edges)
     dl->AddLine({centre[lo].x, centre[lo].y - thumb / 2 - text * 0.2f}, {centre[hi].x, centre[hi].y + thumb / 2 + text * 2.4f},
                 Rgba{120, 120, 130, 255}.packed(), st.size(1.2f));
@@ -361,6 +381,30 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
   };
   more(data.hidden_lower, 0);
   more(data.hidden_upper, top_rank);
+}
+
+}  // namespace ta::render
+
+namespace ta::render {
+
+void draw_at(ImDrawList* dl, const Style& st, ImVec2 origin, ImVec2 size, const DrawFn& draw) {
+  const int first_vtx = dl->VtxBuffer.Size;
+  const int first_cmd = dl->CmdBuffer.Size;
+  // unclipped while drawing at (0, 0), so text outside the window's rectangle is not culled
+  dl->PushClipRect({-1e6f, -1e6f}, {1e6f, 1e6f}, false);
+  draw(dl, st, size);
+  dl->PopClipRect();
+  for (int i = first_vtx; i < dl->VtxBuffer.Size; ++i) {
+    dl->VtxBuffer[i].pos.x += origin.x;
+    dl->VtxBuffer[i].pos.y += origin.y;
+  }
+  // the commands drawn above get the figure's own rectangle, within the window's
+  const ImVec4 win = dl->GetClipRectMin().x <= dl->GetClipRectMax().x
+                         ? ImVec4(dl->GetClipRectMin().x, dl->GetClipRectMin().y, dl->GetClipRectMax().x, dl->GetClipRectMax().y)
+                         : ImVec4(origin.x, origin.y, origin.x + size.x, origin.y + size.y);
+  const ImVec4 clip(std::max(win.x, origin.x), std::max(win.y, origin.y), std::min(win.z, origin.x + size.x), std::min(win.w, origin.y + size.y));
+  for (int i = std::max(0, first_cmd - 1); i < dl->CmdBuffer.Size; ++i)
+    if (dl->CmdBuffer[i].ClipRect.x <= -1e5f) dl->CmdBuffer[i].ClipRect = clip;
 }
 
 }  // namespace ta::render

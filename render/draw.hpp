@@ -8,6 +8,8 @@
 
 #include "figure_data.hpp"
 
+#include <functional>
+
 namespace ta::render {
 
 struct Style {
@@ -60,6 +62,24 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
 namespace ta::render {
 
 void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
+// Where draw_hasse puts each node's thumbnail centre, and the thumbnail's side (for clicks).
+struct HasseLayout {
+  std::vector<ImVec2> centre;
+  float thumb = 0;
+  // the node whose thumbnail or labels contain p, or -1
+  int node_at(ImVec2 p, float label_height) const;
+};
+HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
 void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale);
+
+}  // namespace ta::render
+
+namespace ta::render {
+
+using DrawFn = std::function<void(ImDrawList*, const Style&, ImVec2 size)>;
+// Runs a figure's draw call (which draws from (0, 0)) at `origin` inside the current window,
+// scaled by style.scale: text is laid out unclipped and then moved, so a figure looks the same
+// in a window as in its PNG. Clipped to [origin, origin + size].
+void draw_at(ImDrawList* dl, const Style& st, ImVec2 origin, ImVec2 size, const DrawFn& draw);
 
 }  // namespace ta::render

@@ -155,4 +155,28 @@ ActionValueData action_values(const GridDomain& d, const Evf& evf) {
   return out;
 }
 
+LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const RewardSpec& spec,
+                          const std::function<CellGrid(const GeneratedTask&)>& thumbnail, std::size_t max_log2) {
+  const std::size_t n = d.goal_count();
+  LatticeData data;
+  for (std::size_t g = 0; g < n; ++g) data.goal_labels.push_back(d.map().goal_label(g));
+  data.base_names = lattice.bases().names;
+  for (const auto& s : lattice.bases().sets) {
+    std::vector<bool> bits;
+    for (std::size_t g = 0; g < n; ++g) bits.push_back(s.contains(g));
+    data.base_bits.push_back(bits);
+  }
+  const auto tasks = lattice.enumerate(max_log2);
+  for (const auto& t : tasks) {
+    LatticeNode node;
+    for (std::size_t g = 0; g < n; ++g) node.bits.push_back(t.goals.contains(g));
+    node.rank = static_cast<int>(t.goals.count());
+    node.expression = print_expr(t.expression.expr, lattice.bases().names, Notation::Unicode);
+    node.thumbnail = thumbnail ? thumbnail(t) : goal_rewards(d, boolean_task(t.goals, spec));
+    data.nodes.push_back(std::move(node));
+  }
+  data.edges = lattice.covers(tasks);
+  return data;
+}
+
 }  // namespace ta::render

@@ -2,6 +2,7 @@
 // Plain figure data made from core results by pure functions; the drawers in draw.hpp turn it
 // into ImDrawList calls. Nothing here learns, opens windows or chooses files.
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -133,6 +134,10 @@ struct LatticeData {
 // tasks it covers (rank 0), the task (rank 1) and the tasks that cover it (rank 2), each with its
 // goal rewards as thumbnail and its minimal expression.
 // Neighbours are labelled by the goals they add (+) or drop (−); at most max_per_side each way.
+// The whole lattice of the generated tasks (up to 2^max_log2 of them) with the Boolean table;
+// each thumbnail is the task's goal rewards unless `thumbnail` draws something else.
+LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const RewardSpec& spec,
+                          const std::function<CellGrid(const GeneratedTask&)>& thumbnail = {}, std::size_t max_log2 = 6);
 LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattice, const GoalSet& centre, const RewardSpec& spec,
                                   std::size_t max_per_side = 8);
 

@@ -174,26 +174,10 @@ Figure action_values_figure() {
 
 LatticeData lattice_data(const FourRooms& fr, bool evfs) {
   const TaskLattice lattice = map_generators(fr.domain.map()).lattice;
-  LatticeData data;
-  for (std::size_t g = 0; g < 4; ++g) data.goal_labels.push_back(fr.domain.map().goal_label(g));
-  data.base_names = lattice.bases().names;
-  for (const auto& s : lattice.bases().sets) {
-    std::vector<bool> bits;
-    for (std::size_t g = 0; g < 4; ++g) bits.push_back(s.contains(g));
-    data.base_bits.push_back(bits);
-  }
-  const auto tasks = lattice.enumerate();
-  for (const auto& t : tasks) {
-    LatticeNode n;
-    for (std::size_t g = 0; g < 4; ++g) n.bits.push_back(t.goals.contains(g));
-    n.rank = static_cast<int>(t.goals.count());
-    n.expression = print_expr(t.expression.expr, lattice.bases().names, Notation::Unicode);
-    const Task task = boolean_task(t.goals, fr.family.spec());
-    n.thumbnail = evfs ? state_values(fr.domain, fr.evf_of(print_expr(t.expression.expr, lattice.bases().names)).values()) : goal_rewards(fr.domain, task);
-    data.nodes.push_back(std::move(n));
-  }
-  data.edges = lattice.covers(tasks);
-  return data;
+  std::function<CellGrid(const GeneratedTask&)> values;
+  if (evfs)
+    values = [&](const GeneratedTask& t) { return state_values(fr.domain, fr.evf_of(print_expr(t.expression.expr, lattice.bases().names)).values()); };
+  return lattice_table(fr.domain, lattice, fr.family.spec(), values);
 }
 
 Figure hasse_neighbourhood_figure() {
@@ -318,35 +302,41 @@ std::function<const T&()> lazily(Make make) {
   };
 }
 
+}  // namespace
+
+PlotData samples_plot(const SampleCounts& c) {
+  PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
+  plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
+                 cumulative_series("model-based EVFs", c.model, kModelColor)};
+  return plot;
+}
+
+PlotData forty_goals_plot(const FortyGoalSamples& f) {
+  PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
+  Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
+  for (int x = 8; x <= 40 && !b.y.empty(); ++x) {  // every task is solvable after 7 tables: the curve stays flat
+    b.x.push_back(x);
+    b.y.push_back(b.y.back());
+    b.band.push_back(b.band.back());
+  }
+  Series d = cumulative_series("Disjunction only: 40 single-goal tasks (ql)", f.disjunctive, kStandardColor);
+  const MeanSd st_mean = mean_sd(f.stream), mo_mean = mean_sd(f.model);
+  Series st{"the 7 Boolean tables from one stream", {7}, {st_mean.mean}, {st_mean.sd}, Rgba{120, 60, 160, 255}};
+  Series mo{"the 7 Boolean tables, model-based", {7}, {mo_mean.mean}, {mo_mean.sd}, kModelColor};
+  plot.series = {b, d, st, mo};
+  return plot;
+}
+
+namespace {
+
 Figure samples_figure() {
-  const auto data = lazily<PlotData>([] {
-    const SampleCounts c = sample_counts(10, 1);
-    PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
-    plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
-                   cumulative_series("model-based EVFs", c.model, kModelColor)};
-    return plot;
-  });
+  const auto data = lazily<PlotData>([] { return samples_plot(sample_counts(10, 1)); });
   return {"samples", "Cumulative environment steps to learn the 16 Four Rooms tasks to 1e-5 of the exact tables, mean ± sd of 10 seeded runs: EVFs cost more per task than standard value functions, the model-based learner far less (thesis Fig. 4.5).",
           760, 520, [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, data()); }};
 }
 
 Figure forty_goals_figure() {
-  const auto data = lazily<PlotData>([] {
-    const FortyGoalSamples f = forty_goal_samples(3, 1);
-    PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
-    Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
-    for (int x = 8; x <= 40; ++x) {  // every task is solvable after 7 tables: the curve stays flat
-      b.x.push_back(x);
-      b.y.push_back(b.y.back());
-      b.band.push_back(b.band.back());
-    }
-    Series d = cumulative_series("Disjunction only: 40 single-goal tasks (ql)", f.disjunctive, kStandardColor);
-    const MeanSd st_mean = mean_sd(f.stream), mo_mean = mean_sd(f.model);
-    Series st{"the 7 Boolean tables from one stream", {7}, {st_mean.mean}, {st_mean.sd}, Rgba{120, 60, 160, 255}};
-    Series mo{"the 7 Boolean tables, model-based", {7}, {mo_mean.mean}, {mo_mean.sd}, kModelColor};
-    plot.series = {b, d, st, mo};
-    return plot;
-  });
+  const auto data = lazily<PlotData>([] { return forty_goals_plot(forty_goal_samples(3, 1)); });
   return {"forty-goals", "Cumulative steps, mean ± sd of 3 runs, until all 2^40 tasks of the 40-goal map are solvable: 7 Boolean tables against 40 disjunctive ones, and the same 7 tables from one stream or by the model-based learner (thesis Fig. 5.18).",
           860, 520, [=](ImDrawList* dl, const Style& s, ImVec2 size) { draw_plot(dl, s, {s.size(10), s.size(8)}, {size.x - s.size(10), size.y - s.size(4)}, data()); }};
 }

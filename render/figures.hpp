@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "draw.hpp"
+#include "experiments.hpp"
 
 namespace ta::render {
 
@@ -17,6 +18,10 @@ struct Figure {
 };
 
 std::vector<Figure> canonical_figures();
+
+// The experiment plots of thesis Figs. 4.5 and 5.18 from their results.
+PlotData samples_plot(const SampleCounts& counts);
+PlotData forty_goals_plot(const FortyGoalSamples& samples);
 
 // One panel of a row: a grid with its title, optionally with policy arrows.
 struct Path {

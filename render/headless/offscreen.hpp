@@ -8,14 +8,10 @@
 #include <vector>
 
 #include "draw.hpp"
+#include "png.hpp"
 
 namespace ta::render {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgba;  // rows top first
-  Rgba at(int x, int y) const;
-};
 
 class OffscreenRenderer {
  public:
@@ -36,7 +32,5 @@ class OffscreenRenderer {
   Style style_;
 };
 
-std::vector<std::uint8_t> encode_png(const Image& image);
-Image decode_png(const std::vector<std::uint8_t>& png);
 
 }  // namespace ta::render
