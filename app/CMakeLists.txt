@@ -1,2 +1,3 @@
 add_subdirectory(worker)
+add_subdirectory(gui)
 add_subdirectory(cli)

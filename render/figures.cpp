@@ -13,17 +13,23 @@
 
 namespace ta::render {
 
+GridLayout panel_row_grid(const Style& st, ImVec2 size, std::size_t panels, std::size_t i, int rows, int cols, ImVec2 origin) {
+  const float pad = st.size(12), bar = st.size(90), head = st.size(st.title) * 1.6f, sub = st.size(st.text) * 1.5f;
+  const auto n = static_cast<float>(panels);
+  const float w = (size.x - 2 * pad - bar - pad * (n - 1)) / n;
+  const float top = origin.y + pad + head, bottom = origin.y + size.y - pad;
+  const float x = origin.x + pad + static_cast<float>(i) * (w + pad);
+  return layout_grid({x, top + sub}, {x + w, bottom}, rows, cols);
+}
+
 void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,
                     const Scale& scale, const std::string& bar_label, ImVec2 origin) {
   const float pad = st.size(12), bar = st.size(90), head = st.size(st.title) * 1.6f, sub = st.size(st.text) * 1.5f;
   draw_text(dl, st, {origin.x + size.x / 2, origin.y + pad * 0.5f}, st.title, kInk, title, 0.5f);
-  const auto n = static_cast<float>(panels.size());
-  const float w = (size.x - 2 * pad - bar - pad * (n - 1)) / n;
   const float top = origin.y + pad + head, bottom = origin.y + size.y - pad;
   for (std::size_t i = 0; i < panels.size(); ++i) {
-    const float x = origin.x + pad + static_cast<float>(i) * (w + pad);
-    draw_text(dl, st, {x + w / 2, top}, st.text, kInk, panels[i].title, 0.5f);
-    const GridLayout g = layout_grid({x, top + sub}, {x + w, bottom}, panels[i].grid.rows, panels[i].grid.cols);
+    const GridLayout g = panel_row_grid(st, size, panels.size(), i, panels[i].grid.rows, panels[i].grid.cols, origin);
+    draw_text(dl, st, {g.origin.x + static_cast<float>(g.cols) * g.cell / 2, top}, st.text, kInk, panels[i].title, 0.5f);
     draw_grid(dl, st, g, panels[i].grid, scale);
     if (!panels[i].arrows.empty()) draw_policy(dl, st, g, panels[i].arrows);
     for (const Path& p : panels[i].paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped);

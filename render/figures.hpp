@@ -35,6 +35,8 @@ struct Panel {
   std::vector<int> arrows;
   std::vector<Path> paths = {};
 };
+// Where panel i of a row of n lies (draw_panel_row's layout), for clicks on its cells.
+GridLayout panel_row_grid(const Style& st, ImVec2 size, std::size_t panels, std::size_t i, int rows, int cols, ImVec2 origin = {0, 0});
 // Panels side by side under a title, sharing one scale and one colour bar.
 void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title, const std::vector<Panel>& panels,
                     const Scale& scale, const std::string& bar_label, ImVec2 origin = {0, 0});

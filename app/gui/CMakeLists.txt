@@ -1,0 +1,15 @@
+# The desktop app. taskalgebra_gui holds the UI (ImGui and render/ only, no GL), so the frame
+# benchmark and the tests can drive it; the executable adds GLFW and OpenGL 3.
+add_library(taskalgebra_gui STATIC app.cpp panels.cpp view_panel.cpp views.cpp session.cpp file_browser.cpp)
+target_include_directories(taskalgebra_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(taskalgebra_gui PUBLIC taskalgebra_worker taskalgebra_render taskalgebra_io)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+find_package(OpenGL REQUIRED)
+add_library(taskalgebra_platform STATIC platform.cpp)
+target_include_directories(taskalgebra_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(taskalgebra_platform PUBLIC taskalgebra_gui PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS})
+
+add_executable(taskalgebra main.cpp)
+target_link_libraries(taskalgebra PRIVATE taskalgebra_platform CLI11::CLI11)

@@ -1,0 +1,332 @@
+#include "app.hpp"
+
+#include <imgui_internal.h>
+
+#include <filesystem>
+
+#include "evf_file.hpp"
+#include "learning.hpp"
+#include "map_catalog.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ta::app {
+
+App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_scale_(opt.ui_scale) {
+  if (!opt.map_file.empty()) {
+    if (!session_.open_map_file(opt.map_file)) notice_ = session_.map_problem().message;
+  } else if (opt.map != "four-rooms" && !session_.open_shipped_map(opt.map)) {
+    notice_ = session_.map_problem().message;
+  }
+  settings_edit_ = session_.world()->settings;
+  if (!opt.expr.empty()) session_.compose(opt.expr);  // a bad one shows its error in Compose
+  expr_text_ = session_.expression().text;
+  if (const auto v = parse_view(opt.view)) view_ = *v;
+  else notice_ = "unknown view '" + opt.view + "'; views: " + view_names();
+}
+
+App::~App() = default;  // the workers cancel and join their jobs
+
+bool App::idle() const { return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version(); }
+
+void App::remember(const std::string& id) { rects_[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+
+std::optional<Rect> App::rect(const std::string& id) const {
+  const auto it = rects_.find(id);
+  if (it == rects_.end()) return std::nullopt;
+  return it->second;
+}
+
+void App::train(LearnerKind kind) {
+  const auto& w = session_.world();
+  LearnOptions opt;
+  opt.seed = static_cast<std::uint64_t>(seed_);
+  opt.max_steps = max_steps_;
+  trained_generation_ = session_.generation();
+  trainer_.start(std::string("train ") + learner_name(kind),
+                 training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_));
+}
+
+void App::poll_workers() {
+  // every new map or set of base tasks gets exact EVFs at once, until the user trains otherwise
+  if (trained_generation_ != session_.generation()) train(LearnerKind::Exact);
+  if (trained_.version() != seen_trained_) {
+    seen_trained_ = trained_.version();
+    session_.accept(trained_.get());
+  }
+}
+
+void App::frame() {
+  poll_workers();
+  shortcuts();
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float s = ui_scale_;
+  menu_bar();
+  const float top = ImGui::GetFrameHeight();
+  const float status_h = ImGui::GetFrameHeight() * 1.4f;
+  const float left_w = std::min(420.0f * s, vp->Size.x * 0.4f);
+  const float h = vp->Size.y - top - status_h;
+  ImGui::SetNextWindowPos({0, top}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({left_w, h * 0.36f}, ImGuiCond_FirstUseEver);
+  domain_panel();
+  ImGui::SetNextWindowPos({0, top + h * 0.36f}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({left_w, h * 0.32f}, ImGuiCond_FirstUseEver);
+  tasks_panel();
+  ImGui::SetNextWindowPos({0, top + h * 0.68f}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({left_w, h * 0.32f}, ImGuiCond_FirstUseEver);
+  compose_panel();
+  ImGui::SetNextWindowPos({left_w, top}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({vp->Size.x - left_w, h}, ImGuiCond_FirstUseEver);
+  view_panel();
+  status_bar();
+  help_window();
+  file_dialogs();
+}
+
+void App::shortcuts() {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (browser_.is_open()) return;
+  auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k), false); };
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) {
+    browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
+      open_path(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    });
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
+    browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
+      save_models(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    });
+  }
+  if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) {
+    browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
+      export_view(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    }, figure().name + ".png");
+  }
+  if (pressed(ImGuiKey_Space) && !io.WantTextInput && view_ == View::Trajectories) playing_ = !playing_;
+  // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
+  if (ImGui::IsKeyPressed(290, false)) show_help_ = !show_help_;
+}
+
+void App::menu_bar() {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open map or models...", "Ctrl+O"))
+      browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
+        open_path(p);
+        return notice_.starts_with("error") ? notice_ : std::string();
+      });
+    if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, session_.has_evfs()))
+      browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
+        save_models(p);
+        return notice_.starts_with("error") ? notice_ : std::string();
+      });
+    if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E"))
+      browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
+        export_view(p);
+        return notice_.starts_with("error") ? notice_ : std::string();
+      }, figure().name + ".png");
+    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, session_.composed() != nullptr))
+      browser_.open("Export the composed EVF", FileBrowser::Mode::SaveFile, {".npz"}, [this](const std::string& p) {
+        export_evf(p);
+        return notice_.starts_with("error") ? notice_ : std::string();
+      }, "composed.npz");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) quit_ = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    for (View v : kViews)
+      if (ImGui::MenuItem(view_label(v), nullptr, view_ == v)) select_view(v);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts and syntax", "F1")) show_help_ = true;
+    if (ImGui::MenuItem("Tour")) select_view(View::Tour);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void App::status_bar() {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float h = ImGui::GetFrameHeight() * 1.4f;
+  ImGui::SetNextWindowPos({0, vp->Size.y - h});
+  ImGui::SetNextWindowSize({vp->Size.x, h});
+  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const JobStatus st = trainer_.status();
+  ImGui::Text("%s  |  %s: %s  %s", session_.map_source().c_str(), st.title.empty() ? "training" : st.title.c_str(), job_state_name(st.state), st.detail.c_str());
+  if (!notice_.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(notice_.starts_with("error") ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.45f, 0.1f, 1}, "  |  %s", notice_.c_str());
+  }
+  ImGui::End();
+}
+
+void App::help_window() {
+  if (!show_help_) return;
+  ImGui::SetNextWindowSize({560 * ui_scale_, 460 * ui_scale_}, ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Help", &show_help_)) {
+    ImGui::TextWrapped(
+        "Shortcuts\n"
+        "  Ctrl+O  open a map (.map) or saved models (.npz)\n"
+        "  Ctrl+S  save the base EVFs (one .npz per task) to a folder\n"
+        "  Ctrl+E  export the current view as PNG\n"
+        "  Space   play / pause trajectories\n"
+        "  F1      this help\n"
+        "Drop a .map or .npz file on the window to open it.\n\n"
+        "Expressions over the base task names\n"
+        "  or:  |  ||  or  ∨      and: &  &&  and  ∧\n"
+        "  not: !  ~  not  ¬      xor: ^  xor  ⊻\n"
+        "  1 (⊤, every goal)  0 (⊥, no goal)\n"
+        "  precedence ! > & > ^ > |, left to right; parentheses group.\n\n"
+        "The map view: pick a tool in Domain (walls, goals) or in Base tasks (assign goals), then click or drag on the grid. "
+        "With no tool, clicking goals picks a goal set; Compose shows its minimal expression.");
+  }
+  ImGui::End();
+}
+
+void App::file_dialogs() { browser_.draw(); }
+
+void App::open_path(const std::string& path) {
+  const std::string ext = fs::path(path).extension().string();
+  if (ext == ".npz") {
+    load_models(path);
+    return;
+  }
+  if (session_.open_map_file(path)) {
+    settings_edit_ = session_.world()->settings;
+    expr_text_ = session_.expression().text;
+    notice_ = "opened " + path;
+  } else {
+    notice_ = "error: " + session_.map_problem().message;
+  }
+}
+
+void App::save_models(const std::string& folder) {
+  const auto t = session_.trained();
+  if (!t) {
+    notice_ = "error: nothing trained to save";
+    return;
+  }
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  try {
+    for (std::size_t i = 0; i < t->bases.size(); ++i) {
+      io::EvfModel m;
+      m.map_text = session_.map_text();
+      m.task_name = t->names[i];
+      m.task = t->names[i];
+      m.spec = t->world->family.spec();
+      m.learner = learner_name(t->learner);
+      m.seed = static_cast<std::uint64_t>(seed_);
+      m.samples = t->samples;
+      m.q = t->bases[i];
+      m.sup = t->sup;
+      m.inf = t->inf;
+      save_evf_model((fs::path(folder) / (t->names[i] + ".npz")).string(), m);
+    }
+    notice_ = "saved " + std::to_string(t->bases.size()) + " EVFs to " + folder;
+  } catch (const std::exception& e) {
+    notice_ = std::string("error: ") + e.what();
+  }
+}
+
+void App::load_models(const std::string& path) {
+  // the models saved together: every .npz of the folder made on the same map with the same rewards
+  try {
+    const io::EvfModel first = io::load_evf_model(path);
+    std::vector<io::EvfModel> models{first};
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path(), ec)) {
+      if (e.path().extension() != ".npz" || fs::equivalent(e.path(), path, ec)) continue;
+      try {
+        io::EvfModel m = io::load_evf_model(e.path().string());
+        if (m.map_text == first.map_text && m.spec.task_class == first.spec.task_class && m.spec.r_full == first.spec.r_full) models.push_back(std::move(m));
+      } catch (const std::exception&) {
+        // not one of this set: skipped
+      }
+    }
+    if (!first.sup || !first.inf) throw std::runtime_error(path + ": the file has no Q_sup / Q_inf, which composition needs");
+    WorldSettings ws = session_.world()->settings;
+    ws.task_class = first.spec.task_class;
+    ws.r_full = first.spec.r_full;
+    ws.r_empty = first.spec.r_empty;
+    ws.step = first.spec.step_reward;
+    if (first.spec.task_class == TaskClass::Discounted) ws.gamma = first.spec.gamma;
+    ws.dense_internal = false;
+    ws.slip = 0;
+    Session next;
+    if (!next.open_map_text(first.map_text, path)) throw std::runtime_error(next.map_problem().message);
+    if (!next.apply_settings(ws)) throw std::runtime_error(next.map_problem().message);
+    const auto& w = next.world();
+    // each model's goals are where its EVF rewards stopping with r_U
+    while (!next.bases().names.empty()) next.remove_base_task(0);
+    std::string problem;
+    for (const auto& m : models) {
+      if (m.q.states != w->domain.state_count() || m.q.goals != w->domain.goal_count()) throw std::runtime_error(m.task_name + ": EVF does not fit the map");
+      if (!next.add_base_task(m.task_name, &problem)) throw std::runtime_error(problem);
+      for (std::size_t g = 0; g < w->domain.goal_count(); ++g)
+        if (std::abs(m.q.at(w->domain.goal_state(g), g, kStay) - w->family.spec().r_full) < 1e-6) next.toggle_goal_of_base(next.bases().names.size() - 1, g);
+    }
+    auto snap = std::make_shared<TrainingSnapshot>();
+    snap->world = w;
+    snap->generation = next.generation();
+    snap->learner = parse_learner(first.learner).value_or(LearnerKind::Exact);
+    snap->names = next.bases().names;
+    snap->sets = next.bases().sets;
+    for (const auto& m : models) snap->bases.push_back(m.q);
+    snap->sup = *first.sup;
+    snap->inf = *first.inf;
+    snap->samples = first.samples;
+    snap->finished = true;
+    snap->converged = true;
+    snap->source = "loaded from " + path;
+    trainer_.cancel();
+    session_ = std::move(next);
+    trained_generation_ = session_.generation();  // loaded: no automatic exact training
+    session_.accept(snap);
+    settings_edit_ = session_.world()->settings;
+    expr_text_ = session_.expression().text;
+    notice_ = "loaded " + std::to_string(models.size()) + " EVFs from " + fs::path(path).parent_path().string();
+  } catch (const std::exception& e) {
+    notice_ = std::string("error: ") + e.what();
+  }
+}
+
+void App::export_view(const std::string& path) {
+  std::string error;
+  if (!export_png) notice_ = "error: this build cannot export PNG";
+  else if (export_png(figure(), path, &error)) notice_ = "exported " + path;
+  else notice_ = "error: " + error;
+}
+
+void App::export_evf(const std::string& path) {
+  const Evf* e = session_.composed();
+  const auto t = session_.trained();
+  if (!e || !t) {
+    notice_ = "error: nothing composed to export";
+    return;
+  }
+  try {
+    io::EvfModel m;
+    m.map_text = session_.map_text();
+    m.task_name = "composed";
+    m.task = print_expr(*session_.expression().expr, session_.bases().names);
+    m.spec = t->world->family.spec();
+    m.learner = learner_name(t->learner);
+    m.seed = static_cast<std::uint64_t>(seed_);
+    m.samples = t->samples;
+    m.q = *e;
+    m.sup = t->sup;
+    m.inf = t->inf;
+    io::save_evf_model(path, m);
+    notice_ = "exported " + path;
+  } catch (const std::exception& ex) {
+    notice_ = std::string("error: ") + ex.what();
+  }
+}
+
+}  // namespace ta::app

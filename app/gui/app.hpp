@@ -1,0 +1,128 @@
+#pragma once
+// The desktop app's UI, one ImGui frame at a time: the Domain, Base tasks and Compose panels,
+// the view area (every view, the Laws and the Tour) and the status bar. It draws only with ImGui
+// and render/, so it runs the same in the window, in the tests and in the frame benchmark; the
+// platform (GLFW + OpenGL) supplies the PNG export.
+#include <imgui.h>
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "file_browser.hpp"
+#include "session.hpp"
+#include "views.hpp"
+#include "worker.hpp"
+
+namespace ta::app {
+
+struct AppOptions {
+  std::string map = "four-rooms";  // a shipped map
+  std::string map_file;            // or a map file
+  std::string expr;
+  std::string view = "evf";
+  float ui_scale = 1.0f;
+};
+
+struct Rect {
+  ImVec2 min, max;
+  ImVec2 centre() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
+};
+
+class App {
+ public:
+  // figure_font: the TTF font the figures are drawn with (loaded by the platform)
+  App(const AppOptions& opt, ImFont* figure_font);
+  ~App();
+
+  // Builds the UI of one frame (between ImGui::NewFrame and ImGui::Render).
+  void frame();
+  // Nothing is being trained or checked: what is on screen is final.
+  bool idle() const;
+  bool quit_requested() const { return quit_; }
+  // Opens a dropped or chosen file: a .map, or a folder's .npz models.
+  void open_path(const std::string& path);
+
+  // Set by the platform: draws a figure into a PNG file; false with a message on failure.
+  std::function<bool(const ViewFigure&, const std::string& path, std::string* error)> export_png;
+
+  // For tests and the benchmark.
+  Session& session() { return session_; }
+  View view() const { return view_; }
+  void select_view(View v) { view_ = v; select_tab_ = true; }
+  std::optional<Rect> rect(const std::string& id) const;
+  const std::string& notice() const { return notice_; }
+  const ViewFigure& current_figure() { return figure(); }
+  JobStatus training_status() const { return trainer_.status(); }
+  void train(LearnerKind kind);
+
+ private:
+  void poll_workers();
+  void shortcuts();
+  void menu_bar();
+  void domain_panel();
+  void tasks_panel();
+  void compose_panel();
+  void view_panel();
+  void laws_panel(ImVec2 size);
+  void experiments_panel(ImVec2 size);
+  void tour_panel(ImVec2 size);
+  void status_bar();
+  void help_window();
+  void file_dialogs();
+  void draw_figure(const ViewFigure& f, ImVec2 size, bool interactive);
+  void click_cell(Cell c, bool drag);
+  void save_models(const std::string& folder);
+  void load_models(const std::string& path);
+  void export_view(const std::string& path);
+  void export_evf(const std::string& path);
+  const ViewFigure& figure();
+  void remember(const std::string& id);
+
+  Session session_;
+  ImFont* font_;
+  float ui_scale_;
+  View view_ = View::Evf;
+  bool select_tab_ = true;
+  bool quit_ = false;
+  bool show_help_ = false;
+
+  Worker trainer_;   // training (a new training cancels the old one)
+  Worker analyst_;   // laws and experiments, alongside training
+  Latest<TrainingSnapshot> trained_;
+  Latest<LawSnapshot> laws_;
+  Latest<ExperimentSnapshot> experiment_;
+  std::uint64_t seen_trained_ = 0;
+  std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
+
+  // the view cache: rebuilt when the session's result or the view changes
+  std::optional<ViewFigure> figure_;
+  std::uint64_t figure_key_ = ~0ULL;
+  View figure_view_ = View::Map;
+
+  // panel state
+  std::string expr_text_;
+  std::string new_task_name_ = "X";
+  std::string task_problem_;
+  int learner_ = 1;  // index into the trainable learners
+  long max_steps_ = 20'000'000;
+  int seed_ = 1;
+  WorldSettings settings_edit_;
+  TrajectoryPlay play_;
+  std::size_t longest_path_ = 0;
+  bool playing_ = false;
+  double play_clock_ = 0;
+  std::size_t law_row_ = 0;
+  std::uint64_t laws_checked_ = 0;  // the result version the laws were last started for
+  int experiment_choice_ = 0, experiment_runs_ = 5;
+  int tour_step_ = 0;
+  std::optional<std::vector<render::Figure>> tour_figures_;
+  std::optional<ViewFigure> tour_standard_;
+  Cell last_drag_{-1, -1};
+  std::string notice_;
+  FileBrowser browser_;
+  std::map<std::string, Rect> rects_;
+};
+
+}  // namespace ta::app

@@ -1,0 +1,83 @@
+// taskalgebra: the desktop app. With --screenshot it draws --frames frames (and waits for the
+// worker to finish what the options started), writes the window as PNG and exits.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "app.hpp"
+#include "map_catalog.hpp"
+#include "npz.hpp"
+#include "platform.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ta;
+  using namespace ta::app;
+  CLI::App cli{"taskalgebra: train base tasks, compose Boolean expressions of them zero-shot, and explore every view"};
+  AppOptions opt;
+  int frames = 0, width = 1600, height = 1000;
+  std::string screenshot;
+  auto* map = cli.add_option("--map", opt.map, "a shipped map: " + [] {
+    std::string s;
+    for (const auto& n : shipped_map_names()) s += (s.empty() ? "" : ", ") + n;
+    return s;
+  }())->capture_default_str();
+  cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
+  cli.add_option("--expr", opt.expr, "the expression to compose, e.g. \"(T | L) & !(T & L)\"");
+  cli.add_option("--view", opt.view, "the view to show: " + view_names())->capture_default_str();
+  cli.add_option("--frames", frames, "with --screenshot: frames to draw before capturing")->check(CLI::Range(1, 100000));
+  cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
+  cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
+  cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
+  cli.add_option("--height", height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
+  CLI11_PARSE(cli, argc, argv);
+  if (!parse_view(opt.view)) {
+    std::cerr << "error: unknown view '" << opt.view << "'; views: " << view_names() << "\n";
+    return 2;
+  }
+  try {
+    if (opt.map_file.empty()) (void)load_shipped_map(opt.map);
+    else (void)load_map_file(opt.map_file);
+  } catch (const MapError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png") screenshot += ".png";
+  const bool shooting = !screenshot.empty();
+  try {
+    PlatformOptions po;
+    po.width = width;
+    po.height = height;
+    po.ui_scale = opt.ui_scale;
+    po.ini_path = shooting ? "" : default_ini_path();  // screenshots do not depend on a saved layout
+    Platform platform(po);
+    opt.ui_scale = platform.ui_scale();
+    App app(opt, platform.font());
+    app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
+    int drawn = 0;
+    const auto started = std::chrono::steady_clock::now();
+    while (!platform.should_close() && !app.quit_requested()) {
+      for (const auto& p : platform.take_dropped()) app.open_path(p);
+      if (shooting) {
+        // enough frames, and whatever the options started has finished (at most 120 s)
+        const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
+        if (drawn >= std::max(frames, 1) && (app.idle() || waited_out)) {
+          render::Image img;
+          platform.frame([&] { app.frame(); }, {}, &img);
+          io::write_file_atomically(screenshot, render::encode_png(img));
+          std::cerr << "wrote " << screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
+          return 0;
+        }
+      }
+      platform.frame([&] { app.frame(); });
+      ++drawn;
+      if (shooting && drawn >= frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

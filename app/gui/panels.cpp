@@ -1,0 +1,277 @@
+// The left column: Domain, Base tasks and Compose.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app.hpp"
+#include "learning.hpp"
+#include "map_catalog.hpp"
+
+namespace ta::app {
+namespace {
+
+const LearnerKind kTrainable[] = {LearnerKind::Exact, LearnerKind::Eql, LearnerKind::Stream, LearnerKind::Model};
+const char* const kTrainableLabels[] = {"exact (solver)", "eql (extended Q-learning)", "stream (all tasks, one stream)", "model (model-based)"};
+
+void problem_text(const Problem& p) {
+  if (p.empty()) return;
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{0.85f, 0.1f, 0.1f, 1});
+  ImGui::TextWrapped("%s", p.message.c_str());
+  ImGui::PopStyleColor();
+}
+
+std::string goal_list(const GridMap& m, const GoalSet& s) {
+  std::string out;
+  std::size_t shown = 0;
+  for (std::size_t g : s.members()) {
+    if (++shown > 12) {
+      out += " …";
+      break;
+    }
+    out += (out.empty() ? "" : " ") + m.goal_label(g);
+  }
+  return out.empty() ? "(no goals)" : out;
+}
+
+}  // namespace
+
+void App::domain_panel() {
+  if (!ImGui::Begin("Domain")) {
+    ImGui::End();
+    return;
+  }
+  const auto names = shipped_map_names();
+  ImGui::SetNextItemWidth(200 * ui_scale_);
+  if (ImGui::BeginCombo("map", session_.world()->map().name.c_str())) {
+    for (const auto& n : names)
+      if (ImGui::Selectable(n.c_str(), n == session_.map_source())) {
+        if (session_.open_shipped_map(n)) {
+          settings_edit_ = session_.world()->settings;
+          expr_text_ = session_.expression().text;
+        }
+      }
+    ImGui::EndCombo();
+  }
+  remember("map-combo");
+  ImGui::SameLine();
+  if (ImGui::Button("Open file..."))
+    browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
+      open_path(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    });
+  const GridDomain& d = session_.world()->domain;
+  ImGui::TextDisabled("%d x %d, %zu states, %zu goals, diameter %d", d.map().rows, d.map().cols, d.state_count(), d.goal_count(), d.diameter());
+  problem_text(session_.map_problem());
+
+  ImGui::TextUnformatted("Edit on the Map view:");
+  int tool = static_cast<int>(session_.tool);
+  ImGui::RadioButton("no tool (pick goals)", &tool, static_cast<int>(EditTool::None));
+  ImGui::SameLine();
+  ImGui::RadioButton("walls", &tool, static_cast<int>(EditTool::Wall));
+  ImGui::SameLine();
+  ImGui::RadioButton("goals", &tool, static_cast<int>(EditTool::Goal));
+  if (tool != static_cast<int>(session_.tool)) {
+    session_.tool = static_cast<EditTool>(tool);
+    if (session_.tool != EditTool::None) select_view(View::Map);
+  }
+
+  WorldSettings& w = settings_edit_;
+  int cls = w.task_class == TaskClass::Dsp ? 0 : 1;
+  ImGui::RadioButton("shortest path (DSP)", &cls, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("discounted", &cls, 1);
+  w.task_class = cls == 0 ? TaskClass::Dsp : TaskClass::Discounted;
+  ImGui::SetNextItemWidth(120 * ui_scale_);
+  ImGui::InputDouble("r_U (desired goal)", &w.r_full, 0.1, 1.0, "%.3f");
+  if (w.task_class == TaskClass::Dsp) {
+    ImGui::SetNextItemWidth(120 * ui_scale_);
+    ImGui::InputDouble("r_∅ (other goal)", &w.r_empty, 0.1, 1.0, "%.3f");
+    ImGui::SetNextItemWidth(120 * ui_scale_);
+    ImGui::InputDouble("step reward", &w.step, 0.01, 0.1, "%.3f");
+  } else {
+    ImGui::SetNextItemWidth(120 * ui_scale_);
+    ImGui::InputDouble("γ", &w.gamma, 0.01, 0.05, "%.3f");
+  }
+  float slip = static_cast<float>(w.slip);
+  ImGui::SetNextItemWidth(160 * ui_scale_);
+  if (ImGui::SliderFloat("slip", &slip, 0.0f, 0.5f, "%.2f")) w.slip = slip;
+  ImGui::Checkbox("dense internal reward (thesis 5.5.1)", &w.dense_internal);
+  const std::string problem = settings_problem(w);
+  if (!problem.empty()) problem_text({problem, 0, 0});
+  const bool changed = !(w == session_.world()->settings);
+  ImGui::BeginDisabled(!changed || !problem.empty());
+  if (ImGui::Button("Apply settings")) session_.apply_settings(w);
+  ImGui::EndDisabled();
+  remember("apply-settings");
+  if (changed) {
+    ImGui::SameLine();
+    if (ImGui::Button("Revert")) w = session_.world()->settings;
+  }
+  ImGui::End();
+}
+
+void App::tasks_panel() {
+  if (!ImGui::Begin("Base tasks")) {
+    ImGui::End();
+    return;
+  }
+  const GridMap& m = session_.world()->map();
+  const BaseTasks& b = session_.bases();
+  const auto t = session_.trained();
+  int remove = -1;
+  if (ImGui::BeginTable("bases", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    for (std::size_t i = 0; i < b.names.size(); ++i) {
+      ImGui::PushID(static_cast<int>(i));
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const bool editing = session_.tool == EditTool::AssignGoals && session_.assign_base == i;
+      if (ImGui::Selectable(b.names[i].c_str(), editing)) {
+        session_.tool = editing ? EditTool::None : EditTool::AssignGoals;
+        session_.assign_base = i;
+        if (session_.tool == EditTool::AssignGoals) select_view(View::Map);
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("click, then click goals on the Map view to add or remove them");
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(goal_list(m, b.sets[i]).c_str());
+      ImGui::TableNextColumn();
+      if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
+      ImGui::PopID();
+    }
+    ImGui::EndTable();
+  }
+  if (remove >= 0) session_.remove_base_task(static_cast<std::size_t>(remove));
+  ImGui::SetNextItemWidth(90 * ui_scale_);
+  ImGui::InputText("##newname", &new_task_name_);
+  ImGui::SameLine();
+  if (ImGui::Button("Add task")) {
+    task_problem_.clear();
+    if (session_.add_base_task(new_task_name_, &task_problem_)) {
+      session_.tool = EditTool::AssignGoals;
+      select_view(View::Map);
+    }
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("Minimal set")) session_.use_generators();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("ceil(log2 |G|) = %d base tasks that generate all 2^|G| tasks", session_.lattice().k() > 0 ? static_cast<int>(std::ceil(std::log2(std::max<std::size_t>(2, m.goals.size())))) : 0);
+  if (!task_problem_.empty()) problem_text({task_problem_, 0, 0});
+  if (!session_.lattice().separates_all_goals())
+    ImGui::TextColored({0.7f, 0.4f, 0.0f, 1}, "these tasks separate %zu of %zu goals: not every task is expressible", session_.lattice().classes().size(), m.goals.size());
+
+  ImGui::Separator();
+  ImGui::SetNextItemWidth(230 * ui_scale_);
+  ImGui::Combo("learner", &learner_, kTrainableLabels, 4);
+  ImGui::SetNextItemWidth(110 * ui_scale_);
+  ImGui::InputInt("seed", &seed_);
+  const JobStatus st = trainer_.status();
+  if (ImGui::Button("Train")) train(kTrainable[learner_]);
+  remember("train-button");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!st.active());
+  if (st.state == JobState::Paused ? ImGui::Button("Resume") : ImGui::Button("Pause")) st.state == JobState::Paused ? trainer_.resume() : trainer_.pause();
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel")) trainer_.cancel();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!t);
+  if (ImGui::Button("Save...")) browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
+      save_models(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    });
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Load...")) browser_.open("Load saved EVFs (.npz)", FileBrowser::Mode::OpenFile, {".npz"}, [this](const std::string& p) {
+      load_models(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    });
+  const float frac = st.fraction < 0 ? (st.active() ? static_cast<float>(std::fmod(ImGui::GetTime() * 0.5, 1.0)) : 1.0f) : static_cast<float>(st.fraction);
+  char overlay[160];
+  std::snprintf(overlay, sizeof overlay, "%s  %ld steps  %.3g steps/s", job_state_name(st.state), st.samples, st.samples_per_second);
+  ImGui::ProgressBar(frac, {-1, 0}, overlay);
+  remember("progress");
+  if (!st.detail.empty()) ImGui::TextWrapped("%s", st.detail.c_str());
+  if (t) ImGui::TextDisabled("EVFs: %s, %ld samples%s", t->source.c_str(), t->samples, t->finished ? (t->converged ? ", converged" : ", not converged") : " (live)");
+  ImGui::End();
+}
+
+void App::compose_panel() {
+  if (!ImGui::Begin("Compose")) {
+    ImGui::End();
+    return;
+  }
+  const auto& names = session_.bases().names;
+  bool go = false;
+  ImGui::SetNextItemWidth(-70 * ui_scale_);
+  if (ImGui::InputText("##expr", &expr_text_, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  remember("expr-input");
+  const ImVec2 input_min = ImGui::GetItemRectMin();
+  ImGui::SameLine();
+  if (ImGui::Button("Compose")) go = true;
+  remember("compose-button");
+  if (go) session_.compose(expr_text_);
+  // the error under the field, with a caret at its column
+  const ExpressionState& e = session_.expression();
+  if (!e.error.empty() && e.text == expr_text_) {
+    const float pad = ImGui::GetStyle().FramePadding.x;
+    // the caret goes under the column-th character (columns count characters, not bytes)
+    std::size_t bytes = 0;
+    for (int col = 1; col < e.error.column && bytes < e.text.size(); ++col) {
+      ++bytes;
+      while (bytes < e.text.size() && (static_cast<unsigned char>(e.text[bytes]) & 0xC0) == 0x80) ++bytes;
+    }
+    const float x = input_min.x + pad + ImGui::CalcTextSize(e.text.substr(0, bytes).c_str()).x;
+    ImGui::SetCursorScreenPos({x - ImGui::CalcTextSize("^").x / 2, ImGui::GetCursorScreenPos().y});
+    ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "^");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{0.85f, 0.1f, 0.1f, 1});
+    ImGui::TextWrapped("column %d: %s", e.error.column, e.error.message.c_str());
+    ImGui::PopStyleColor();
+    remember("expr-error");
+  } else {
+    ImGui::TextDisabled("= %s", session_.composed_title().c_str());
+    rects_.erase("expr-error");
+  }
+  // operator and name buttons insert at the end
+  auto insert = [&](const std::string& s) { expr_text_ += (expr_text_.empty() || expr_text_.back() == '(' || s == ")" ? "" : " ") + s; };
+  for (const char* op : {"|", "&", "!", "^", "(", ")", "1", "0"}) {
+    if (ImGui::SmallButton(op)) insert(op);
+    ImGui::SameLine();
+  }
+  if (ImGui::SmallButton("clear")) expr_text_.clear();
+  for (std::size_t i = 0; i < names.size() && i < 24; ++i) {
+    if (i % 8 != 0) ImGui::SameLine();
+    if (ImGui::SmallButton(names[i].c_str())) insert(names[i]);
+  }
+  ImGui::TextDisabled("| or   & and   ! not   ^ xor   1 all goals   0 none   (F1: syntax)");
+
+  ImGui::Separator();
+  // goals picked on a view: their minimal expression, or why there is none
+  if (session_.picked().empty()) {
+    ImGui::TextDisabled("Click goals on the Map view (no tool) to pick a goal set.");
+  } else {
+    bool ok = false;
+    const std::string ex = session_.picked_expression(&ok);
+    ImGui::TextWrapped("picked %s", goal_list(session_.world()->map(), session_.picked()).c_str());
+    if (ok) {
+      ImGui::TextWrapped("minimal expression: %s", ex.c_str());
+      if (ImGui::Button("Compose it")) {
+        expr_text_ = ex.substr(0, ex.find("   ("));
+        session_.compose(expr_text_);
+        session_.picked() = GoalSet(session_.world()->domain.goal_count());
+      }
+      ImGui::SameLine();
+    } else {
+      ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "%s", ex.c_str());
+    }
+    if (ImGui::Button("Clear picks")) session_.picked() = GoalSet(session_.world()->domain.goal_count());
+  }
+  ImGui::Separator();
+  ImGui::TextUnformatted("History");
+  ImGui::BeginChild("history", {0, 0}, false);
+  for (const auto& h : session_.history())
+    if (ImGui::Selectable(h.c_str())) {
+      expr_text_ = h;
+      session_.compose(h);
+    }
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+}  // namespace ta::app

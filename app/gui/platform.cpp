@@ -1,0 +1,195 @@
+#include "platform.hpp"
+
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include "map_catalog.hpp"
+#include "npz.hpp"
+
+namespace ta::app {
+namespace {
+
+std::vector<std::string> g_dropped;
+
+void on_drop(GLFWwindow*, int count, const char** paths) {
+  for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+}
+
+// The shipped font with the symbols the expressions and figures use.
+ImFont* load_font(ImGuiIO& io, float px) {
+  static ImVector<ImWchar> ranges;
+  if (ranges.empty()) {
+    ImFontGlyphRangesBuilder b;
+    b.AddRanges(io.Fonts->GetGlyphRangesDefault());
+    b.AddText("∨∧¬⊻⊤⊥≤≥−×γ±…∅̄→²");
+    b.BuildRanges(&ranges);
+  }
+  const std::string path = asset_dir() + "/fonts/DejaVuSans.ttf";
+  ImFont* f = io.Fonts->AddFontFromFileTTF(path.c_str(), px, nullptr, ranges.Data);
+  if (!f) throw std::runtime_error("cannot load the font " + path);
+  return f;
+}
+
+}  // namespace
+
+std::string default_ini_path() {
+  namespace fs = std::filesystem;
+  fs::path base;
+  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) base = x;
+  else if (const char* h = std::getenv("HOME"); h && *h) base = fs::path(h) / ".config";
+  else return "";
+  std::error_code ec;
+  fs::create_directories(base / "taskalgebra", ec);
+  if (ec) return "";
+  return (base / "taskalgebra" / "imgui.ini").string();
+}
+
+Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
+  if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is there a display? try xvfb-run)");
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_VISIBLE, opt.visible ? GLFW_TRUE : GLFW_FALSE);
+  glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+  window_ = glfwCreateWindow(opt.width, opt.height, "taskalgebra", nullptr, nullptr);
+  if (!window_) {
+    glfwTerminate();
+    throw std::runtime_error("cannot open an OpenGL 3.3 window");
+  }
+  glfwMakeContextCurrent(window_);
+  glfwSwapInterval(1);
+  glfwSetDropCallback(window_, on_drop);
+  float xs = 1, ys = 1;
+  glfwGetWindowContentScale(window_, &xs, &ys);
+  scale_ = std::max(0.5f, xs) * opt.ui_scale;
+
+  IMGUI_CHECKVERSION();
+  ui_ = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().ScaleAllSizes(scale_);
+  font_ = load_font(io, std::round(16.0f * scale_));
+  ImGui_ImplGlfw_InitForOpenGL(window_, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  // the export context: its own font atlas and backend state, at scale 1
+  export_ = ImGui::CreateContext();
+  ImGui::SetCurrentContext(export_);
+  ImGui::GetIO().IniFilename = nullptr;
+  export_font_ = load_font(ImGui::GetIO(), 17.0f);
+  ImGui_ImplOpenGL3_Init("#version 330");
+  ImGui::SetCurrentContext(ui_);
+}
+
+Platform::~Platform() {
+  ImGui::SetCurrentContext(export_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui::DestroyContext(export_);
+  ImGui::SetCurrentContext(ui_);
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext(ui_);
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+bool Platform::should_close() const { return glfwWindowShouldClose(window_); }
+
+std::vector<std::string> Platform::take_dropped() {
+  std::vector<std::string> out;
+  out.swap(g_dropped);
+  return out;
+}
+
+void Platform::frame(const std::function<void()>& ui, const std::function<void(ImGuiIO&)>& inject, render::Image* capture) {
+  glfwPollEvents();
+  ImGui::SetCurrentContext(ui_);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  if (inject) inject(ImGui::GetIO());
+  ImGui::NewFrame();
+  ImGui::PushFont(font_);
+  ui();
+  ImGui::PopFont();
+  ImGui::Render();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window_, &w, &h);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, w, h);
+  glClearColor(0.94f, 0.94f, 0.95f, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (capture) {
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    *capture = render::image_from_gl_rows(w, h, px);
+  }
+  glfwSwapBuffers(window_);
+}
+
+bool Platform::export_png(const ViewFigure& f, const std::string& path, std::string* error) {
+  const int w = f.width, h = f.height;
+  GLuint fbo = 0, rb = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glGenRenderbuffers(1, &rb);
+  glBindRenderbuffer(GL_RENDERBUFFER, rb);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  render::Image img;
+  if (complete) {
+    // the headless renderer's frame: one background draw list over a white page
+    ImGuiContext* previous = ImGui::GetCurrentContext();
+    ImGui::SetCurrentContext(export_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = {static_cast<float>(w), static_cast<float>(h)};
+    io.DisplayFramebufferScale = {1, 1};
+    io.DeltaTime = 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    ImGui::PushFont(export_font_);
+    render::Style st;
+    st.font = export_font_;
+    f.draw(ImGui::GetBackgroundDrawList(), st, io.DisplaySize);
+    ImGui::PopFont();
+    ImGui::Render();
+    glViewport(0, 0, w, h);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    img = render::image_from_gl_rows(w, h, px);
+    ImGui::SetCurrentContext(previous);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteRenderbuffers(1, &rb);
+  glDeleteFramebuffers(1, &fbo);
+  if (!complete) {
+    *error = "the offscreen framebuffer is not available";
+    return false;
+  }
+  try {
+    io::write_file_atomically(path, render::encode_png(img));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ta::app

@@ -1,0 +1,276 @@
+#include "session.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "algebra.hpp"
+#include "evf_algebra.hpp"
+#include "map_catalog.hpp"
+
+namespace ta::app {
+namespace {
+
+std::vector<Cell> cells_of(const GridMap& m, const GoalSet& s) {
+  std::vector<Cell> out;
+  for (std::size_t g : s.members()) out.push_back(m.goals[g]);
+  return out;
+}
+
+std::string cell_text(Cell c) { return std::to_string(c.row) + "," + std::to_string(c.col); }
+
+char next_free_letter(const std::vector<char>& cells) {
+  for (char c = 'a'; c <= 'z'; ++c)
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) return c;
+  for (char c = 'A'; c <= 'Z'; ++c)
+    if (std::find(cells.begin(), cells.end(), c) == cells.end()) return c;
+  return 0;
+}
+
+}  // namespace
+
+Session::Session() { open_shipped_map("four-rooms"); }
+
+bool Session::open_map_text(const std::string& text, const std::string& source) {
+  GridMap m;
+  try {
+    m = parse_map(text, source);
+  } catch (const MapError& e) {
+    map_problem_ = {e.what(), e.line(), e.column()};
+    return false;
+  }
+  BaseTasks b = named_boolean_tasks(m);
+  if (b.sets.empty()) b = generators_from_well_order(m.goals.size());
+  std::vector<std::vector<Cell>> cells;
+  for (const auto& s : b.sets) cells.push_back(cells_of(m, s));
+  return set_world(std::move(m), settings_, source, b.names, cells);
+}
+
+bool Session::open_map_file(const std::string& path) {
+  try {
+    const GridMap m = load_map_file(path);
+    return open_map_text(write_map(m), path);
+  } catch (const MapError& e) {
+    map_problem_ = {e.what(), e.line(), e.column()};
+    return false;
+  }
+}
+
+bool Session::open_shipped_map(const std::string& name) {
+  try {
+    return open_map_text(write_map(load_shipped_map(name)), name);
+  } catch (const MapError& e) {
+    map_problem_ = {e.what(), e.line(), e.column()};
+    return false;
+  }
+}
+
+bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
+                        const std::vector<std::vector<Cell>>& cells) {
+  std::shared_ptr<const World> w;
+  try {
+    w = make_world(std::move(map), s);
+  } catch (const std::exception& e) {
+    map_problem_ = {e.what(), 0, 0};
+    return false;
+  }
+  world_ = w;
+  settings_ = s;
+  map_source_ = source;
+  map_problem_ = {};
+  draft_ = world_->map().cells;
+  // base tasks keep their goals by cell; goals that are gone are dropped
+  BaseTasks b;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    GoalSet set(world_->map().goals.size());
+    for (Cell c : cells[i])
+      if (const int g = world_->map().goal_at(c); g >= 0) set.insert(static_cast<std::size_t>(g));
+    b.names.push_back(names[i]);
+    b.sets.push_back(set);
+  }
+  bases_ = std::move(b);
+  bases_changed();
+  return true;
+}
+
+std::string Session::map_text() const {
+  const GridMap& m = world_->map();
+  std::ostringstream out;
+  out << "name " << m.name << "\n";
+  if (m.goals_all) out << "goals all\n";
+  for (int r = 0; r < m.rows; ++r) out << std::string(draft_.begin() + r * m.cols, draft_.begin() + (r + 1) * m.cols) << "\n";
+  for (std::size_t i = 0; i < bases_.names.size(); ++i) {
+    if (bases_.sets[i].empty()) continue;  // a task line needs at least one goal
+    out << "task " << bases_.names[i] << " =";
+    for (std::size_t g : bases_.sets[i].members()) out << " " << cell_text(m.goals[g]);
+    out << "\n";
+  }
+  return out.str();
+}
+
+bool Session::rebuild_from_draft() {
+  const GridMap& old = world_->map();
+  std::vector<std::vector<Cell>> cells;
+  for (const auto& s : bases_.sets) cells.push_back(cells_of(old, s));
+  const std::vector<std::string> names = bases_.names;
+  GridMap m;
+  try {
+    m = parse_map(map_text(), "edited map");
+  } catch (const MapError& e) {
+    map_problem_ = {e.what(), e.line(), e.column()};
+    return false;
+  }
+  return set_world(std::move(m), settings_, map_source_ + " (edited)", names, cells);
+}
+
+bool Session::toggle_wall(Cell c) {
+  const GridMap& m = world_->map();
+  if (c.row < 0 || c.col < 0 || c.row >= m.rows || c.col >= m.cols) return false;
+  char& x = draft_[static_cast<std::size_t>(c.row * m.cols + c.col)];
+  const char before = x;
+  x = x == '#' ? '.' : '#';
+  if (rebuild_from_draft()) return true;
+  x = before;  // the edit left the map unusable: undo it, keep the message
+  return false;
+}
+
+bool Session::toggle_goal(Cell c) {
+  const GridMap& m = world_->map();
+  if (c.row < 0 || c.col < 0 || c.row >= m.rows || c.col >= m.cols) return false;
+  if (m.goals_all) {
+    map_problem_ = {"every free cell of this map is a goal (goals all): edit walls instead", 0, 0};
+    return false;
+  }
+  char& x = draft_[static_cast<std::size_t>(c.row * m.cols + c.col)];
+  const char before = x;
+  if (x == '#') return false;
+  if (x == '.') {
+    x = next_free_letter(draft_);
+    if (!x) {
+      x = before;
+      map_problem_ = {"at most 52 lettered goals (a-z, A-Z); use 'goals all' for more", 0, 0};
+      return false;
+    }
+  } else {
+    x = '.';
+  }
+  if (rebuild_from_draft()) return true;
+  x = before;
+  return false;
+}
+
+bool Session::apply_settings(const WorldSettings& s) {
+  const std::string problem = settings_problem(s);
+  if (!problem.empty()) {
+    map_problem_ = {problem, 0, 0};
+    return false;
+  }
+  std::vector<std::vector<Cell>> cells;
+  for (const auto& set : bases_.sets) cells.push_back(cells_of(world_->map(), set));
+  GridMap m = world_->map();
+  return set_world(std::move(m), s, map_source_, std::vector<std::string>(bases_.names), cells);
+}
+
+bool Session::add_base_task(const std::string& name, std::string* problem) {
+  if (!is_valid_task_name(name)) {
+    *problem = "'" + name + "' is not a task name (letters, digits, _; not a keyword)";
+    return false;
+  }
+  if (std::find(bases_.names.begin(), bases_.names.end(), name) != bases_.names.end()) {
+    *problem = "there is already a base task " + name;
+    return false;
+  }
+  bases_.names.push_back(name);
+  bases_.sets.emplace_back(world_->domain.goal_count());
+  assign_base = bases_.names.size() - 1;
+  bases_changed();
+  return true;
+}
+
+void Session::remove_base_task(std::size_t i) {
+  if (i >= bases_.names.size()) return;
+  bases_.names.erase(bases_.names.begin() + static_cast<std::ptrdiff_t>(i));
+  bases_.sets.erase(bases_.sets.begin() + static_cast<std::ptrdiff_t>(i));
+  assign_base = 0;
+  bases_changed();
+}
+
+void Session::toggle_goal_of_base(std::size_t base, std::size_t goal) {
+  if (base >= bases_.sets.size() || goal >= world_->domain.goal_count()) return;
+  GoalSet& s = bases_.sets[base];
+  s.contains(goal) ? s.erase(goal) : s.insert(goal);
+  bases_changed();
+}
+
+void Session::use_generators() {
+  bases_ = generators_from_well_order(world_->domain.goal_count());
+  bases_changed();
+}
+
+void Session::bases_changed() {
+  ++generation_;
+  lattice_.emplace(world_->domain.goal_count(), bases_);
+  trained_.reset();
+  picked_ = GoalSet(world_->domain.goal_count());
+  // the expression may name tasks that are gone: parse it again
+  const std::string text = expr_.text.empty() ? (bases_.names.empty() ? "1" : bases_.names[0]) : expr_.text;
+  expr_.expr.reset();
+  if (!compose(text) && !bases_.names.empty()) {
+    const std::string failed = expr_.text;
+    const Problem why = expr_.error;
+    compose(bases_.names[0]);
+    expr_.text = failed;
+    expr_.error = why;
+  }
+  recompose();
+}
+
+bool Session::accept(std::shared_ptr<const TrainingSnapshot> s) {
+  if (!s || s->world != world_ || s->generation != generation_) return false;
+  trained_ = std::move(s);
+  recompose();
+  return true;
+}
+
+bool Session::compose(const std::string& text) {
+  expr_.text = text;
+  try {
+    expr_.expr = parse_expr(text, bases_.names);
+    expr_.error = {};
+  } catch (const ExprError& e) {
+    expr_.error = {e.what(), 0, e.column()};
+    return false;
+  }
+  const std::string canonical = print_expr(*expr_.expr, bases_.names);
+  history_.erase(std::remove(history_.begin(), history_.end(), canonical), history_.end());
+  history_.insert(history_.begin(), canonical);
+  if (history_.size() > 30) history_.pop_back();
+  recompose();
+  return true;
+}
+
+void Session::recompose() {
+  ++result_version_;
+  composed_.reset();
+  if (!trained_ || !expr_.expr) return;
+  std::vector<const Evf*> ptrs;
+  for (const auto& b : trained_->bases) ptrs.push_back(&b);
+  composed_ = ta::compose(*expr_.expr, ptrs, trained_->sup, trained_->inf);
+}
+
+std::optional<GoalSet> Session::composed_goals() const {
+  if (!expr_.expr) return std::nullopt;
+  return evaluate(*expr_.expr, GoalSetAlgebra{world_->domain.goal_count(), &bases_.sets});
+}
+
+std::string Session::composed_title() const { return expr_.expr ? print_expr(*expr_.expr, bases_.names, Notation::Unicode) : "(none)"; }
+
+std::string Session::picked_expression(bool* expressible) const {
+  const Expressibility ex = lattice_->express(picked_);
+  *expressible = ex.expressible;
+  if (ex.expressible) return print_expr(ex.expression->expr, bases_.names) + (ex.expression->exact ? "" : "   (not proven minimal)");
+  const GridMap& m = world_->map();
+  const auto [b, d] = ex.inseparable.front();
+  return "not expressible with these base tasks: no base task separates " + m.goal_label(b) + " and " + m.goal_label(d);
+}
+
+}  // namespace ta::app

@@ -1,0 +1,310 @@
+// The view area: a tab per view, each drawn by render/ and scaled to fit; clicks on cells and
+// lattice nodes; the Laws, Experiments and Tour tabs.
+#include <imgui.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "app.hpp"
+#include "figures.hpp"
+
+namespace ta::app {
+
+const ViewFigure& App::figure() {
+  const std::uint64_t key = session_.result_version() * 1315423911ULL + static_cast<std::uint64_t>(session_.tool) * 7 + session_.assign_base * 131 +
+                            session_.picked().count() * 1009 + play_.starts.size() * 10007 + play_.shown * 100003 +
+                            laws_.version() * 1000003 + law_row_ * 17 + experiment_.version() * 999983;
+  if (figure_ && figure_key_ == key && figure_view_ == view_) return *figure_;
+  switch (view_) {
+    case View::Map: figure_ = map_view(session_); break;
+    case View::Evf: figure_ = evf_view(session_); break;
+    case View::Actions: figure_ = actions_view(session_); break;
+    case View::Policy: figure_ = policy_view(session_); break;
+    case View::Trajectories: figure_ = trajectories_view(session_, play_, &longest_path_); break;
+    case View::Rewards: figure_ = rewards_view(session_); break;
+    case View::Table: figure_ = table_view(session_); break;
+    case View::Hasse: figure_ = hasse_view(session_); break;
+    case View::Laws: {
+      const auto l = laws_.get();
+      figure_ = l && l->world == session_.world() ? laws_map_view(session_, l->report, law_row_) : message_figure("laws", "Checking the laws...");
+      break;
+    }
+    case View::Experiments: {
+      const auto e = experiment_.get();
+      figure_ = e ? experiment_view(*e) : message_figure("experiments", "Run an experiment above.");
+      break;
+    }
+    case View::Tour: figure_ = message_figure("tour", "Tour"); break;
+  }
+  figure_key_ = key;
+  figure_view_ = view_;
+  return *figure_;
+}
+
+void App::draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive) {
+  if (avail.x < 50 || avail.y < 50) return;
+  // the figure at its natural proportions, as large as fits
+  const float k = std::min(avail.x / static_cast<float>(f.width), avail.y / static_cast<float>(f.height));
+  const ImVec2 size{std::floor(static_cast<float>(f.width) * k), std::floor(static_cast<float>(f.height) * k)};
+  const ImVec2 cur = ImGui::GetCursorScreenPos();
+  const ImVec2 origin{std::floor(cur.x + (avail.x - size.x) / 2), std::floor(cur.y)};
+  render::Style st;
+  st.font = font_;
+  st.scale = k;
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  dl->AddRectFilled(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32_WHITE);
+  render::draw_at(dl, st, origin, size, f.draw);
+  ImGui::SetCursorScreenPos(origin);
+  ImGui::InvisibleButton("figure", size);
+  remember("figure");
+  if (!interactive) return;
+  const ImVec2 m = ImGui::GetIO().MousePos;
+  const ImVec2 local{m.x - origin.x, m.y - origin.y};
+  if (f.grid && ImGui::IsItemHovered()) {
+    const render::GridLayout g = f.grid(st, size);
+    const Cell c{static_cast<int>(std::floor((local.y - g.origin.y) / g.cell)), static_cast<int>(std::floor((local.x - g.origin.x) / g.cell))};
+    if (c.row >= 0 && c.col >= 0 && c.row < g.rows && c.col < g.cols) {
+      if (ImGui::IsMouseClicked(0)) {
+        last_drag_ = c;
+        click_cell(c, false);
+      } else if (ImGui::IsMouseDown(0) && !(c == last_drag_)) {
+        last_drag_ = c;
+        click_cell(c, true);
+      }
+      const int st_idx = session_.world()->domain.state_at(c);
+      const Evf* e = session_.composed();
+      if (e && st_idx >= 0) {
+        const auto v = e->values();
+        ImGui::SetTooltip("cell %d,%d   V = %.4g", c.row, c.col, v[static_cast<std::size_t>(st_idx)]);
+      }
+    }
+  }
+  if (f.hasse && ImGui::IsItemClicked(0)) {
+    const render::HasseLayout h = f.hasse(st, size);
+    const int node = h.node_at(local, st.size(st.text * 0.8f) * 2.4f);
+    if (node >= 0 && static_cast<std::size_t>(node) < f.node_expressions.size()) {
+      expr_text_ = f.node_expressions[static_cast<std::size_t>(node)];
+      session_.compose(expr_text_);
+      notice_ = "composed " + expr_text_ + " from the lattice";
+    }
+  }
+}
+
+void App::click_cell(Cell c, bool drag) {
+  const GridMap& m = session_.world()->map();
+  const int goal = m.goal_at(c);
+  switch (session_.tool) {
+    case EditTool::Wall:
+      session_.toggle_wall(c);
+      break;
+    case EditTool::Goal:
+      if (!drag) session_.toggle_goal(c);
+      break;
+    case EditTool::AssignGoals:
+      if (goal >= 0) session_.toggle_goal_of_base(session_.assign_base, static_cast<std::size_t>(goal));
+      break;
+    case EditTool::None:
+      if (drag) break;
+      if (view_ == View::Trajectories) {
+        const int s = session_.world()->domain.state_at(c);
+        if (s >= 0) {
+          if (play_.starts.size() >= 4) play_.starts.erase(play_.starts.begin());
+          play_.starts.push_back(static_cast<std::size_t>(s));
+          play_.shown = 1;
+          playing_ = true;
+        }
+      } else if (goal >= 0) {
+        GoalSet& p = session_.picked();
+        p.contains(static_cast<std::size_t>(goal)) ? p.erase(static_cast<std::size_t>(goal)) : p.insert(static_cast<std::size_t>(goal));
+      }
+      break;
+  }
+  if (!session_.map_problem().empty()) notice_ = "error: " + session_.map_problem().message;
+}
+
+void App::view_panel() {
+  ImGui::Begin("View");
+  if (ImGui::BeginTabBar("views")) {
+    for (View v : kViews) {
+      const bool force = select_tab_ && v == view_;
+      if (ImGui::BeginTabItem(view_label(v), nullptr, force ? ImGuiTabItemFlags_SetSelected : 0)) {
+        if (!select_tab_) view_ = v;
+        ImGui::EndTabItem();
+      }
+      remember(std::string("tab-") + view_name(v));
+    }
+    select_tab_ = false;
+    ImGui::EndTabBar();
+  }
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (view_ == View::Laws) {
+    laws_panel(avail);
+  } else if (view_ == View::Experiments) {
+    experiments_panel(avail);
+  } else if (view_ == View::Tour) {
+    tour_panel(avail);
+  } else {
+    if (view_ == View::Trajectories) {
+      if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+      ImGui::SameLine();
+      if (ImGui::Button("Step")) {
+        playing_ = false;
+        ++play_.shown;
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Clear starts")) play_ = {};
+      ImGui::SameLine();
+      ImGui::TextDisabled("click cells to add start states (up to 4); Space plays / pauses");
+      // the animation: one step every 0.15 s
+      play_clock_ += ImGui::GetIO().DeltaTime;
+      if (playing_ && play_clock_ > 0.15) {
+        play_clock_ = 0;
+        if (play_.shown < longest_path_) ++play_.shown;
+        else playing_ = false;
+      }
+    }
+    const ViewFigure& f = figure();
+    draw_figure(f, ImGui::GetContentRegionAvail(), true);
+  }
+  ImGui::End();
+}
+
+void App::laws_panel(ImVec2 avail) {
+  const auto t = session_.trained();
+  const auto l = laws_.get();
+  const bool current = l && t && l->world == session_.world() && l->generation == t->generation;
+  // checked again whenever finished EVFs are new
+  if (t && t->finished && !analyst_.busy() && laws_checked_ != session_.result_version() && !current) {
+    laws_checked_ = session_.result_version();
+    analyst_.start("laws", laws_job(t, laws_));
+  } else if (t && t->finished && current) {
+    laws_checked_ = session_.result_version();
+  }
+  ImGui::TextWrapped("Each law evaluated on the current EVFs (%s, slip %.2f%s): the largest |left - right| over every entry of Q̄, and the homomorphism against the exact solver.",
+                     t ? t->source.c_str() : "none", session_.world()->settings.slip, session_.world()->settings.dense_internal ? ", dense internal reward" : "");
+  if (!l || !current) {
+    ImGui::TextDisabled(analyst_.busy() ? "checking..." : "waiting for finished EVFs");
+    return;
+  }
+  const float table_w = avail.x * 0.52f;
+  ImGui::BeginChild("lawtable", {table_w, 0});
+  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("law");
+    ImGui::TableSetupColumn("largest error");
+    ImGui::TableSetupColumn("where");
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < l->report.laws.size(); ++i) {
+      const LawResult& r = l->report.laws[i];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      if (ImGui::Selectable(r.name.c_str(), law_row_ == i, ImGuiSelectableFlags_SpanAllColumns)) law_row_ = i;
+      ImGui::TableNextColumn();
+      const bool broken = r.max_error > 1e-9;
+      ImGui::TextColored(broken ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.5f, 0.1f, 1}, "%.3g", r.max_error);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.worst.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginChild("lawmap");
+  draw_figure(figure(), ImGui::GetContentRegionAvail(), false);
+  ImGui::EndChild();
+}
+
+void App::experiments_panel(ImVec2) {
+  const char* names[] = {"samples (thesis Fig. 4.5: steps per Four Rooms task)", "forty-goals (thesis Fig. 5.18: steps until all 2^40 tasks)"};
+  ImGui::SetNextItemWidth(380 * ui_scale_);
+  ImGui::Combo("experiment", &experiment_choice_, names, 2);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(100 * ui_scale_);
+  ImGui::InputInt("runs", &experiment_runs_);
+  experiment_runs_ = std::clamp(experiment_runs_, 1, 100);
+  const JobStatus st = analyst_.status();
+  const bool running = st.active() && st.title != "laws";
+  ImGui::BeginDisabled(running);
+  if (ImGui::Button("Run")) analyst_.start(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_job(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_runs_, 1, experiment_));
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!running);
+  if (ImGui::Button("Cancel")) analyst_.cancel();
+  ImGui::EndDisabled();
+  if (running || st.state == JobState::Cancelled) {
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(std::max(0.0, st.fraction)), {-1, 0}, (std::string(job_state_name(st.state)) + "  " + st.detail).c_str());
+  }
+  draw_figure(figure(), ImGui::GetContentRegionAvail(), false);
+}
+
+void App::tour_panel(ImVec2) {
+  struct Step {
+    const char* title;
+    const char* text;
+    const char* figure;  // a canonical figure, or "" for the live ones below
+  };
+  static const Step steps[] = {
+      {"1. Tasks are rewards at goals",
+       "In Four Rooms every task shares the walls, the moves and the goals a-d; tasks differ only in what each goal pays. T rewards the top goals, "
+       "L the left ones: a task is its vector of goal rewards.",
+       "rewards-boolean"},
+      {"2. Tasks form a Boolean algebra",
+       "OR is the max of the rewards, AND the min, NOT flips desired and undesired (r_SUP + r_INF - r). With two base tasks the 16 tasks of Four Rooms "
+       "form the lattice below, each with its expression.",
+       "hasse-tasks"},
+      {"3. Standard value functions do not compose",
+       "Take the optimal Q functions of T and L and their min for T AND L: the policy is wrong from many starts, because Q(s, a) forgets which goal "
+       "the value comes from. Counted below against V*.",
+       ""},
+      {"4. Extended value functions",
+       "An EVF Q̄(s, g, a) is the value of reaching goal g specifically, for every goal: one value map per goal. Stopping at another goal costs "
+       "r̄_MIN, which keeps the goals apart.",
+       "evf-dsp"},
+      {"5. Zero-shot composition",
+       "The same operators on EVFs - max, min, Q̄_SUP + Q̄_INF - Q̄ - give the EVF of any Boolean expression with no further learning; acting "
+       "greedily on it is optimal (thesis Theorem 5.2).",
+       "compose-dsp"},
+      {"6. The explosion",
+       "n base tasks generate 2^(2^n) tasks; ceil(log2 |G|) base tasks reach all 2^|G| of them. Forty goals: 6 generators and Q̄_SUP, then "
+       "2^40 tasks for free.",
+       "solvable"},
+      {"7. Your turn",
+       "Type an expression in Compose - (T | L) & !(T & L) - or click a node of the Hasse diagram; train the base tasks with a learner and "
+       "watch the EVFs converge; add slip in Domain and open Laws to see what breaks.",
+       "live"},
+  };
+  const int n = static_cast<int>(sizeof steps / sizeof steps[0]);
+  tour_step_ = std::clamp(tour_step_, 0, n - 1);
+  if (ImGui::Button("< Back") && tour_step_ > 0) --tour_step_;
+  remember("tour-back");
+  ImGui::SameLine();
+  if (ImGui::Button("Next >") && tour_step_ < n - 1) ++tour_step_;
+  remember("tour-next");
+  ImGui::SameLine();
+  ImGui::Text("step %d of %d", tour_step_ + 1, n);
+  const Step& s = steps[tour_step_];
+  ImGui::TextUnformatted(s.title);
+  ImGui::TextWrapped("%s", s.text);
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (std::strcmp(s.figure, "live") == 0) {
+    draw_figure(policy_view(session_), avail, false);
+    return;
+  }
+  if (!*s.figure) {
+    if (!tour_standard_) tour_standard_ = standard_vs_evf_view();
+    draw_figure(*tour_standard_, avail, false);
+    return;
+  }
+  if (!tour_figures_) tour_figures_ = render::canonical_figures();
+  for (const auto& fig : *tour_figures_)
+    if (fig.name == s.figure) {
+      ViewFigure f;
+      f.name = fig.name;
+      f.width = fig.width;
+      f.height = fig.height;
+      f.draw = fig.draw;
+      draw_figure(f, avail, false);
+    }
+}
+
+}  // namespace ta::app
