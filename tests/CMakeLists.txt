@@ -32,3 +32,17 @@ add_executable(worker_tests test_worker.cpp)
 target_link_libraries(worker_tests PRIVATE taskalgebra_worker doctest::doctest)
 add_test(NAME worker_tests COMMAND worker_tests)
 set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
+
+# the desktop app in a real window: needs a display, so ctest runs it under xvfb-run
+add_executable(app_tests test_app.cpp)
+target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
+target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}")
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME app_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_tests>)
+  add_test(NAME app_contract COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${CMAKE_CURRENT_SOURCE_DIR}/app_contract.sh $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+else()
+  add_test(NAME app_tests COMMAND sh -c "echo 'xvfb-run is missing: scripts/install-deps installs it' >&2; exit 1")
+endif()
+set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")

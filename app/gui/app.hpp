@@ -56,6 +56,11 @@ class App {
   const ViewFigure& current_figure() { return figure(); }
   JobStatus training_status() const { return trainer_.status(); }
   void train(LearnerKind kind);
+  // The user's file actions (menus, shortcuts, drops); results and errors go to notice().
+  void save_models(const std::string& folder);
+  void load_models(const std::string& path);
+  void export_view(const std::string& path);
+  void export_evf(const std::string& path);
 
  private:
   void poll_workers();
@@ -73,10 +78,6 @@ class App {
   void file_dialogs();
   void draw_figure(const ViewFigure& f, ImVec2 size, bool interactive);
   void click_cell(Cell c, bool drag);
-  void save_models(const std::string& folder);
-  void load_models(const std::string& path);
-  void export_view(const std::string& path);
-  void export_evf(const std::string& path);
   const ViewFigure& figure();
   void remember(const std::string& id);
 

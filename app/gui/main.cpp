@@ -32,7 +32,12 @@ int main(int argc, char** argv) {
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
   cli.add_option("--height", height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
-  CLI11_PARSE(cli, argc, argv);
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help prints and exits 0; a usage error exits 2, as taskalgebra-cli does
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
   if (!parse_view(opt.view)) {
     std::cerr << "error: unknown view '" << opt.view << "'; views: " << view_names() << "\n";
     return 2;

@@ -221,7 +221,7 @@ void App::compose_panel() {
     ImGui::SetCursorScreenPos({x - ImGui::CalcTextSize("^").x / 2, ImGui::GetCursorScreenPos().y});
     ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "^");
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{0.85f, 0.1f, 0.1f, 1});
-    ImGui::TextWrapped("column %d: %s", e.error.column, e.error.message.c_str());
+    ImGui::TextWrapped("%s", e.error.message.c_str());
     ImGui::PopStyleColor();
     remember("expr-error");
   } else {

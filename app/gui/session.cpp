@@ -42,7 +42,12 @@ bool Session::open_map_text(const std::string& text, const std::string& source) 
   if (b.sets.empty()) b = generators_from_well_order(m.goals.size());
   std::vector<std::vector<Cell>> cells;
   for (const auto& s : b.sets) cells.push_back(cells_of(m, s));
-  return set_world(std::move(m), settings_, source, b.names, cells);
+  // a new map starts from its first base task, not from the old map's expression
+  const ExpressionState before = expr_;
+  expr_ = {};
+  if (set_world(std::move(m), settings_, source, b.names, cells)) return true;
+  expr_ = before;
+  return false;
 }
 
 bool Session::open_map_file(const std::string& path) {

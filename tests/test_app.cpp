@@ -1,0 +1,339 @@
+// The desktop app in a real GLFW window (under xvfb-run): every view drawn and checked at key
+// pixels, input fed through ImGui's IO as a user would give it, files opened, PNG export.
+#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "app.hpp"
+#include "learning.hpp"
+#include "platform.hpp"
+
+using namespace ta;
+using namespace ta::app;
+
+namespace {
+
+Platform& platform() {
+  static Platform p(PlatformOptions{1600, 1000, 1.0f, "", true});
+  return p;
+}
+
+// What the test's "user" is doing with mouse and keyboard; applied after the GLFW backend's
+// own input in every frame, as a real device would hold it.
+struct Input {
+  ImVec2 mouse{-1, -1};
+  bool down = false;
+  bool ctrl = false;
+  int key = -1;
+  std::string chars;
+} g_input;
+
+void apply_input(ImGuiIO& io) {
+  io.MousePos = g_input.mouse;
+  io.MouseDown[0] = g_input.down;
+  io.KeyCtrl = g_input.ctrl;
+  for (bool& k : io.KeysDown) k = false;
+  if (g_input.key >= 0) io.KeysDown[g_input.key] = true;
+  if (!g_input.chars.empty()) io.AddInputCharactersUTF8(g_input.chars.c_str());
+  g_input.chars.clear();
+}
+
+// Runs frames until the app is idle (and at least n frames), returning the last capture.
+render::Image run(App& app, int n = 3) {
+  render::Image img;
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (int i = 0; i < n || (!app.idle() && std::chrono::steady_clock::now() < end); ++i) platform().frame([&] { app.frame(); }, apply_input, &img);
+  return img;
+}
+
+std::size_t distinct_colours(const render::Image& img) {
+  std::set<std::uint32_t> seen;
+  for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4 * 7)
+    seen.insert(static_cast<std::uint32_t>(img.rgba[i]) << 16 | static_cast<std::uint32_t>(img.rgba[i + 1]) << 8 | img.rgba[i + 2]);
+  return seen.size();
+}
+
+// A left click at p: move there, press in one frame, release in the next.
+void click(App& app, ImVec2 p) {
+  g_input.mouse = p;
+  run(app, 1);
+  g_input.down = true;
+  run(app, 1);
+  g_input.down = false;
+  run(app, 1);
+}
+
+void type(App& app, const std::string& text) {
+  g_input.ctrl = true;  // Ctrl+A selects what is there, so typing replaces it
+  g_input.key = 65;
+  run(app, 1);
+  g_input.ctrl = false;
+  g_input.key = -1;
+  run(app, 1);
+  g_input.chars = text;
+  run(app, 1);
+}
+
+// Where a cell of the current single-grid view is on screen.
+ImVec2 cell_on_screen(App& app, Cell c) {
+  const ViewFigure& f = app.current_figure();
+  const Rect r = *app.rect("figure");
+  const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
+  render::Style st;
+  st.scale = size.x / static_cast<float>(f.width);
+  REQUIRE(f.grid);
+  const render::GridLayout g = f.grid(st, size);
+  const ImVec2 local = g.cell_centre(c.row, c.col);
+  return {r.min.x + local.x, r.min.y + local.y};
+}
+
+render::Rgba pixel(const render::Image& img, ImVec2 p) { return img.at(static_cast<int>(p.x), static_cast<int>(p.y)); }
+
+bool same(render::Rgba a, render::Rgba b, int tol = 2) {
+  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
+}
+
+}  // namespace
+
+TEST_CASE("every view of Four Rooms draws, fills its area and is not blank") {
+  App app(AppOptions{}, platform().font());
+  for (View v : kViews) {
+    CAPTURE(std::string(view_name(v)));
+    app.select_view(v);
+    const render::Image img = run(app, 4);
+    CHECK(img.width == 1600);
+    CHECK(img.height == 1000);
+    CHECK(distinct_colours(img) > 20);
+    CHECK(app.view() == v);
+    REQUIRE(app.rect("figure"));
+  }
+}
+
+TEST_CASE("the Map view: walls in the wall colour, desired goals in the top colour of the scale, others at the bottom") {
+  AppOptions opt;
+  opt.view = "map";
+  opt.expr = "T";
+  App app(opt, platform().font());
+  const render::Image img = run(app, 4);
+  const GridMap& m = app.session().world()->map();
+  CHECK(same(pixel(img, cell_on_screen(app, {0, 0})), render::kWall));
+  // T holds goals a and b (the top room goals); c and d are not desired
+  const render::Rgba top = render::sample(render::ColorMap::Viridis, 1.0), bottom = render::sample(render::ColorMap::Viridis, 0.0);
+  for (char g : {'a', 'b', 'c', 'd'}) {
+    CAPTURE(g);
+    const Cell c = m.goals[static_cast<std::size_t>(m.goal_by_letter(g))];
+    // a little off the centre: the letter is drawn there
+    ImVec2 p = cell_on_screen(app, c);
+    const ImVec2 q = cell_on_screen(app, {c.row, c.col + 1});
+    p.x -= (q.x - p.x) * 0.3f;
+    p.y -= (q.x - p.x) * 0.3f;
+    CHECK(same(pixel(img, p), g == 'a' || g == 'b' ? top : bottom, 3));
+  }
+}
+
+TEST_CASE("typing an expression and pressing Compose changes the result and the view") {
+  AppOptions opt;
+  opt.view = "policy";
+  App app(opt, platform().font());
+  const render::Image before = run(app, 4);
+  CHECK(app.session().composed_title() == "T");
+  click(app, app.rect("expr-input")->centre());
+  type(app, "(T | L) & !(T & L)");
+  click(app, app.rect("compose-button")->centre());
+  const render::Image after = run(app, 3);
+  CHECK(app.session().expression().text == "(T | L) & !(T & L)");
+  CHECK(app.session().expression().error.empty());
+  CHECK(app.session().composed_title() == "(T ∨ L) ∧ ¬(T ∧ L)");
+  CHECK(app.session().history().front() == "(T | L) & !(T & L)");
+  // the policy of T xor L differs from the policy of T in the figure
+  const Rect r = *app.rect("figure");
+  std::size_t changed = 0;
+  for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 3)
+    for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 3) changed += !same(before.at(x, y), after.at(x, y), 0);
+  CHECK(changed > 500);
+}
+
+TEST_CASE("a bad expression shows its error under the field and keeps the last result") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  click(app, app.rect("expr-input")->centre());
+  type(app, "T & (L |");
+  click(app, app.rect("compose-button")->centre());
+  run(app, 2);
+  CHECK_FALSE(app.session().expression().error.empty());
+  CHECK(app.session().expression().error.column == 9);
+  CHECK(app.rect("expr-error"));
+  CHECK(app.session().composed_title() == "T");
+  CHECK(app.session().composed() != nullptr);
+}
+
+TEST_CASE("a bad --expr or an unknown task does not crash: the error is in the Compose panel") {
+  for (const char* bad : {"T &&& L", "T & Q", ")", "¬"}) {
+    CAPTURE(std::string(bad));
+    AppOptions opt;
+    opt.expr = bad;
+    App app(opt, platform().font());
+    run(app, 3);
+    CHECK_FALSE(app.session().expression().error.empty());
+    CHECK(app.rect("expr-error"));
+  }
+}
+
+TEST_CASE("clicking a node of the Hasse diagram composes that task") {
+  AppOptions opt;
+  opt.view = "hasse";
+  App app(opt, platform().font());
+  run(app, 4);
+  const ViewFigure& f = app.current_figure();
+  const Rect r = *app.rect("figure");
+  const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
+  render::Style st;
+  st.scale = size.x / static_cast<float>(f.width);
+  const render::HasseLayout h = f.hasse(st, size);
+  const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "¬T ∧ L");
+  REQUIRE(it != f.node_expressions.end());
+  const ImVec2 c = h.centre[static_cast<std::size_t>(it - f.node_expressions.begin())];
+  click(app, {r.min.x + c.x, r.min.y + c.y});
+  run(app, 2);
+  CHECK(app.session().composed_title() == "¬T ∧ L");
+}
+
+TEST_CASE("picking goals on the Map gives their minimal expression, or says which goals no base task separates") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  const GridMap& m = app.session().world()->map();
+  auto goal = [&](char g) { return m.goals[static_cast<std::size_t>(m.goal_by_letter(g))]; };
+  click(app, cell_on_screen(app, goal('b')));
+  click(app, cell_on_screen(app, goal('c')));
+  bool ok = false;
+  CHECK(app.session().picked().count() == 2);
+  CHECK(app.session().picked_expression(&ok) == "T ^ L");
+  CHECK(ok);
+  // with T alone, b and a look alike: {a} cannot be expressed
+  app.session().remove_base_task(1);
+  run(app, 2);
+  click(app, cell_on_screen(app, goal('a')));
+  CHECK(app.session().picked_expression(&ok) == "not expressible with these base tasks: no base task separates a and b");
+  CHECK_FALSE(ok);
+}
+
+TEST_CASE("editing the map by clicking: a wall opens and closes, goals appear and go; a map without reachable goals is refused") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  app.session().tool = EditTool::Wall;
+  run(app, 1);
+  const std::uint64_t g0 = app.session().generation();
+  click(app, cell_on_screen(app, {0, 3}));
+  CHECK(app.session().world()->map().at(0, 3) == '.');
+  CHECK(app.session().generation() > g0);
+  click(app, cell_on_screen(app, {0, 3}));
+  CHECK(app.session().world()->map().at(0, 3) == '#');
+  app.session().tool = EditTool::Goal;
+  click(app, cell_on_screen(app, {1, 1}));
+  CHECK(app.session().world()->domain.goal_count() == 5);
+  CHECK(app.session().bases().names.size() == 2);  // T and L keep their goals
+  CHECK(app.session().bases().sets[0].count() == 2);
+  click(app, cell_on_screen(app, {1, 1}));
+  CHECK(app.session().world()->domain.goal_count() == 4);
+  run(app, 3);
+  CHECK(app.session().has_evfs());  // new exact EVFs for the edited map
+}
+
+TEST_CASE("training with eql on the worker from the Train button: progress, live EVFs, then the converged tables") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  click(app, app.rect("train-button")->centre());  // the default learner is eql
+  int live = 0;
+  for (int i = 0; i < 4000 && !app.idle(); ++i) {
+    run(app, 1);
+    live += app.session().trained() && !app.session().trained()->finished;
+  }
+  REQUIRE(app.session().trained());
+  const auto t = app.session().trained();
+  CHECK(t->finished);
+  CHECK(t->converged);
+  CHECK(t->source == "trained with eql");
+  CHECK(t->samples > 1000);
+  const JobStatus st = app.training_status();
+  MESSAGE("eql in the app: " << st.samples << " steps in " << st.seconds << " s = " << st.samples_per_second << " steps/s; frames with live EVFs: " << live);
+  CHECK(st.samples == t->samples);
+}
+
+TEST_CASE("opening files: a broken map is refused with its line, a good one replaces the world; models save and load back") {
+  App app(AppOptions{}, platform().font());
+  app.export_png = [](const ViewFigure& f, const std::string& path, std::string* error) { return platform().export_png(f, path, error); };
+  run(app, 3);
+  const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-app-test";
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directories(tmp);
+  std::ofstream(tmp / "bad.map") << "name bad\n#####\n#a.x\n#####\n";
+  const auto before = app.session().world();
+  app.open_path((tmp / "bad.map").string());
+  CHECK(app.notice().starts_with("error"));
+  CHECK(app.notice().find("bad.map:3:") != std::string::npos);  // the line of the problem
+  CHECK(app.session().world() == before);
+  app.open_path(TASKALGEBRA_TEST_DATA "/tiny.map");
+  CHECK(app.notice().starts_with("opened"));
+  CHECK(app.session().world()->map().name != "four-rooms");
+
+  app.open_path(TASKALGEBRA_ASSETS_DIR "/maps/four-rooms.map");
+  run(app, 3);
+  REQUIRE(app.session().has_evfs());
+  app.save_models((tmp / "models").string());
+  CHECK(app.notice().starts_with("saved 2 EVFs"));
+  CHECK(std::filesystem::exists(tmp / "models" / "T.npz"));
+  CHECK(std::filesystem::exists(tmp / "models" / "L.npz"));
+  app.session().compose("T ^ L");
+  const Evf composed = *app.session().composed();
+
+  AppOptions other_opt;
+  other_opt.map = "four-rooms-40";
+  App other(other_opt, platform().font());
+  run(other, 3);
+  other.open_path((tmp / "models" / "L.npz").string());
+  CHECK(other.notice().starts_with("loaded 2 EVFs"));
+  run(other, 2);
+  CHECK(other.session().world()->domain.goal_count() == 4);
+  REQUIRE(other.session().bases().names.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& name = other.session().bases().names[i];
+    const auto j = static_cast<std::size_t>(std::find(app.session().bases().names.begin(), app.session().bases().names.end(), name) - app.session().bases().names.begin());
+    REQUIRE(j < 2);
+    CHECK(other.session().bases().sets[i] == app.session().bases().sets[j]);
+  }
+  REQUIRE(other.session().compose("T ^ L"));
+  CHECK(other.session().composed()->q == composed.q);
+  CHECK(other.session().trained()->source.starts_with("loaded from"));
+  // a file that is not a model is refused and changes nothing
+  std::ofstream(tmp / "junk.npz") << "not a zip";
+  const auto w = other.session().world();
+  other.open_path((tmp / "junk.npz").string());
+  CHECK(other.notice().starts_with("error"));
+  CHECK(other.session().world() == w);
+
+  // export: the view's own figure at its natural size
+  app.select_view(View::Evf);
+  run(app, 2);
+  app.export_view((tmp / "view.png").string());
+  CHECK(app.notice().starts_with("exported"));
+  std::ifstream in(tmp / "view.png", std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
+  const render::Image img = render::decode_png(bytes);
+  CHECK(img.width == app.current_figure().width);
+  CHECK(img.height == app.current_figure().height);
+  CHECK(distinct_colours(img) > 20);
+  // the white page of the headless figures
+  CHECK(same(img.at(2, 2), render::Rgba{255, 255, 255, 255}, 0));
+  app.export_view((tmp / "no-such-folder" / "view.png").string());
+  CHECK(app.notice().starts_with("error"));
+}
