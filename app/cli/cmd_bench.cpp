@@ -16,6 +16,9 @@ namespace ta::cli {
 
 // In cmd_figures.cpp: renders every canonical figure to memory, returns how many.
 std::size_t render_all_figures_for_bench();
+// In cmd_bench_app.cpp: the desktop app's frame and training costs.
+nlohmann::ordered_json bench_frame(int runs);
+nlohmann::ordered_json bench_app_training(int runs);
 
 namespace {
 
@@ -137,9 +140,9 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     int runs = 0;
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures");
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training");
   cmd->add_option("--only", args->only, "run only these benchmarks")
-      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures"}));
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures", "frame", "app-training"}));
   cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
@@ -151,6 +154,8 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
       if (wanted("figures")) std::cout << bench_figures(args->runs ? args->runs : 3).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
+      if (wanted("frame")) std::cout << bench_frame(args->runs ? args->runs : 201).dump() << std::endl;
+      if (wanted("app-training")) std::cout << bench_app_training(args->runs ? args->runs : 5).dump() << std::endl;
       return kOk;
     };
   });

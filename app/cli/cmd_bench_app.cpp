@@ -1,0 +1,138 @@
+// bench frame and bench app-training: the desktop app's costs, measured without a window. The
+// UI is plain ImGui + render/, so its frames can be built (everything before GL) in a bare context.
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <sched.h>
+
+#include <thread>
+
+#include "app.hpp"
+#include "jobs.hpp"
+#include "learning.hpp"
+#include "map_catalog.hpp"
+
+namespace ta::cli {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// One UI frame of the app as the window would build it, up to the draw data GL would get.
+double frame_seconds(app::App& a) {
+  const auto start = Clock::now();
+  ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+  ImGui::NewFrame();
+  a.frame();
+  ImGui::Render();
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+nlohmann::ordered_json bench_frame(int runs) {
+  ImGuiContext* ctx = ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;
+  io.DisplaySize = {1600, 1000};
+  ImFont* font = io.Fonts->AddFontFromFileTTF((asset_dir() + "/fonts/DejaVuSans.ttf").c_str(), 16.0f);
+  unsigned char* px = nullptr;
+  int w = 0, h = 0;
+  io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);  // what a renderer backend would upload
+  nlohmann::ordered_json j;
+  {
+    app::AppOptions opt;
+    opt.map = "four-rooms-40";
+    opt.view = "evf";
+    app::App a(opt, font);
+    // until the exact EVFs are in and drawn
+    for (int i = 0; i < 10 || !a.idle(); ++i) {
+      frame_seconds(a);
+      if (i > 10) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    std::vector<double> t;
+    for (int i = 0; i < runs; ++i) t.push_back(frame_seconds(a));
+    const std::size_t vertices = static_cast<std::size_t>(ImGui::GetDrawData()->TotalVtxCount);
+    // the same with the view rebuilt every frame: a new expression composed and its figure data made
+    std::vector<double> rebuild;
+    for (int i = 0; i < runs; ++i) {
+      a.session().compose(i % 2 ? "B0 | B3" : "B1 & !B2");
+      rebuild.push_back(frame_seconds(a));
+    }
+    j["name"] = "frame";
+    j["map"] = opt.map;
+    j["view"] = opt.view;
+    j["frame_ms"] = median(t) * 1e3;
+    j["frame_rebuild_ms"] = median(rebuild) * 1e3;
+    j["vertices"] = vertices;
+    j["frames"] = runs;
+  }
+  ImGui::DestroyContext(ctx);
+  return j;
+}
+
+nlohmann::ordered_json bench_app_training(int runs) {
+  // the 40-goal map's 6 generators and Q̄_SUP by eql: learn_tables (as the CLI runs it) against
+  // the app's worker job (chunks, progress reports, live snapshots)
+  auto world = app::make_world(load_shipped_map("four-rooms-40"), app::WorldSettings{});
+  const BaseTasks b = generators_from_well_order(world->domain.goal_count());
+  std::vector<Task> tasks;
+  for (const auto& s : b.sets) tasks.push_back(boolean_task(s, world->family.spec()));
+  tasks.push_back(task_sup(world->domain.goal_count(), world->family.spec()));
+  LearnOptions opt;
+  // both on one CPU (the worker thread inherits it): the cores of a shared machine can differ
+  // by more than the 10% this compares
+  cpu_set_t before, one;
+  sched_getaffinity(0, sizeof before, &before);
+  const int cpu = sched_getcpu();
+  CPU_ZERO(&one);
+  CPU_SET(cpu, &one);
+  const bool pinned = sched_setaffinity(0, sizeof one, &one) == 0;
+  std::vector<double> cli, in_app;
+  long steps = 0, app_steps = 0;
+  std::size_t snapshots = 0;
+  for (int r = 0; r < runs; ++r) {
+    auto start = Clock::now();
+    steps = learn_tables(world->family, tasks, LearnerKind::Eql, opt).samples;
+    cli.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    app::Latest<app::TrainingSnapshot> out;
+    app::Worker worker;
+    start = Clock::now();
+    worker.start("train", app::training_job(world, b.names, b.sets, LearnerKind::Eql, opt, 1, out));
+    std::uint64_t seen = 0;
+    while (worker.busy()) {
+      // a UI at 60 frames a second, reading each new snapshot
+      std::this_thread::sleep_for(std::chrono::microseconds(16667));
+      if (out.version() != seen) {
+        seen = out.version();
+        snapshots += out.get()->bases.size() > 0;
+      }
+    }
+    // the job's own running time, from its start to its last snapshot (the UI's polling
+    // interval would otherwise be counted)
+    in_app.push_back(worker.status().seconds);
+    (void)start;
+    app_steps = out.get()->samples;
+  }
+  sched_setaffinity(0, sizeof before, &before);
+  nlohmann::ordered_json j;
+  j["name"] = "app-training";
+  j["map"] = "four-rooms-40";
+  j["learner"] = "eql";
+  j["steps"] = steps;
+  j["app_steps"] = app_steps;
+  j["cli_steps_per_sec"] = static_cast<double>(steps) / median(cli);
+  j["app_steps_per_sec"] = static_cast<double>(app_steps) / median(in_app);
+  j["app_vs_cli"] = (static_cast<double>(app_steps) / median(in_app)) / (static_cast<double>(steps) / median(cli));
+  j["snapshots_read"] = snapshots;
+  j["runs"] = runs;
+  j["pinned_cpu"] = pinned ? cpu : -1;
+  return j;
+}
+
+}  // namespace ta::cli
