@@ -18,7 +18,18 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   } else if (opt.map != "four-rooms" && !session_.open_shipped_map(opt.map)) {
     notice_ = session_.map_problem().message;
   }
+  WorldSettings ws = session_.world()->settings;
+  ws.slip = opt.slip;
+  ws.task_class = parse_class(opt.task_class).value_or(TaskClass::Dsp);
+  if (!(ws == session_.world()->settings) && !session_.apply_settings(ws)) notice_ = "error: " + session_.map_problem().message;
   settings_edit_ = session_.world()->settings;
+  if (!opt.learner.empty()) {
+    first_learner_ = parse_learner(opt.learner);
+    if (!first_learner_ || *first_learner_ == LearnerKind::Ql) {
+      notice_ = "error: unknown learner '" + opt.learner + "' (exact, eql, stream, model)";
+      first_learner_.reset();
+    }
+  }
   if (!opt.expr.empty()) session_.compose(opt.expr);  // a bad one shows its error in Compose
   expr_text_ = session_.expression().text;
   if (const auto v = parse_view(opt.view)) view_ = *v;
@@ -49,7 +60,10 @@ void App::train(LearnerKind kind) {
 
 void App::poll_workers() {
   // every new map or set of base tasks gets exact EVFs at once, until the user trains otherwise
-  if (trained_generation_ != session_.generation()) train(LearnerKind::Exact);
+  if (trained_generation_ != session_.generation()) {
+    train(first_learner_.value_or(LearnerKind::Exact));
+    first_learner_.reset();
+  }
   if (trained_.version() != seen_trained_) {
     seen_trained_ = trained_.version();
     session_.accept(trained_.get());

@@ -23,6 +23,9 @@ struct AppOptions {
   std::string expr;
   std::string view = "evf";
   float ui_scale = 1.0f;
+  double slip = 0.0;
+  std::string task_class = "dsp";  // dsp or discounted
+  std::string learner;             // train the base tasks with it at start (default: exact)
 };
 
 struct Rect {
@@ -96,6 +99,7 @@ class App {
   Latest<ExperimentSnapshot> experiment_;
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
+  std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
 
   // the view cache: rebuilt when the session's result or the view changes
   std::optional<ViewFigure> figure_;
@@ -111,11 +115,13 @@ class App {
   int seed_ = 1;
   WorldSettings settings_edit_;
   TrajectoryPlay play_;
+  const World* play_world_ = nullptr;  // the world play_.starts belong to
   std::size_t longest_path_ = 0;
   bool playing_ = false;
   double play_clock_ = 0;
   std::size_t law_row_ = 0;
-  std::uint64_t laws_checked_ = 0;  // the result version the laws were last started for
+  std::uint64_t laws_checked_ = 0;
+  std::uint64_t laws_shown_ = 0;  // the laws snapshot the table last showed  // the result version the laws were last started for
   int experiment_choice_ = 0, experiment_runs_ = 5;
   int tour_step_ = 0;
   std::optional<std::vector<render::Figure>> tour_figures_;

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
   cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
   cli.add_option("--expr", opt.expr, "the expression to compose, e.g. \"(T | L) & !(T & L)\"");
   cli.add_option("--view", opt.view, "the view to show: " + view_names())->capture_default_str();
+  cli.add_option("--slip", opt.slip, "slip probability of the moves")->check(CLI::Range(0.0, 0.99))->capture_default_str();
+  cli.add_option("--class", opt.task_class, "task class: dsp or discounted")->check(CLI::IsMember({"dsp", "discounted"}))->capture_default_str();
+  cli.add_option("--learner", opt.learner, "train the base tasks at start with exact, eql, stream or model")
+      ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));
   cli.add_option("--frames", frames, "with --screenshot: frames to draw before capturing")->check(CLI::Range(1, 100000));
   cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();

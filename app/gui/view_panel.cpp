@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <cmath>
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
 
 #include "app.hpp"
@@ -11,6 +13,24 @@
 namespace ta::app {
 
 const ViewFigure& App::figure() {
+  if (play_world_ != session_.world().get()) {
+    // a new map: one start near each corner, drawn whole until the user clicks new ones
+    play_world_ = session_.world().get();
+    play_ = {};
+    const GridDomain& d = session_.world()->domain;
+    for (Cell corner : {Cell{0, 0}, Cell{0, d.map().cols - 1}, Cell{d.map().rows - 1, 0}, Cell{d.map().rows - 1, d.map().cols - 1}}) {
+      std::size_t best = 0;
+      int best_d = 1 << 30;
+      for (std::size_t st = 0; st < d.state_count(); ++st) {
+        const int dist = std::abs(d.cell_of(st).row - corner.row) + std::abs(d.cell_of(st).col - corner.col);
+        if (dist < best_d) {
+          best_d = dist;
+          best = st;
+        }
+      }
+      if (std::find(play_.starts.begin(), play_.starts.end(), best) == play_.starts.end()) play_.starts.push_back(best);
+    }
+  }
   const std::uint64_t key = session_.result_version() * 1315423911ULL + static_cast<std::uint64_t>(session_.tool) * 7 + session_.assign_base * 131 +
                             session_.picked().count() * 1009 + play_.starts.size() * 10007 + play_.shown * 100003 +
                             laws_.version() * 1000003 + law_row_ * 17 + experiment_.version() * 999983;
@@ -108,6 +128,7 @@ void App::click_cell(Cell c, bool drag) {
       if (view_ == View::Trajectories) {
         const int s = session_.world()->domain.state_at(c);
         if (s >= 0) {
+          if (play_.shown > (1u << 29)) play_.starts.clear();  // the first click replaces the corner starts
           if (play_.starts.size() >= 4) play_.starts.erase(play_.starts.begin());
           play_.starts.push_back(static_cast<std::size_t>(s));
           play_.shown = 1;
@@ -185,6 +206,13 @@ void App::laws_panel(ImVec2 avail) {
   if (!l || !current) {
     ImGui::TextDisabled(analyst_.busy() ? "checking..." : "waiting for finished EVFs");
     return;
+  }
+  if (laws_shown_ != laws_.version()) {
+    // new results: show the worst law first
+    laws_shown_ = laws_.version();
+    law_row_ = 0;
+    for (std::size_t i = 0; i < l->report.laws.size(); ++i)
+      if (l->report.laws[i].max_error > l->report.laws[law_row_].max_error) law_row_ = i;
   }
   const float table_w = avail.x * 0.52f;
   ImGui::BeginChild("lawtable", {table_w, 0});
