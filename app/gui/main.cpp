@@ -2,6 +2,7 @@
 // worker to finish what the options started), writes the window as PNG and exits.
 #include <CLI/CLI.hpp>
 
+#include <cfloat>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
     opt.ui_scale = platform.ui_scale();
     App app(opt, platform.font());
     app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
+    // screenshots show the app, not wherever the X server's pointer happens to be
+    const auto no_pointer = [](ImGuiIO& io) { io.MousePos = {-FLT_MAX, -FLT_MAX}; };
+    const std::function<void(ImGuiIO&)> inject = shooting ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
     int drawn = 0;
     const auto started = std::chrono::steady_clock::now();
     while (!platform.should_close() && !app.quit_requested()) {
@@ -74,13 +78,13 @@ int main(int argc, char** argv) {
         const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
         if (drawn >= std::max(frames, 1) && (app.idle() || waited_out)) {
           render::Image img;
-          platform.frame([&] { app.frame(); }, {}, &img);
+          platform.frame([&] { app.frame(); }, inject, &img);
           io::write_file_atomically(screenshot, render::encode_png(img));
           std::cerr << "wrote " << screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
           return 0;
         }
       }
-      platform.frame([&] { app.frame(); });
+      platform.frame([&] { app.frame(); }, inject);
       ++drawn;
       if (shooting && drawn >= frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
