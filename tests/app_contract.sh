@@ -31,4 +31,13 @@ grep -q "four-rooms" "$tmp/err" || { echo "FAIL unknown map message lists the ma
 check "broken map file" 2 "$app" --map-file "$data/ragged.map" --frames 1 --screenshot "$tmp/x.png"
 check "both --map and --map-file" 2 "$app" --map four-rooms --map-file "$data/tiny.map"
 [ ! -e "$tmp/x.png" ] || { echo "FAIL a refused run wrote a screenshot"; fail=1; }
+check "--ui-scale 1.5" 0 "$app" --ui-scale 1.5 --frames 2 --screenshot "$tmp/big.png"
+# without --screenshot, --frames N closes the window after N frames, as a user would: mid-training
+# it must still exit at once and cleanly, and keep the window layout under $XDG_CONFIG_HOME
+start=$(date +%s%N)
+check "closing mid-training" 0 env XDG_CONFIG_HOME="$tmp/config" "$app" --map four-rooms-40 --learner eql --frames 3
+ms=$(( ($(date +%s%N) - start) / 1000000 ))
+echo "     closed after $ms ms"
+[ -s "$tmp/config/taskalgebra/imgui.ini" ] || { echo "FAIL no imgui.ini under XDG_CONFIG_HOME"; fail=1; }
+grep -q "\[Window\]\[Compose\]" "$tmp/config/taskalgebra/imgui.ini" || { echo "FAIL the layout was not saved"; fail=1; }
 exit $fail

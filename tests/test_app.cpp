@@ -337,3 +337,64 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   app.export_view((tmp / "no-such-folder" / "view.png").string());
   CHECK(app.notice().starts_with("error"));
 }
+
+TEST_CASE("an experiment runs from the app on the worker and its plot replaces the placeholder") {
+  AppOptions opt;
+  opt.view = "experiments";
+  App app(opt, platform().font());
+  const render::Image before = run(app, 3);
+  CHECK(app.current_figure().width == 800);  // the "run an experiment" message
+  click(app, app.rect("experiment-run")->centre());  // samples, 5 runs
+  const render::Image after = run(app, 3);  // waits for the worker
+  CHECK(app.current_figure().width == 860);  // the plot of thesis Fig. 4.5
+  CHECK(distinct_colours(after) > distinct_colours(before));
+}
+
+TEST_CASE("the tour steps forward and back, each step with its own figure") {
+  AppOptions opt;
+  opt.view = "tour";
+  App app(opt, platform().font());
+  run(app, 3);
+  CHECK(app.tour_step() == 0);
+  std::vector<render::Image> shots{run(app, 1)};
+  for (int i = 1; i < 7; ++i) {
+    click(app, app.rect("tour-next")->centre());
+    CHECK(app.tour_step() == i);
+    shots.push_back(run(app, 2));
+    const Rect r = *app.rect("figure");
+    std::size_t changed = 0;
+    for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 4)
+      for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 4) changed += !same(shots[i - 1].at(x, y), shots[i].at(x, y), 0);
+    CAPTURE(i);
+    CHECK(changed > 100);
+  }
+  click(app, app.rect("tour-next")->centre());
+  CHECK(app.tour_step() == 6);  // the last step stays
+  click(app, app.rect("tour-back")->centre());
+  CHECK(app.tour_step() == 5);
+}
+
+TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space plays trajectories") {
+  AppOptions opt;
+  opt.view = "trajectories";
+  App app(opt, platform().font());
+  run(app, 3);
+  auto press = [&](int key, bool ctrl = false) {
+    g_input.key = key;
+    g_input.ctrl = ctrl;
+    run(app, 1);
+    g_input.key = -1;
+    g_input.ctrl = false;
+    run(app, 1);
+  };
+  CHECK_FALSE(app.rect("help-window"));
+  press(290);  // GLFW_KEY_F1
+  CHECK(app.rect("help-window"));
+  press(290);
+  CHECK_FALSE(app.rect("help-window"));
+  const bool was = app.playing();
+  press(32);  // GLFW_KEY_SPACE
+  CHECK(app.playing() != was);
+  press(69, true);  // Ctrl+E
+  CHECK(app.browsing());
+}

@@ -71,6 +71,7 @@ void App::poll_workers() {
 }
 
 void App::frame() {
+  rects_.erase("help-window");
   poll_workers();
   shortcuts();
   const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -119,9 +120,15 @@ void App::shortcuts() {
       return notice_.starts_with("error") ? notice_ : std::string();
     }, figure().name + ".png");
   }
-  if (pressed(ImGuiKey_Space) && !io.WantTextInput && view_ == View::Trajectories) playing_ = !playing_;
+  if (pressed(ImGuiKey_Space) && !io.WantTextInput && view_ == View::Trajectories) toggle_play();
   // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
   if (ImGui::IsKeyPressed(290, false)) show_help_ = !show_help_;
+}
+
+void App::toggle_play() {
+  playing_ = !playing_;
+  // played to the end (or never animated): start again from the first step
+  if (playing_ && play_.shown >= longest_path_) play_.shown = 1;
 }
 
 void App::menu_bar() {
@@ -183,6 +190,7 @@ void App::help_window() {
   if (!show_help_) return;
   ImGui::SetNextWindowSize({560 * ui_scale_, 460 * ui_scale_}, ImGuiCond_FirstUseEver);
   if (ImGui::Begin("Help", &show_help_)) {
+    rects_["help-window"] = {ImGui::GetWindowPos(), {ImGui::GetWindowPos().x + ImGui::GetWindowSize().x, ImGui::GetWindowPos().y + ImGui::GetWindowSize().y}};
     ImGui::TextWrapped(
         "Shortcuts\n"
         "  Ctrl+O  open a map (.map) or saved models (.npz)\n"

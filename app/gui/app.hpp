@@ -56,6 +56,9 @@ class App {
   void select_view(View v) { view_ = v; select_tab_ = true; }
   std::optional<Rect> rect(const std::string& id) const;
   const std::string& notice() const { return notice_; }
+  bool browsing() const { return browser_.is_open(); }
+  int tour_step() const { return tour_step_; }
+  bool playing() const { return playing_; }
   const ViewFigure& current_figure() { return figure(); }
   JobStatus training_status() const { return trainer_.status(); }
   void train(LearnerKind kind);
@@ -77,6 +80,7 @@ class App {
   void experiments_panel(ImVec2 size);
   void tour_panel(ImVec2 size);
   void status_bar();
+  void toggle_play();
   void help_window();
   void file_dialogs();
   void draw_figure(const ViewFigure& f, ImVec2 size, bool interactive);

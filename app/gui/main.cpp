@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   cli.add_option("--class", opt.task_class, "task class: dsp or discounted")->check(CLI::IsMember({"dsp", "discounted"}))->capture_default_str();
   cli.add_option("--learner", opt.learner, "train the base tasks at start with exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));
-  cli.add_option("--frames", frames, "with --screenshot: frames to draw before capturing")->check(CLI::Range(1, 100000));
+  cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing")->check(CLI::Range(1, 100000));
   cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
       }
       platform.frame([&] { app.frame(); }, inject);
       ++drawn;
+      if (!shooting && frames > 0 && drawn >= frames) break;  // closes as the window's close button would
       if (shooting && drawn >= frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   } catch (const std::exception& e) {

@@ -75,7 +75,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   ui_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
-  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  // no keyboard navigation: Space is the play shortcut, not "activate the focused button"
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale_);
   font_ = load_font(io, std::round(16.0f * scale_));

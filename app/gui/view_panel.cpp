@@ -166,7 +166,7 @@ void App::view_panel() {
     tour_panel(avail);
   } else {
     if (view_ == View::Trajectories) {
-      if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+      if (ImGui::Button(playing_ ? "Pause" : "Play")) toggle_play();
       ImGui::SameLine();
       if (ImGui::Button("Step")) {
         playing_ = false;
@@ -252,7 +252,9 @@ void App::experiments_panel(ImVec2) {
   const JobStatus st = analyst_.status();
   const bool running = st.active() && st.title != "laws";
   ImGui::BeginDisabled(running);
-  if (ImGui::Button("Run")) analyst_.start(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_job(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_runs_, 1, experiment_));
+  const bool run = ImGui::Button("Run");
+  remember("experiment-run");
+  if (run) analyst_.start(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_job(experiment_choice_ == 0 ? "samples" : "forty-goals", experiment_runs_, 1, experiment_));
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!running);
