@@ -398,3 +398,23 @@ TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space
   press(69, true);  // Ctrl+E
   CHECK(app.browsing());
 }
+
+TEST_CASE("without any base task the app still runs: only the bounds compose, names are errors") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  while (!app.session().bases().names.empty()) app.session().remove_base_task(0);
+  for (View v : kViews) {
+    app.select_view(v);
+    run(app, 2);
+  }
+  CHECK(app.session().compose("1"));
+  run(app, 3);
+  CHECK(app.session().composed() != nullptr);
+  CHECK_FALSE(app.session().compose("T"));
+  CHECK(app.session().expression().error.message.find("unknown task") != std::string::npos);
+  std::string problem;
+  CHECK_FALSE(app.session().add_base_task("not", &problem));  // a keyword
+  CHECK_FALSE(problem.empty());
+  CHECK(app.session().add_base_task("Top", &problem));
+  CHECK_FALSE(app.session().add_base_task("Top", &problem));  // twice
+}

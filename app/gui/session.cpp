@@ -274,6 +274,7 @@ std::string Session::picked_expression(bool* expressible) const {
   *expressible = ex.expressible;
   if (ex.expressible) return print_expr(ex.expression->expr, bases_.names) + (ex.expression->exact ? "" : "   (not proven minimal)");
   const GridMap& m = world_->map();
+  if (ex.inseparable.empty()) return "not expressible with these base tasks";
   const auto [b, d] = ex.inseparable.front();
   return "not expressible with these base tasks: no base task separates " + m.goal_label(b) + " and " + m.goal_label(d);
 }
