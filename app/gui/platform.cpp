@@ -7,6 +7,8 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -53,6 +55,11 @@ std::string default_ini_path() {
 }
 
 Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
+#if defined(__SANITIZE_ADDRESS__)
+  // keep Mesa's DRI driver mapped after glfwTerminate, so LeakSanitizer can name (and the
+  // suppressions match) what the driver keeps until exit
+  dlopen("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so", RTLD_NOW | RTLD_NODELETE);
+#endif
   if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is there a display? try xvfb-run)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -75,7 +82,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   ui_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
-  // no keyboard navigation: Space is the play shortcut, not "activate the focused button"
+  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale_);
   font_ = load_font(io, std::round(16.0f * scale_));
