@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "app.hpp"
+#include "evf_file.hpp"
 #include "learning.hpp"
 #include "platform.hpp"
 
@@ -336,6 +337,15 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   CHECK(same(img.at(2, 2), render::Rgba{255, 255, 255, 255}, 0));
   app.export_view((tmp / "no-such-folder" / "view.png").string());
   CHECK(app.notice().starts_with("error"));
+
+  // the composed EVF as a model file: its expression, its values and the bounds
+  app.export_evf((tmp / "xor.npz").string());
+  CHECK(app.notice().starts_with("exported"));
+  const io::EvfModel m = io::load_evf_model((tmp / "xor.npz").string());
+  CHECK(m.task == "T ^ L");
+  CHECK(m.q.q == composed.q);
+  CHECK(m.sup.has_value());
+  CHECK(m.inf.has_value());
 }
 
 TEST_CASE("an experiment runs from the app on the worker and its plot replaces the placeholder") {

@@ -103,26 +103,39 @@ void App::shortcuts() {
   if (browser_.is_open()) return;
   auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k), false); };
   if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) {
-    browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
-      open_path(p);
-      return notice_.starts_with("error") ? notice_ : std::string();
-    });
+    ask_open();
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) {
-    browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
-      save_models(p);
-      return notice_.starts_with("error") ? notice_ : std::string();
-    });
+    ask_save();
   }
   if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) {
-    browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
-      export_view(p);
-      return notice_.starts_with("error") ? notice_ : std::string();
-    }, figure().name + ".png");
+    ask_export();
   }
   if (pressed(ImGuiKey_Space) && !io.WantTextInput && view_ == View::Trajectories) toggle_play();
   // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
   if (ImGui::IsKeyPressed(290, false)) show_help_ = !show_help_;
+}
+
+// The file dialogs; an action's error stays in the dialog, so the user can pick again.
+void App::ask_open() {
+  browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
+    open_path(p);
+    return notice_.starts_with("error") ? notice_ : std::string();
+  });
+}
+
+void App::ask_save() {
+  browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
+    save_models(p);
+    return notice_.starts_with("error") ? notice_ : std::string();
+  });
+}
+
+void App::ask_export() {
+  browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
+    export_view(p);
+    return notice_.starts_with("error") ? notice_ : std::string();
+  }, figure().name + ".png");
 }
 
 void App::toggle_play() {
@@ -135,20 +148,11 @@ void App::menu_bar() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open map or models...", "Ctrl+O"))
-      browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
-        open_path(p);
-        return notice_.starts_with("error") ? notice_ : std::string();
-      });
+      ask_open();
     if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, session_.has_evfs()))
-      browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
-        save_models(p);
-        return notice_.starts_with("error") ? notice_ : std::string();
-      });
+      ask_save();
     if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E"))
-      browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
-        export_view(p);
-        return notice_.starts_with("error") ? notice_ : std::string();
-      }, figure().name + ".png");
+      ask_export();
     if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, session_.composed() != nullptr))
       browser_.open("Export the composed EVF", FileBrowser::Mode::SaveFile, {".npz"}, [this](const std::string& p) {
         export_evf(p);

@@ -81,6 +81,9 @@ class App {
   void tour_panel(ImVec2 size);
   void status_bar();
   void toggle_play();
+  void ask_open();
+  void ask_save();
+  void ask_export();
   void help_window();
   void file_dialogs();
   void draw_figure(const ViewFigure& f, ImVec2 size, bool interactive);

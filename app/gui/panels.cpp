@@ -54,10 +54,7 @@ void App::domain_panel() {
   remember("map-combo");
   ImGui::SameLine();
   if (ImGui::Button("Open file..."))
-    browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
-      open_path(p);
-      return notice_.starts_with("error") ? notice_ : std::string();
-    });
+    ask_open();
   const GridDomain& d = session_.world()->domain;
   ImGui::TextDisabled("%d x %d, %zu states, %zu goals, diameter %d", d.map().rows, d.map().cols, d.state_count(), d.goal_count(), d.diameter());
   problem_text(session_.map_problem());
@@ -172,10 +169,7 @@ void App::tasks_panel() {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!t);
-  if (ImGui::Button("Save...")) browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
-      save_models(p);
-      return notice_.starts_with("error") ? notice_ : std::string();
-    });
+  if (ImGui::Button("Save...")) ask_save();
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Button("Load...")) browser_.open("Load saved EVFs (.npz)", FileBrowser::Mode::OpenFile, {".npz"}, [this](const std::string& p) {
