@@ -367,6 +367,9 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
     const ImVec2 c = centre[i];
     const GridLayout g = layout_grid({c.x - thumb / 2, c.y - thumb / 2}, {c.x + thumb / 2, c.y + thumb / 2}, n.thumbnail.rows, n.thumbnail.cols);
     draw_grid(dl, st, g, n.thumbnail, scale, false);
+    if (n.highlighted)
+      dl->AddRect({c.x - thumb / 2 - st.size(4), c.y - thumb / 2 - st.size(4)}, {c.x + thumb / 2 + st.size(4), c.y + thumb / 2 + st.size(4)},
+                  Rgba{230, 120, 20, 255}.packed(), 0.0f, 0, st.size(3));
     std::string bits;
     for (bool b : n.bits) bits += b ? '1' : '0';
     const bool short_bits = n.bits.size() <= 12;  // longer bit strings say nothing at a glance

@@ -120,6 +120,7 @@ struct LatticeNode {
   std::string expression;  // unicode
   CellGrid thumbnail;      // rewards or composed values
   int rank = 0;            // number of desired goals
+  bool highlighted = false;  // drawn with a frame (the app's current task)
 };
 struct LatticeData {
   std::vector<std::string> goal_labels;

@@ -191,9 +191,16 @@ namespace {
 render::LatticeData lattice_for(const Session& s, bool* whole) {
   const GridDomain& d = s.world()->domain;
   *whole = s.lattice().log2_task_count() <= 4;
-  if (*whole) return render::lattice_table(d, s.lattice(), s.world()->family.spec());
-  const auto centre = s.composed_goals();
-  return render::lattice_neighbourhood(d, s.lattice(), centre ? *centre : GoalSet(d.goal_count()), s.world()->family.spec());
+  const auto current = s.composed_goals();
+  render::LatticeData data = *whole ? render::lattice_table(d, s.lattice(), s.world()->family.spec())
+                                    : render::lattice_neighbourhood(d, s.lattice(), current ? *current : GoalSet(d.goal_count()), s.world()->family.spec());
+  // frame the task the expression composes
+  for (auto& n : data.nodes) {
+    bool same = current.has_value();
+    for (std::size_t g = 0; same && g < n.bits.size(); ++g) same = n.bits[g] == current->contains(g);
+    n.highlighted = same;
+  }
+  return data;
 }
 
 }  // namespace
