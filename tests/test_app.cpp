@@ -428,3 +428,15 @@ TEST_CASE("without any base task the app still runs: only the bounds compose, na
   CHECK(app.session().add_base_task("Top", &problem));
   CHECK_FALSE(app.session().add_base_task("Top", &problem));  // twice
 }
+
+TEST_CASE("an app closed mid-training stops its worker before its snapshots go (ASan checks the order)") {
+  for (int i = 0; i < 3; ++i) {
+    AppOptions opt;
+    opt.map = "four-rooms-40";
+    opt.learner = "eql";
+    App app(opt, platform().font());
+    platform().frame([&] { app.frame(); }, apply_input);  // starts training
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 * i));
+    CHECK(app.training_status().title == "train eql");
+  }
+}

@@ -36,7 +36,11 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   else notice_ = "unknown view '" + opt.view + "'; views: " + view_names();
 }
 
-App::~App() = default;  // the workers cancel and join their jobs
+App::~App() {
+  // stop the jobs before anything they write into goes away
+  trainer_.cancel();
+  analyst_.cancel();
+}
 
 bool App::idle() const { return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version(); }
 

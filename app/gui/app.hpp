@@ -99,11 +99,12 @@ class App {
   bool quit_ = false;
   bool show_help_ = false;
 
-  Worker trainer_;   // training (a new training cancels the old one)
-  Worker analyst_;   // laws and experiments, alongside training
+  // declared before the workers, so they outlive the jobs that publish into them
   Latest<TrainingSnapshot> trained_;
   Latest<LawSnapshot> laws_;
   Latest<ExperimentSnapshot> experiment_;
+  Worker trainer_;   // training (a new training cancels the old one)
+  Worker analyst_;   // laws and experiments, alongside training
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
