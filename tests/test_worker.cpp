@@ -41,7 +41,8 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
   Latest<TrainingSnapshot> out;
   Worker worker;
   LearnOptions opt;
-  worker.start("train", training_job(w, b.names, b.sets, LearnerKind::Eql, opt, 3, out));
+  // slowed to about 0.4 s, so the UI thread below surely reads while the worker writes
+  worker.start("train", training_job(w, b.names, b.sets, LearnerKind::Eql, opt, 3, out, 200'000));
   // the UI thread: read every snapshot it can while the worker writes new ones
   double checksum = 0;
   std::size_t seen = 0;
@@ -70,7 +71,7 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
   CHECK(last->bases[0].q == whole.evfs[0].q);
   CHECK(last->sup.q == whole.evfs.back().q);
   CHECK(last->inf.q == inf_from_sup(w->family, whole.evfs.back()).q);
-  CHECK(seen >= 1);
+  CHECK(seen >= 5);
   MESSAGE("snapshots read while training: " << seen << " (checksum " << checksum << ")");
 }
 
@@ -152,4 +153,31 @@ TEST_CASE("laws and experiments run on the worker and can be cancelled") {
   worker.cancel();
   CHECK(worker.status().state == JobState::Cancelled);
   CHECK(exp.get()->name == "samples");  // nothing half-done was published
+}
+
+TEST_CASE("a slowed-down training keeps to its rate, shows many snapshots and still ends with the same tables") {
+  const auto w = four_rooms();
+  const BaseTasks b = bases_of(*w);
+  Latest<TrainingSnapshot> out, fast;
+  Worker worker;
+  worker.start("fast", training_job(w, b.names, b.sets, LearnerKind::Model, {}, 1, fast));
+  REQUIRE(eventually([&] { return !worker.busy(); }));
+  const long steps = fast.get()->samples;  // about 650 for the model learner
+  const double rate = 4000;                // steps a second
+  const auto t0 = std::chrono::steady_clock::now();
+  worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Model, {}, 1, out, rate));
+  std::uint64_t versions = 0, seen = 0;
+  while (worker.busy()) {
+    if (out.version() != seen) {
+      seen = out.version();
+      ++versions;
+    }
+    std::this_thread::sleep_for(1ms);
+  }
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  MESSAGE(steps << " steps at " << rate << " steps/s took " << secs << " s, " << versions << " snapshots seen");
+  CHECK(secs >= 0.9 * static_cast<double>(steps) / rate);
+  CHECK(versions >= 3);
+  CHECK(out.get()->samples == steps);
+  CHECK(out.get()->bases[0].q == fast.get()->bases[0].q);
 }

@@ -59,7 +59,8 @@ void App::train(LearnerKind kind) {
   opt.max_steps = max_steps_;
   trained_generation_ = session_.generation();
   trainer_.start(std::string("train ") + learner_name(kind),
-                 training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_));
+                 training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_,
+                              kind == LearnerKind::Exact ? 0.0 : kSpeeds[speed_]));
 }
 
 void App::poll_workers() {

@@ -121,6 +121,8 @@ class App {
   int learner_ = 1;  // index into the trainable learners
   long max_steps_ = 20'000'000;
   int seed_ = 1;
+  int speed_ = 0;  // index into kSpeeds
+  static constexpr double kSpeeds[] = {0, 100'000, 10'000, 1'000};  // steps/s, 0: as fast as it goes
   WorldSettings settings_edit_;
   TrajectoryPlay play_;
   const World* play_world_ = nullptr;  // the world play_.starts belong to

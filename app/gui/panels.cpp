@@ -158,6 +158,11 @@ void App::tasks_panel() {
   ImGui::Combo("learner", &learner_, kTrainableLabels, 4);
   ImGui::SetNextItemWidth(110 * ui_scale_);
   ImGui::InputInt("seed", &seed_);
+  ImGui::SameLine();
+  const char* speeds[] = {"full speed", "100k steps/s", "10k steps/s", "1k steps/s"};
+  ImGui::SetNextItemWidth(130 * ui_scale_);
+  ImGui::Combo("speed", &speed_, speeds, 4);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("slow learning down to watch the EVFs form");
   const JobStatus st = trainer_.status();
   if (ImGui::Button("Train")) train(kTrainable[learner_]);
   remember("train-button");

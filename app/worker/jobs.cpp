@@ -1,14 +1,16 @@
 #include "jobs.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "learning_run.hpp"
 
 namespace ta::app {
 
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out) {
-  return [world, names, sets, kind, opt, generation, &out](JobControl& control) {
+                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, double max_steps_per_second) {
+  return [world, names, sets, kind, opt, generation, &out, max_steps_per_second](JobControl& control) {
     const TaskFamily& f = world->family;
     std::vector<Task> tasks;
     for (const auto& s : sets) tasks.push_back(boolean_task(s, f.spec()));
@@ -36,9 +38,18 @@ Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::st
     };
     using clock = std::chrono::steady_clock;
     auto last = clock::time_point{};  // the first chunk is shown at once
+    const bool slowed = max_steps_per_second > 0;
+    // slowed down: chunks of a fiftieth of a second's steps, each waiting for its time
+    const long chunk = slowed ? std::max(1L, static_cast<long>(max_steps_per_second / 50)) : kTrainingChunk;
+    const auto began = clock::now();
     while (!run.finished()) {
       if (control.stop_requested()) return;
-      run.step(kTrainingChunk);
+      if (slowed) {
+        const auto due = began + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(static_cast<double>(run.samples()) / max_steps_per_second));
+        if (due > clock::now()) std::this_thread::sleep_until(std::min(due, clock::now() + std::chrono::milliseconds(20)));
+        if (due > clock::now()) continue;  // look at pause and cancel at least every 20 ms
+      }
+      run.step(chunk);
       const double fraction = (static_cast<double>(run.current_task()) + (run.finished() ? 1.0 : 0.5)) / static_cast<double>(run.task_count());
       const std::string table = run.current_task() < sets.size() ? names[run.current_task()] : "Q̄_SUP";
       control.report(kind == LearnerKind::Eql ? fraction : -1.0, run.samples(), what + (kind == LearnerKind::Eql ? ": " + table : ""));

@@ -32,8 +32,9 @@ struct TrainingSnapshot {
 // Environment steps between two looks at pause/cancel and between two progress reports.
 inline constexpr long kTrainingChunk = 20'000;
 
+// max_steps_per_second > 0 slows the learner down to that rate (to watch the EVFs form in a demo).
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out);
+                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, double max_steps_per_second = 0);
 
 struct LawSnapshot {
   std::uint64_t generation = 0;
