@@ -40,4 +40,5 @@ ms=$(( ($(date +%s%N) - start) / 1000000 ))
 echo "     closed after $ms ms"
 [ -s "$tmp/config/taskalgebra/imgui.ini" ] || { echo "FAIL no imgui.ini under XDG_CONFIG_HOME"; fail=1; }
 grep -q "\[Window\]\[Compose\]" "$tmp/config/taskalgebra/imgui.ini" || { echo "FAIL the layout was not saved"; fail=1; }
+check "--no-wait captures while training" 0 "$app" --map four-rooms-40 --learner eql --speed 10000 --no-wait --frames 3 --screenshot "$tmp/live.png"
 exit $fail

@@ -25,6 +25,7 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   settings_edit_ = session_.world()->settings;
   if (!opt.learner.empty()) {
     first_learner_ = parse_learner(opt.learner);
+    first_speed_ = opt.speed;
     if (!first_learner_ || *first_learner_ == LearnerKind::Ql) {
       notice_ = "error: unknown learner '" + opt.learner + "' (exact, eql, stream, model)";
       first_learner_.reset();
@@ -60,7 +61,8 @@ void App::train(LearnerKind kind) {
   trained_generation_ = session_.generation();
   trainer_.start(std::string("train ") + learner_name(kind),
                  training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_,
-                              kind == LearnerKind::Exact ? 0.0 : kSpeeds[speed_]));
+                              kind == LearnerKind::Exact ? 0.0 : first_speed_ > 0 ? first_speed_ : kSpeeds[speed_]));
+  first_speed_ = 0;
 }
 
 void App::poll_workers() {

@@ -26,6 +26,7 @@ struct AppOptions {
   double slip = 0.0;
   std::string task_class = "dsp";  // dsp or discounted
   std::string learner;             // train the base tasks with it at start (default: exact)
+  double speed = 0;                // steps a second for that training (0: full speed)
 };
 
 struct Rect {
@@ -108,6 +109,7 @@ class App {
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
+  double first_speed_ = 0;
 
   // the view cache: rebuilt when the session's result or the view changes
   std::optional<ViewFigure> figure_;

@@ -32,6 +32,9 @@ int main(int argc, char** argv) {
   cli.add_option("--class", opt.task_class, "task class: dsp or discounted")->check(CLI::IsMember({"dsp", "discounted"}))->capture_default_str();
   cli.add_option("--learner", opt.learner, "train the base tasks at start with exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));
+  cli.add_option("--speed", opt.speed, "with --learner: at most this many steps a second (0: full speed)")->check(CLI::Range(0.0, 1e12))->capture_default_str();
+  bool no_wait = false;
+  cli.add_flag("--no-wait", no_wait, "with --screenshot: capture after --frames frames even while training runs");
   cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing")->check(CLI::Range(1, 100000));
   cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
       if (shooting) {
         // enough frames, and whatever the options started has finished (at most 120 s)
         const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
-        if (drawn >= std::max(frames, 1) && (app.idle() || waited_out)) {
+        if (drawn >= std::max(frames, 1) && (no_wait || app.idle() || waited_out)) {
           render::Image img;
           platform.frame([&] { app.frame(); }, inject, &img);
           io::write_file_atomically(screenshot, render::encode_png(img));
