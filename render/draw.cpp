@@ -297,8 +297,23 @@ void draw_bits(ImDrawList* dl, ImVec2 at, float box, const std::vector<bool>& bi
 }
 }  // namespace
 
+BooleanTableLayout layout_boolean_table(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
+  BooleanTableLayout l;
+  l.row = std::min(st.size(26), (max.y - min.y) / static_cast<float>(data.nodes.size() + data.base_names.size() + 4));
+  l.first_task_y = min.y + l.row * static_cast<float>(1 + data.base_names.size()) + l.row * 0.6f;
+  l.tasks = data.nodes.size();
+  return l;
+}
+
+int BooleanTableLayout::task_at(float y) const {
+  if (row <= 0 || y < first_task_y) return -1;
+  const auto i = static_cast<std::size_t>((y - first_task_y) / row);
+  return i < tasks ? static_cast<int>(i) : -1;
+}
+
 void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
-  const float row = std::min(st.size(26), (max.y - min.y) / static_cast<float>(data.nodes.size() + data.base_names.size() + 4));
+  const BooleanTableLayout l = layout_boolean_table(st, min, max, data);
+  const float row = l.row;
   const float box = row * 0.7f;
   const float bits_w = static_cast<float>(data.goal_labels.size()) * box * 1.15f;
   float y = min.y;
@@ -312,9 +327,10 @@ void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max,
     draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, data.base_bits[b]);
     y += row;
   }
-  y += row * 0.6f;
+  y = l.first_task_y;
   dl->AddLine({min.x, y - row * 0.3f}, {max.x, y - row * 0.3f}, kInk.packed());
   for (const auto& n : data.nodes) {
+    if (n.highlighted) dl->AddRectFilled({min.x, y}, {max.x, y + row}, Rgba{253, 226, 190, 255}.packed());
     draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, n.bits);
     draw_text(dl, st, {min.x + st.size(90) + bits_w + st.size(20), y + (row - st.size(st.text)) / 2}, st.text, kInk, n.expression);
     y += row;

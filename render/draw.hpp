@@ -61,6 +61,13 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
 
 namespace ta::render {
 
+// Where draw_boolean_table puts the generated tasks' rows (for clicks).
+struct BooleanTableLayout {
+  float row = 0, first_task_y = 0;
+  std::size_t tasks = 0;
+  int task_at(float y) const;  // the task row at height y, or -1
+};
+BooleanTableLayout layout_boolean_table(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
 void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
 // Where draw_hasse puts each node's thumbnail centre, and the thumbnail's side (for clicks).
 struct HasseLayout {

@@ -440,3 +440,27 @@ TEST_CASE("an app closed mid-training stops its worker before its snapshots go (
     CHECK(app.training_status().title == "train eql");
   }
 }
+
+TEST_CASE("clicking a row of the Boolean table composes that task") {
+  AppOptions opt;
+  opt.view = "table";
+  App app(opt, platform().font());
+  run(app, 4);
+  const ViewFigure& f = app.current_figure();
+  REQUIRE(f.table_row);
+  const Rect r = *app.rect("figure");
+  const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
+  render::Style st;
+  st.scale = size.x / static_cast<float>(f.width);
+  const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "T ⊻ L");
+  REQUIRE(it != f.node_expressions.end());
+  // find the row's height by asking the layout, then click in its middle
+  float y = -1;
+  for (float t = 0; t < size.y && y < 0; t += 1)
+    if (f.table_row(st, size, t) == static_cast<int>(it - f.node_expressions.begin())) y = t;
+  REQUIRE(y >= 0);
+  click(app, {r.min.x + size.x * 0.3f, r.min.y + y + st.size(10)});
+  run(app, 2);
+  CHECK(app.session().composed_title() == "T ⊻ L");
+  CHECK(app.notice() == "composed T ⊻ L from the table");
+}

@@ -99,13 +99,12 @@ void App::draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive) {
       }
     }
   }
-  if (f.hasse && ImGui::IsItemClicked(0)) {
-    const render::HasseLayout h = f.hasse(st, size);
-    const int node = h.node_at(local, st.size(st.text * 0.8f) * 2.4f);
+  if ((f.hasse || f.table_row) && ImGui::IsItemClicked(0)) {
+    const int node = f.hasse ? f.hasse(st, size).node_at(local, st.size(st.text * 0.8f) * 2.4f) : f.table_row(st, size, local.y);
     if (node >= 0 && static_cast<std::size_t>(node) < f.node_expressions.size()) {
       expr_text_ = f.node_expressions[static_cast<std::size_t>(node)];
       session_.compose(expr_text_);
-      notice_ = "composed " + expr_text_ + " from the lattice";
+      notice_ = "composed " + expr_text_ + (f.hasse ? " from the lattice" : " from the table");
     }
   }
 }

@@ -208,7 +208,8 @@ render::LatticeData lattice_for(const Session& s, bool* whole) {
 ViewFigure table_view(const Session& s) {
   bool whole = false;
   const render::LatticeData data = lattice_for(s, &whole);
-  const std::string title = whole ? "Boolean table of " + s.world()->map().name : "Boolean table: the bases and the tasks next to " + s.composed_title();
+  const std::string title = whole ? "Boolean table of " + s.world()->map().name + ": click a task to compose it"
+                                  : "Boolean table: the bases and the tasks next to " + s.composed_title();
   ViewFigure f;
   f.name = "table";
   f.width = std::clamp(static_cast<int>(data.goal_labels.size()) * 20 + 420, 520, 1600);
@@ -217,6 +218,10 @@ ViewFigure table_view(const Session& s) {
     render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
     render::draw_boolean_table(dl, st, {st.size(20), st.size(44)}, {size.x - st.size(20), size.y - st.size(12)}, data);
   };
+  f.table_row = [=](const Style& st, ImVec2 size, float y) {
+    return render::layout_boolean_table(st, {st.size(20), st.size(44)}, {size.x - st.size(20), size.y - st.size(12)}, data).task_at(y);
+  };
+  for (const auto& n : data.nodes) f.node_expressions.push_back(n.expression);
   return f;
 }
 

@@ -30,7 +30,9 @@ struct ViewFigure {
   std::function<render::GridLayout(const render::Style&, ImVec2 size)> grid;
   // the Hasse view: node positions and the expression each node composes
   std::function<render::HasseLayout(const render::Style&, ImVec2 size)> hasse;
-  std::vector<std::string> node_expressions;
+  // the Boolean table view: which task row is at a height
+  std::function<int(const render::Style&, ImVec2 size, float y)> table_row;
+  std::vector<std::string> node_expressions;  // per lattice node or table row: its expression
 };
 
 // A figure that only says something (no EVFs yet, nothing run yet).
