@@ -53,7 +53,8 @@ void accumulate(LawResult& law, const Evf& x, const Evf& y, const std::string& i
 
 LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup,
                      const Evf& inf, std::uint64_t seed, const std::function<void(std::size_t, std::size_t)>& progress,
-                     std::size_t max_instances) {
+                     std::size_t max_instances, const TaskFamily* sparse) {
+  const TaskFamily& judge = sparse ? *sparse : family;
   const auto& names = lattice.bases().names;
   const std::size_t k = bases.size();
   const std::vector<GoalSet> sets = goal_sets_to_check(lattice, seed);
@@ -92,6 +93,9 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
   LawResult hom{"homomorphism  compose(expr) = exact EVF of the task", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
   // Theorem 4.2.1: the task's optimal Q is the EVF maximised over goals (slip breaks this one)
   LawResult recovery{"recovery  max_g Q̄(s, g, a) = Q*(s, a) of the task", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
+  // what matters in the end: the composed greedy policy's expected return against the optimum,
+  // in the task's own sparse rewards (exact policy evaluation, also under slip)
+  LawResult acting{"acting  V* - V of the composed greedy policy, sparse rewards", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
   for (const GoalSet& h : sets) {
     const Expressibility ex = lattice.express(h);
     if (!ex.expressible) {
@@ -107,6 +111,21 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
     recovered.q = composed.max_over_goals();
     optimal.q = solve_q(family, task);
     accumulate(recovery, recovered, optimal, text);
+    const Task judged = boolean_task(h, judge.spec());
+    const std::vector<double> best = values_of_q(solve_q(judge, judged));
+    const PolicyValues pv = evaluate_policy(judge, judged, composed.greedy_policy());
+    double worst = 0;
+    for (std::size_t st = 0; st < best.size(); ++st) {
+      // a policy that never stops from here: counted as the largest gap a map can show
+      const double gap = std::isfinite(pv.v[st]) ? std::max(0.0, best[st] - pv.v[st]) : 1e3;
+      acting.per_state[st] = std::max(acting.per_state[st], gap);
+      worst = std::max(worst, gap);
+    }
+    if (worst > acting.max_error || acting.worst.empty()) {
+      acting.max_error = std::max(acting.max_error, worst);
+      acting.worst = text + (pv.proper ? "" : " (never stops from some states)");
+    }
+    ++acting.instances;
     tick();
   }
   // the learned bases and bounds themselves, against their exact EVFs
@@ -117,6 +136,7 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
   tick();
   report.laws.push_back(std::move(hom));
   report.laws.push_back(std::move(recovery));
+  report.laws.push_back(std::move(acting));
   report.laws.push_back(std::move(learned));
   return report;
 }

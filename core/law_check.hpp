@@ -29,9 +29,10 @@ struct LawReport {
 };
 
 // bases: the learned EVFs of the lattice's base tasks (in order); sup, inf: the learned bounds.
-// progress(done, total) may throw to stop early.
+// progress(done, total) may throw to stop early. sparse: the family whose rewards the composed
+// policies are judged in (the same dynamics without a dense internal reward; default: family).
 LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup,
                      const Evf& inf, std::uint64_t seed, const std::function<void(std::size_t, std::size_t)>& progress = {},
-                     std::size_t max_instances = 64);
+                     std::size_t max_instances = 64, const TaskFamily* sparse = nullptr);
 
 }  // namespace ta

@@ -73,10 +73,15 @@ Worker::Job laws_job(std::shared_ptr<const TrainingSnapshot> trained, Latest<Law
     auto snap = std::make_shared<LawSnapshot>();
     snap->generation = trained->generation;
     snap->world = trained->world;
-    snap->report = check_laws(w.family, lattice, bases, trained->sup, trained->inf, 1, [&](std::size_t done, std::size_t total) {
-      control.check();
-      control.report(static_cast<double>(done) / static_cast<double>(total), 0, "checking the laws");
-    });
+    // policies are judged in the tasks' own sparse rewards, without the dense internal reward
+    const TaskFamily sparse(w.domain, w.family.spec());
+    snap->report = check_laws(
+        w.family, lattice, bases, trained->sup, trained->inf, 1,
+        [&](std::size_t done, std::size_t total) {
+          control.check();
+          control.report(static_cast<double>(done) / static_cast<double>(total), 0, "checking the laws");
+        },
+        64, &sparse);
     out.publish(std::move(snap));
   };
 }
