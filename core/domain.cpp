@@ -64,4 +64,26 @@ int GridDomain::state_at(Cell cell) const {
   return state_of_cell_[static_cast<std::size_t>(cell.row * map_.cols + cell.col)];
 }
 
+std::size_t GridDomain::nearest_state(Cell cell) const {
+  std::size_t best = 0;
+  int best_d = 1 << 30;
+  for (std::size_t s = 0; s < cells_.size(); ++s) {
+    const int d = std::abs(cells_[s].row - cell.row) + std::abs(cells_[s].col - cell.col);
+    if (d < best_d) {
+      best_d = d;
+      best = s;
+    }
+  }
+  return best;
+}
+
+std::vector<std::size_t> GridDomain::corner_starts() const {
+  std::vector<std::size_t> out;
+  for (Cell corner : {Cell{0, 0}, Cell{0, map_.cols - 1}, Cell{map_.rows - 1, 0}, Cell{map_.rows - 1, map_.cols - 1}}) {
+    const std::size_t s = nearest_state(corner);
+    if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  }
+  return out;
+}
+
 }  // namespace ta

@@ -26,6 +26,10 @@ class GridDomain {
   Cell cell_of(std::size_t state) const { return cells_[state]; }
   // State index of a cell, or -1 for walls and cells outside the grid.
   int state_at(Cell cell) const;
+  // The free cell nearest a cell (Manhattan distance, first in row-major order on ties).
+  std::size_t nearest_state(Cell cell) const;
+  // One start near each corner of the map, without repeats: the default starts of trajectory views.
+  std::vector<std::size_t> corner_starts() const;
   std::size_t goal_state(std::size_t goal) const { return goal_states_[goal]; }
   // Goal index of a state, or -1 when the state is not a goal.
   int goal_of(std::size_t state) const { return goal_of_state_[state]; }

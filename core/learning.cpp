@@ -3,7 +3,7 @@
 #include <stdexcept>
 
 #include "exact_solver.hpp"
-#include "model_learner.hpp"
+#include "learning_run.hpp"
 #include "tabular_learner.hpp"
 
 namespace ta {
@@ -27,62 +27,33 @@ std::optional<LearnerKind> parse_learner(const std::string& s) {
 
 LearnedTables learn_tables(const TaskFamily& f, const std::vector<Task>& tasks, LearnerKind kind, const LearnOptions& opt) {
   LearnedTables out;
-  LearnerOptions lo;
-  lo.seed = opt.seed;
-  lo.epsilon = opt.epsilon;
-  lo.alpha = opt.alpha;
-  lo.episode_budget = opt.max_episodes;
-  std::vector<Evf> exact;
-  if (kind != LearnerKind::Ql)
-    for (const auto& t : tasks) exact.push_back(solve_evf(f, t));
-  std::vector<const std::vector<double>*> targets;
-  for (const auto& e : exact) targets.push_back(&e.q);
-  switch (kind) {
-    case LearnerKind::Exact:
-      out.evfs = exact;
-      break;
-    case LearnerKind::Eql:
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        lo.seed = opt.seed + i;
-        lo.target = targets[i];
-        ExtendedQLearning l(f, tasks[i], lo);
-        const auto p = l.step(opt.max_steps);
-        out.samples += p.steps;
-        out.converged = out.converged && p.converged;
-        out.evfs.push_back(l.snapshot());
-      }
-      break;
-    case LearnerKind::Ql:
-      for (std::size_t i = 0; i < tasks.size(); ++i) {
-        const auto q = solve_q(f, tasks[i]);
-        lo.seed = opt.seed + i;
-        lo.target = &q;
-        QLearning l(f, tasks[i], lo);
-        const auto p = l.step(opt.max_steps);
-        out.samples += p.steps;
-        out.converged = out.converged && p.converged;
-        Evf table(f.states(), 1);
-        table.q = l.q();
-        out.evfs.push_back(std::move(table));
-      }
-      break;
-    case LearnerKind::Stream: {
-      ExtendedQLearning l(f, tasks, lo, targets);
+  if (kind == LearnerKind::Ql) {
+    // standard Q functions, one run per task (the baseline; a LearningRun learns only EVFs)
+    LearnerOptions lo;
+    lo.epsilon = opt.epsilon;
+    lo.alpha = opt.alpha;
+    lo.episode_budget = opt.max_episodes;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto q = solve_q(f, tasks[i]);
+      lo.seed = opt.seed + i;
+      lo.target = &q;
+      QLearning l(f, tasks[i], lo);
       const auto p = l.step(opt.max_steps);
-      out.samples = p.steps;
-      out.converged = p.converged;
-      for (std::size_t i = 0; i < tasks.size(); ++i) out.evfs.push_back(l.snapshot(i));
-      break;
+      out.samples += p.steps;
+      out.converged = out.converged && p.converged;
+      Evf table(f.states(), 1);
+      table.q = l.q();
+      out.evfs.push_back(std::move(table));
     }
-    case LearnerKind::Model: {
-      ModelBasedExtendedLearner l(f, tasks, lo, targets);
-      const auto p = l.step(opt.max_steps);
-      out.samples = p.steps;
-      out.converged = p.converged;
-      for (std::size_t i = 0; i < tasks.size(); ++i) out.evfs.push_back(l.evf(i));
-      break;
-    }
+    return out;
   }
+  if (tasks.empty()) return out;
+  // the EVF learners: one LearningRun, each step as large as the budget allows
+  LearningRun run(f, tasks, kind, opt);
+  while (!run.finished()) run.step(opt.max_steps);
+  out.evfs = run.snapshot();
+  out.samples = run.samples();
+  out.converged = run.converged();
   return out;
 }
 

@@ -166,19 +166,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       } else if (args->view == "trajectories") {
         const render::PolicyData p = render::policy_of(domain, evf);
         const render::Scale s = render::scale_of({&p.values}, pick({&p.values}));
-        if (starts.empty()) {
-          // the free cell nearest each corner of the map
-          for (Cell corner : {Cell{0, 0}, Cell{0, map.cols - 1}, Cell{map.rows - 1, 0}, Cell{map.rows - 1, map.cols - 1}}) {
-            std::size_t best = 0;
-            int best_d = 1 << 30;
-            for (std::size_t st = 0; st < domain.state_count(); ++st) {
-              const Cell c = domain.cell_of(st);
-              const int d = std::abs(c.row - corner.row) + std::abs(c.col - corner.col);
-              if (d < best_d) { best_d = d; best = st; }
-            }
-            starts.push_back(best);
-          }
-        }
+        if (starts.empty()) starts = domain.corner_starts();
         const Task task = named.task_of(expr);
         const render::Rgba colors[] = {{220, 40, 60, 255}, {250, 140, 20, 255}, {30, 120, 220, 255}, {150, 60, 200, 255}};
         render::Panel panel{title, p.values, {}};

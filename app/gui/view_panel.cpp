@@ -17,19 +17,7 @@ const ViewFigure& App::figure() {
     // a new map: one start near each corner, drawn whole until the user clicks new ones
     play_world_ = session_.world().get();
     play_ = {};
-    const GridDomain& d = session_.world()->domain;
-    for (Cell corner : {Cell{0, 0}, Cell{0, d.map().cols - 1}, Cell{d.map().rows - 1, 0}, Cell{d.map().rows - 1, d.map().cols - 1}}) {
-      std::size_t best = 0;
-      int best_d = 1 << 30;
-      for (std::size_t st = 0; st < d.state_count(); ++st) {
-        const int dist = std::abs(d.cell_of(st).row - corner.row) + std::abs(d.cell_of(st).col - corner.col);
-        if (dist < best_d) {
-          best_d = dist;
-          best = st;
-        }
-      }
-      if (std::find(play_.starts.begin(), play_.starts.end(), best) == play_.starts.end()) play_.starts.push_back(best);
-    }
+    play_.starts = session_.world()->domain.corner_starts();
   }
   const std::uint64_t key = session_.result_version() * 1315423911ULL + static_cast<std::uint64_t>(session_.tool) * 7 + session_.assign_base * 131 +
                             session_.picked().count() * 1009 + play_.starts.size() * 10007 + play_.shown * 100003 +
