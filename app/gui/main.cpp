@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   cli.add_option("--speed", opt.speed, "with --learner: at most this many steps a second (0: full speed)")->check(CLI::Range(0.0, 1e12))->capture_default_str();
   bool no_wait = false;
   cli.add_flag("--no-wait", no_wait, "with --screenshot: capture after --frames frames even while training runs");
-  cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing")->check(CLI::Range(1, 100000));
+  cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing (the last one given counts)")
+      ->check(CLI::Range(1, 100000))
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
