@@ -33,20 +33,27 @@ const Axiom kAxioms[] = {
     {"double negation  ¬¬a = a", "!!a", "a", 1},
 };
 
-// Folds |x - y| of two tensors into a law's result.
-void accumulate(LawResult& law, const Evf& x, const Evf& y, const std::string& instance) {
+// Folds one instance's largest error per state into a law's result.
+void fold(LawResult& law, const std::vector<double>& per_state, const std::string& instance) {
   double worst = 0;
-  for (std::size_t s = 0; s < x.states; ++s) {
-    double m = 0;
-    for (std::size_t i = s * x.goals * kActions; i < (s + 1) * x.goals * kActions; ++i) m = std::max(m, std::abs(x.q[i] - y.q[i]));
-    law.per_state[s] = std::max(law.per_state[s], m);
-    worst = std::max(worst, m);
+  for (std::size_t s = 0; s < per_state.size(); ++s) {
+    law.per_state[s] = std::max(law.per_state[s], per_state[s]);
+    worst = std::max(worst, per_state[s]);
   }
   if (worst > law.max_error || law.worst.empty()) {
     law.max_error = std::max(law.max_error, worst);
     law.worst = instance;
   }
   ++law.instances;
+}
+
+// Folds |x - y| of two tensors, the largest over each state's goals and actions.
+void accumulate(LawResult& law, const Evf& x, const Evf& y, const std::string& instance) {
+  std::vector<double> per_state(x.states, 0.0);
+  const std::size_t row = x.goals * kActions;
+  for (std::size_t s = 0; s < x.states; ++s)
+    for (std::size_t i = s * row; i < (s + 1) * row; ++i) per_state[s] = std::max(per_state[s], std::abs(x.q[i] - y.q[i]));
+  fold(law, per_state, instance);
 }
 
 }  // namespace
@@ -111,21 +118,15 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
     recovered.q = composed.max_over_goals();
     optimal.q = solve_q(family, task);
     accumulate(recovery, recovered, optimal, text);
+    // judged in the family's own rewards, the Q* above serves again
     const Task judged = boolean_task(h, judge.spec());
-    const std::vector<double> best = values_of_q(solve_q(judge, judged));
+    const std::vector<double> best = values_of_q(&judge == &family ? optimal.q : solve_q(judge, judged));
     const PolicyValues pv = evaluate_policy(judge, judged, composed.greedy_policy());
-    double worst = 0;
-    for (std::size_t st = 0; st < best.size(); ++st) {
+    std::vector<double> gap(best.size());
+    for (std::size_t st = 0; st < best.size(); ++st)
       // a policy that never stops from here: counted as the largest gap a map can show
-      const double gap = std::isfinite(pv.v[st]) ? std::max(0.0, best[st] - pv.v[st]) : 1e3;
-      acting.per_state[st] = std::max(acting.per_state[st], gap);
-      worst = std::max(worst, gap);
-    }
-    if (worst > acting.max_error || acting.worst.empty()) {
-      acting.max_error = std::max(acting.max_error, worst);
-      acting.worst = text + (pv.proper ? "" : " (never stops from some states)");
-    }
-    ++acting.instances;
+      gap[st] = std::isfinite(pv.v[st]) ? std::max(0.0, best[st] - pv.v[st]) : 1e3;
+    fold(acting, gap, text + (pv.proper ? "" : " (never stops from some states)"));
     tick();
   }
   // the learned bases and bounds themselves, against their exact EVFs

@@ -111,10 +111,19 @@ class App {
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
   double first_speed_ = 0;
 
-  // the view cache: rebuilt when the session's result or the view changes
+  // the view cache: rebuilt when anything a view is drawn from changes
+  struct FigureKey {
+    View view;
+    std::uint64_t result, laws, experiment;
+    EditTool tool;
+    std::size_t assign_base, law_row, shown;
+    GoalSet picked;
+    std::vector<std::size_t> starts;
+    bool operator==(const FigureKey&) const = default;
+  };
+  FigureKey figure_key() const;
   std::optional<ViewFigure> figure_;
-  std::uint64_t figure_key_ = ~0ULL;
-  View figure_view_ = View::Map;
+  std::optional<FigureKey> figure_key_;
 
   // panel state
   std::string expr_text_;

@@ -12,6 +12,11 @@
 
 namespace ta::app {
 
+App::FigureKey App::figure_key() const {
+  return {view_, session_.result_version(), laws_.version(), experiment_.version(), session_.tool, session_.assign_base,
+          law_row_, play_.shown, session_.picked(), play_.starts};
+}
+
 const ViewFigure& App::figure() {
   if (play_world_ != session_.world().get()) {
     // a new map: one start near each corner, drawn whole until the user clicks new ones
@@ -19,10 +24,8 @@ const ViewFigure& App::figure() {
     play_ = {};
     play_.starts = session_.world()->domain.corner_starts();
   }
-  const std::uint64_t key = session_.result_version() * 1315423911ULL + static_cast<std::uint64_t>(session_.tool) * 7 + session_.assign_base * 131 +
-                            session_.picked().count() * 1009 + play_.starts.size() * 10007 + play_.shown * 100003 +
-                            laws_.version() * 1000003 + law_row_ * 17 + experiment_.version() * 999983;
-  if (figure_ && figure_key_ == key && figure_view_ == view_) return *figure_;
+  const FigureKey key = figure_key();
+  if (figure_ && figure_key_ == key) return *figure_;
   switch (view_) {
     case View::Map: figure_ = map_view(session_); break;
     case View::Evf: figure_ = evf_view(session_); break;
@@ -45,7 +48,6 @@ const ViewFigure& App::figure() {
     case View::Tour: figure_ = message_figure("tour", "Tour"); break;
   }
   figure_key_ = key;
-  figure_view_ = view_;
   return *figure_;
 }
 

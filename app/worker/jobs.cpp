@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <thread>
 
 #include "learning_run.hpp"
@@ -74,14 +75,15 @@ Worker::Job laws_job(std::shared_ptr<const TrainingSnapshot> trained, Latest<Law
     snap->generation = trained->generation;
     snap->world = trained->world;
     // policies are judged in the tasks' own sparse rewards, without the dense internal reward
-    const TaskFamily sparse(w.domain, w.family.spec());
+    std::optional<TaskFamily> sparse;
+    if (w.settings.dense_internal) sparse.emplace(w.domain, w.family.spec());
     snap->report = check_laws(
         w.family, lattice, bases, trained->sup, trained->inf, 1,
         [&](std::size_t done, std::size_t total) {
           control.check();
           control.report(static_cast<double>(done) / static_cast<double>(total), 0, "checking the laws");
         },
-        64, &sparse);
+        64, sparse ? &*sparse : nullptr);
     out.publish(std::move(snap));
   };
 }
