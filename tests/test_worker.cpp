@@ -89,7 +89,7 @@ TEST_CASE("pause holds the learner still, resume continues, cancel stops at once
   REQUIRE(eventually([&] { return worker.status().samples > 0; }));
   worker.pause();
   CHECK(worker.status().state == JobState::Paused);
-  std::this_thread::sleep_for(30ms);  // let a chunk in flight finish
+  REQUIRE(eventually([&] { return worker.parked(); }));  // the chunk in flight has finished
   const long held = worker.status().samples;
   std::this_thread::sleep_for(100ms);
   CHECK(worker.status().samples == held);

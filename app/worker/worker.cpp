@@ -71,8 +71,15 @@ void Worker::run(Job job, std::uint64_t serial) {
 
 bool Worker::wait_while_paused() {
   std::unique_lock lock(mutex_);
+  parked_ = paused_ && !cancel_;
   resumed_.wait(lock, [this] { return !paused_ || cancel_; });
+  parked_ = false;
   return cancel_;
+}
+
+bool Worker::parked() const {
+  std::lock_guard lock(mutex_);
+  return parked_;
 }
 
 void Worker::pause() {

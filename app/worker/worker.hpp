@@ -88,6 +88,8 @@ class Worker {
   void cancel();  // returns once the job has stopped
   JobStatus status() const;
   bool busy() const { return status().active(); }
+  // Paused and the job is waiting at its next look (its last report stands): nothing moves now.
+  bool parked() const;
 
  private:
   friend class JobControl;
@@ -100,6 +102,7 @@ class Worker {
   std::condition_variable resumed_;
   std::atomic<bool> cancel_{false};
   bool paused_ = false;
+  bool parked_ = false;  // the job thread waits in wait_while_paused
   JobStatus status_;
   std::uint64_t serial_ = 0;
   std::chrono::steady_clock::time_point started_;
