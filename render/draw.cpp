@@ -34,6 +34,16 @@ void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba col
   dl->AddText(font, px, {std::floor(pos.x), std::floor(pos.y)}, col(color), text.c_str());
 }
 
+bool goal_letters_shown(const CellGrid& grid) {
+  // where (nearly) every cell is a goal, as on the xy-plane, frames and letters would only add noise
+  std::size_t goals = 0, free = 0;
+  for (CellKind k : grid.kind) {
+    goals += k == CellKind::Goal;
+    free += k != CellKind::Wall;
+  }
+  return 2 * goals <= free;
+}
+
 void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellGrid& grid, const Scale& scale, bool letters) {
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c) {
@@ -42,14 +52,8 @@ void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellG
       Rgba fill = grid.kind[i] == CellKind::Wall ? kWall : std::isnan(grid.value[i]) ? Rgba{236, 236, 236, 255} : scale.color(grid.value[i]);
       dl->AddRectFilled(a, b, col(fill));
     }
-  // goals: a green frame, and the letter in a contrasting ink; where (nearly) every cell is a
-  // goal, as on the xy-plane, frames would only add noise
-  std::size_t goals = 0, free = 0;
-  for (CellKind k : grid.kind) {
-    goals += k == CellKind::Goal;
-    free += k != CellKind::Wall;
-  }
-  if (2 * goals > free) return;
+  // goals: a green frame, and the letter in a contrasting ink
+  if (!goal_letters_shown(grid)) return;
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c) {
       const auto i = static_cast<std::size_t>(r * grid.cols + c);
@@ -66,23 +70,28 @@ void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellG
     }
 }
 
-void draw_policy(ImDrawList* dl, const Style&, const GridLayout& g, const std::vector<int>& action) {
-  const float h = g.cell * 0.32f;
+void draw_policy(ImDrawList* dl, const Style&, const GridLayout& g, const std::vector<int>& action, const CellGrid& grid) {
+  const bool letters = !grid.kind.empty() && goal_letters_shown(grid);
   for (int r = 0; r < g.rows; ++r)
     for (int c = 0; c < g.cols; ++c) {
-      const int a = action[static_cast<std::size_t>(r * g.cols + c)];
+      const auto i = static_cast<std::size_t>(r * g.cols + c);
+      const int a = action[i];
       if (a < 0) continue;
-      const ImVec2 m = g.cell_centre(r, c);
+      // on a lettered goal the mark moves to the cell's lower right corner, clear of the letter
+      const bool corner = letters && grid.kind[i] == CellKind::Goal && grid.label[i];
+      const float k = corner ? 0.45f : 1.0f;
+      const ImVec2 m = corner ? ImVec2{g.cell_min(r, c).x + g.cell * 0.8f, g.cell_min(r, c).y + g.cell * 0.84f} : g.cell_centre(r, c);
+      const float h = g.cell * 0.32f * k;
       const ImU32 ink = col(kInk);
       if (a == kStay) {
-        dl->AddCircleFilled(m, std::max(1.5f, g.cell * 0.12f), ink);
+        dl->AddCircleFilled(m, std::max(1.5f, g.cell * 0.12f * k), ink);
         continue;
       }
       const float dx[] = {0, 1, 0, -1}, dy[] = {-1, 0, 1, 0};
       const ImVec2 tip{m.x + dx[a] * h, m.y + dy[a] * h}, tail{m.x - dx[a] * h, m.y - dy[a] * h};
       const ImVec2 side{-dy[a] * h * 0.55f, dx[a] * h * 0.55f};
       const ImVec2 base{m.x + dx[a] * h * 0.1f, m.y + dy[a] * h * 0.1f};
-      dl->AddLine(tail, base, ink, std::max(1.0f, g.cell * 0.07f));
+      dl->AddLine(tail, base, ink, std::max(1.0f, g.cell * 0.07f * k));
       dl->AddTriangleFilled(tip, {base.x + side.x, base.y + side.y}, {base.x - side.x, base.y - side.y}, ink);
     }
 }
@@ -287,21 +296,23 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
 
 namespace ta::render {
 
-namespace {
-void draw_bits(ImDrawList* dl, ImVec2 at, float box, const std::vector<bool>& bits) {
-  for (std::size_t g = 0; g < bits.size(); ++g) {
-    const ImVec2 a{at.x + static_cast<float>(g) * box * 1.15f, at.y};
-    dl->AddRectFilled(a, {a.x + box, a.y + box}, (bits[g] ? kGoal : Rgba{235, 235, 235, 255}).packed());
-    dl->AddRect(a, {a.x + box, a.y + box}, kInk.packed());
-  }
-}
-}  // namespace
 
 BooleanTableLayout layout_boolean_table(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
   BooleanTableLayout l;
-  l.row = std::min(st.size(26), (max.y - min.y) / static_cast<float>(data.nodes.size() + data.base_names.size() + 4));
+  const bool more = data.hidden_lower + data.hidden_upper > 0;
+  const auto rows = static_cast<float>(data.nodes.size() + data.base_names.size() + (more ? 1 : 0) + 2);
+  l.row = std::min(st.size(26), (max.y - min.y) / rows);
   l.first_task_y = min.y + l.row * static_cast<float>(1 + data.base_names.size()) + l.row * 0.6f;
   l.tasks = data.nodes.size();
+  // the goal boxes share the width left after the names and the expressions
+  float names = st.size(40);
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  for (const auto& n : data.base_names) names = std::max(names, font->CalcTextSizeA(st.size(st.text), FLT_MAX, 0.0f, n.c_str()).x);
+  l.bits_x = min.x + names + st.size(14);
+  const float room = max.x - l.bits_x - st.size(180);
+  const auto goals = static_cast<float>(std::max<std::size_t>(1, data.goal_labels.size()));
+  l.pitch = std::max(st.size(5), std::min(l.row * 0.8f, room / goals));
+  l.box = l.pitch * 0.85f;
   return l;
 }
 
@@ -311,29 +322,54 @@ int BooleanTableLayout::task_at(float y) const {
   return i < tasks ? static_cast<int>(i) : -1;
 }
 
+float boolean_table_min_width(const LatticeData& data) {
+  // names, a readable box per goal (7 px at scale 1) and room for the expressions
+  return 120.0f + 7.0f * static_cast<float>(data.goal_labels.size()) + 200.0f;
+}
+
 void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
   const BooleanTableLayout l = layout_boolean_table(st, min, max, data);
   const float row = l.row;
-  const float box = row * 0.7f;
-  const float bits_w = static_cast<float>(data.goal_labels.size()) * box * 1.15f;
+  const float box = std::min(l.box, row * 0.75f);
+  const float bits_w = static_cast<float>(data.goal_labels.size()) * l.pitch;
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  auto bits_row = [&](float y, const std::vector<bool>& bits) {
+    for (std::size_t g = 0; g < bits.size(); ++g) {
+      const ImVec2 a{l.bits_x + static_cast<float>(g) * l.pitch, y + (row - box) / 2};
+      dl->AddRectFilled(a, {a.x + box, a.y + box}, (bits[g] ? kGoal : Rgba{235, 235, 235, 255}).packed());
+      if (box >= 6) dl->AddRect(a, {a.x + box, a.y + box}, kInk.packed());
+    }
+  };
   float y = min.y;
-  // the generators: one row per base task, its goals' bits
-  draw_text(dl, st, {min.x, y}, st.text, kInk, "goals:");
-  for (std::size_t g = 0; g < data.goal_labels.size(); ++g)
-    draw_text(dl, st, {min.x + st.size(90) + (static_cast<float>(g) + 0.5f) * box * 1.15f, y}, st.text, kInk, data.goal_labels[g], 0.5f);
+  // the goals' labels, every k-th one where they would collide
+  const float label_px = st.size(st.text * 0.8f);
+  float widest = 0;
+  for (const auto& g : data.goal_labels) widest = std::max(widest, font->CalcTextSizeA(label_px, FLT_MAX, 0.0f, g.c_str()).x);
+  const std::size_t every = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((widest + st.size(4)) / l.pitch)));
+  draw_text(dl, st, {min.x, y}, st.text * 0.8f, kInk, "goals:");
+  if (every > 1)
+    draw_text(dl, st, {l.bits_x + bits_w + st.size(14), y}, st.text * 0.8f, kInk, "(every " + std::to_string(every) + "th goal named)");
+  for (std::size_t g = 0; g < data.goal_labels.size(); g += every)
+    draw_text(dl, st, {l.bits_x + (static_cast<float>(g) + 0.5f) * l.pitch, y + st.size(st.text) * 1.1f - label_px}, st.text * 0.8f, kInk, data.goal_labels[g], 0.5f);
   y += row;
+  // the generators: one row per base task, its goals' bits
   for (std::size_t b = 0; b < data.base_names.size(); ++b) {
-    draw_text(dl, st, {min.x, y}, st.text, kInk, data.base_names[b]);
-    draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, data.base_bits[b]);
+    draw_text(dl, st, {min.x, y + (row - st.size(st.text)) / 2}, st.text, kInk, data.base_names[b]);
+    if (b < data.base_bits.size()) bits_row(y, data.base_bits[b]);
     y += row;
   }
   y = l.first_task_y;
   dl->AddLine({min.x, y - row * 0.3f}, {max.x, y - row * 0.3f}, kInk.packed());
   for (const auto& n : data.nodes) {
     if (n.highlighted) dl->AddRectFilled({min.x, y}, {max.x, y + row}, Rgba{253, 226, 190, 255}.packed());
-    draw_bits(dl, {min.x + st.size(90), y + (row - box) / 2}, box, n.bits);
-    draw_text(dl, st, {min.x + st.size(90) + bits_w + st.size(20), y + (row - st.size(st.text)) / 2}, st.text, kInk, n.expression);
+    bits_row(y, n.bits);
+    draw_text(dl, st, {l.bits_x + bits_w + st.size(14), y + (row - st.size(st.text)) / 2}, st.text, kInk, n.expression);
     y += row;
+  }
+  if (data.hidden_lower + data.hidden_upper > 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "… and %zu more neighbours (%zu below, %zu above)", data.hidden_lower + data.hidden_upper, data.hidden_lower, data.hidden_upper);
+    draw_text(dl, st, {l.bits_x, y + (row - st.size(st.text)) / 2}, st.text * 0.9f, kInk, buf);
   }
 }
 

@@ -34,8 +34,11 @@ void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba col
 
 // Heatmap of a grid: walls, values through the scale, goals outlined in green with their letters.
 void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellGrid& grid, const Scale& scale, bool letters = true);
-// Greedy actions: an arrow per cell, a dot for STAY.
-void draw_policy(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<int>& action);
+// Whether draw_grid frames and letters the goals (not where nearly every cell is one).
+bool goal_letters_shown(const CellGrid& grid);
+// Greedy actions: an arrow per cell, a dot for STAY; on the goals of `grid` whose letters are
+// drawn, a smaller mark in the cell's corner so it never covers the letter.
+void draw_policy(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<int>& action, const CellGrid& grid = {});
 // A vertical colour bar with labelled ticks, and a marked box for clipped values.
 void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Scale& scale, const std::string& label);
 // Where each goal's panel of the per-goal EVF figure goes (same order as data.panels).
@@ -64,11 +67,14 @@ namespace ta::render {
 // Where draw_boolean_table puts the generated tasks' rows (for clicks).
 struct BooleanTableLayout {
   float row = 0, first_task_y = 0;
+  float bits_x = 0, pitch = 0, box = 0;  // where the goal columns start, their spacing, a box's side
   std::size_t tasks = 0;
   int task_at(float y) const;  // the task row at height y, or -1
 };
 BooleanTableLayout layout_boolean_table(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
 void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
+// The narrowest width (at scale 1) at which every goal keeps a box one can see.
+float boolean_table_min_width(const LatticeData& data);
 // Where draw_hasse puts each node's thumbnail centre, and the thumbnail's side (for clicks).
 struct HasseLayout {
   std::vector<ImVec2> centre;

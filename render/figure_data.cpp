@@ -116,6 +116,11 @@ LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattic
   LatticeData data;
   for (std::size_t g = 0; g < d.goal_count(); ++g) data.goal_labels.push_back(d.map().goal_label(g));
   data.base_names = lattice.bases().names;
+  for (const auto& s : lattice.bases().sets) {
+    std::vector<bool> bits;
+    for (std::size_t g = 0; g < d.goal_count(); ++g) bits.push_back(s.contains(g));
+    data.base_bits.push_back(std::move(bits));
+  }
   auto node = [&](const GoalSet& goals, int rank, const std::string& label) {
     LatticeNode n;
     for (std::size_t g = 0; g < goals.universe(); ++g) n.bits.push_back(goals.contains(g));

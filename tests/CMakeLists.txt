@@ -42,6 +42,8 @@ if(XVFB_RUN)
   add_test(NAME app_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_tests>)
   add_test(NAME app_contract COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
            ${CMAKE_CURRENT_SOURCE_DIR}/app_contract.sh $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+  add_test(NAME app_every_view COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${CMAKE_CURRENT_SOURCE_DIR}/app_every_view.sh $<TARGET_FILE:taskalgebra>)
 else()
   add_test(NAME app_tests COMMAND sh -c "echo 'xvfb-run is missing: scripts/install-deps installs it' >&2; exit 1")
 endif()

@@ -86,8 +86,7 @@ ImVec2 cell_on_screen(App& app, Cell c) {
   const ViewFigure& f = app.current_figure();
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  render::Style st;
-  st.scale = size.x / static_cast<float>(f.width);
+  const render::Style st = app.figure_style();
   REQUIRE(f.grid);
   const render::GridLayout g = f.grid(st, size);
   const ImVec2 local = g.cell_centre(c.row, c.col);
@@ -194,8 +193,7 @@ TEST_CASE("clicking a node of the Hasse diagram composes that task") {
   const ViewFigure& f = app.current_figure();
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  render::Style st;
-  st.scale = size.x / static_cast<float>(f.width);
+  const render::Style st = app.figure_style();
   const render::HasseLayout h = f.hasse(st, size);
   const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "¬T ∧ L");
   REQUIRE(it != f.node_expressions.end());
@@ -450,8 +448,7 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   REQUIRE(f.table_row);
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  render::Style st;
-  st.scale = size.x / static_cast<float>(f.width);
+  const render::Style st = app.figure_style();
   const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "T ⊻ L");
   REQUIRE(it != f.node_expressions.end());
   // find the row's height by asking the layout, then click in its middle

@@ -121,6 +121,44 @@ TEST_CASE("policy arrows and STAY dots are where the policy says") {
   CHECK(p.action[static_cast<std::size_t>(goal.row * p.values.cols + goal.col)] == kStay);
 }
 
+TEST_CASE("on lettered goals the policy mark keeps clear of the letter") {
+  const GridDomain d(load_shipped_map("four-rooms"));
+  const TaskFamily family(d, RewardSpec::dsp(d.diameter()));
+  GoalSet a(4);
+  a.insert(0);
+  a.insert(2);
+  const PolicyData p = policy_of(d, solve_evf(family, boolean_task(a, family.spec())));
+  const Scale scale = scale_of({&p.values}, ColorMap::Viridis);
+  const GridLayout g = layout_grid({10, 10}, {530, 530}, p.values.rows, p.values.cols);
+  const auto draw = [&](bool policy) {
+    return renderer().render(540, 540, [&](ImDrawList* dl, const Style& st, ImVec2) {
+      draw_grid(dl, st, g, p.values, scale, true);
+      if (policy) draw_policy(dl, st, g, p.action, p.values);
+    });
+  };
+  const Image letters = draw(false), both = draw(true);
+  for (const Cell c : d.map().goals) {
+    CAPTURE(c.row);
+    CAPTURE(c.col);
+    const ImVec2 o = g.cell_min(c.row, c.col);
+    // the letter's box (the middle of the cell, where the STAY dot used to go) is untouched...
+    int differ = 0, ink = 0;
+    for (int y = static_cast<int>(o.y + g.cell * 0.15f); y < static_cast<int>(o.y + g.cell * 0.75f); ++y)
+      for (int x = static_cast<int>(o.x + g.cell * 0.25f); x < static_cast<int>(o.x + g.cell * 0.7f); ++x) {
+        differ += !(letters.at(x, y) == both.at(x, y));
+        ink += !(letters.at(x, y) == letters.at(static_cast<int>(o.x + g.cell * 0.5f), static_cast<int>(o.y + g.cell * 0.9f)));
+      }
+    CHECK(differ == 0);
+    CHECK(ink > 10);  // there is a letter there to keep clear of
+    // ...and the mark is still drawn, in the corner
+    const Image& img = both;
+    int corner = 0;
+    for (int y = static_cast<int>(o.y + g.cell * 0.76f); y < static_cast<int>(o.y + g.cell * 0.92f); ++y)
+      for (int x = static_cast<int>(o.x + g.cell * 0.72f); x < static_cast<int>(o.x + g.cell * 0.88f); ++x) corner += img.at(x, y) == kInk;
+    CHECK(corner > 3);
+  }
+}
+
 TEST_CASE("colour maps: ends and middle") {
   CHECK(sample(ColorMap::Viridis, 0.0) == Rgba{68, 1, 84, 255});
   CHECK(sample(ColorMap::Viridis, 1.0) == Rgba{253, 231, 37, 255});

@@ -2,6 +2,7 @@
 
 #include <imgui_internal.h>
 
+#include <array>
 #include <filesystem>
 
 #include "evf_file.hpp"
@@ -77,29 +78,72 @@ void App::poll_workers() {
   }
 }
 
+bool App::animating() const {
+  // a paused job that has parked moves nothing; a snapshot not yet shown, or exact EVFs still to
+  // solve for new base tasks, will change the screen
+  const bool training = trainer_.busy() && !trainer_.parked();
+  return training || analyst_.busy() || playing_ || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
+}
+
+namespace {
+const char* const kPanels[] = {"Domain", "Base tasks", "Compose", "View"};
+}
+
+std::array<Rect, 4> App::default_layout(ImVec2 display) const {
+  const float top = ImGui::GetFrameHeight();
+  const float status_h = ImGui::GetFrameHeight() * 1.4f;
+  const float left_w = std::floor(std::min(420.0f * ui_scale_, display.x * 0.4f));
+  const float h = display.y - top - status_h;
+  const float y1 = std::floor(top + h * 0.36f), y2 = std::floor(top + h * 0.68f), bottom = top + h;
+  return {Rect{{0, top}, {left_w, y1}}, Rect{{0, y1}, {left_w, y2}}, Rect{{0, y2}, {left_w, bottom}}, Rect{{left_w, top}, {display.x, bottom}}};
+}
+
+bool App::layout_fits() const {
+  const ImVec2 display = ImGui::GetMainViewport()->Size;
+  const float top = ImGui::GetFrameHeight(), status_h = ImGui::GetFrameHeight() * 1.4f;
+  std::vector<Rect> seen;
+  for (const char* name : kPanels) {
+    const ImGuiWindow* w = ImGui::FindWindowByName(name);
+    if (!w) continue;
+    const Rect r{w->Pos, {w->Pos.x + w->Size.x, w->Pos.y + w->Size.y}};
+    // inside the window, between the menu bar and the status bar (a pixel of slack)
+    if (r.min.x < -1 || r.min.y < top - 1 || r.max.x > display.x + 1 || r.max.y > display.y - status_h + 1) return false;
+    for (const Rect& o : seen) {
+      const float ox = std::min(r.max.x, o.max.x) - std::max(r.min.x, o.min.x), oy = std::min(r.max.y, o.max.y) - std::max(r.min.y, o.min.y);
+      if (ox > 4 && oy > 4) return false;
+    }
+    seen.push_back(r);
+  }
+  return true;
+}
+
 void App::frame() {
   rects_.erase("help-window");
   poll_workers();
   shortcuts();
-  const ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float s = ui_scale_;
+  const ImVec2 display = ImGui::GetMainViewport()->Size;
+  // panels re-fit the window whenever it changes size, and when a saved layout does not fit it
+  if (frames_ > 0 && (display.x != last_display_.x || display.y != last_display_.y)) refit_ = true;
+  if (frames_ == 1 && !layout_fits()) refit_ = true;
+  last_display_ = display;
+  ++frames_;
   menu_bar();
-  const float top = ImGui::GetFrameHeight();
-  const float status_h = ImGui::GetFrameHeight() * 1.4f;
-  const float left_w = std::min(420.0f * s, vp->Size.x * 0.4f);
-  const float h = vp->Size.y - top - status_h;
-  ImGui::SetNextWindowPos({0, top}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({left_w, h * 0.36f}, ImGuiCond_FirstUseEver);
+  const auto layout = default_layout(display);
+  const ImGuiCond cond = refit_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  auto place = [&](std::size_t i) {
+    ImGui::SetNextWindowPos(layout[i].min, cond);
+    ImGui::SetNextWindowSize({layout[i].max.x - layout[i].min.x, layout[i].max.y - layout[i].min.y}, cond);
+    if (refit_) ImGui::SetNextWindowCollapsed(false, cond);
+  };
+  place(0);
   domain_panel();
-  ImGui::SetNextWindowPos({0, top + h * 0.36f}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({left_w, h * 0.32f}, ImGuiCond_FirstUseEver);
+  place(1);
   tasks_panel();
-  ImGui::SetNextWindowPos({0, top + h * 0.68f}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({left_w, h * 0.32f}, ImGuiCond_FirstUseEver);
+  place(2);
   compose_panel();
-  ImGui::SetNextWindowPos({left_w, top}, ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({vp->Size.x - left_w, h}, ImGuiCond_FirstUseEver);
+  place(3);
   view_panel();
+  refit_ = false;
   status_bar();
   help_window();
   file_dialogs();
@@ -170,6 +214,8 @@ void App::menu_bar() {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Reset layout")) reset_layout();
+    ImGui::Separator();
     for (View v : kViews)
       if (ImGui::MenuItem(view_label(v), nullptr, view_ == v)) select_view(v);
     ImGui::EndMenu();

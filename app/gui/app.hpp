@@ -5,6 +5,7 @@
 // platform (GLFW + OpenGL) supplies the PNG export.
 #include <imgui.h>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -44,6 +45,12 @@ class App {
   void frame();
   // Nothing is being trained or checked: what is on screen is final.
   bool idle() const;
+  // Something on screen moves by itself (training, playing, an experiment): keep drawing.
+  bool animating() const;
+  // The panels lie inside the window without overlapping: a layout worth saving.
+  bool layout_fits() const;
+  // Puts the panels back where a new window has them (View > Reset layout).
+  void reset_layout() { refit_ = true; }
   bool quit_requested() const { return quit_; }
   // Opens a dropped or chosen file: a .map, or a folder's .npz models.
   void open_path(const std::string& path);
@@ -61,6 +68,8 @@ class App {
   int tour_step() const { return tour_step_; }
   bool playing() const { return playing_; }
   const ViewFigure& current_figure() { return figure(); }
+  // the style the view's figure was last drawn with (its text scale), for mapping clicks
+  const render::Style& figure_style() const { return figure_style_; }
   JobStatus training_status() const { return trainer_.status(); }
   void train(LearnerKind kind);
   // The user's file actions (menus, shortcuts, drops); results and errors go to notice().
@@ -87,13 +96,20 @@ class App {
   void ask_export();
   void help_window();
   void file_dialogs();
-  void draw_figure(const ViewFigure& f, ImVec2 size, bool interactive);
+  void draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive);
+  void figure_input(const ViewFigure& f, const render::Style& st, ImVec2 origin, ImVec2 size);
+  float figure_text_scale(ImVec2 avail) const;
   void click_cell(Cell c, bool drag);
   const ViewFigure& figure();
   void remember(const std::string& id);
 
+  std::array<Rect, 4> default_layout(ImVec2 display) const;  // Domain, Base tasks, Compose, View
+
   Session session_;
   ImFont* font_;
+  bool refit_ = false;
+  long frames_ = 0;
+  ImVec2 last_display_{0, 0};
   float ui_scale_;
   View view_ = View::Evf;
   bool select_tab_ = true;
@@ -151,6 +167,7 @@ class App {
   std::string notice_;
   FileBrowser browser_;
   std::map<std::string, Rect> rects_;
+  render::Style figure_style_;
 };
 
 }  // namespace ta::app

@@ -4,6 +4,7 @@
 
 #include <cfloat>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <thread>
@@ -12,6 +13,10 @@
 #include "map_catalog.hpp"
 #include "npz.hpp"
 #include "platform.hpp"
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;  // SIGINT or SIGTERM: close as the window's button would
+}
 
 int main(int argc, char** argv) {
   using namespace ta;
@@ -76,7 +81,19 @@ int main(int argc, char** argv) {
     const std::function<void(ImGuiIO&)> inject = shooting ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
     int drawn = 0;
     const auto started = std::chrono::steady_clock::now();
-    while (!platform.should_close() && !app.quit_requested()) {
+    std::signal(SIGINT, [](int) { g_stop = 1; });
+    std::signal(SIGTERM, [](int) { g_stop = 1; });
+    // interactive: draw only while something moves, and for a few frames after each input event
+    // (ImGui settles hover and focus over two or three frames); otherwise sleep until an event
+    const bool interactive = !shooting && frames == 0;
+    int settle = 3;
+    auto last_frame = std::chrono::steady_clock::now();
+    while (!platform.should_close() && !app.quit_requested() && !g_stop) {
+      if (interactive && settle <= 0 && !app.animating()) {
+        platform.wait_events(0.5);
+        if (platform.take_events() == 0 && !app.animating()) continue;
+        settle = 3;
+      }
       for (const auto& p : platform.take_dropped()) app.open_path(p);
       if (shooting) {
         // enough frames, and whatever the options started has finished (at most 120 s)
@@ -89,11 +106,19 @@ int main(int argc, char** argv) {
           return 0;
         }
       }
+      // while animating: 60 frames a second for playing trajectories, 20 for training (its live
+      // EVFs arrive 20 times a second); swap intervals are not honoured everywhere
+      if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.playing() || settle > 0 ? 16'600 : 50'000));
+      last_frame = std::chrono::steady_clock::now();
       platform.frame([&] { app.frame(); }, inject);
       ++drawn;
+      settle = platform.take_events() > 0 ? 3 : settle - 1;
+      // a layout is saved only when it fits the window (never an off-screen or overlapping one)
+      if (platform.layout_save_due() && app.layout_fits()) platform.save_layout();
       if (!shooting && frames > 0 && drawn >= frames) break;  // closes as the window's close button would
       if (shooting && drawn >= frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+    if (app.layout_fits()) platform.save_layout();
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;

@@ -20,9 +20,23 @@ namespace ta::app {
 namespace {
 
 std::vector<std::string> g_dropped;
+int g_events = 0;  // input events seen by the callbacks below (ImGui's backend chains to them)
 
 void on_drop(GLFWwindow*, int count, const char** paths) {
   for (int i = 0; i < count; ++i) g_dropped.emplace_back(paths[i]);
+  ++g_events;
+}
+
+void count_events(GLFWwindow* w) {
+  glfwSetCursorPosCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetMouseButtonCallback(w, [](GLFWwindow*, int, int, int) { ++g_events; });
+  glfwSetScrollCallback(w, [](GLFWwindow*, double, double) { ++g_events; });
+  glfwSetKeyCallback(w, [](GLFWwindow*, int, int, int, int) { ++g_events; });
+  glfwSetCharCallback(w, [](GLFWwindow*, unsigned) { ++g_events; });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { ++g_events; });
+  glfwSetFramebufferSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
+  glfwSetWindowRefreshCallback(w, [](GLFWwindow*) { ++g_events; });
 }
 
 // The shipped font with the symbols the expressions and figures use.
@@ -74,6 +88,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
   glfwSetDropCallback(window_, on_drop);
+  count_events(window_);  // before ImGui's backend, which calls these after its own
   float xs = 1, ys = 1;
   glfwGetWindowContentScale(window_, &xs, &ys);
   scale_ = std::max(0.5f, xs) * opt.ui_scale;
@@ -81,7 +96,9 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   IMGUI_CHECKVERSION();
   ui_ = ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = ini_path_.empty() ? nullptr : ini_path_.c_str();
+  // the layout is saved by save_layout() only, when the app says it fits the window
+  io.IniFilename = nullptr;
+  if (!ini_path_.empty() && std::filesystem::exists(ini_path_)) ImGui::LoadIniSettingsFromDisk(ini_path_.c_str());
   io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale_);
@@ -111,6 +128,40 @@ Platform::~Platform() {
 }
 
 bool Platform::should_close() const { return glfwWindowShouldClose(window_); }
+
+void Platform::wait_events(double seconds) { glfwWaitEventsTimeout(seconds); }
+
+int Platform::take_events() {
+  const int n = g_events;
+  g_events = 0;
+  return n;
+}
+
+void Platform::set_size(int width, int height) {
+  glfwSetWindowSize(window_, width, height);
+  // wait (briefly) for the X server to apply it
+  for (int i = 0; i < 200; ++i) {
+    int w = 0, h = 0;
+    glfwPollEvents();
+    glfwGetWindowSize(window_, &w, &h);
+    if (w == width && h == height) return;
+    glfwWaitEventsTimeout(0.01);
+  }
+}
+
+bool Platform::layout_save_due() const { return ImGui::GetIO().WantSaveIniSettings; }
+
+void Platform::save_layout() {
+  ImGui::GetIO().WantSaveIniSettings = false;
+  if (ini_path_.empty()) return;
+  std::size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  try {
+    io::write_file_atomically(ini_path_, std::vector<std::uint8_t>(text, text + size));
+  } catch (const std::exception&) {
+    // a layout that cannot be written is not worth stopping for
+  }
+}
 
 std::vector<std::string> Platform::take_dropped() {
   std::vector<std::string> out;

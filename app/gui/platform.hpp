@@ -34,6 +34,15 @@ class Platform {
   bool should_close() const;
   // One frame: events, inject (tests feed input here, after the backend's own), the UI, render, swap.
   void frame(const std::function<void()>& ui, const std::function<void(ImGuiIO&)>& inject = {}, render::Image* capture = nullptr);
+  // Sleeps until an input event arrives or `seconds` pass (nothing to redraw meanwhile).
+  void wait_events(double seconds);
+  // Input events (keys, mouse, resize, focus, drops) since the last call.
+  int take_events();
+  // Resizes the window (tests); the next frames see the new size.
+  void set_size(int width, int height);
+  // Writes the window layout to the ini file (atomically); a no-op without one.
+  void save_layout();
+  bool layout_save_due() const;  // ImGui asks for a save (something moved a while ago)
   // Files dropped on the window since the last call.
   std::vector<std::string> take_dropped();
   // The figure at its natural size into a PNG (atomically written).

@@ -51,23 +51,33 @@ const ViewFigure& App::figure() {
   return *figure_;
 }
 
+float App::figure_text_scale(ImVec2 avail) const {
+  // text grows with the view (a projector's full screen) and with --ui-scale, never below 0.8
+  return ui_scale_ * std::clamp(std::min(avail.x / 1100.0f, avail.y / 760.0f), 0.8f, 1.8f);
+}
+
 void App::draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive) {
   if (avail.x < 50 || avail.y < 50) return;
-  // the figure at its natural proportions, as large as fits
-  const float k = std::min(avail.x / static_cast<float>(f.width), avail.y / static_cast<float>(f.height));
-  const ImVec2 size{std::floor(static_cast<float>(f.width) * k), std::floor(static_cast<float>(f.height) * k)};
-  const ImVec2 cur = ImGui::GetCursorScreenPos();
-  const ImVec2 origin{std::floor(cur.x + (avail.x - size.x) / 2), std::floor(cur.y)};
   render::Style st;
   st.font = font_;
-  st.scale = k;
+  st.scale = figure_text_scale(avail);
+  // laid out for the whole area at that text size; a figure that needs more room scrolls
+  const ImVec2 size{std::floor(std::max(avail.x, f.min_width * st.scale)), std::floor(std::max(avail.y, f.min_height * st.scale))};
+  const bool scroll = size.x > avail.x || size.y > avail.y;
+  if (scroll) ImGui::BeginChild("figure-scroll", avail, false, ImGuiWindowFlags_HorizontalScrollbar);
+  const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32_WHITE);
   render::draw_at(dl, st, origin, size, f.draw);
   ImGui::SetCursorScreenPos(origin);
   ImGui::InvisibleButton("figure", size);
   remember("figure");
-  if (!interactive) return;
+  figure_style_ = st;
+  if (interactive) figure_input(f, st, origin, size);
+  if (scroll) ImGui::EndChild();
+}
+
+void App::figure_input(const ViewFigure& f, const render::Style& st, ImVec2 origin, ImVec2 size) {
   const ImVec2 m = ImGui::GetIO().MousePos;
   const ImVec2 local{m.x - origin.x, m.y - origin.y};
   if (f.grid && ImGui::IsItemHovered()) {

@@ -209,17 +209,24 @@ ViewFigure table_view(const Session& s) {
   bool whole = false;
   const render::LatticeData data = lattice_for(s, &whole);
   const std::string title = whole ? "Boolean table of " + s.world()->map().name + ": click a task to compose it"
-                                  : "Boolean table: the bases and the tasks next to " + s.composed_title();
+                                  : "Boolean table: the base tasks and the tasks next to " + s.composed_title();
+  // a lattice too large to list: say what is shown instead
+  const std::string note = whole ? "" : "The " + std::to_string(s.lattice().k()) + " base tasks generate 2^" + std::to_string(s.lattice().log2_task_count()) +
+                                            " tasks, too many to list: shown are the tasks one goal class away. Click one to compose it.";
   ViewFigure f;
   f.name = "table";
-  f.width = std::clamp(static_cast<int>(data.goal_labels.size()) * 20 + 420, 520, 1600);
-  f.height = std::clamp(static_cast<int>(data.nodes.size() + data.base_names.size()) * 26 + 120, 400, 1200);
+  f.width = std::clamp(static_cast<int>(render::boolean_table_min_width(data)) + 200, 520, 2400);
+  f.height = std::clamp(static_cast<int>(data.nodes.size() + data.base_names.size()) * 26 + 140, 400, 1200);
+  f.min_width = render::boolean_table_min_width(data) + 40;
+  f.min_height = static_cast<float>(data.nodes.size() + data.base_names.size() + 3) * 16 + 90;
+  const float top = note.empty() ? 44 : 66;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
-    render::draw_boolean_table(dl, st, {st.size(20), st.size(44)}, {size.x - st.size(20), size.y - st.size(12)}, data);
+    if (!note.empty()) render::draw_text(dl, st, {size.x / 2, st.size(32)}, st.text * 0.85f, render::kInk, note, 0.5f);
+    render::draw_boolean_table(dl, st, {st.size(20), st.size(top)}, {size.x - st.size(20), size.y - st.size(12)}, data);
   };
   f.table_row = [=](const Style& st, ImVec2 size, float y) {
-    return render::layout_boolean_table(st, {st.size(20), st.size(44)}, {size.x - st.size(20), size.y - st.size(12)}, data).task_at(y);
+    return render::layout_boolean_table(st, {st.size(20), st.size(top)}, {size.x - st.size(20), size.y - st.size(12)}, data).task_at(y);
   };
   for (const auto& n : data.nodes) f.node_expressions.push_back(n.expression);
   return f;
