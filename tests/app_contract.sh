@@ -40,5 +40,27 @@ ms=$(( ($(date +%s%N) - start) / 1000000 ))
 echo "     closed after $ms ms"
 [ -s "$tmp/config/taskalgebra/imgui.ini" ] || { echo "FAIL no imgui.ini under XDG_CONFIG_HOME"; fail=1; }
 grep -q "\[Window\]\[Compose\]" "$tmp/config/taskalgebra/imgui.ini" || { echo "FAIL the layout was not saved"; fail=1; }
+# a saved layout with Compose off screen (from an older, broken save) is re-fitted at launch, and
+# what is saved on closing fits the window
+mkdir -p "$tmp/broken/taskalgebra"
+printf '[Window][Compose]\nPos=0,2400\nSize=420,300\nCollapsed=0\n\n[Window][Base tasks]\nPos=900,100\nSize=420,300\nCollapsed=0\n' >"$tmp/broken/taskalgebra/imgui.ini"
+check "a broken saved layout" 0 env XDG_CONFIG_HOME="$tmp/broken" "$app" --frames 4
+python3 - "$tmp/broken/taskalgebra/imgui.ini" <<'PY' || fail=1
+import re, sys
+text = open(sys.argv[1]).read()
+rects = {}
+for name, x, y, w, h in re.findall(r"\[Window\]\[([^\]]+)\]\nPos=(-?\d+),(-?\d+)\nSize=(\d+),(\d+)", text):
+    rects[name] = (int(x), int(y), int(x) + int(w), int(y) + int(h))
+panels = ["Domain", "Base tasks", "Compose", "View"]
+bad = [p for p in panels if p not in rects or rects[p][2] > 1600 or rects[p][3] > 1000 or rects[p][0] < 0]
+for i, a in enumerate(panels):
+    for b in panels[i + 1:]:
+        if a in rects and b in rects:
+            ra, rb = rects[a], rects[b]
+            if min(ra[2], rb[2]) - max(ra[0], rb[0]) > 4 and min(ra[3], rb[3]) - max(ra[1], rb[1]) > 4:
+                bad.append(a + " over " + b)
+print("FAIL saved layout: " + ", ".join(bad) if bad else "ok   the saved layout fits the window")
+sys.exit(1 if bad else 0)
+PY
 check "--no-wait captures while training" 0 "$app" --map four-rooms-40 --learner eql --speed 10000 --no-wait --frames 3 --screenshot "$tmp/live.png"
 exit $fail

@@ -10,6 +10,8 @@
 #include <set>
 #include <thread>
 
+#include <imgui_internal.h>
+
 #include "app.hpp"
 #include "evf_file.hpp"
 #include "learning.hpp"
@@ -460,4 +462,117 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   run(app, 2);
   CHECK(app.session().composed_title() == "T ⊻ L");
   CHECK(app.notice() == "composed T ⊻ L from the table");
+}
+
+namespace {
+
+// The four panels' rectangles, as ImGui has them now.
+Rect panel(const char* name) {
+  const ImGuiWindow* w = ImGui::FindWindowByName(name);
+  REQUIRE(w);
+  return {w->Pos, {w->Pos.x + w->Size.x, w->Pos.y + w->Size.y}};
+}
+
+bool inside(const Rect& r, const Rect& outer) {
+  return r.min.x >= outer.min.x - 1 && r.min.y >= outer.min.y - 1 && r.max.x <= outer.max.x + 1 && r.max.y <= outer.max.y + 1;
+}
+
+void press(App& app, int key, bool ctrl = false) {
+  g_input.key = key;
+  g_input.ctrl = ctrl;
+  run(app, 1);
+  g_input.key = -1;
+  g_input.ctrl = false;
+  run(app, 1);
+}
+
+}  // namespace
+
+TEST_CASE("shrinking the window to 800x500 and enlarging it again re-fits every panel; a dragged layout resets") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  CHECK(app.layout_fits());
+  platform().set_size(800, 500);
+  run(app, 3);
+  CHECK(ImGui::GetMainViewport()->Size.x == 800);
+  CHECK(app.layout_fits());
+  platform().set_size(1600, 1000);
+  run(app, 3);
+  CHECK(app.layout_fits());
+  // the Compose field and the Train button are visible inside their own panels
+  CHECK(inside(*app.rect("expr-input"), panel("Compose")));
+  CHECK(inside(*app.rect("train-button"), panel("Base tasks")));
+  CHECK(panel("Compose").min.y >= panel("Base tasks").max.y - 1);
+  CHECK(panel("View").max.x >= 1599);
+  // a panel dragged over another: not a layout to save, and View > Reset layout puts it back
+  ImGui::SetWindowPos("Compose", {600, 300});
+  run(app, 2);
+  CHECK_FALSE(app.layout_fits());
+  app.reset_layout();
+  run(app, 2);
+  CHECK(app.layout_fits());
+  CHECK(panel("Compose").min.x == 0);
+}
+
+TEST_CASE("Space plays trajectories even when a button has the keyboard focus; Step after the end starts again") {
+  AppOptions opt;
+  opt.view = "trajectories";
+  App app(opt, platform().font());
+  run(app, 3);
+  // Step clicked, then the Left arrow: keyboard navigation moves the focus onto Play, which
+  // Space must not press as well (Play pressed plus the play key would cancel out)
+  click(app, app.rect("step-button")->centre());
+  CHECK(app.shown_steps() == 1);  // the corner starts drawn whole, then stepped from the start
+  CHECK_FALSE(app.playing());
+  press(app, 263);  // GLFW_KEY_LEFT
+  CHECK(ImGui::GetCurrentContext()->NavId != 0);
+  CHECK_FALSE(ImGui::GetCurrentContext()->NavDisableHighlight);  // a visibly focused button
+  press(app, 32);  // GLFW_KEY_SPACE
+  CHECK(app.playing());
+  press(app, 32);
+  CHECK_FALSE(app.playing());
+  // with the Train button focused, Space still plays and trains nothing
+  const JobStatus before = app.training_status();
+  click(app, app.rect("train-button")->centre());
+  run(app, 3);
+  const std::uint64_t trained = app.training_status().serial;
+  CHECK(trained == before.serial + 1);
+  while (!app.idle()) run(app, 1);
+  app.select_view(View::Trajectories);
+  run(app, 2);
+  press(app, 32);
+  CHECK(app.playing());
+  CHECK(app.training_status().serial == trained);
+  // played to the end, Step starts from the first step again
+  for (int i = 0; i < 400 && app.playing(); ++i) run(app, 1);
+  CHECK_FALSE(app.playing());
+  CHECK(app.shown_steps() > 1);
+  click(app, app.rect("step-button")->centre());
+  CHECK(app.shown_steps() == 1);
+}
+
+TEST_CASE("Esc closes the file dialog and the help window") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  press(app, 69, true);  // Ctrl+E
+  CHECK(app.browsing());
+  press(app, 256);  // GLFW_KEY_ESCAPE
+  CHECK_FALSE(app.browsing());
+  press(app, 290);  // F1
+  CHECK(app.rect("help-window"));
+  press(app, 256);
+  run(app, 1);
+  CHECK_FALSE(app.rect("help-window"));
+}
+
+TEST_CASE("a history entry clicked is composed where it is: the list does not move under the cursor") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  for (const char* e : {"T | L", "T & L", "!T"}) app.session().compose(e);
+  run(app, 2);
+  const std::vector<std::string> before = app.session().history();
+  REQUIRE(before.size() >= 3);
+  click(app, app.rect("history-T & L")->centre());
+  CHECK(app.session().expression().text == "T & L");
+  CHECK(app.session().history() == before);
 }

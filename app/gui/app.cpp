@@ -151,8 +151,7 @@ void App::frame() {
 
 void App::shortcuts() {
   const ImGuiIO& io = ImGui::GetIO();
-  if (browser_.is_open()) return;
-  auto pressed = [](ImGuiKey k) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(k), false); };
+  if (browser_.is_open()) return;  // the dialog takes its own keys (Esc closes it)
   if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) {
     ask_open();
   }
@@ -162,7 +161,9 @@ void App::shortcuts() {
   if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) {
     ask_export();
   }
-  if (pressed(ImGuiKey_Space) && !io.WantTextInput && view_ == View::Trajectories) toggle_play();
+  // Space plays whatever has focus, except a text field (GLFW_KEY_SPACE; not a navigation key)
+  if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput && view_ == View::Trajectories) toggle_play();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) && show_help_) show_help_ = false;
   // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
   if (ImGui::IsKeyPressed(290, false)) show_help_ = !show_help_;
 }

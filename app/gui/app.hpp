@@ -67,6 +67,7 @@ class App {
   bool browsing() const { return browser_.is_open(); }
   int tour_step() const { return tour_step_; }
   bool playing() const { return playing_; }
+  std::size_t shown_steps() const { return play_.shown; }
   const ViewFigure& current_figure() { return figure(); }
   // the style the view's figure was last drawn with (its text scale), for mapping clicks
   const render::Style& figure_style() const { return figure_style_; }

@@ -53,6 +53,12 @@ void FileBrowser::draw() {
     open_ = false;
     return;
   }
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    open_ = false;
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
   ImGui::TextUnformatted("Folder:");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-80);

@@ -264,11 +264,15 @@ void App::compose_panel() {
   ImGui::Separator();
   ImGui::TextUnformatted("History");
   ImGui::BeginChild("history", {0, 0}, false);
-  for (const auto& h : session_.history())
-    if (ImGui::Selectable(h.c_str())) {
-      expr_text_ = h;
-      session_.compose(h);
-    }
+  std::string picked;
+  for (const auto& h : session_.history()) {
+    if (ImGui::Selectable(h.c_str(), h == session_.expression().text)) picked = h;
+    remember("history-" + h);
+  }
+  if (!picked.empty()) {
+    expr_text_ = picked;
+    session_.compose(picked, false);
+  }
   ImGui::EndChild();
   ImGui::End();
 }

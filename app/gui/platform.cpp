@@ -105,6 +105,9 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   font_ = load_font(io, std::round(16.0f * scale_));
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
+  // Space is the app's play key: navigation's "activate" goes to a key index no key reaches
+  // (KeysDown has 512, GLFW's keys end at 348), so the focused item is pressed with Enter only
+  io.KeyMap[ImGuiKey_Space] = IM_ARRAYSIZE(io.KeysDown) - 1;
 
   // the export context: its own font atlas and backend state, at scale 1
   export_ = ImGui::CreateContext();

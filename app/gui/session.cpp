@@ -236,7 +236,7 @@ bool Session::accept(std::shared_ptr<const TrainingSnapshot> s) {
   return true;
 }
 
-bool Session::compose(const std::string& text) {
+bool Session::compose(const std::string& text, bool to_history) {
   expr_.text = text;
   try {
     expr_.expr = parse_expr(text, bases_.names);
@@ -246,6 +246,10 @@ bool Session::compose(const std::string& text) {
     return false;
   }
   const std::string canonical = print_expr(*expr_.expr, bases_.names);
+  if (!to_history) {
+    recompose();
+    return true;
+  }
   history_.erase(std::remove(history_.begin(), history_.end(), canonical), history_.end());
   history_.insert(history_.begin(), canonical);
   if (history_.size() > 30) history_.pop_back();

@@ -65,8 +65,9 @@ class Session {
   bool has_evfs() const { return trained_ != nullptr; }
 
   // --- the expression and its zero-shot result
-  // Parses; on success it becomes the current expression (and joins the history).
-  bool compose(const std::string& text);
+  // Parses; on success it becomes the current expression (and joins the history at its top,
+  // unless it was picked from there: the list does not move under the user's cursor).
+  bool compose(const std::string& text, bool to_history = true);
   const ExpressionState& expression() const { return expr_; }
   const std::vector<std::string>& history() const { return history_; }
   // The composed EVF of the current expression with the current EVFs (nullptr without EVFs).

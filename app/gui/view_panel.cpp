@@ -166,11 +166,14 @@ void App::view_panel() {
   } else {
     if (view_ == View::Trajectories) {
       if (ImGui::Button(playing_ ? "Pause" : "Play")) toggle_play();
+      remember("play-button");
       ImGui::SameLine();
       if (ImGui::Button("Step")) {
         playing_ = false;
-        ++play_.shown;
+        // past the end: start again from the first step
+        play_.shown = play_.shown >= longest_path_ ? 1 : play_.shown + 1;
       }
+      remember("step-button");
       ImGui::SameLine();
       if (ImGui::Button("Clear starts")) play_ = {};
       ImGui::SameLine();
@@ -304,11 +307,15 @@ void App::tour_panel(ImVec2) {
   };
   const int n = static_cast<int>(sizeof steps / sizeof steps[0]);
   tour_step_ = std::clamp(tour_step_, 0, n - 1);
-  if (ImGui::Button("< Back") && tour_step_ > 0) --tour_step_;
+  ImGui::BeginDisabled(tour_step_ == 0);
+  if (ImGui::Button("< Back")) --tour_step_;
   remember("tour-back");
+  ImGui::EndDisabled();
   ImGui::SameLine();
-  if (ImGui::Button("Next >") && tour_step_ < n - 1) ++tour_step_;
+  ImGui::BeginDisabled(tour_step_ == n - 1);
+  if (ImGui::Button("Next >")) ++tour_step_;
   remember("tour-next");
+  ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::Text("step %d of %d", tour_step_ + 1, n);
   const Step& s = steps[tour_step_];
