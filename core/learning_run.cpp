@@ -1,6 +1,7 @@
 #include "learning_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "exact_solver.hpp"
@@ -105,6 +106,24 @@ std::vector<Evf> LearningRun::snapshot() const {
   out = done_;
   if (eql_) out.push_back(eql_->evf());
   while (out.size() < tasks_.size()) out.emplace_back(family_->states(), family_->goals());
+  return out;
+}
+
+std::vector<double> LearningRun::converged_fractions() const {
+  const double tol = LearnerOptions{}.tolerance;
+  const std::vector<Evf> now = snapshot();
+  std::vector<double> out(tasks_.size(), 0.0);
+  for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    if (kind_ == LearnerKind::Eql && !finished_ && i != current_) {
+      out[i] = i < current_ ? 1.0 : 0.0;
+      continue;
+    }
+    std::size_t close = 0;
+    const auto& q = now[i].q;
+    const auto& target = exact_[i].q;
+    for (std::size_t k = 0; k < q.size(); ++k) close += std::abs(q[k] - target[k]) <= tol;
+    out[i] = q.empty() ? 1.0 : static_cast<double>(close) / static_cast<double>(q.size());
+  }
   return out;
 }
 

@@ -30,6 +30,9 @@ class LearningRun {
   std::size_t task_count() const { return tasks_.size(); }
   // The EVF of every task as it is now (tasks eql has not reached yet are all zero).
   std::vector<Evf> snapshot() const;
+  // Per task, the fraction of its EVF's entries already within the convergence tolerance of the
+  // exact table (eql: tasks done count 1, tasks not started 0).
+  std::vector<double> converged_fractions() const;
   // The exact EVFs the run converges to (its convergence targets).
   const std::vector<Evf>& exact() const { return exact_; }
 

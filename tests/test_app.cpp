@@ -14,6 +14,7 @@
 
 #include "app.hpp"
 #include "evf_file.hpp"
+#include "npz.hpp"
 #include "learning.hpp"
 #include "platform.hpp"
 
@@ -51,7 +52,12 @@ void apply_input(ImGuiIO& io) {
 render::Image run(App& app, int n = 3) {
   render::Image img;
   const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  for (int i = 0; i < n || (!app.idle() && std::chrono::steady_clock::now() < end); ++i) platform().frame([&] { app.frame(); }, apply_input, &img);
+  bool waited = false;
+  for (int i = 0; i < n || (!app.idle() && std::chrono::steady_clock::now() < end); ++i) {
+    waited = i >= n;
+    platform().frame([&] { app.frame(); }, apply_input, &img);
+  }
+  if (waited) platform().frame([&] { app.frame(); }, apply_input, &img);  // the finished state drawn
   return img;
 }
 
@@ -62,14 +68,22 @@ std::size_t distinct_colours(const render::Image& img) {
   return seen.size();
 }
 
-// A left click at p: move there, press in one frame, release in the next.
+// Exactly n frames, whatever runs on the workers.
+render::Image frames(App& app, int n) {
+  render::Image img;
+  for (int i = 0; i < n; ++i) platform().frame([&] { app.frame(); }, apply_input, &img);
+  return img;
+}
+
+// A left click at p: move there, press in one frame, release in the next (frames only, so a
+// click during a long training does not wait for it).
 void click(App& app, ImVec2 p) {
   g_input.mouse = p;
-  run(app, 1);
+  frames(app, 1);
   g_input.down = true;
-  run(app, 1);
+  frames(app, 1);
   g_input.down = false;
-  run(app, 1);
+  frames(app, 1);
 }
 
 void type(App& app, const std::string& text) {
@@ -253,7 +267,9 @@ TEST_CASE("editing the map by clicking: a wall opens and closes, goals appear an
 TEST_CASE("training with eql on the worker from the Train button: progress, live EVFs, then the converged tables") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
-  click(app, app.rect("train-button")->centre());  // the default learner is eql
+  CHECK(trainable_learner(app.learner_index()) == LearnerKind::Exact);  // the box shows what made the EVFs
+  app.choose_learner(LearnerKind::Eql);
+  click(app, app.rect("train-button")->centre());
   int live = 0;
   for (int i = 0; i < 4000 && !app.idle(); ++i) {
     run(app, 1);
@@ -357,7 +373,15 @@ TEST_CASE("an experiment runs from the app on the worker and its plot replaces t
   click(app, app.rect("experiment-run")->centre());  // samples, 5 runs
   const render::Image after = run(app, 3);  // waits for the worker
   CHECK(app.current_figure().width == 860);  // the plot of thesis Fig. 4.5
-  CHECK(distinct_colours(after) > distinct_colours(before));
+  // the figure's area: a few text colours before, the plot's lines, bands and ticks after
+  const Rect r = *app.rect("figure");
+  auto colours_in = [&](const render::Image& img) {
+    std::set<std::uint32_t> seen;
+    for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 2)
+      for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 2) seen.insert(img.at(x, y).packed());
+    return seen.size();
+  };
+  CHECK(colours_in(after) > colours_in(before));
 }
 
 TEST_CASE("the tour steps forward and back, each step with its own figure") {
@@ -575,4 +599,41 @@ TEST_CASE("a history entry clicked is composed where it is: the list does not mo
   click(app, app.rect("history-T & L")->centre());
   CHECK(app.session().expression().text == "T & L");
   CHECK(app.session().history() == before);
+}
+
+TEST_CASE("training controls in the app: pause holds, Step adds one chunk, Cancel says the EVFs are partial and one click brings the exact ones back") {
+  AppOptions opt;
+  opt.map = "four-rooms-40";
+  opt.learner = "eql";
+  opt.speed = 1000;
+  opt.view = "policy";
+  App app(opt, platform().font());
+  for (int i = 0; i < 200 && app.training_status().samples == 0; ++i) frames(app, 1);
+  CHECK(app.training_status().state == JobState::Running);
+  CHECK(app.rect("progress"));
+  click(app, app.rect("pause-button")->centre());
+  for (int i = 0; i < 100 && app.animating(); ++i) frames(app, 1);
+  CHECK(app.training_status().state == JobState::Paused);
+  CHECK_FALSE(app.animating());  // parked: nothing moves, the window may sleep
+  const long held = app.training_status().samples;
+  frames(app, 10);
+  CHECK(app.training_status().samples == held);
+  click(app, app.rect("step-training")->centre());  // 1,000 steps at 1k steps/s
+  for (int i = 0; i < 200 && app.training_status().samples == held; ++i) frames(app, 1);
+  CHECK(app.training_status().samples == held + 1000);
+  CHECK(app.training_status().state == JobState::Paused);
+  click(app, app.rect("cancel-button")->centre());
+  frames(app, 3);
+  CHECK(app.training_status().state == JobState::Cancelled);
+  REQUIRE(app.session().trained());
+  CHECK_FALSE(app.session().trained()->finished);
+  REQUIRE(app.rect("use-exact"));  // "These EVFs are only partly learned ..."
+  click(app, app.rect("use-exact")->centre());
+  run(app, 3);  // until the exact EVFs are in
+  REQUIRE(app.session().trained());
+  CHECK(app.session().trained()->finished);
+  CHECK(app.session().trained()->learner == LearnerKind::Exact);
+  CHECK(trainable_learner(app.learner_index()) == LearnerKind::Exact);
+  frames(app, 2);
+  CHECK_FALSE(app.rect("use-exact"));
 }

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "jobs.hpp"
+#include "rate_limiter.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 
@@ -42,7 +43,7 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
   Worker worker;
   LearnOptions opt;
   // slowed to about 0.4 s, so the UI thread below surely reads while the worker writes
-  worker.start("train", training_job(w, b.names, b.sets, LearnerKind::Eql, opt, 3, out, 200'000));
+  worker.start("train", training_job(w, b.names, b.sets, LearnerKind::Eql, opt, 3, out, make_rate(200'000)));
   // the UI thread: read every snapshot it can while the worker writes new ones
   double checksum = 0;
   std::size_t seen = 0;
@@ -165,7 +166,7 @@ TEST_CASE("a slowed-down training keeps to its rate, shows many snapshots and st
   const long steps = fast.get()->samples;  // about 650 for the model learner
   const double rate = 4000;                // steps a second
   const auto t0 = std::chrono::steady_clock::now();
-  worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Model, {}, 1, out, rate));
+  worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Model, {}, 1, out, make_rate(rate)));
   std::uint64_t versions = 0, seen = 0;
   while (worker.busy()) {
     if (out.version() != seen) {
@@ -176,8 +177,102 @@ TEST_CASE("a slowed-down training keeps to its rate, shows many snapshots and st
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   MESSAGE(steps << " steps at " << rate << " steps/s took " << secs << " s, " << versions << " snapshots seen");
-  CHECK(secs >= 0.9 * static_cast<double>(steps) / rate);
+  // the first chunk (a fiftieth of a second's steps) goes at once, the rest at the rate
+  CHECK(secs >= 0.95 * static_cast<double>(steps - static_cast<long>(rate / 50)) / rate);
   CHECK(versions >= 3);
   CHECK(out.get()->samples == steps);
   CHECK(out.get()->bases[0].q == fast.get()->bases[0].q);
+}
+
+TEST_CASE("the rate limiter: a burst at most, no credit for a pause, a new rate at the next chunk") {
+  using clock = RateLimiter::clock;
+  RateLimiter limiter(0.05);
+  const clock::time_point t0{};
+  CHECK(limiter.take(1000, t0, 20) == 20);  // the first chunk at once
+  CHECK(limiter.take(1000, t0, 20) == 0);
+  // a 10 s pause: the credit is capped at 50 ms worth, not 10,000 steps
+  long after_pause = 0;
+  const clock::time_point t1 = t0 + std::chrono::seconds(10);
+  for (int i = 0; i < 10; ++i) after_pause += limiter.take(1000, t1, 20);
+  CHECK(after_pause == 50);
+  // one simulated second at 1 ms ticks: 1000 steps; then at 10k steps/s: 10,000
+  long steps = 0;
+  for (int ms = 1; ms <= 1000; ++ms) steps += limiter.take(1000, t1 + std::chrono::milliseconds(ms), 20);
+  CHECK(steps == doctest::Approx(1000).epsilon(0.02));
+  steps = 0;
+  for (int ms = 1001; ms <= 2000; ++ms) steps += limiter.take(10'000, t1 + std::chrono::milliseconds(ms), 200);
+  CHECK(steps == doctest::Approx(10'000).epsilon(0.02));
+  CHECK(limiter.take(0, t1, 20'000) == 20'000);  // full speed
+}
+
+TEST_CASE("a slowed training: pause and resume do not jump ahead, a new speed applies while it runs, Step does one chunk") {
+  const auto w = four_rooms(0.3);  // slip: far from converged for the whole test
+  const BaseTasks b = bases_of(*w);
+  Latest<TrainingSnapshot> out;
+  Worker worker;
+  LearnOptions opt;
+  opt.max_steps = 2'000'000'000;
+  const Rate rate = make_rate(1000);
+  worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Stream, opt, 1, out, rate));
+  std::this_thread::sleep_for(300ms);
+  worker.pause();
+  REQUIRE(eventually([&] { return worker.parked(); }));
+  const long before = worker.status().samples;
+  std::this_thread::sleep_for(700ms);
+  worker.resume();
+  std::this_thread::sleep_for(300ms);
+  const JobStatus st = worker.status();
+  MESSAGE("1k steps/s: " << before << " steps before the pause, " << st.samples << " after 0.3 s more; " << st.seconds << " s running");
+  // about 600 steps in 0.6 s of running; the pause's 0.7 s would have added 700 at once
+  CHECK(st.samples <= static_cast<long>(1000 * st.seconds) + 100);
+  CHECK(st.samples - before < 500);
+  CHECK(st.seconds < 0.9);  // the pause is not counted as running time
+  // faster while it runs
+  rate->store(50'000);
+  const long at_change = worker.status().samples;
+  std::this_thread::sleep_for(300ms);
+  const long faster = worker.status().samples - at_change;
+  MESSAGE("after the change to 50k steps/s: " << faster << " steps in 0.3 s");
+  CHECK(faster > 5000);
+  // Step while paused: exactly one chunk (a second's worth at the rate), then paused again
+  rate->store(1000);
+  worker.pause();
+  REQUIRE(eventually([&] { return worker.parked(); }));
+  const long held = worker.status().samples;
+  worker.step_once();
+  REQUIRE(eventually([&] { return worker.parked() && worker.status().samples > held; }));
+  CHECK(worker.status().samples == held + step_chunk(1000));
+  CHECK(worker.status().state == JobState::Paused);
+  CHECK(out.get()->samples == held + 1000);  // the step's result is published at once
+  std::this_thread::sleep_for(100ms);
+  CHECK(worker.status().samples == held + 1000);
+  worker.cancel();
+}
+
+TEST_CASE("training reports the share of entries converged per table; a finished run has all of them") {
+  const auto w = four_rooms();
+  const BaseTasks b = bases_of(*w);
+  Latest<TrainingSnapshot> out;
+  Worker worker;
+  const Rate rate = make_rate(20'000);
+  worker.start("paused", training_job(w, b.names, b.sets, LearnerKind::Eql, {}, 1, out, rate), true);
+  CHECK(worker.status().state == JobState::Paused);
+  worker.step_once();  // 20,000 steps: T partly learned, L and Q̄_SUP not started
+  REQUIRE(eventually([&] { return out.get() != nullptr && worker.parked(); }));
+  const auto mid = out.get();
+  REQUIRE(mid->converged_fraction.size() == 3);
+  CHECK(mid->converged_fraction[1] == 0.0);
+  CHECK(mid->converged_fraction[2] == 0.0);
+  const JobStatus st = worker.status();
+  MESSAGE("after one step of 20k: " << st.detail << " (" << st.fraction << ")");
+  CHECK(st.detail.find("learning T (1 of 3)") != std::string::npos);
+  CHECK(st.detail.find("L waiting") != std::string::npos);
+  CHECK(st.fraction < 0.5);
+  rate->store(0);  // the rest at full speed
+  worker.resume();
+  REQUIRE(eventually([&] { return !worker.busy(); }, 60s));
+  const auto last = out.get();
+  CHECK(last->finished);
+  for (double f : last->converged_fraction) CHECK(f == 1.0);
+  CHECK(worker.status().fraction == 1.0);
 }

@@ -26,12 +26,15 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   settings_edit_ = session_.world()->settings;
   if (!opt.learner.empty()) {
     first_learner_ = parse_learner(opt.learner);
-    first_speed_ = opt.speed;
     if (!first_learner_ || *first_learner_ == LearnerKind::Ql) {
       notice_ = "error: unknown learner '" + opt.learner + "' (exact, eql, stream, model)";
       first_learner_.reset();
     }
   }
+  // the speed menu: full speed, three demo speeds, and --speed when it is none of them
+  if (opt.speed > 0 && std::find(speeds_.begin(), speeds_.end(), opt.speed) == speeds_.end()) speeds_.push_back(opt.speed);
+  speed_ = static_cast<int>(std::find(speeds_.begin(), speeds_.end(), opt.speed) - speeds_.begin());
+  rate_->store(speeds_[static_cast<std::size_t>(speed_)]);
   if (!opt.expr.empty()) session_.compose(opt.expr);  // a bad one shows its error in Compose
   expr_text_ = session_.expression().text;
   if (const auto v = parse_view(opt.view)) view_ = *v;
@@ -54,16 +57,25 @@ std::optional<Rect> App::rect(const std::string& id) const {
   return it->second;
 }
 
-void App::train(LearnerKind kind) {
+void App::train(LearnerKind kind, bool paused) {
   const auto& w = session_.world();
   LearnOptions opt;
   opt.seed = static_cast<std::uint64_t>(seed_);
   opt.max_steps = max_steps_;
   trained_generation_ = session_.generation();
   trainer_.start(std::string("train ") + learner_name(kind),
-                 training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_,
-                              kind == LearnerKind::Exact ? 0.0 : first_speed_ > 0 ? first_speed_ : kSpeeds[speed_]));
-  first_speed_ = 0;
+                 training_job(w, session_.bases().names, session_.bases().sets, kind, opt, session_.generation(), trained_, rate_), paused);
+}
+
+void App::set_speed(int index) {
+  speed_ = std::clamp(index, 0, static_cast<int>(speeds_.size()) - 1);
+  rate_->store(speeds_[static_cast<std::size_t>(speed_)]);  // the running job sees it at its next chunk
+}
+
+void App::step_training() {
+  // not training: start the chosen learner paused, so the step is the first thing it does
+  if (!trainer_.busy()) train(trainable_learner(learner_), true);
+  trainer_.step_once();
 }
 
 void App::poll_workers() {
@@ -74,7 +86,12 @@ void App::poll_workers() {
   }
   if (trained_.version() != seen_trained_) {
     seen_trained_ = trained_.version();
-    session_.accept(trained_.get());
+    const auto snap = trained_.get();
+    // the learner box shows what produced the EVFs on screen
+    if (session_.accept(snap) && snap->learner != shown_learner_) {
+      shown_learner_ = snap->learner;
+      learner_ = trainable_index(snap->learner);
+    }
   }
 }
 
@@ -118,7 +135,7 @@ bool App::layout_fits() const {
 }
 
 void App::frame() {
-  rects_.erase("help-window");
+  rects_.clear();  // what this frame draws
   poll_workers();
   shortcuts();
   const ImVec2 display = ImGui::GetMainViewport()->Size;
@@ -236,7 +253,11 @@ void App::status_bar() {
   ImGui::SetNextWindowSize({vp->Size.x, h});
   ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
   const JobStatus st = trainer_.status();
-  ImGui::Text("%s  |  %s: %s  %s", session_.map_source().c_str(), st.title.empty() ? "training" : st.title.c_str(), job_state_name(st.state), st.detail.c_str());
+  const auto t = session_.trained();
+  std::string evfs = !t ? "no EVFs" : "EVFs: " + t->source + (t->finished ? "" : st.active() ? " (learning)" : " (partly learned)");
+  if (st.active()) evfs += "  |  " + st.title + ": " + job_state_name(st.state) + ", " + std::to_string(static_cast<int>(100 * std::max(0.0, st.fraction))) + "% converged";
+  else if (st.state == JobState::Failed) evfs += "  |  " + st.title + " failed: " + st.detail;
+  ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
   if (!notice_.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(notice_.starts_with("error") ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.45f, 0.1f, 1}, "  |  %s", notice_.c_str());

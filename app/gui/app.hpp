@@ -30,6 +30,10 @@ struct AppOptions {
   double speed = 0;                // steps a second for that training (0: full speed)
 };
 
+// The learners the Train button offers, by their place in the learner box.
+LearnerKind trainable_learner(int index);
+int trainable_index(LearnerKind k);
+
 struct Rect {
   ImVec2 min, max;
   ImVec2 centre() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
@@ -72,7 +76,13 @@ class App {
   // the style the view's figure was last drawn with (its text scale), for mapping clicks
   const render::Style& figure_style() const { return figure_style_; }
   JobStatus training_status() const { return trainer_.status(); }
-  void train(LearnerKind kind);
+  void train(LearnerKind kind, bool paused = false);
+  // Training controls: the speed (an index into speeds()), one chunk while paused (or a start).
+  void set_speed(int index);
+  void step_training();
+  const std::vector<double>& speeds() const { return speeds_; }
+  int learner_index() const { return learner_; }
+  void choose_learner(LearnerKind k) { learner_ = trainable_index(k); }
   // The user's file actions (menus, shortcuts, drops); results and errors go to notice().
   void save_models(const std::string& folder);
   void load_models(const std::string& path);
@@ -86,8 +96,10 @@ class App {
   void domain_panel();
   void tasks_panel();
   void compose_panel();
+  void training_controls();
   void view_panel();
   void laws_panel(ImVec2 size);
+  void evf_state_banner();
   void experiments_panel(ImVec2 size);
   void tour_panel(ImVec2 size);
   void status_bar();
@@ -126,7 +138,6 @@ class App {
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
-  double first_speed_ = 0;
 
   // the view cache: rebuilt when anything a view is drawn from changes
   struct FigureKey {
@@ -146,11 +157,13 @@ class App {
   std::string expr_text_;
   std::string new_task_name_ = "X";
   std::string task_problem_;
-  int learner_ = 1;  // index into the trainable learners
+  int learner_ = 0;  // index into the trainable learners (the one that made the current EVFs)
+  LearnerKind shown_learner_ = LearnerKind::Exact;  // the learner of the EVFs last shown
   long max_steps_ = 20'000'000;
   int seed_ = 1;
-  int speed_ = 0;  // index into kSpeeds
-  static constexpr double kSpeeds[] = {0, 100'000, 10'000, 1'000};  // steps/s, 0: as fast as it goes
+  std::vector<double> speeds_{0, 100'000, 10'000, 1'000};  // steps/s, 0: as fast as it goes
+  int speed_ = 0;
+  Rate rate_ = make_rate(0);  // shared with the training job: a new speed applies at once
   WorldSettings settings_edit_;
   TrajectoryPlay play_;
   const World* play_world_ = nullptr;  // the world play_.starts belong to

@@ -154,23 +154,58 @@ void App::tasks_panel() {
     ImGui::TextColored({0.7f, 0.4f, 0.0f, 1}, "these tasks separate %zu of %zu goals: not every task is expressible", session_.lattice().classes().size(), m.goals.size());
 
   ImGui::Separator();
+  training_controls();
+  ImGui::End();
+}
+
+namespace {
+
+std::string thousands(long n) {
+  std::string s = std::to_string(n);
+  for (int i = static_cast<int>(s.size()) - 3; i > (n < 0 ? 1 : 0); i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+
+std::string speed_label(double steps_per_second) { return steps_per_second <= 0 ? "full speed" : thousands(static_cast<long>(steps_per_second)) + " steps/s"; }
+
+}  // namespace
+
+void App::training_controls() {
+  const auto t = session_.trained();
   ImGui::SetNextItemWidth(230 * ui_scale_);
   ImGui::Combo("learner", &learner_, kTrainableLabels, 4);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the learner for Train; it shows the one that made the EVFs on screen");
   ImGui::SetNextItemWidth(110 * ui_scale_);
   ImGui::InputInt("seed", &seed_);
   ImGui::SameLine();
-  const char* speeds[] = {"full speed", "100k steps/s", "10k steps/s", "1k steps/s"};
-  ImGui::SetNextItemWidth(130 * ui_scale_);
-  ImGui::Combo("speed", &speed_, speeds, 4);
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("slow learning down to watch the EVFs form");
+  ImGui::SetNextItemWidth(140 * ui_scale_);
+  if (ImGui::BeginCombo("speed", speed_label(speeds_[static_cast<std::size_t>(speed_)]).c_str())) {
+    for (std::size_t i = 0; i < speeds_.size(); ++i)
+      if (ImGui::Selectable(speed_label(speeds_[i]).c_str(), static_cast<int>(i) == speed_)) set_speed(static_cast<int>(i));
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("slow learning down to watch the EVFs form; applies at once, also while training");
   const JobStatus st = trainer_.status();
-  if (ImGui::Button("Train")) train(kTrainable[learner_]);
+  if (ImGui::Button("Train")) train(trainable_learner(learner_));
   remember("train-button");
   ImGui::SameLine();
   ImGui::BeginDisabled(!st.active());
   if (st.state == JobState::Paused ? ImGui::Button("Resume") : ImGui::Button("Pause")) st.state == JobState::Paused ? trainer_.resume() : trainer_.pause();
+  remember("pause-button");
+  ImGui::EndDisabled();
   ImGui::SameLine();
+  // a demo's single step: one chunk of the chosen speed, paused before and after
+  const long chunk = step_chunk(speeds_[static_cast<std::size_t>(speed_)]);
+  const bool can_step = st.state == JobState::Paused || (!st.active() && trainable_learner(learner_) != LearnerKind::Exact);
+  ImGui::BeginDisabled(!can_step);
+  if (ImGui::Button("Step")) step_training();
+  remember("step-training");
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("learn %s more steps, then pause (Pause first, or start paused)", thousands(chunk).c_str());
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!st.active());
   if (ImGui::Button("Cancel")) trainer_.cancel();
+  remember("cancel-button");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!t);
@@ -181,14 +216,33 @@ void App::tasks_panel() {
       load_models(p);
       return notice_.starts_with("error") ? notice_ : std::string();
     });
-  const float frac = st.fraction < 0 ? (st.active() ? static_cast<float>(std::fmod(ImGui::GetTime() * 0.5, 1.0)) : 1.0f) : static_cast<float>(st.fraction);
-  char overlay[160];
-  std::snprintf(overlay, sizeof overlay, "%s  %ld steps  %.3g steps/s", job_state_name(st.state), st.samples, st.samples_per_second);
-  ImGui::ProgressBar(frac, {-1, 0}, overlay);
+  // the bar: the share of EVF entries already within 1e-5 of the exact ones, over every table
+  const bool exact = st.title == "train exact" || (t && t->learner == LearnerKind::Exact);
+  char overlay[200];
+  if (exact && !st.active()) {
+    std::snprintf(overlay, sizeof overlay, "exact EVFs from the solver");
+  } else {
+    std::string eta;
+    if (st.state == JobState::Running && st.fraction > 0.02 && st.fraction < 1 && st.seconds > 0.5)
+      eta = ", about " + std::to_string(static_cast<long>(std::ceil(st.seconds * (1 - st.fraction) / st.fraction))) + " s left";
+    std::snprintf(overlay, sizeof overlay, "%s · %.0f%% of entries converged · %s steps%s", job_state_name(st.state), 100 * std::max(0.0, st.fraction),
+                  thousands(st.samples).c_str(), eta.c_str());
+  }
+  ImGui::ProgressBar(static_cast<float>(std::clamp(st.fraction, 0.0, 1.0)), {-1, 0}, overlay);
   remember("progress");
-  if (!st.detail.empty()) ImGui::TextWrapped("%s", st.detail.c_str());
-  if (t) ImGui::TextDisabled("EVFs: %s, %ld samples%s", t->source.c_str(), t->samples, t->finished ? (t->converged ? ", converged" : ", not converged") : " (live)");
-  ImGui::End();
+  if (!st.detail.empty() && !(exact && !st.active())) ImGui::TextWrapped("%s", st.detail.c_str());
+  if (st.active() && st.samples_per_second > 0) ImGui::TextDisabled("%s steps/s, %.1f s so far (pauses excluded)", thousands(static_cast<long>(st.samples_per_second)).c_str(), st.seconds);
+  if (t) {
+    const std::string state = t->finished ? (t->converged ? "converged" : "not converged") : st.state == JobState::Cancelled ? "cancelled, partly learned" : "live";
+    ImGui::TextDisabled("EVFs on screen: %s%s (%s)", t->source.c_str(), t->learner == LearnerKind::Exact ? "" : (", " + thousands(t->samples) + " steps").c_str(), state.c_str());
+  }
+}
+
+LearnerKind trainable_learner(int index) { return kTrainable[std::clamp(index, 0, 3)]; }
+int trainable_index(LearnerKind k) {
+  for (int i = 0; i < 4; ++i)
+    if (kTrainable[i] == k) return i;
+  return 0;
 }
 
 void App::compose_panel() {

@@ -156,6 +156,7 @@ void App::view_panel() {
     select_tab_ = false;
     ImGui::EndTabBar();
   }
+  evf_state_banner();
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   if (view_ == View::Laws) {
     laws_panel(avail);
@@ -190,6 +191,23 @@ void App::view_panel() {
     draw_figure(f, ImGui::GetContentRegionAvail(), true);
   }
   ImGui::End();
+}
+
+void App::evf_state_banner() {
+  // say plainly when what is drawn comes from EVFs that are not (yet) learned
+  const auto t = session_.trained();
+  if (!t || t->finished || view_ == View::Tour || view_ == View::Experiments) return;
+  if (trainer_.busy()) {
+    ImGui::TextColored({0.1f, 0.35f, 0.7f, 1}, "Live: the EVFs are being learned (%ld steps so far); the view follows them.", t->samples);
+    return;
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{0.75f, 0.35f, 0.0f, 1});
+  ImGui::TextWrapped("These EVFs are only partly learned: training stopped after %ld steps, so the values, policies and compositions shown here are not yet optimal.", t->samples);
+  ImGui::PopStyleColor();
+  if (ImGui::Button("Use the exact EVFs")) train(LearnerKind::Exact);
+  remember("use-exact");
+  ImGui::SameLine();
+  if (ImGui::Button("Train again")) train(trainable_learner(learner_));
 }
 
 void App::laws_panel(ImVec2 avail) {

@@ -6,19 +6,54 @@
 #include <thread>
 
 #include "learning_run.hpp"
+#include "rate_limiter.hpp"
 
 namespace ta::app {
 
+long step_chunk(double steps_per_second) { return steps_per_second > 0 ? std::max(1L, static_cast<long>(steps_per_second)) : kTrainingChunk; }
+
+namespace {
+
+// "learning L (2 of 3): T ✓ · L 64% · Q̄_SUP waiting": how far each table is (entries converged)
+std::string per_table(const std::vector<std::string>& names, const std::vector<double>& fractions, LearnerKind kind, std::size_t current, bool finished) {
+  std::string out;
+  const std::size_t n = fractions.size();
+  if (kind == LearnerKind::Eql && !finished)
+    out = "learning " + (current < names.size() ? names[current] : std::string("Q̄_SUP")) + " (" + std::to_string(current + 1) + " of " + std::to_string(n) + "): ";
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string name = i < names.size() ? names[i] : "Q̄_SUP";
+    std::string state;
+    if (fractions[i] >= 1.0) state = "✓";
+    else if (kind == LearnerKind::Eql && i > current) state = "waiting";
+    else state = std::to_string(static_cast<int>(std::floor(100 * fractions[i]))) + "%";
+    out += (i ? " · " : "") + name + " " + state;
+    if (i >= 11 && n > 13) {
+      out += " · … " + std::to_string(n - i - 1) + " more";
+      break;
+    }
+  }
+  return out;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 1.0 : s / static_cast<double>(v.size());
+}
+
+}  // namespace
+
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, double max_steps_per_second) {
-  return [world, names, sets, kind, opt, generation, &out, max_steps_per_second](JobControl& control) {
+                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate) {
+  return [world, names, sets, kind, opt, generation, &out, rate](JobControl& control) {
     const TaskFamily& f = world->family;
     std::vector<Task> tasks;
     for (const auto& s : sets) tasks.push_back(boolean_task(s, f.spec()));
     tasks.push_back(task_sup(f.goals(), f.spec()));
     LearningRun run(f, tasks, kind, opt);
-    const std::string what = std::string("training with ") + learner_name(kind);
+    std::vector<double> fractions(tasks.size(), 0.0);
     auto publish = [&] {
+      fractions = run.converged_fractions();
       auto snap = std::make_shared<TrainingSnapshot>();
       snap->world = world;
       snap->generation = generation;
@@ -32,36 +67,44 @@ Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::st
       snap->inf = inf_from_sup(f, snap->sup);
       snap->samples = run.samples();
       snap->current = run.current_task();
+      snap->converged_fraction = fractions;
       snap->finished = run.finished();
       snap->converged = run.finished() && run.converged();
-      snap->source = std::string("trained with ") + learner_name(kind);
+      snap->source = kind == LearnerKind::Exact ? "exact (solver)" : std::string("trained with ") + learner_name(kind);
       out.publish(std::move(snap));
     };
+    auto report = [&] { control.report(mean(fractions), run.samples(), per_table(names, fractions, kind, run.current_task(), run.finished())); };
     using clock = std::chrono::steady_clock;
     auto last = clock::time_point{};  // the first chunk is shown at once
-    const bool slowed = max_steps_per_second > 0;
-    // slowed down: chunks of a fiftieth of a second's steps, each waiting for its time
-    const long chunk = slowed ? std::max(1L, static_cast<long>(max_steps_per_second / 50)) : kTrainingChunk;
-    const auto began = clock::now();
+    RateLimiter limiter;
     while (!run.finished()) {
-      if (control.stop_requested()) return;
-      if (slowed) {
-        const auto due = began + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(static_cast<double>(run.samples()) / max_steps_per_second));
-        if (due > clock::now()) std::this_thread::sleep_until(std::min(due, clock::now() + std::chrono::milliseconds(20)));
-        if (due > clock::now()) continue;  // look at pause and cancel at least every 20 ms
+      const JobControl::Go go = control.wait();
+      if (go == JobControl::Go::Stop) return;
+      const double r = rate ? rate->load() : 0.0;
+      long n = 0;
+      if (go == JobControl::Go::Step) {
+        n = step_chunk(r);
+      } else {
+        // slowed down: chunks of a fiftieth of a second's steps, as the limiter allows them
+        const long chunk = r > 0 ? std::max(1L, static_cast<long>(r / 50)) : kTrainingChunk;
+        n = limiter.take(r, clock::now(), chunk);
+        if (n == 0) {
+          std::this_thread::sleep_for(RateLimiter::wait_hint(r, chunk));
+          continue;
+        }
       }
-      run.step(chunk);
-      const double fraction = (static_cast<double>(run.current_task()) + (run.finished() ? 1.0 : 0.5)) / static_cast<double>(run.task_count());
-      const std::string table = run.current_task() < sets.size() ? names[run.current_task()] : "Q̄_SUP";
-      control.report(kind == LearnerKind::Eql ? fraction : -1.0, run.samples(), what + (kind == LearnerKind::Eql ? ": " + table : ""));
-      // live heatmaps at about 20 frames a second, without slowing the learner
-      if (clock::now() - last > std::chrono::milliseconds(50)) {
+      run.step(n);
+      // live heatmaps at about 20 frames a second, without slowing the learner; a Step at once
+      if (go == JobControl::Go::Step || clock::now() - last > std::chrono::milliseconds(50)) {
         publish();
         last = clock::now();
       }
+      report();
     }
     publish();
-    control.report(1.0, run.samples(), run.converged() ? "converged to the exact EVFs (1e-5)" : "stopped at the step budget, not converged");
+    control.report(1.0, run.samples(), kind == LearnerKind::Exact ? "solved exactly"
+                                       : run.converged()          ? "converged to the exact EVFs (1e-5)"
+                                                                  : "stopped at the step budget, not converged: " + per_table(names, fractions, kind, 0, true));
   };
 }
 

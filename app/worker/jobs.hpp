@@ -1,6 +1,8 @@
 #pragma once
 // The worker's jobs: training base tasks, checking the laws, running the thesis experiments.
 // Each publishes immutable snapshots into a Latest<> the UI reads.
+#include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@ struct TrainingSnapshot {
   Evf sup, inf;
   long samples = 0;
   std::size_t current = 0;  // the table being learned (bases in order, then Q̄_SUP)
+  std::vector<double> converged_fraction;  // per table (bases, then Q̄_SUP): entries within 1e-5 of exact
   bool finished = false;
   bool converged = false;
   std::string source;  // "trained with eql", "loaded from FILE", ...
@@ -32,9 +35,15 @@ struct TrainingSnapshot {
 // Environment steps between two looks at pause/cancel and between two progress reports.
 inline constexpr long kTrainingChunk = 20'000;
 
-// max_steps_per_second > 0 slows the learner down to that rate (to watch the EVFs form in a demo).
+// Steps a second for a slowed-down training (to watch the EVFs form in a demo), shared with the
+// UI, which may change it while the job runs; 0 or no rate: full speed.
+using Rate = std::shared_ptr<std::atomic<double>>;
+inline Rate make_rate(double steps_per_second) { return std::make_shared<std::atomic<double>>(steps_per_second); }
+// The steps one press of Step takes at a rate: a second's worth (a chunk at full speed).
+long step_chunk(double steps_per_second);
+
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, double max_steps_per_second = 0);
+                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate = nullptr);
 
 struct LawSnapshot {
   std::uint64_t generation = 0;

@@ -14,7 +14,12 @@ const char* job_state_name(JobState s) {
   return "?";
 }
 
-bool JobControl::stop_requested() { return worker_->wait_while_paused(); }
+JobControl::Go JobControl::wait() { return worker_->wait_while_paused(); }
+
+bool JobControl::stop_requested() {
+  // jobs that do not step (laws, experiments) treat a step grant as running on
+  return worker_->wait_while_paused() == Go::Stop;
+}
 
 void JobControl::check() {
   if (stop_requested()) throw JobCancelled();
@@ -23,7 +28,7 @@ void JobControl::check() {
 void JobControl::report(double fraction, long samples, const std::string& detail) {
   Worker& w = *worker_;
   std::lock_guard lock(w.mutex_);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - w.started_).count() - w.paused_seconds_;
+  const double secs = w.active_seconds();
   w.status_.fraction = fraction;
   w.status_.samples = samples;
   w.status_.seconds = secs;
@@ -33,18 +38,27 @@ void JobControl::report(double fraction, long samples, const std::string& detail
 
 Worker::~Worker() { cancel(); }
 
+double Worker::active_seconds() const {
+  // the pause under way counts as paused too (a Step chunk reports during one)
+  const auto now = std::chrono::steady_clock::now();
+  const double paused = paused_seconds_ + (paused_ ? std::chrono::duration<double>(now - pause_began_).count() : 0.0);
+  return std::chrono::duration<double>(now - started_).count() - paused;
+}
+
 void Worker::join() {
   if (thread_.joinable()) thread_.join();
 }
 
-void Worker::start(const std::string& title, Job job) {
+void Worker::start(const std::string& title, Job job, bool paused) {
   cancel();
   std::lock_guard lock(mutex_);
   cancel_ = false;
-  paused_ = false;
+  paused_ = paused;
+  steps_granted_ = 0;
   paused_seconds_ = 0;
   started_ = std::chrono::steady_clock::now();
-  status_ = JobStatus{title, JobState::Running, 0, 0, 0, 0, "", ++serial_};
+  pause_began_ = started_;
+  status_ = JobStatus{title, paused ? JobState::Paused : JobState::Running, 0, 0, 0, 0, "", ++serial_};
   thread_ = std::thread([this, job = std::move(job), serial = serial_] { run(job, serial); });
 }
 
@@ -64,17 +78,32 @@ void Worker::run(Job job, std::uint64_t serial) {
   std::lock_guard lock(mutex_);
   if (status_.serial != serial) return;
   status_.state = end;
-  status_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() - paused_seconds_;
+  status_.seconds = active_seconds();
   if (end == JobState::Finished) status_.fraction = 1;
   if (!error.empty()) status_.detail = error;
 }
 
-bool Worker::wait_while_paused() {
+JobControl::Go Worker::wait_while_paused() {
   std::unique_lock lock(mutex_);
-  parked_ = paused_ && !cancel_;
-  resumed_.wait(lock, [this] { return !paused_ || cancel_; });
+  parked_ = paused_ && !cancel_ && steps_granted_ == 0;
+  resumed_.wait(lock, [this] { return !paused_ || cancel_ || steps_granted_ > 0; });
   parked_ = false;
-  return cancel_;
+  if (cancel_) return JobControl::Go::Stop;
+  if (paused_ && steps_granted_ > 0) {
+    --steps_granted_;
+    return JobControl::Go::Step;
+  }
+  return JobControl::Go::Run;
+}
+
+void Worker::step_once() {
+  {
+    std::lock_guard lock(mutex_);
+    if (status_.state != JobState::Paused) return;
+    ++steps_granted_;
+    parked_ = false;  // it moves now
+  }
+  resumed_.notify_all();
 }
 
 bool Worker::parked() const {
@@ -95,6 +124,7 @@ void Worker::resume() {
     std::lock_guard lock(mutex_);
     if (status_.state != JobState::Paused) return;
     paused_ = false;
+    steps_granted_ = 0;
     paused_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - pause_began_).count();
     status_.state = JobState::Running;
   }

@@ -61,6 +61,10 @@ class JobCancelled : public std::exception {
 // What a job sees of its worker: whether to stop, and where to report progress.
 class JobControl {
  public:
+  enum class Go { Run, Step, Stop };
+  // Blocks while paused. Run: carry on; Step: paused, but the user asked for one chunk (do it,
+  // then look again); Stop: cancelled, the job should return.
+  Go wait();
   // Blocks while paused; true once the job was cancelled (the job should return).
   bool stop_requested();
   // Throws JobCancelled when stop_requested(): for jobs deep inside a loop they do not own.
@@ -81,10 +85,13 @@ class Worker {
   Worker(const Worker&) = delete;
   Worker& operator=(const Worker&) = delete;
 
-  // Cancels any running job (waiting for it to return), then runs this one on the thread.
-  void start(const std::string& title, Job job);
+  // Cancels any running job (waiting for it to return), then runs this one on the thread
+  // (paused from the start when asked: the job waits at its first look).
+  void start(const std::string& title, Job job, bool paused = false);
   void pause();
   void resume();
+  // While paused: lets the job through its next look once (JobControl::wait says Step).
+  void step_once();
   void cancel();  // returns once the job has stopped
   JobStatus status() const;
   bool busy() const { return status().active(); }
@@ -95,7 +102,8 @@ class Worker {
   friend class JobControl;
   void join();
   void run(Job job, std::uint64_t serial);
-  bool wait_while_paused();  // on the worker thread; true when cancelled
+  JobControl::Go wait_while_paused();  // on the worker thread
+  double active_seconds() const;       // since start, pauses excluded (mutex held)
 
   std::thread thread_;
   mutable std::mutex mutex_;
@@ -103,6 +111,7 @@ class Worker {
   std::atomic<bool> cancel_{false};
   bool paused_ = false;
   bool parked_ = false;  // the job thread waits in wait_while_paused
+  int steps_granted_ = 0;
   JobStatus status_;
   std::uint64_t serial_ = 0;
   std::chrono::steady_clock::time_point started_;
