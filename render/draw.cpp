@@ -101,6 +101,8 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   const float width = std::min(max.x - min.x, st.size(16));
   const float clip_box = scale.has_clip ? st.size(22) : 0.0f;
   const float top = min.y + text * 1.6f, bottom = max.y - clip_box - text * 0.6f;
+  // labels stand clear of the tick marks, so "2.00" never reads "-2.00"
+  const float tick = st.size(5), label_x = min.x + width + tick + st.size(5);
   draw_text(dl, st, {min.x, min.y}, st.text * 0.85f, kInk, label);
   // the gradient, top = high
   const int steps = 64;
@@ -111,32 +113,43 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     dl->AddRectFilled({min.x, y0}, {min.x + width, y1 + 0.5f}, col(scale.color(scale.lo + t * (scale.hi - scale.lo))));
   }
   dl->AddRect({min.x, top}, {min.x + width, bottom}, col(kInk));
-  for (int k = 0; k <= 4; ++k) {
+  // a flat range has one value: one label in the middle, not five equal ones
+  const bool flat = !(scale.hi - scale.lo > 1e-12 * std::max(1.0, std::abs(scale.hi)));
+  for (int k = flat ? 2 : 0; k <= (flat ? 2 : 4); ++k) {
     const float y = bottom - (bottom - top) * static_cast<float>(k) / 4;
     const double v = scale.lo + (scale.hi - scale.lo) * k / 4;
-    dl->AddLine({min.x + width, y}, {min.x + width + st.size(4), y}, col(kInk));
-    draw_text(dl, st, {min.x + width + st.size(6), y - text / 2}, st.text * 0.85f, kInk, tick_text(v));
+    dl->AddLine({min.x + width, y}, {min.x + width + tick, y}, col(kInk));
+    draw_text(dl, st, {label_x, y - text / 2}, st.text * 0.85f, kInk, tick_text(v));
   }
   if (scale.has_clip) {
     const float y = max.y - clip_box;
     dl->AddRectFilled({min.x, y}, {min.x + width, y + st.size(14)}, col(kClipped));
     dl->AddRect({min.x, y}, {min.x + width, y + st.size(14)}, col(kInk));
-    draw_text(dl, st, {min.x + width + st.size(6), y}, st.text * 0.85f, kInk, "≤ " + tick_text(scale.clip));
+    draw_text(dl, st, {label_x, y}, st.text * 0.85f, kInk, "≤ " + tick_text(scale.clip));
   }
 }
+
+namespace {
+// Each panel's name ("g = a") above it, and one legend line under the panels.
+float evf_label_height(const Style& st, const EvfGridData& data) { return st.size(st.text * (data.panel_cols > 6 ? 0.7f : 0.85f)) * 1.25f; }
+float evf_legend_height(const Style& st) { return st.size(st.text * 0.8f) * 1.8f; }
+}  // namespace
 
 std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data) {
   std::vector<GridLayout> out;
   if (data.panels.empty()) return out;
   const CellGrid& first = data.panels[0].values;
-  const float gap = st.size(data.panel_cols > 6 ? 2 : 8);
+  const float gap = st.size(data.panel_cols > 6 ? 3 : 8), label = evf_label_height(st, data);
+  max.y -= evf_legend_height(st);
   const float pw = (max.x - min.x - gap * static_cast<float>(data.panel_cols - 1)) / static_cast<float>(data.panel_cols);
-  const float ph = (max.y - min.y - gap * static_cast<float>(data.panel_rows - 1)) / static_cast<float>(data.panel_rows);
-  const float side = std::min(pw, ph);
-  const float ox = min.x + (max.x - min.x - (side * static_cast<float>(data.panel_cols) + gap * static_cast<float>(data.panel_cols - 1))) / 2;
-  const float oy = min.y + (max.y - min.y - (side * static_cast<float>(data.panel_rows) + gap * static_cast<float>(data.panel_rows - 1))) / 2;
+  const float ph = (max.y - min.y - gap * static_cast<float>(data.panel_rows - 1)) / static_cast<float>(data.panel_rows) - label;
+  const float side = std::max(4.0f, std::min(pw, ph));
+  const float block_w = side * static_cast<float>(data.panel_cols) + gap * static_cast<float>(data.panel_cols - 1);
+  const float block_h = (side + label) * static_cast<float>(data.panel_rows) + gap * static_cast<float>(data.panel_rows - 1);
+  const float ox = min.x + (max.x - min.x - block_w) / 2;
+  const float oy = min.y + (max.y - min.y - block_h) / 2;
   for (const GoalPanel& p : data.panels) {
-    const ImVec2 a{ox + static_cast<float>(p.panel_col) * (side + gap), oy + static_cast<float>(p.panel_row) * (side + gap)};
+    const ImVec2 a{ox + static_cast<float>(p.panel_col) * (side + gap), oy + static_cast<float>(p.panel_row) * (side + label + gap) + label};
     out.push_back(layout_grid(a, {a.x + side, a.y + side}, first.rows, first.cols));
   }
   return out;
@@ -144,13 +157,35 @@ std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max,
 
 void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale) {
   const auto layouts = layout_evf_grid(st, min, max, data);
+  const float label = evf_label_height(st, data);
+  const float label_px = st.text * (data.panel_cols > 6 ? 0.7f : 0.85f);
+  float bottom = min.y;
   for (std::size_t i = 0; i < data.panels.size(); ++i) {
     const GoalPanel& p = data.panels[i];
     const GridLayout& g = layouts[i];
+    const float w = g.cell * static_cast<float>(g.cols);
+    draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, "g = " + p.label, 0.5f);
     draw_grid(dl, st, g, p.values, scale, false);
     // the panel's own goal, outlined in white
     const ImVec2 q = g.cell_min(p.goal.row, p.goal.col);
     dl->AddRect(q, {q.x + g.cell, q.y + g.cell}, col(kBackground), 0, 0, std::max(1.0f, g.cell * 0.15f));
+    bottom = std::max(bottom, g.origin.y + g.cell * static_cast<float>(g.rows));
+  }
+  // what the squares mean
+  const float px = st.size(st.text * 0.8f), box = px * 0.9f;
+  float x = min.x;
+  const float y = bottom + st.size(6);
+  dl->AddRectFilled({x, y}, {x + box, y + box}, Rgba{120, 120, 120, 255}.packed());
+  dl->AddRect({x, y}, {x + box, y + box}, col(kBackground), 0, 0, std::max(1.5f, box * 0.2f));
+  x += box + st.size(5);
+  const std::string own = "the panel's goal g (V̄(s, g): the value of ending at g)";
+  draw_text(dl, st, {x, y - px * 0.1f}, st.text * 0.8f, kInk, own);
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  x += font->CalcTextSizeA(px, FLT_MAX, 0.0f, own.c_str()).x + st.size(18);
+  if (!data.panels.empty() && goal_letters_shown(data.panels[0].values)) {
+    dl->AddRect({x, y}, {x + box, y + box}, col(kGoal), 0, 0, std::max(1.5f, box * 0.2f));
+    x += box + st.size(5);
+    draw_text(dl, st, {x, y - px * 0.1f}, st.text * 0.8f, kInk, "the other goals");
   }
 }
 
@@ -242,7 +277,24 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
   if (!(y1 > y0)) y1 = y0 + 1;
   if (!plot.log_y && y0 > 0 && y0 < 0.3 * y1) y0 = 0;
   draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.title, kInk, plot.title, 0.5f);
-  const ImVec2 a{min.x + st.size(70), min.y + st.size(st.title) * 1.6f + st.size(st.text) * 1.6f}, b{max.x - st.size(10), max.y - st.size(48)};
+  // the legend: rows of entries between the title and the axes, so no line runs through it
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  const float legend_y = min.y + st.size(st.title) * 1.5f, entry_h = st.size(20);
+  std::vector<ImVec2> entry_at;
+  {
+    float x = min.x + st.size(70), y = legend_y;
+    for (const auto& s : plot.series) {
+      const float w = st.size(34) + font->CalcTextSizeA(st.size(text), FLT_MAX, 0.0f, s.name.c_str()).x + st.size(18);
+      if (x + w > max.x && x > min.x + st.size(70)) {
+        x = min.x + st.size(70);
+        y += entry_h;
+      }
+      entry_at.push_back({x, y});
+      x += w;
+    }
+  }
+  const float legend_h = plot.series.empty() ? 0.0f : entry_at.back().y - legend_y + entry_h;
+  const ImVec2 a{min.x + st.size(70), legend_y + legend_h + st.size(st.text) * 1.6f}, b{max.x - st.size(10), max.y - st.size(48)};
   auto px = [&](double x, double y) {
     return ImVec2{a.x + static_cast<float>((x - x0) / (x1 - x0)) * (b.x - a.x), b.y - static_cast<float>((ty(y) - y0) / (y1 - y0)) * (b.y - a.y)};
   };
@@ -283,12 +335,10 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
     for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dl->AddLine(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color.packed(), st.size(2));
     for (std::size_t i = 0; i < s.x.size(); ++i) dl->AddCircleFilled(px(s.x[i], s.y[i]), st.size(3), s.color.packed());
   }
-  // legend, top left inside the axes
-  float ly = a.y + st.size(8);
-  for (const auto& s : plot.series) {
-    dl->AddLine({a.x + st.size(10), ly + st.size(8)}, {a.x + st.size(34), ly + st.size(8)}, s.color.packed(), st.size(3));
-    draw_text(dl, st, {a.x + st.size(40), ly}, text, kInk, s.name);
-    ly += st.size(20);
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const ImVec2 at = entry_at[i];
+    dl->AddLine({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color.packed(), st.size(3));
+    draw_text(dl, st, {at.x + st.size(32), at.y}, text, kInk, plot.series[i].name);
   }
 }
 
@@ -373,6 +423,9 @@ void draw_boolean_table(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max,
   }
 }
 
+// Hasse labels are read from across a classroom: nearly body text
+constexpr float kHasseLabel = 0.95f;
+
 HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data) {
   int top_rank = 0;
   for (const auto& n : data.nodes) top_rank = std::max(top_rank, n.rank);
@@ -383,7 +436,7 @@ HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeD
   const float level_h = (max.y - min.y) / static_cast<float>(top_rank + 1);
   // room at the right for "… and N more" when neighbours were left out
   const float right = (data.hidden_lower || data.hidden_upper) ? max.x - st.size(110) : max.x;
-  const float text = st.size(st.text * 0.8f);
+  const float text = st.size(st.text * kHasseLabel);
   HasseLayout out;
   out.thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
   out.centre.resize(data.nodes.size());
@@ -407,7 +460,7 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
   int top_rank = 0;
   for (const auto& n : data.nodes) top_rank = std::max(top_rank, n.rank);
   const float level_h = (max.y - min.y) / static_cast<float>(top_rank + 1);
-  const float text = st.size(st.text * 0.8f);
+  const float text = st.size(st.text * kHasseLabel);
   const HasseLayout layout = layout_hasse(st, min, max, data);
   const auto& centre = layout.centre;
   const float thumb = layout.thumb;
@@ -425,14 +478,14 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
     std::string bits;
     for (bool b : n.bits) bits += b ? '1' : '0';
     const bool short_bits = n.bits.size() <= 12;  // longer bit strings say nothing at a glance
-    if (short_bits) draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * 0.8f, kInk, bits, 0.5f);
-    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * (short_bits ? 1.2f : 0.2f)}, st.text * 0.8f, kInk, n.expression, 0.5f);
+    if (short_bits) draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * kHasseLabel, kInk, bits, 0.5f);
+    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * (short_bits ? 1.2f : 0.2f)}, st.text * kHasseLabel, kInk, n.expression, 0.5f);
   }
   auto more = [&](std::size_t hidden, int rank) {
     if (!hidden) return;
     char buf[64];
     std::snprintf(buf, sizeof buf, "… and %zu more", hidden);
-    draw_text(dl, st, {max.x - st.size(4), max.y - level_h * (static_cast<float>(rank) + 0.5f)}, st.text * 0.8f, kInk, buf, 1.0f);
+    draw_text(dl, st, {max.x - st.size(4), max.y - level_h * (static_cast<float>(rank) + 0.5f)}, st.text * kHasseLabel, kInk, buf, 1.0f);
   };
   more(data.hidden_lower, 0);
   more(data.hidden_upper, top_rank);

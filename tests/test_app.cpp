@@ -637,3 +637,31 @@ TEST_CASE("training controls in the app: pause holds, Step adds one chunk, Cance
   frames(app, 2);
   CHECK_FALSE(app.rect("use-exact"));
 }
+
+TEST_CASE("during live training the colour range stays fixed at the task class's bounds; finished EVFs use their own") {
+  AppOptions opt;
+  opt.learner = "eql";
+  opt.speed = 20'000;
+  opt.view = "evf";
+  App app(opt, platform().font());
+  for (int i = 0; i < 300 && !(app.session().trained() && app.session().trained()->samples > 0); ++i) frames(app, 1);
+  REQUIRE(app.session().trained());
+  REQUIRE_FALSE(app.session().trained()->finished);
+  const long first_samples = app.session().trained()->samples;
+  const render::Scale first = *app.current_figure().colors;
+  for (int i = 0; i < 300 && app.session().trained()->samples == first_samples; ++i) frames(app, 1);
+  REQUIRE(app.session().trained()->samples > first_samples);
+  REQUIRE_FALSE(app.session().trained()->finished);
+  const render::Scale later = *app.current_figure().colors;
+  CHECK(first.lo == later.lo);
+  CHECK(first.hi == later.hi);
+  // r_U = 2 at the top; the bottom is r_MIN = -0.1 plus the diameter's 20 steps of -0.1
+  CHECK(first.hi == doctest::Approx(2.0));
+  CHECK(first.lo == doctest::Approx(-2.1));
+  app.set_speed(0);
+  run(app, 3);
+  REQUIRE(app.session().trained()->finished);
+  const render::Scale done = *app.current_figure().colors;
+  CHECK(done.hi == doctest::Approx(2.0));
+  CHECK(done.lo > -2.1);  // the exact values' own range
+}

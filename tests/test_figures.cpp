@@ -159,6 +159,29 @@ TEST_CASE("on lettered goals the policy mark keeps clear of the letter") {
   }
 }
 
+TEST_CASE("colour bar: labels stand clear of the ticks, and a flat range has one label") {
+  const auto ink_in = [](const Image& img, int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += img.at(x, y).r < 128;
+    return n;
+  };
+  Scale s;
+  s.lo = -2;
+  s.hi = 2;
+  const ImVec2 lo{10, 10}, hi{110, 310};
+  const Image ranged = renderer().render(120, 320, [&](ImDrawList* dl, const Style& st, ImVec2) { draw_colorbar(dl, st, lo, hi, s, "v"); });
+  s.lo = s.hi = 2;
+  const Image flat = renderer().render(120, 320, [&](ImDrawList* dl, const Style& st, ImVec2) { draw_colorbar(dl, st, lo, hi, s, "v"); });
+  // between the end of the tick marks (bar 16 + tick 5) and the labels (5 further): no ink
+  CHECK(ink_in(ranged, 10 + 16 + 5 + 1, 10 + 16 + 5 + 4, 30, 300) == 0);
+  // five labels on a range, one on a flat one: the top and bottom label rows are empty then
+  CHECK(ink_in(ranged, 32, 110, 24, 44) > 10);
+  CHECK(ink_in(flat, 32, 110, 24, 44) == 0);
+  CHECK(ink_in(flat, 32, 110, 280, 305) == 0);
+  CHECK(ink_in(flat, 32, 110, 150, 180) > 10);
+}
+
 TEST_CASE("colour maps: ends and middle") {
   CHECK(sample(ColorMap::Viridis, 0.0) == Rgba{68, 1, 84, 255});
   CHECK(sample(ColorMap::Viridis, 1.0) == Rgba{253, 231, 37, 255});

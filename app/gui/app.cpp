@@ -39,6 +39,8 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   expr_text_ = session_.expression().text;
   if (const auto v = parse_view(opt.view)) view_ = *v;
   else notice_ = "unknown view '" + opt.view + "'; views: " + view_names();
+  if (opt.first_launch && notice_.empty())
+    notice_ = "Welcome! Help > Tour explains the algebra in 7 steps; or type an expression in Compose, e.g. (T | L) & !(T & L).";
 }
 
 App::~App() {
@@ -111,7 +113,7 @@ std::array<Rect, 4> App::default_layout(ImVec2 display) const {
   const float status_h = ImGui::GetFrameHeight() * 1.4f;
   const float left_w = std::floor(std::min(420.0f * ui_scale_, display.x * 0.4f));
   const float h = display.y - top - status_h;
-  const float y1 = std::floor(top + h * 0.36f), y2 = std::floor(top + h * 0.68f), bottom = top + h;
+  const float y1 = std::floor(top + h * 0.34f), y2 = std::floor(top + h * 0.68f), bottom = top + h;
   return {Rect{{0, top}, {left_w, y1}}, Rect{{0, y1}, {left_w, y2}}, Rect{{0, y2}, {left_w, bottom}}, Rect{{left_w, top}, {display.x, bottom}}};
 }
 

@@ -28,6 +28,7 @@ struct AppOptions {
   std::string task_class = "dsp";  // dsp or discounted
   std::string learner;             // train the base tasks with it at start (default: exact)
   double speed = 0;                // steps a second for that training (0: full speed)
+  bool first_launch = false;       // no saved layout yet: greet and point to the Tour
 };
 
 // The learners the Train button offers, by their place in the learner box.
@@ -143,6 +144,7 @@ class App {
   struct FigureKey {
     View view;
     std::uint64_t result, laws, experiment;
+    bool experiment_running;
     EditTool tool;
     std::size_t assign_base, law_row, shown;
     GoalSet picked;

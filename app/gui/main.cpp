@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
     po.ini_path = shooting ? "" : default_ini_path();  // screenshots do not depend on a saved layout
     Platform platform(po);
     opt.ui_scale = platform.ui_scale();
+    opt.first_launch = !shooting && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
     App app(opt, platform.font());
     app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
     // screenshots show the app, not wherever the X server's pointer happens to be

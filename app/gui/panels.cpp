@@ -19,18 +19,27 @@ void problem_text(const Problem& p) {
   ImGui::PopStyleColor();
 }
 
-std::string goal_list(const GridMap& m, const GoalSet& s) {
+std::string goal_list(const GridMap& m, const GoalSet& s, std::size_t most = 12) {
   std::string out;
   std::size_t shown = 0;
   for (std::size_t g : s.members()) {
-    if (++shown > 12) {
-      out += " …";
+    if (++shown > most) {
+      out += " … (" + std::to_string(s.count()) + " goals)";
       break;
     }
     out += (out.empty() ? "" : " ") + m.goal_label(g);
   }
   return out.empty() ? "(no goals)" : out;
 }
+
+// Wrapped text in a colour (ImGui's coloured text does not wrap).
+void wrapped(ImVec4 colour, const std::string& text) {
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+}
+
+void wrapped_disabled(const std::string& text) { wrapped(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled], text); }
 
 }  // namespace
 
@@ -56,7 +65,8 @@ void App::domain_panel() {
   if (ImGui::Button("Open file..."))
     ask_open();
   const GridDomain& d = session_.world()->domain;
-  ImGui::TextDisabled("%d x %d, %zu states, %zu goals, diameter %d", d.map().rows, d.map().cols, d.state_count(), d.goal_count(), d.diameter());
+  wrapped_disabled(std::to_string(d.map().rows) + " x " + std::to_string(d.map().cols) + ", " + std::to_string(d.state_count()) + " states, " +
+                   std::to_string(d.goal_count()) + " goals, diameter " + std::to_string(d.diameter()));
   problem_text(session_.map_problem());
 
   ImGui::TextUnformatted("Edit on the Map view:");
@@ -115,7 +125,10 @@ void App::tasks_panel() {
   const BaseTasks& b = session_.bases();
   const auto t = session_.trained();
   int remove = -1;
-  if (ImGui::BeginTable("bases", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("bases", 3, ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("MMMMMM").x);
+    ImGui::TableSetupColumn("goals", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("remove", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("remove").x + 2 * ImGui::GetStyle().FramePadding.x);
     for (std::size_t i = 0; i < b.names.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
       ImGui::TableNextRow();
@@ -128,7 +141,12 @@ void App::tasks_panel() {
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("click, then click goals on the Map view to add or remove them");
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(goal_list(m, b.sets[i]).c_str());
+      // as many goals as fit on the line, then how many there are
+      const float room = ImGui::GetContentRegionAvail().x;
+      std::size_t most = 12;
+      while (most > 1 && ImGui::CalcTextSize(goal_list(m, b.sets[i], most).c_str()).x > room) --most;
+      ImGui::TextUnformatted(goal_list(m, b.sets[i], most).c_str());
+      if (ImGui::IsItemHovered() && b.sets[i].count() > most) ImGui::SetTooltip("%s", goal_list(m, b.sets[i], 64).c_str());
       ImGui::TableNextColumn();
       if (ImGui::SmallButton("remove")) remove = static_cast<int>(i);
       ImGui::PopID();
@@ -151,7 +169,8 @@ void App::tasks_panel() {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("ceil(log2 |G|) = %d base tasks that generate all 2^|G| tasks", session_.lattice().k() > 0 ? static_cast<int>(std::ceil(std::log2(std::max<std::size_t>(2, m.goals.size())))) : 0);
   if (!task_problem_.empty()) problem_text({task_problem_, 0, 0});
   if (!session_.lattice().separates_all_goals())
-    ImGui::TextColored({0.7f, 0.4f, 0.0f, 1}, "these tasks separate %zu of %zu goals: not every task is expressible", session_.lattice().classes().size(), m.goals.size());
+    wrapped({0.7f, 0.4f, 0.0f, 1}, "These base tasks separate " + std::to_string(session_.lattice().classes().size()) + " classes of the " + std::to_string(m.goals.size()) +
+                                       " goals: only tasks that treat the goals of a class alike are expressible (Minimal set separates them all).");
 
   ImGui::Separator();
   training_controls();
@@ -252,7 +271,8 @@ void App::compose_panel() {
   }
   const auto& names = session_.bases().names;
   bool go = false;
-  ImGui::SetNextItemWidth(-70 * ui_scale_);
+  // the field takes what the Compose button leaves
+  ImGui::SetNextItemWidth(-(ImGui::CalcTextSize("Compose").x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x));
   if (ImGui::InputText("##expr", &expr_text_, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
   remember("expr-input");
   const ImVec2 input_min = ImGui::GetItemRectMin();
@@ -292,12 +312,12 @@ void App::compose_panel() {
     if (i % 8 != 0) ImGui::SameLine();
     if (ImGui::SmallButton(names[i].c_str())) insert(names[i]);
   }
-  ImGui::TextDisabled("| or   & and   ! not   ^ xor   1 all goals   0 none   (F1: syntax)");
+  wrapped_disabled("| or   & and   ! not   ^ xor   1 all goals   0 none   (F1: syntax)");
 
   ImGui::Separator();
   // goals picked on a view: their minimal expression, or why there is none
   if (session_.picked().empty()) {
-    ImGui::TextDisabled("Click goals on the Map view (no tool) to pick a goal set.");
+    wrapped_disabled("Click goals on the Map view (no tool) to pick a goal set: Compose then shows its minimal expression.");
   } else {
     bool ok = false;
     const std::string ex = session_.picked_expression(&ok);
@@ -311,7 +331,7 @@ void App::compose_panel() {
       }
       ImGui::SameLine();
     } else {
-      ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "%s", ex.c_str());
+      wrapped({0.85f, 0.1f, 0.1f, 1}, ex);
     }
     if (ImGui::Button("Clear picks")) session_.picked() = GoalSet(session_.world()->domain.goal_count());
   }

@@ -13,7 +13,8 @@
 namespace ta::app {
 
 App::FigureKey App::figure_key() const {
-  return {view_, session_.result_version(), laws_.version(), experiment_.version(), session_.tool, session_.assign_base,
+  const JobStatus a = analyst_.status();
+  return {view_, session_.result_version(), laws_.version(), experiment_.version(), a.active() && a.title != "laws", session_.tool, session_.assign_base,
           law_row_, play_.shown, session_.picked(), play_.starts};
 }
 
@@ -41,8 +42,11 @@ const ViewFigure& App::figure() {
       break;
     }
     case View::Experiments: {
+      // a running experiment clears the previous figure
       const auto e = experiment_.get();
-      figure_ = e ? experiment_view(*e) : message_figure("experiments", "Run an experiment above.");
+      figure_ = key.experiment_running ? message_figure("experiments", "Running the experiment: its figure appears when every run is done.")
+                : e                    ? experiment_view(*e)
+                                       : message_figure("experiments", "Run an experiment above.");
       break;
     }
     case View::Tour: figure_ = message_figure("tour", "Tour"); break;
@@ -100,7 +104,7 @@ void App::figure_input(const ViewFigure& f, const render::Style& st, ImVec2 orig
     }
   }
   if ((f.hasse || f.table_row) && ImGui::IsItemClicked(0)) {
-    const int node = f.hasse ? f.hasse(st, size).node_at(local, st.size(st.text * 0.8f) * 2.4f) : f.table_row(st, size, local.y);
+    const int node = f.hasse ? f.hasse(st, size).node_at(local, st.size(st.text) * 2.4f) : f.table_row(st, size, local.y);
     if (node >= 0 && static_cast<std::size_t>(node) < f.node_expressions.size()) {
       expr_text_ = f.node_expressions[static_cast<std::size_t>(node)];
       session_.compose(expr_text_);
@@ -144,7 +148,8 @@ void App::click_cell(Cell c, bool drag) {
 
 void App::view_panel() {
   ImGui::Begin("View");
-  if (ImGui::BeginTabBar("views")) {
+  // tabs keep their names readable and scroll when the window is narrow
+  if (ImGui::BeginTabBar("views", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (View v : kViews) {
       const bool force = select_tab_ && v == view_;
       if (ImGui::BeginTabItem(view_label(v), nullptr, force ? ImGuiTabItemFlags_SetSelected : 0)) {
@@ -236,10 +241,17 @@ void App::laws_panel(ImVec2 avail) {
   }
   const float table_w = avail.x * 0.52f;
   ImGui::BeginChild("lawtable", {table_w, 0});
-  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
-    ImGui::TableSetupColumn("law");
-    ImGui::TableSetupColumn("largest error");
-    ImGui::TableSetupColumn("where");
+  // columns keep a readable width on every map; the table scrolls sideways instead
+  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit)) {
+    float law_w = ImGui::CalcTextSize("largest error").x, where_w = ImGui::CalcTextSize("where").x;
+    for (const LawResult& r : l->report.laws) {
+      law_w = std::max(law_w, ImGui::CalcTextSize(r.name.c_str()).x);
+      where_w = std::max(where_w, ImGui::CalcTextSize(r.worst.c_str()).x);
+    }
+    ImGui::TableSetupScrollFreeze(1, 1);
+    ImGui::TableSetupColumn("law", ImGuiTableColumnFlags_WidthFixed, law_w);
+    ImGui::TableSetupColumn("largest error", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("largest error").x);
+    ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthFixed, where_w);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < l->report.laws.size(); ++i) {
       const LawResult& r = l->report.laws[i];
@@ -284,6 +296,9 @@ void App::experiments_panel(ImVec2) {
     ImGui::SameLine();
     ImGui::ProgressBar(static_cast<float>(std::max(0.0, st.fraction)), {-1, 0}, (std::string(job_state_name(st.state)) + "  " + st.detail).c_str());
   }
+  const auto shown = experiment_.get();
+  const std::string caption = experiment_caption(running ? st.title : shown ? shown->name : experiment_choice_ == 0 ? "samples" : "forty-goals");
+  ImGui::TextWrapped("%s", caption.c_str());
   draw_figure(figure(), ImGui::GetContentRegionAvail(), false);
 }
 

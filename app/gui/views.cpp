@@ -30,6 +30,7 @@ ViewFigure single_panel(const std::string& name, const std::string& title, Panel
   f.height = std::clamp(60 * rows + 70, 420, 900);
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { render::draw_panel_row(dl, st, size, title, {panel}, scale, bar); };
   f.grid = [=](const Style& st, ImVec2 size) { return render::panel_row_grid(st, size, 1, 0, rows, cols); };
+  f.colors = scale;
   return f;
 }
 
@@ -45,6 +46,20 @@ std::vector<int> arrows_of(const GridDomain& d, const std::vector<int>& per_stat
 }
 
 ViewFigure needs_evfs(const std::string& name) { return message_figure(name, "No EVFs yet: train the base tasks (Base tasks panel)."); }
+
+// The colours of a value view. While the EVFs are still being learned they keep one range, the
+// values the task class allows (goal rewards down to the longest path's cost), so the heatmap
+// does not re-colour itself at every snapshot; finished EVFs use their own range.
+Scale value_scale(const Session& s, const std::vector<const CellGrid*>& grids, double clip = render::kNoValue) {
+  const auto t = s.trained();
+  if (!t || t->finished) return render::scale_of(grids, render::default_map_for(grids, clip), clip);
+  const RewardSpec& sp = s.world()->family.spec();
+  Scale sc = render::scale_of({}, render::ColorMap::Viridis, clip);
+  sc.hi = sp.r_max();
+  sc.lo = sp.task_class == TaskClass::Dsp ? sp.r_min() + sp.step_reward * static_cast<double>(s.world()->domain.diameter()) : std::min(0.0, sp.r_min());
+  sc.map = sc.lo < 0 && sc.hi > 0 ? render::ColorMap::Diverging : render::ColorMap::Viridis;
+  return sc;
+}
 
 }  // namespace
 
@@ -105,10 +120,11 @@ ViewFigure evf_view(const Session& s) {
   std::vector<const CellGrid*> grids;
   for (const auto& p : data.panels) grids.push_back(&p.values);
   const double clip = clip_of(s);
-  const Scale scale = render::scale_of(grids, render::default_map_for(grids, clip), clip);
+  const Scale scale = value_scale(s, grids, clip);
   const std::string title = "EVF of " + s.composed_title() + ": V̄(s, g) for each goal g";
   ViewFigure f;
   f.name = "evf";
+  f.colors = scale;
   f.width = std::clamp(150 * data.panel_cols + 130, 700, 1600);
   f.height = std::clamp(150 * data.panel_rows + 60, 500, 1100);
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
@@ -126,10 +142,11 @@ ViewFigure actions_view(const Session& s) {
   const render::ActionValueData data = render::action_values(d, *evf);
   CellGrid all = render::empty_grid(d);
   all.value = data.q;
-  const Scale scale = render::scale_of({&all}, render::default_map_for({&all}));
+  const Scale scale = value_scale(s, {&all});
   const std::string title = "Action values Q(s, a) = max_g Q̄(s, g, a) of " + s.composed_title();
   ViewFigure f;
   f.name = "actions";
+  f.colors = scale;
   f.width = std::clamp(60 * data.cols + 130, 600, 1200);
   f.height = std::clamp(60 * data.rows + 60, 460, 1000);
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
@@ -147,7 +164,7 @@ ViewFigure policy_view(const Session& s) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs("policy");
   const render::PolicyData p = render::policy_of(s.world()->domain, *evf);
-  const Scale scale = render::scale_of({&p.values}, render::default_map_for({&p.values}));
+  const Scale scale = value_scale(s, {&p.values});
   return single_panel("policy", "Value and greedy policy of " + s.composed_title(), {s.composed_title(), p.values, p.action}, scale, "value");
 }
 
@@ -156,7 +173,7 @@ ViewFigure trajectories_view(const Session& s, const TrajectoryPlay& play, std::
   if (!evf) return needs_evfs("trajectories");
   const GridDomain& d = s.world()->domain;
   const render::PolicyData p = render::policy_of(d, *evf);
-  const Scale scale = render::scale_of({&p.values}, render::default_map_for({&p.values}));
+  const Scale scale = value_scale(s, {&p.values});
   const auto goals = s.composed_goals();
   const Task task = boolean_task(goals ? *goals : GoalSet(d.goal_count()), s.world()->family.spec());
   const render::Rgba colors[] = {{220, 40, 60, 255}, {250, 140, 20, 255}, {30, 120, 220, 255}, {150, 60, 200, 255}};
@@ -276,6 +293,18 @@ ViewFigure experiment_view(const ExperimentSnapshot& e) {
   f.height = 520;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { render::draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, plot); };
   return f;
+}
+
+std::string experiment_caption(const std::string& name) {
+  if (name == "samples")
+    return "Thesis Fig. 4.5: environment steps to learn each Four Rooms task to the exact values. An EVF costs more steps per task than a "
+           "standard Q function (it learns a value for every goal), but only ceil(log2 |G|) + 1 tasks are ever learned: every other "
+           "task is composed from them with no further steps.";
+  if (name == "forty-goals")
+    return "Thesis Fig. 5.18: steps until every task of the 40-goal map can be solved. Boolean composition learns 6 base tasks and "
+           "Q̄_SUP and then has all 2^40 tasks; disjunction alone must learn one task per goal (40); stream and model-based learning "
+           "share their experience across the tasks.";
+  return "";
 }
 
 ViewFigure standard_vs_evf_view() {

@@ -34,6 +34,7 @@ struct ViewFigure {
   // the Boolean table view: which task row is at a height
   std::function<int(const render::Style&, ImVec2 size, float y)> table_row;
   std::vector<std::string> node_expressions;  // per lattice node or table row: its expression
+  std::optional<render::Scale> colors;        // value views: the colour scale drawn
 };
 
 // A figure that only says something (no EVFs yet, nothing run yet).
@@ -54,6 +55,8 @@ ViewFigure table_view(const Session& s);
 ViewFigure hasse_view(const Session& s);
 ViewFigure laws_map_view(const Session& s, const LawReport& report, std::size_t law);
 ViewFigure experiment_view(const ExperimentSnapshot& e);
+// What an experiment's figure shows and the thesis's point, in a sentence or two.
+std::string experiment_caption(const std::string& name);
 // The standard value functions of two tasks composed by min, against the EVFs' conjunction.
 ViewFigure standard_vs_evf_view();
 
