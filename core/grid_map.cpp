@@ -74,7 +74,7 @@ const char* const kKeywords[] = {"or", "and", "not", "xor", "true", "false", "to
 
 MapError::MapError(std::string source, int line, int column, const std::string& what)
     : std::runtime_error(describe(source, line, column, what)),
-      source_(std::move(source)), line_(line), column_(column) {}
+      source_(std::move(source)), reason_(what), line_(line), column_(column) {}
 
 bool is_valid_task_name(const std::string& name) {
   if (name.empty()) return false;

@@ -31,9 +31,11 @@ class MapError : public std::runtime_error {
   const std::string& source() const { return source_; }
   int line() const { return line_; }
   int column() const { return column_; }
+  const std::string& reason() const { return reason_; }  // the message without where
 
  private:
   std::string source_;
+  std::string reason_;
   int line_;
   int column_;
 };

@@ -16,6 +16,7 @@
 #include "evf_file.hpp"
 #include "npz.hpp"
 #include "learning.hpp"
+#include "map_catalog.hpp"
 #include "platform.hpp"
 
 using namespace ta;
@@ -33,7 +34,7 @@ Platform& platform() {
 struct Input {
   ImVec2 mouse{-1, -1};
   bool down = false;
-  bool ctrl = false;
+  bool ctrl = false, shift = false;
   int key = -1;
   std::string chars;
 } g_input;
@@ -42,6 +43,7 @@ void apply_input(ImGuiIO& io) {
   io.MousePos = g_input.mouse;
   io.MouseDown[0] = g_input.down;
   io.KeyCtrl = g_input.ctrl;
+  io.KeyShift = g_input.shift;
   for (bool& k : io.KeysDown) k = false;
   if (g_input.key >= 0) io.KeysDown[g_input.key] = true;
   if (!g_input.chars.empty()) io.AddInputCharactersUTF8(g_input.chars.c_str());
@@ -664,4 +666,144 @@ TEST_CASE("during live training the colour range stays fixed at the task class's
   const render::Scale done = *app.current_figure().colors;
   CHECK(done.hi == doctest::Approx(2.0));
   CHECK(done.lo > -2.1);  // the exact values' own range
+}
+
+TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches; Ctrl+Z outside text fields; re-picking a map keeps it") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  Session& s = app.session();
+  CHECK_FALSE(s.can_undo());
+  REQUIRE(s.toggle_wall({0, 3}));
+  CHECK(s.world()->map().at(0, 3) == '.');
+  const char cell51 = s.world()->map().at(5, 1);
+  REQUIRE(s.toggle_wall({5, 1}));
+  CHECK(s.map_source() == "four-rooms (edited)");  // once, however many edits
+  s.toggle_goal_of_base(0, 3);                     // T gets d
+  CHECK(s.bases().sets[0].count() == 3);
+  WorldSettings ws = s.world()->settings;
+  ws.slip = 0.2;
+  REQUIRE(s.apply_settings(ws));
+  app.open_shipped("four-rooms-40");
+  CHECK(s.world()->domain.goal_count() == 40);
+  CHECK(app.notice().find("Ctrl+Z") != std::string::npos);
+  run(app, 2);
+  // Ctrl+Z with no text field active
+  press(app, 'Z', true);
+  CHECK(s.world()->domain.goal_count() == 4);
+  CHECK(s.world()->settings.slip == doctest::Approx(0.2));
+  CHECK(s.map_source() == "four-rooms (edited)");
+  app.undo();
+  CHECK(s.world()->settings.slip == 0.0);
+  app.undo();
+  CHECK(s.bases().sets[0].count() == 2);
+  app.undo();
+  CHECK(s.world()->map().at(5, 1) == cell51);
+  CHECK(s.world()->map().at(0, 3) == '.');
+  app.redo();
+  CHECK(s.world()->map().at(5, 1) != cell51);
+  app.undo();
+  app.undo();
+  CHECK(s.world()->map().at(0, 3) == '#');
+  CHECK_FALSE(s.can_undo());
+  CHECK(s.map_source() == "four-rooms");
+  // redo all the way, with Ctrl+Shift+Z
+  g_input.shift = true;
+  for (int i = 0; i < 5; ++i) press(app, 'Z', true);
+  g_input.shift = false;
+  CHECK(s.world()->domain.goal_count() == 40);
+  CHECK_FALSE(s.can_redo());
+  // re-picking the map that is open changes nothing
+  const auto w = s.world();
+  app.open_shipped("four-rooms-40");
+  CHECK(s.world() == w);
+  run(app, 2);
+  CHECK(s.has_evfs());
+}
+
+TEST_CASE("a refused edit frames its cell, names it by (row, column), and the message clears once the map is valid") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  app.session().tool = EditTool::Wall;
+  const render::Image before = run(app, 2);
+  // opening the corner (0, 0) makes a free cell no goal can be reached from: refused
+  click(app, cell_on_screen(app, {0, 0}));
+  const Problem& p = app.session().map_problem();
+  CHECK(p.message.starts_with("cell (0, 0): this free cell is in a region with no goal"));
+  CHECK(p.message.find("edited map") == std::string::npos);
+  REQUIRE(p.cell);
+  CHECK(*p.cell == Cell{0, 0});
+  CHECK(app.notice().starts_with("error: cell (0, 0)"));
+  CHECK(app.session().world()->map().at(0, 0) == '#');  // the map is unchanged
+  const render::Image framed = run(app, 2);
+  // the red frame: on the cell's border, where the wall colour was
+  const ImVec2 c = cell_on_screen(app, {0, 0}), right = cell_on_screen(app, {0, 1});
+  const float half = (right.x - c.x) / 2;
+  const render::Rgba edge = pixel(framed, {c.x + half + 1, c.y});
+  CHECK(edge.r > 200);
+  CHECK(edge.g < 60);
+  CHECK(same(pixel(before, {c.x + half + 1, c.y}), render::kWall));
+  // a good edit: the message and the frame go
+  click(app, cell_on_screen(app, {0, 3}));
+  CHECK(app.session().map_problem().empty());
+  CHECK(app.notice().empty());
+  const render::Image after = run(app, 2);
+  CHECK(same(pixel(after, {c.x + half + 1, c.y}), render::kWall));
+}
+
+TEST_CASE("Save map as .map round-trips through parse_map with the edits and the base tasks") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  Session& s = app.session();
+  REQUIRE(s.toggle_wall({0, 3}));
+  s.tool = EditTool::None;
+  REQUIRE(s.toggle_goal({1, 1}));  // a fifth goal
+  std::string problem;
+  REQUIRE(s.add_base_task("Corner", &problem));
+  s.toggle_goal_of_base(2, static_cast<std::size_t>(s.world()->map().goal_at({1, 1})));
+  const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-save-map";
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directories(tmp);
+  app.save_map((tmp / "edited.map").string());
+  CHECK(app.notice().starts_with("saved the map"));
+  const GridMap back = load_map_file((tmp / "edited.map").string());
+  const GridMap& now = s.world()->map();
+  CHECK(back.cells == now.cells);
+  CHECK(back.goals == now.goals);
+  const BaseTasks tasks = named_boolean_tasks(back);
+  CHECK(tasks.names == s.bases().names);
+  CHECK(tasks.sets == s.bases().sets);
+  // the file opens as the same map, its name shown in the selector's place
+  App other(AppOptions{}, platform().font());
+  other.open_path((tmp / "edited.map").string());
+  CHECK(other.session().world()->map().cells == now.cells);
+  CHECK(other.session().bases().names == s.bases().names);
+  // and a folder that does not exist yet is no error for Save (it is created)
+  other.ask_save();
+  other.browser().go_to((tmp / "new-folder").string());
+  CHECK(other.browser().error().empty());
+  CHECK_FALSE(other.browser().note().empty());
+  other.browser().go_to((tmp / "edited.map" / "x").string());  // not a folder: not creatable
+  press(other, 256);
+}
+
+TEST_CASE("Load keeps the saved order and names of the base tasks") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  std::string problem;
+  REQUIRE(app.session().add_base_task("Alpha", &problem));  // after T and L: not alphabetical
+  app.session().toggle_goal_of_base(2, 3);
+  run(app, 3);
+  const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-load-order";
+  std::filesystem::remove_all(tmp);
+  app.save_models((tmp / "set").string());
+  REQUIRE(app.notice().starts_with("saved 3 EVFs"));
+  App other(AppOptions{}, platform().font());
+  other.load_models((tmp / "set" / "Alpha.npz").string());
+  REQUIRE(other.notice().starts_with("loaded 3 EVFs"));
+  CHECK(other.session().bases().names == std::vector<std::string>{"T", "L", "Alpha"});
+  CHECK(other.session().bases().sets == app.session().bases().sets);
 }

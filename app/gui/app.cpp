@@ -8,6 +8,8 @@
 #include "evf_file.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
+#include "map_tasks.hpp"
+#include "npz.hpp"
 
 namespace fs = std::filesystem;
 
@@ -180,6 +182,9 @@ void App::shortcuts() {
   if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) {
     ask_export();
   }
+  // undo and redo of the document; a text field keeps Ctrl+Z for its own text
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Z', false)) io.KeyShift ? redo() : undo();
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Y', false)) redo();
   // Space plays whatever has focus, except a text field (GLFW_KEY_SPACE; not a navigation key)
   if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput && view_ == View::Trajectories) toggle_play();
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) && show_help_) show_help_ = false;
@@ -224,6 +229,7 @@ void App::menu_bar() {
       ask_save();
     if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E"))
       ask_export();
+    if (ImGui::MenuItem("Save map as .map...")) ask_save_map();
     if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, session_.composed() != nullptr))
       browser_.open("Export the composed EVF", FileBrowser::Mode::SaveFile, {".npz"}, [this](const std::string& p) {
         export_evf(p);
@@ -231,6 +237,11 @@ void App::menu_bar() {
       }, "composed.npz");
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) quit_ = true;
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.can_undo())) undo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.can_redo())) redo();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -277,6 +288,8 @@ void App::help_window() {
         "  Ctrl+O  open a map (.map) or saved models (.npz)\n"
         "  Ctrl+S  save the base EVFs (one .npz per task) to a folder\n"
         "  Ctrl+E  export the current view as PNG\n"
+        "  Ctrl+Z  undo a map, base-task or settings edit (Ctrl+Shift+Z or Ctrl+Y: redo)\n"
+        "  Esc     close a dialog or this help\n"
         "  Space   play / pause trajectories\n"
         "  F1      this help\n"
         "Drop a .map or .npz file on the window to open it.\n\n"
@@ -293,6 +306,59 @@ void App::help_window() {
 
 void App::file_dialogs() { browser_.draw(); }
 
+void App::open_shipped(const std::string& name) {
+  if (name == session_.map_origin()) {
+    notice_ = name + " is open already (Edit > Undo takes back edits)";  // re-picking it keeps it as it is
+    return;
+  }
+  const bool had_edits = session_.edited();
+  if (!session_.open_shipped_map(name)) {
+    notice_ = "error: " + session_.map_problem().message;
+    return;
+  }
+  document_changed();
+  notice_ = "opened " + name + (had_edits ? "; Ctrl+Z brings back the edited map" : "");
+}
+
+void App::document_changed() {
+  settings_edit_ = session_.world()->settings;
+  expr_text_ = session_.expression().text;
+}
+
+void App::undo() {
+  if (session_.undo()) {
+    document_changed();
+    notice_ = "undone (Ctrl+Shift+Z redoes)";
+  }
+}
+
+void App::redo() {
+  if (session_.redo()) {
+    document_changed();
+    notice_ = "redone";
+  }
+}
+
+void App::save_map(const std::string& path) {
+  try {
+    io::write_file_atomically(path, [&] {
+      const std::string text = session_.map_text();
+      return std::vector<std::uint8_t>(text.begin(), text.end());
+    }());
+    notice_ = "saved the map to " + path;
+  } catch (const std::exception& e) {
+    notice_ = std::string("error: ") + e.what();
+  }
+}
+
+void App::ask_save_map() {
+  const std::string origin = session_.map_origin();
+  browser_.open("Save the map as .map", FileBrowser::Mode::SaveFile, {".map"}, [this](const std::string& p) {
+    save_map(fs::path(p).extension() == ".map" ? p : p + ".map");
+    return notice_.starts_with("error") ? notice_ : std::string();
+  }, session_.world()->map().name + ".map");
+}
+
 void App::open_path(const std::string& path) {
   const std::string ext = fs::path(path).extension().string();
   if (ext == ".npz") {
@@ -300,8 +366,7 @@ void App::open_path(const std::string& path) {
     return;
   }
   if (session_.open_map_file(path)) {
-    settings_edit_ = session_.world()->settings;
-    expr_text_ = session_.expression().text;
+    document_changed();
     notice_ = "opened " + path;
   } else {
     notice_ = "error: " + session_.map_problem().message;
@@ -365,6 +430,12 @@ void App::load_models(const std::string& path) {
     if (!next.open_map_text(first.map_text, path)) throw std::runtime_error(next.map_problem().message);
     if (!next.apply_settings(ws)) throw std::runtime_error(next.map_problem().message);
     const auto& w = next.world();
+    // the saved order: the order of the task lines in the models' map, then by name
+    {
+      const std::vector<std::string> order = named_boolean_tasks(w->map()).names;
+      auto rank = [&](const io::EvfModel& m) { return static_cast<std::size_t>(std::find(order.begin(), order.end(), m.task_name) - order.begin()); };
+      std::stable_sort(models.begin(), models.end(), [&](const auto& a, const auto& b) { return rank(a) != rank(b) ? rank(a) < rank(b) : a.task_name < b.task_name; });
+    }
     // each model's goals are where its EVF rewards stopping with r_U
     while (!next.bases().names.empty()) next.remove_base_task(0);
     std::string problem;
@@ -388,7 +459,7 @@ void App::load_models(const std::string& path) {
     snap->converged = true;
     snap->source = "loaded from " + path;
     trainer_.cancel();
-    session_ = std::move(next);
+    session_ = std::move(next);  // (loading is not an undo step: the loaded set replaces the document)
     trained_generation_ = session_.generation();  // loaded: no automatic exact training
     session_.accept(snap);
     settings_edit_ = session_.world()->settings;

@@ -70,6 +70,7 @@ class App {
   std::optional<Rect> rect(const std::string& id) const;
   const std::string& notice() const { return notice_; }
   bool browsing() const { return browser_.is_open(); }
+  FileBrowser& browser() { return browser_; }
   int tour_step() const { return tour_step_; }
   bool playing() const { return playing_; }
   std::size_t shown_steps() const { return play_.shown; }
@@ -88,6 +89,11 @@ class App {
   void save_models(const std::string& folder);
   void load_models(const std::string& path);
   void export_view(const std::string& path);
+  void ask_save();
+  void save_map(const std::string& path);  // the map format, atomically
+  void open_shipped(const std::string& name);
+  void undo();
+  void redo();
   void export_evf(const std::string& path);
 
  private:
@@ -106,8 +112,9 @@ class App {
   void status_bar();
   void toggle_play();
   void ask_open();
-  void ask_save();
   void ask_export();
+  void ask_save_map();
+  void document_changed();  // the map, settings or bases were replaced: the panels follow
   void help_window();
   void file_dialogs();
   void draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive);
@@ -149,6 +156,7 @@ class App {
     std::size_t assign_base, law_row, shown;
     GoalSet picked;
     std::vector<std::size_t> starts;
+    std::optional<Cell> problem;
     bool operator==(const FigureKey&) const = default;
   };
   FigureKey figure_key() const;

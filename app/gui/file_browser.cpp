@@ -27,6 +27,8 @@ void FileBrowser::open(const std::string& title, Mode mode, std::vector<std::str
 
 void FileBrowser::list() {
   entries_.clear();
+  error_.clear();
+  note_.clear();
   std::error_code ec;
   for (fs::directory_iterator it(folder_, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end; it.increment(ec)) {
     const auto& p = it->path();
@@ -36,7 +38,9 @@ void FileBrowser::list() {
     if (p.filename().string().starts_with(".")) continue;
     entries_.emplace_back(p.filename().string(), dir);
   }
-  if (ec) error_ = "cannot read " + folder_ + ": " + ec.message();
+  // a folder to choose need not exist yet: saving creates it
+  if (ec && mode_ == Mode::ChooseFolder && !fs::exists(folder_)) note_ = "a new folder: it is created when you choose it";
+  else if (ec) error_ = "cannot read " + folder_ + ": " + ec.message();
   std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
 }
 
@@ -93,6 +97,7 @@ void FileBrowser::draw() {
     ImGui::InputText("##name", &name_);
   }
   if (!error_.empty()) ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "%s", error_.c_str());
+  else if (!note_.empty()) ImGui::TextDisabled("%s", note_.c_str());
   const char* ok = mode_ == Mode::SaveFile ? "Save" : mode_ == Mode::ChooseFolder ? "Choose this folder" : "Open";
   if (ImGui::Button(ok)) {
     const std::string path = mode_ == Mode::ChooseFolder ? (name_.empty() ? folder_ : (fs::path(folder_) / name_).string()) : (fs::path(folder_) / name_).string();

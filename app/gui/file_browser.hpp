@@ -16,6 +16,13 @@ class FileBrowser {
   // Call every frame.
   void draw();
   bool is_open() const { return open_; }
+  // The folder shown (typed or entered), and what the dialog says of it.
+  void go_to(const std::string& folder) {
+    folder_ = folder;
+    list();
+  }
+  const std::string& error() const { return error_; }
+  const std::string& note() const { return note_; }
 
  private:
   void list();
@@ -23,7 +30,7 @@ class FileBrowser {
   Mode mode_ = Mode::OpenFile;
   std::vector<std::string> extensions_;
   std::function<std::string(const std::string&)> done_;
-  std::string folder_, name_, error_;
+  std::string folder_, name_, error_, note_;
   std::vector<std::pair<std::string, bool>> entries_;  // name, is folder
   bool open_ = false, popup_ = false;
 };

@@ -2,6 +2,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
+#include <filesystem>
+
 #include "app.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
@@ -50,14 +53,13 @@ void App::domain_panel() {
   }
   const auto names = shipped_map_names();
   ImGui::SetNextItemWidth(200 * ui_scale_);
-  if (ImGui::BeginCombo("map", session_.world()->map().name.c_str())) {
+  // a shipped map by its name, a map file by its file name
+  const std::string origin = session_.map_origin();
+  const bool shipped = std::find(names.begin(), names.end(), origin) != names.end();
+  const std::string shown = (shipped ? origin : std::filesystem::path(origin).filename().string()) + (session_.edited() ? " (edited)" : "");
+  if (ImGui::BeginCombo("map", shown.c_str())) {
     for (const auto& n : names)
-      if (ImGui::Selectable(n.c_str(), n == session_.map_source())) {
-        if (session_.open_shipped_map(n)) {
-          settings_edit_ = session_.world()->settings;
-          expr_text_ = session_.expression().text;
-        }
-      }
+      if (ImGui::Selectable(n.c_str(), n == origin)) open_shipped(n);
     ImGui::EndCombo();
   }
   remember("map-combo");

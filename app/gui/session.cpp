@@ -28,7 +28,47 @@ char next_free_letter(const std::vector<char>& cells) {
 
 }  // namespace
 
-Session::Session() { open_shipped_map("four-rooms"); }
+Session::Session() {
+  open_shipped_map("four-rooms");
+}
+
+Session::Document Session::document() const { return {world_->map(), settings_, map_source_, edited_, bases_}; }
+
+void Session::restore(const Document& d) {
+  std::vector<std::vector<Cell>> cells;
+  for (const auto& set : d.bases.sets) cells.push_back(cells_of(d.map, set));
+  if (set_world(d.map, d.settings, d.source, d.bases.names, cells)) edited_ = d.edited;
+}
+
+template <class Edit>
+bool Session::undoable(Edit edit, bool marks_edited) {
+  if (!world_) return edit();  // the first map: nothing to go back to
+  Document before = document();
+  if (!edit()) return false;
+  undo_.push_back(std::move(before));
+  if (undo_.size() > kUndoSteps) undo_.erase(undo_.begin());
+  redo_.clear();
+  if (marks_edited) edited_ = true;
+  return true;
+}
+
+bool Session::undo() {
+  if (undo_.empty()) return false;
+  redo_.push_back(document());
+  const Document d = std::move(undo_.back());
+  undo_.pop_back();
+  restore(d);
+  return true;
+}
+
+bool Session::redo() {
+  if (redo_.empty()) return false;
+  undo_.push_back(document());
+  const Document d = std::move(redo_.back());
+  redo_.pop_back();
+  restore(d);
+  return true;
+}
 
 bool Session::open_map_text(const std::string& text, const std::string& source) {
   GridMap m;
@@ -44,10 +84,16 @@ bool Session::open_map_text(const std::string& text, const std::string& source) 
   for (const auto& s : b.sets) cells.push_back(cells_of(m, s));
   // a new map starts from its first base task, not from the old map's expression
   const ExpressionState before = expr_;
-  expr_ = {};
-  if (set_world(std::move(m), settings_, source, b.names, cells)) return true;
-  expr_ = before;
-  return false;
+  const bool opened = undoable(
+      [&] {
+        expr_ = {};
+        if (!set_world(std::move(m), settings_, source, b.names, cells)) return false;
+        edited_ = false;
+        return true;
+      },
+      false);
+  if (!opened) expr_ = before;
+  return opened;
 }
 
 bool Session::open_map_file(const std::string& path) {
@@ -98,6 +144,20 @@ bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& 
 }
 
 std::string Session::map_text() const {
+  GridMap m = world_->map();
+  // the map's dense tasks stay; its Boolean tasks are the base tasks now
+  std::erase_if(m.tasks, [](const NamedTask& t) { return !t.dense; });
+  for (std::size_t i = 0; i < bases_.names.size(); ++i) {
+    if (bases_.sets[i].empty()) continue;  // a task line needs at least one goal
+    NamedTask t;
+    t.name = bases_.names[i];
+    for (std::size_t g = 0; g < m.goals.size(); ++g) t.levels.push_back(bases_.sets[i].contains(g) ? 1.0 : 0.0);
+    m.tasks.push_back(std::move(t));
+  }
+  return write_map(m);
+}
+
+std::string Session::draft_text() const {
   const GridMap& m = world_->map();
   std::ostringstream out;
   out << "name " << m.name << "\n";
@@ -119,23 +179,31 @@ bool Session::rebuild_from_draft() {
   const std::vector<std::string> names = bases_.names;
   GridMap m;
   try {
-    m = parse_map(map_text(), "edited map");
+    m = parse_map(draft_text(), "edited map");
   } catch (const MapError& e) {
-    map_problem_ = {e.what(), e.line(), e.column()};
+    // said of the cell on the Map view, not of a line of the text above
+    const int first_row_line = 2 + (old.goals_all ? 1 : 0);
+    const int row = e.line() - first_row_line, col = e.column() - 1;
+    if (row >= 0 && row < old.rows && col >= 0 && col < old.cols) map_problem_ = {"cell (" + std::to_string(row) + ", " + std::to_string(col) + "): " + e.reason(), 0, 0, Cell{row, col}};
+    else map_problem_ = {"the edit was refused: " + e.reason(), 0, 0};
     return false;
   }
-  return set_world(std::move(m), settings_, map_source_ + " (edited)", names, cells);
+  return set_world(std::move(m), settings_, map_source_, names, cells);
 }
 
 bool Session::toggle_wall(Cell c) {
   const GridMap& m = world_->map();
   if (c.row < 0 || c.col < 0 || c.row >= m.rows || c.col >= m.cols) return false;
-  char& x = draft_[static_cast<std::size_t>(c.row * m.cols + c.col)];
-  const char before = x;
-  x = x == '#' ? '.' : '#';
-  if (rebuild_from_draft()) return true;
-  x = before;  // the edit left the map unusable: undo it, keep the message
-  return false;
+  const auto i = static_cast<std::size_t>(c.row * m.cols + c.col);
+  return undoable(
+      [&] {
+        const char before = draft_[i];
+        draft_[i] = before == '#' ? '.' : '#';
+        if (rebuild_from_draft()) return true;
+        draft_[i] = before;  // the edit left the map unusable: undo it, keep the message
+        return false;
+      },
+      true);
 }
 
 bool Session::toggle_goal(Cell c) {
@@ -145,22 +213,26 @@ bool Session::toggle_goal(Cell c) {
     map_problem_ = {"every free cell of this map is a goal (goals all): edit walls instead", 0, 0};
     return false;
   }
-  char& x = draft_[static_cast<std::size_t>(c.row * m.cols + c.col)];
-  const char before = x;
-  if (x == '#') return false;
-  if (x == '.') {
-    x = next_free_letter(draft_);
-    if (!x) {
-      x = before;
-      map_problem_ = {"at most 52 lettered goals (a-z, A-Z); use 'goals all' for more", 0, 0};
-      return false;
-    }
-  } else {
-    x = '.';
-  }
-  if (rebuild_from_draft()) return true;
-  x = before;
-  return false;
+  const auto i = static_cast<std::size_t>(c.row * m.cols + c.col);
+  if (draft_[i] == '#') return false;
+  return undoable(
+      [&] {
+        const char before = draft_[i];
+        if (before == '.') {
+          draft_[i] = next_free_letter(draft_);
+          if (!draft_[i]) {
+            draft_[i] = before;
+            map_problem_ = {"at most 52 lettered goals (a-z, A-Z); use 'goals all' for more", 0, 0};
+            return false;
+          }
+        } else {
+          draft_[i] = '.';
+        }
+        if (rebuild_from_draft()) return true;
+        draft_[i] = before;
+        return false;
+      },
+      true);
 }
 
 bool Session::apply_settings(const WorldSettings& s) {
@@ -171,8 +243,14 @@ bool Session::apply_settings(const WorldSettings& s) {
   }
   std::vector<std::vector<Cell>> cells;
   for (const auto& set : bases_.sets) cells.push_back(cells_of(world_->map(), set));
-  GridMap m = world_->map();
-  return set_world(std::move(m), s, map_source_, std::vector<std::string>(bases_.names), cells);
+  const bool edited = edited_;
+  return undoable(
+      [&] {
+        if (!set_world(world_->map(), s, map_source_, std::vector<std::string>(bases_.names), cells)) return false;
+        edited_ = edited;
+        return true;
+      },
+      false);
 }
 
 bool Session::add_base_task(const std::string& name, std::string* problem) {
@@ -184,31 +262,50 @@ bool Session::add_base_task(const std::string& name, std::string* problem) {
     *problem = "there is already a base task " + name;
     return false;
   }
-  bases_.names.push_back(name);
-  bases_.sets.emplace_back(world_->domain.goal_count());
-  assign_base = bases_.names.size() - 1;
-  bases_changed();
-  return true;
+  return undoable(
+      [&] {
+        bases_.names.push_back(name);
+        bases_.sets.emplace_back(world_->domain.goal_count());
+        assign_base = bases_.names.size() - 1;
+        bases_changed();
+        return true;
+      },
+      true);
 }
 
 void Session::remove_base_task(std::size_t i) {
   if (i >= bases_.names.size()) return;
-  bases_.names.erase(bases_.names.begin() + static_cast<std::ptrdiff_t>(i));
-  bases_.sets.erase(bases_.sets.begin() + static_cast<std::ptrdiff_t>(i));
-  assign_base = 0;
-  bases_changed();
+  undoable(
+      [&] {
+        bases_.names.erase(bases_.names.begin() + static_cast<std::ptrdiff_t>(i));
+        bases_.sets.erase(bases_.sets.begin() + static_cast<std::ptrdiff_t>(i));
+        assign_base = 0;
+        bases_changed();
+        return true;
+      },
+      true);
 }
 
 void Session::toggle_goal_of_base(std::size_t base, std::size_t goal) {
   if (base >= bases_.sets.size() || goal >= world_->domain.goal_count()) return;
-  GoalSet& s = bases_.sets[base];
-  s.contains(goal) ? s.erase(goal) : s.insert(goal);
-  bases_changed();
+  undoable(
+      [&] {
+        GoalSet& s = bases_.sets[base];
+        s.contains(goal) ? s.erase(goal) : s.insert(goal);
+        bases_changed();
+        return true;
+      },
+      true);
 }
 
 void Session::use_generators() {
-  bases_ = generators_from_well_order(world_->domain.goal_count());
-  bases_changed();
+  undoable(
+      [&] {
+        bases_ = generators_from_well_order(world_->domain.goal_count());
+        bases_changed();
+        return true;
+      },
+      true);
 }
 
 void Session::bases_changed() {

@@ -19,6 +19,9 @@ namespace ta::app {
 struct Problem {
   std::string message;
   int line = 0, column = 0;
+  std::optional<Cell> cell;  // a refused map edit: the cell the problem is at
+  Problem() = default;
+  Problem(std::string m, int l = 0, int c = 0, std::optional<Cell> at = std::nullopt) : message(std::move(m)), line(l), column(c), cell(at) {}
   bool empty() const { return message.empty(); }
 };
 
@@ -46,8 +49,19 @@ class Session {
   bool apply_settings(const WorldSettings& s);
   const Problem& map_problem() const { return map_problem_; }
   const std::shared_ptr<const World>& world() const { return world_; }
-  const std::string& map_source() const { return map_source_; }
-  std::string map_text() const;  // the current map with the base tasks as its task lines
+  // Where the map came from (a shipped map's name or a file's path), "(edited)" after edits.
+  std::string map_source() const { return edited_ ? map_source_ + " (edited)" : map_source_; }
+  const std::string& map_origin() const { return map_source_; }
+  bool edited() const { return edited_; }
+  // The current map in the map format, with the base tasks as its task lines (and the map's
+  // dense tasks): parse_map gives back this map and these tasks.
+  std::string map_text() const;
+
+  // --- undo and redo of map edits, base-task edits, settings and map switches
+  bool undo();
+  bool redo();
+  bool can_undo() const { return !undo_.empty(); }
+  bool can_redo() const { return !redo_.empty(); }
 
   // --- base tasks
   const BaseTasks& bases() const { return bases_; }
@@ -88,13 +102,31 @@ class Session {
   bool set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
                  const std::vector<std::vector<Cell>>& cells);
   bool rebuild_from_draft();
+  std::string draft_text() const;  // the draft grid, tasks by cell (goal indices may have moved)
+
+  // Everything an undo step restores.
+  struct Document {
+    GridMap map;
+    WorldSettings settings;
+    std::string source;
+    bool edited = false;
+    BaseTasks bases;
+  };
+  Document document() const;
+  void restore(const Document& d);
+  // Runs an edit as one undo step: kept when it returns true, forgotten otherwise.
+  template <class Edit>
+  bool undoable(Edit edit, bool marks_edited);
   void bases_changed();
   void recompose();
 
   std::shared_ptr<const World> world_;
   WorldSettings settings_;
   std::string map_source_;
+  bool edited_ = false;
   Problem map_problem_;
+  std::vector<Document> undo_, redo_;
+  static constexpr std::size_t kUndoSteps = 200;
   std::vector<char> draft_;  // the cells being edited (rows * cols)
   BaseTasks bases_;
   std::optional<TaskLattice> lattice_;

@@ -15,7 +15,7 @@ namespace ta::app {
 App::FigureKey App::figure_key() const {
   const JobStatus a = analyst_.status();
   return {view_, session_.result_version(), laws_.version(), experiment_.version(), a.active() && a.title != "laws", session_.tool, session_.assign_base,
-          law_row_, play_.shown, session_.picked(), play_.starts};
+          law_row_, play_.shown, session_.picked(), play_.starts, session_.map_problem().cell};
 }
 
 const ViewFigure& App::figure() {
@@ -144,6 +144,7 @@ void App::click_cell(Cell c, bool drag) {
       break;
   }
   if (!session_.map_problem().empty()) notice_ = "error: " + session_.map_problem().message;
+  else if (notice_.starts_with("error")) notice_.clear();  // the map is valid again
 }
 
 void App::view_panel() {

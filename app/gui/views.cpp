@@ -109,7 +109,21 @@ ViewFigure map_view(const Session& s) {
   sc.lo = 0;
   sc.hi = 1;
   sc.map = render::ColorMap::Viridis;
-  return single_panel("map", d.map().name + ": walls, goals, " + what, {d.map().name, g, {}}, sc, "desired");
+  ViewFigure f = single_panel("map", d.map().name + ": walls, goals, " + what, {d.map().name, g, {}}, sc, "desired");
+  // a refused edit: its cell framed in red until the map is valid again
+  if (const auto bad = s.map_problem().cell) {
+    const auto draw = f.draw;
+    const auto grid = f.grid;
+    const Cell c = *bad;
+    f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+      draw(dl, st, size);
+      const render::GridLayout gl = grid(st, size);
+      const ImVec2 a = gl.cell_min(c.row, c.col);
+      const float w = std::max(2.0f, gl.cell * 0.12f);
+      dl->AddRect({a.x - w / 2, a.y - w / 2}, {a.x + gl.cell + w / 2, a.y + gl.cell + w / 2}, render::Rgba{230, 30, 30, 255}.packed(), 0.0f, 0, w);
+    };
+  }
+  return f;
 }
 
 ViewFigure evf_view(const Session& s) {
