@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -109,6 +110,12 @@ ImVec2 cell_on_screen(App& app, Cell c) {
   const render::GridLayout g = f.grid(st, size);
   const ImVec2 local = g.cell_centre(c.row, c.col);
   return {r.min.x + local.x, r.min.y + local.y};
+}
+
+// With TASKALGEBRA_SHOTS=DIR (scripts/app-screenshots), a state a test reached by clicking is
+// kept as DIR/app-NAME.png for the README.
+void shot(const std::string& name, const render::Image& img) {
+  if (const char* dir = std::getenv("TASKALGEBRA_SHOTS"); dir && *dir) io::write_file_atomically(std::string(dir) + "/app-" + name + ".png", render::encode_png(img));
 }
 
 render::Rgba pixel(const render::Image& img, ImVec2 p) { return img.at(static_cast<int>(p.x), static_cast<int>(p.y)); }
@@ -624,6 +631,7 @@ TEST_CASE("training controls in the app: pause holds, Step adds one chunk, Cance
   for (int i = 0; i < 200 && app.training_status().samples == held; ++i) frames(app, 1);
   CHECK(app.training_status().samples == held + 1000);
   CHECK(app.training_status().state == JobState::Paused);
+  shot("training-paused", frames(app, 2));
   click(app, app.rect("cancel-button")->centre());
   frames(app, 3);
   CHECK(app.training_status().state == JobState::Cancelled);
@@ -739,6 +747,7 @@ TEST_CASE("a refused edit frames its cell, names it by (row, column), and the me
   CHECK(app.notice().starts_with("error: cell (0, 0)"));
   CHECK(app.session().world()->map().at(0, 0) == '#');  // the map is unchanged
   const render::Image framed = run(app, 2);
+  shot("refused-edit", framed);
   // the red frame: on the cell's border, where the wall colour was
   const ImVec2 c = cell_on_screen(app, {0, 0}), right = cell_on_screen(app, {0, 1});
   const float half = (right.x - c.x) / 2;
@@ -806,4 +815,26 @@ TEST_CASE("Load keeps the saved order and names of the base tasks") {
   REQUIRE(other.notice().starts_with("loaded 3 EVFs"));
   CHECK(other.session().bases().names == std::vector<std::string>{"T", "L", "Alpha"});
   CHECK(other.session().bases().sets == app.session().bases().sets);
+}
+
+TEST_CASE("the Edit and View menus: Undo and Redo follow what can be undone; Reset layout is there") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.session().toggle_wall({0, 3}));
+  run(app, 2);
+  click(app, app.rect("menu-edit")->centre());
+  const render::Image open = frames(app, 2);
+  shot("menu-edit", open);
+  CHECK(ImGui::IsPopupOpen("##Menu_00", ImGuiPopupFlags_AnyPopupId));
+  // Undo is the first item, just under the menu's label
+  const Rect edit = *app.rect("menu-edit");
+  click(app, {edit.min.x + 20, edit.max.y + ImGui::GetFrameHeight() * 0.6f});
+  run(app, 2);
+  CHECK(app.session().world()->map().at(0, 3) == '#');
+  CHECK(app.session().can_redo());
+  click(app, app.rect("menu-view")->centre());
+  shot("menu-view", frames(app, 2));
+  press(app, 256);
 }

@@ -239,12 +239,16 @@ void App::menu_bar() {
     if (ImGui::MenuItem("Quit")) quit_ = true;
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  const bool edit_open = ImGui::BeginMenu("Edit");
+  remember("menu-edit");
+  if (edit_open) {
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.can_undo())) undo();
     if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.can_redo())) redo();
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  const bool view_open = ImGui::BeginMenu("View");
+  remember("menu-view");
+  if (view_open) {
     if (ImGui::MenuItem("Reset layout")) reset_layout();
     ImGui::Separator();
     for (View v : kViews)

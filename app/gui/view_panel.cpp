@@ -204,7 +204,10 @@ void App::evf_state_banner() {
   const auto t = session_.trained();
   if (!t || t->finished || view_ == View::Tour || view_ == View::Experiments) return;
   if (trainer_.busy()) {
-    ImGui::TextColored({0.1f, 0.35f, 0.7f, 1}, "Live: the EVFs are being learned (%ld steps so far); the view follows them.", t->samples);
+    if (trainer_.status().state == JobState::Paused)
+      ImGui::TextColored({0.1f, 0.35f, 0.7f, 1}, "Paused after %ld steps: the EVFs shown are partly learned. Resume, or Step to learn one chunk more.", t->samples);
+    else
+      ImGui::TextColored({0.1f, 0.35f, 0.7f, 1}, "Live: the EVFs are being learned (%ld steps so far); the view follows them.", t->samples);
     return;
   }
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{0.75f, 0.35f, 0.0f, 1});
