@@ -114,7 +114,7 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   }
   dl->AddRect({min.x, top}, {min.x + width, bottom}, col(kInk));
   // a flat range has one value: one label in the middle, not five equal ones
-  const bool flat = !(scale.hi - scale.lo > 1e-12 * std::max(1.0, std::abs(scale.hi)));
+  const bool flat = !(scale.hi - scale.lo > 1e-9 * std::max(std::abs(scale.lo), std::abs(scale.hi)));
   for (int k = flat ? 2 : 0; k <= (flat ? 2 : 4); ++k) {
     const float y = bottom - (bottom - top) * static_cast<float>(k) / 4;
     const double v = scale.lo + (scale.hi - scale.lo) * k / 4;

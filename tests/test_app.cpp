@@ -89,6 +89,16 @@ void click(App& app, ImVec2 p) {
   frames(app, 1);
 }
 
+// A key held for one frame (GLFW key codes index KeysDown).
+void press(App& app, int key, bool ctrl = false) {
+  g_input.key = key;
+  g_input.ctrl = ctrl;
+  run(app, 1);
+  g_input.key = -1;
+  g_input.ctrl = false;
+  run(app, 1);
+}
+
 void type(App& app, const std::string& text) {
   g_input.ctrl = true;  // Ctrl+A selects what is there, so typing replaces it
   g_input.key = 65;
@@ -422,23 +432,15 @@ TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space
   opt.view = "trajectories";
   App app(opt, platform().font());
   run(app, 3);
-  auto press = [&](int key, bool ctrl = false) {
-    g_input.key = key;
-    g_input.ctrl = ctrl;
-    run(app, 1);
-    g_input.key = -1;
-    g_input.ctrl = false;
-    run(app, 1);
-  };
   CHECK_FALSE(app.rect("help-window"));
-  press(290);  // GLFW_KEY_F1
+  press(app, 290);  // GLFW_KEY_F1
   CHECK(app.rect("help-window"));
-  press(290);
+  press(app, 290);
   CHECK_FALSE(app.rect("help-window"));
   const bool was = app.playing();
-  press(32);  // GLFW_KEY_SPACE
+  press(app, 32);  // GLFW_KEY_SPACE
   CHECK(app.playing() != was);
-  press(69, true);  // Ctrl+E
+  press(app, 69, true);  // Ctrl+E
   CHECK(app.browsing());
 }
 
@@ -508,15 +510,6 @@ Rect panel(const char* name) {
 
 bool inside(const Rect& r, const Rect& outer) {
   return r.min.x >= outer.min.x - 1 && r.min.y >= outer.min.y - 1 && r.max.x <= outer.max.x + 1 && r.max.y <= outer.max.y + 1;
-}
-
-void press(App& app, int key, bool ctrl = false) {
-  g_input.key = key;
-  g_input.ctrl = ctrl;
-  run(app, 1);
-  g_input.key = -1;
-  g_input.ctrl = false;
-  run(app, 1);
 }
 
 }  // namespace

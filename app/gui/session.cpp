@@ -52,23 +52,17 @@ bool Session::undoable(Edit edit, bool marks_edited) {
   return true;
 }
 
-bool Session::undo() {
-  if (undo_.empty()) return false;
-  redo_.push_back(document());
-  const Document d = std::move(undo_.back());
-  undo_.pop_back();
+bool Session::travel(std::vector<Document>& from, std::vector<Document>& to) {
+  if (from.empty()) return false;
+  to.push_back(document());
+  const Document d = std::move(from.back());
+  from.pop_back();
   restore(d);
   return true;
 }
 
-bool Session::redo() {
-  if (redo_.empty()) return false;
-  undo_.push_back(document());
-  const Document d = std::move(redo_.back());
-  redo_.pop_back();
-  restore(d);
-  return true;
-}
+bool Session::undo() { return travel(undo_, redo_); }
+bool Session::redo() { return travel(redo_, undo_); }
 
 bool Session::open_map_text(const std::string& text, const std::string& source) {
   GridMap m;

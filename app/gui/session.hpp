@@ -114,6 +114,8 @@ class Session {
   };
   Document document() const;
   void restore(const Document& d);
+  // One step back or forth: the document now goes onto `to`, the one from `from` is restored.
+  bool travel(std::vector<Document>& from, std::vector<Document>& to);
   // Runs an edit as one undo step: kept when it returns true, forgotten otherwise.
   template <class Edit>
   bool undoable(Edit edit, bool marks_edited);

@@ -65,8 +65,14 @@ void App::draw_figure(const ViewFigure& f, ImVec2 avail, bool interactive) {
   render::Style st;
   st.font = font_;
   st.scale = figure_text_scale(avail);
-  // laid out for the whole area at that text size; a figure that needs more room scrolls
-  const ImVec2 size{std::floor(std::max(avail.x, f.min_width * st.scale)), std::floor(std::max(avail.y, f.min_height * st.scale))};
+  // laid out for the whole area at that text size (a figure that needs more room scrolls), or at
+  // its own proportions as large as fits, its text no smaller than the view's
+  ImVec2 size{std::floor(std::max(avail.x, f.min_width * st.scale)), std::floor(std::max(avail.y, f.min_height * st.scale))};
+  if (f.keep_aspect) {
+    const float k = std::min(avail.x / static_cast<float>(f.width), avail.y / static_cast<float>(f.height));
+    size = {std::floor(static_cast<float>(f.width) * k), std::floor(static_cast<float>(f.height) * k)};
+    st.scale = std::clamp(st.scale, k, 1.4f * k);
+  }
   const bool scroll = size.x > avail.x || size.y > avail.y;
   if (scroll) ImGui::BeginChild("figure-scroll", avail, false, ImGuiWindowFlags_HorizontalScrollbar);
   const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -252,7 +258,7 @@ void App::laws_panel(ImVec2 avail) {
       law_w = std::max(law_w, ImGui::CalcTextSize(r.name.c_str()).x);
       where_w = std::max(where_w, ImGui::CalcTextSize(r.worst.c_str()).x);
     }
-    ImGui::TableSetupScrollFreeze(1, 1);
+    ImGui::TableSetupScrollFreeze(0, 1);  // the header stays; every column can scroll into view
     ImGui::TableSetupColumn("law", ImGuiTableColumnFlags_WidthFixed, law_w);
     ImGui::TableSetupColumn("largest error", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("largest error").x);
     ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthFixed, where_w);
@@ -376,6 +382,7 @@ void App::tour_panel(ImVec2) {
       f.width = fig.width;
       f.height = fig.height;
       f.draw = fig.draw;
+      f.keep_aspect = true;  // the thesis figures are composed for their proportions
       draw_figure(f, avail, false);
     }
 }

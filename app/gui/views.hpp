@@ -26,6 +26,7 @@ struct ViewFigure {
   std::string name;
   int width = 800, height = 600;  // natural size, at scale 1 (the exported PNG's)
   float min_width = 0, min_height = 0;  // the smallest readable layout at scale 1: smaller views scroll
+  bool keep_aspect = false;             // drawn at its natural proportions (the thesis figures)
   render::DrawFn draw;
   // single-grid views: where the grid lies in figure coordinates, for clicks on cells
   std::function<render::GridLayout(const render::Style&, ImVec2 size)> grid;
