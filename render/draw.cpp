@@ -178,7 +178,7 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   dl->AddRectFilled({x, y}, {x + box, y + box}, Rgba{120, 120, 120, 255}.packed());
   dl->AddRect({x, y}, {x + box, y + box}, col(kBackground), 0, 0, std::max(1.5f, box * 0.2f));
   x += box + st.size(5);
-  const std::string own = "the panel's goal g (V̄(s, g): the value of ending at g)";
+  const std::string own = "the panel's own goal g: values of ending there";
   draw_text(dl, st, {x, y - px * 0.1f}, st.text * 0.8f, kInk, own);
   ImFont* font = st.font ? st.font : ImGui::GetFont();
   x += font->CalcTextSizeA(px, FLT_MAX, 0.0f, own.c_str()).x + st.size(18);

@@ -36,7 +36,9 @@ set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${T
 # the desktop app in a real window: needs a display, so ctest runs it under xvfb-run
 add_executable(app_tests test_app.cpp)
 target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
-target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}")
+target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}"
+                           TASKALGEBRA_CLI="$<TARGET_FILE:taskalgebra-cli>")
+add_dependencies(app_tests taskalgebra-cli)  # models learned by the CLI are loaded by the app
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME app_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_tests>)

@@ -108,6 +108,37 @@ np.savez_compressed('$tmp/Tc.npz', **{k: d[k] for k in d.files})
 " || fail "numpy round trip"
 expect 0 "$cli" compose --load "$tmp/Tc.npz" --load "$tmp/L.npz" --expr "T & !L" --json
 json_check "$out" "assert d['optimal_starts']==104"
+# models are matched by structure: the same map written otherwise (goals without letters, tasks
+# by cell, another name, comments) composes; another map is refused with what differs
+cat > "$tmp/same-rooms.map" <<'MAP'
+; Four Rooms again, written by hand: no goal letters, the tasks by cell and in another order
+name my-rooms
+#############
+#.....#.....#
+#...........#
+#..e..#..f..#
+#.....#.....#
+#.....#.....#
+##.####.....#
+#.....####.##
+#.....#.....#
+#..g..#..h..#
+#...........#
+#.....#.....#
+#############
+task Left = 3,3 9,3
+task Top = 3,3 3,9
+MAP
+expect 0 "$cli" learn --map-file "$tmp/same-rooms.map" --task Left --learner exact --out "$tmp/Left.npz"
+expect 0 "$cli" compose --load "$tmp/T.npz" --load "$tmp/Left.npz" --expr "T ^ Left" --json
+json_check "$out" "assert d['optimal_starts']==104 and d['max_abs_error']<=1e-5"
+expect 0 "$cli" learn --map four-rooms-40 --task B0 --learner exact --out "$tmp/B0.npz"
+expect 2 "$cli" compose --load "$tmp/T.npz" --load "$tmp/B0.npz" --expr "T | B0"
+contains "$err" "B0.npz: does not compose with"
+contains "$err" "40 goals against 4"
+expect 0 "$cli" learn --map four-rooms --class discounted --task L --learner exact --out "$tmp/Ld.npz"
+expect 2 "$cli" compose --load "$tmp/T.npz" --load "$tmp/Ld.npz" --expr "T | L"
+contains "$err" "another task class: discounted against dsp"
 head -c 300 "$tmp/T.npz" > "$tmp/cut.npz"
 expect 2 "$cli" compose --load "$tmp/cut.npz" --expr "T"
 contains "$err" "cut.npz"

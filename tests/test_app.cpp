@@ -831,3 +831,31 @@ TEST_CASE("the Edit and View menus: Undo and Redo follow what can be undone; Res
   shot("menu-view", frames(app, 2));
   press(app, 256);
 }
+
+TEST_CASE("models saved by the app and learned by the CLI on the same map compose together, in the CLI and in the app") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-mixed-models";
+  std::filesystem::remove_all(tmp);
+  app.save_models((tmp / "set").string());
+  REQUIRE(app.notice().starts_with("saved 2 EVFs"));
+  const std::string cli = TASKALGEBRA_CLI;
+  const std::string learned = (tmp / "set" / "Lcli.npz").string(), out = (tmp / "out.json").string();
+  REQUIRE(std::system((cli + " learn --map four-rooms --task L --name Lcli --learner exact --out " + learned + " > /dev/null").c_str()) == 0);
+  // the CLI composes the app's T with its own L (the two map texts differ; the structure does not)
+  REQUIRE(std::system((cli + " compose --load " + (tmp / "set" / "T.npz").string() + " --load " + learned + " --expr 'T & !Lcli' --json > " + out).c_str()) == 0);
+  std::ifstream in(out);
+  const std::string json((std::istreambuf_iterator<char>(in)), {});
+  CHECK(json.find("\"optimal_starts\":104") != std::string::npos);
+  // the app loads the mixed folder: its two tasks in the saved order, the CLI's after them
+  App other(AppOptions{}, platform().font());
+  other.load_models((tmp / "set" / "T.npz").string());
+  REQUIRE(other.notice().starts_with("loaded 3 EVFs"));
+  CHECK(other.session().bases().names == std::vector<std::string>{"T", "L", "Lcli"});
+  CHECK(other.session().bases().sets[2] == other.session().bases().sets[1]);  // L's goals, read from "L" over its map
+  // a model of another map beside them is skipped, and said so
+  REQUIRE(std::system((cli + " learn --map four-rooms-40 --task B0 --learner exact --out " + (tmp / "set" / "B0.npz").string() + " > /dev/null").c_str()) == 0);
+  other.load_models((tmp / "set" / "T.npz").string());
+  CHECK(other.notice().find("loaded 3 EVFs") == 0);
+  CHECK(other.notice().find("1 other files skipped") != std::string::npos);
+}

@@ -9,6 +9,7 @@
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"
 #include "evf_file.hpp"
+#include "model_set.hpp"
 #include "exact_solver.hpp"
 #include "learning.hpp"
 #include "map_tasks.hpp"
@@ -77,33 +78,21 @@ int compose_all(const GridMap& map, TaskClass c, LearnerKind kind, std::uint64_t
 }
 
 int compose_loaded(const std::vector<std::string>& files, const std::string& text, const std::string& out, bool json) {
-  std::vector<io::EvfModel> models;
-  for (const auto& f : files) {
-    try {
-      models.push_back(io::load_evf_model(f));
-    } catch (const io::ModelFileError& e) {
-      throw UsageError(e.what());
-    }
+  // one rule for every caller: the same walls, goal cells (in order), task class and rewards
+  io::ModelSet set;
+  try {
+    set = io::load_model_set(files);
+  } catch (const io::ModelFileError& e) {
+    throw UsageError(e.what());
   }
+  const std::vector<io::EvfModel>& models = set.models;
   const io::EvfModel& first = models.front();
   std::vector<std::string> names;
-  for (std::size_t i = 0; i < models.size(); ++i) {
-    const auto& m = models[i];
-    if (m.map_text != first.map_text) throw UsageError(files[i] + " was learned on another map than " + files[0]);
-    if (m.spec.task_class != first.spec.task_class || m.spec.rbar_min != first.spec.rbar_min || m.spec.r_full != first.spec.r_full ||
-        m.spec.r_empty != first.spec.r_empty || m.spec.step_reward != first.spec.step_reward || m.spec.gamma != first.spec.gamma)
-      throw UsageError(files[i] + " was learned with other rewards or another task class than " + files[0]);
-    for (const auto& n : names)
-      if (n == m.task_name) throw UsageError("two loaded files are both named '" + n + "'");
-    names.push_back(m.task_name);
-  }
+  for (const auto& m : models) names.push_back(m.task_name);
   const TaskExpr expr = parse_expr(text, names);
-  const GridMap map = parse_map(first.map_text, files[0]);
-  const GridDomain domain(map);
-  const TaskFamily family(domain, first.spec);
-  const io::EvfModel* with_bounds = nullptr;
-  for (const auto& m : models)
-    if (m.sup && m.inf) { with_bounds = &m; break; }
+  const GridDomain domain(set.map);
+  const TaskFamily family(domain, set.spec);
+  const io::EvfModel* with_bounds = set.bounds ? &models[*set.bounds] : nullptr;
   std::function<bool(const TaskExpr&)> needs_bounds = [&](const TaskExpr& e) {
     return e.op == Op::Not || e.op == Op::Xor || e.op == Op::Top || e.op == Op::Bottom || (e.lhs && needs_bounds(*e.lhs)) || (e.rhs && needs_bounds(*e.rhs));
   };
@@ -114,10 +103,7 @@ int compose_loaded(const std::vector<std::string>& files, const std::string& tex
   for (const auto& m : models) bases.push_back(&m.q);
   const Evf composed = compose(expr, bases, sup, inf);
   // the composed task itself: the same expression over the loaded tasks' rewards
-  const MapTasks named(map, family.spec());
-  std::vector<Task> loaded_tasks;
-  for (const auto& m : models) loaded_tasks.push_back(named.task_of(named.parse(m.task)));
-  const Task task = evaluate(expr, TaskRewardAlgebra{domain.goal_count(), family.spec(), &loaded_tasks});
+  const Task task = evaluate(expr, TaskRewardAlgebra{domain.goal_count(), family.spec(), &set.tasks});
   auto j = judge(family, task, composed, print_expr(expr, names));
   j["max_abs_error"] = max_abs_difference(composed.q, solve_evf(family, task).q);
   if (!out.empty()) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "evf_file.hpp"
+#include "model_set.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 #include "map_tasks.hpp"
@@ -407,68 +408,73 @@ void App::save_models(const std::string& folder) {
 }
 
 void App::load_models(const std::string& path) {
-  // the models saved together: every .npz of the folder made on the same map with the same rewards
+  // the models saved together: the chosen file and every .npz beside it that composes with it
+  // (core/io's structural rule), in the saved order, each task read from its stored expression
   try {
-    const io::EvfModel first = io::load_evf_model(path);
-    std::vector<io::EvfModel> models{first};
+    std::vector<std::string> paths{path};
+    (void)io::load_model_set(paths);  // the chosen file itself must load
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path(), ec)) {
+    const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    std::size_t skipped = 0;
+    for (const auto& e : fs::directory_iterator(folder, ec)) {
       if (e.path().extension() != ".npz" || fs::equivalent(e.path(), path, ec)) continue;
       try {
-        io::EvfModel m = io::load_evf_model(e.path().string());
-        if (m.map_text == first.map_text && m.spec.task_class == first.spec.task_class && m.spec.r_full == first.spec.r_full) models.push_back(std::move(m));
+        (void)io::load_model_set({path, e.path().string()});
+        paths.push_back(e.path().string());
       } catch (const std::exception&) {
-        // not one of this set: skipped
+        ++skipped;  // not one of this set
       }
     }
-    if (!first.sup || !first.inf) throw std::runtime_error(path + ": the file has no Q_sup / Q_inf, which composition needs");
+    io::ModelSet set = io::load_model_set(paths);
+    // the saved order: the order of the task lines in the models' map, then by name
+    const std::vector<std::string> order = named_boolean_tasks(set.map).names;
+    std::vector<std::size_t> by(set.models.size());
+    for (std::size_t i = 0; i < by.size(); ++i) by[i] = i;
+    auto rank = [&](std::size_t i) { return static_cast<std::size_t>(std::find(order.begin(), order.end(), set.models[i].task_name) - order.begin()); };
+    std::stable_sort(by.begin(), by.end(), [&](std::size_t x, std::size_t y) { return rank(x) != rank(y) ? rank(x) < rank(y) : set.models[x].task_name < set.models[y].task_name; });
+    if (!set.bounds) throw std::runtime_error(path + ": no file of the set has Q_sup / Q_inf, which composition needs");
     WorldSettings ws = session_.world()->settings;
-    ws.task_class = first.spec.task_class;
-    ws.r_full = first.spec.r_full;
-    ws.r_empty = first.spec.r_empty;
-    ws.step = first.spec.step_reward;
-    if (first.spec.task_class == TaskClass::Discounted) ws.gamma = first.spec.gamma;
+    ws.task_class = set.spec.task_class;
+    ws.r_full = set.spec.r_full;
+    ws.r_empty = set.spec.r_empty;
+    ws.step = set.spec.step_reward;
+    if (set.spec.task_class == TaskClass::Discounted) ws.gamma = set.spec.gamma;
     ws.dense_internal = false;
     ws.slip = 0;
     Session next;
-    if (!next.open_map_text(first.map_text, path)) throw std::runtime_error(next.map_problem().message);
+    if (!next.open_map_text(set.models.front().map_text, path)) throw std::runtime_error(next.map_problem().message);
     if (!next.apply_settings(ws)) throw std::runtime_error(next.map_problem().message);
     const auto& w = next.world();
-    // the saved order: the order of the task lines in the models' map, then by name
-    {
-      const std::vector<std::string> order = named_boolean_tasks(w->map()).names;
-      auto rank = [&](const io::EvfModel& m) { return static_cast<std::size_t>(std::find(order.begin(), order.end(), m.task_name) - order.begin()); };
-      std::stable_sort(models.begin(), models.end(), [&](const auto& a, const auto& b) { return rank(a) != rank(b) ? rank(a) < rank(b) : a.task_name < b.task_name; });
-    }
-    // each model's goals are where its EVF rewards stopping with r_U
     while (!next.bases().names.empty()) next.remove_base_task(0);
     std::string problem;
-    for (const auto& m : models) {
-      if (m.q.states != w->domain.state_count() || m.q.goals != w->domain.goal_count()) throw std::runtime_error(m.task_name + ": EVF does not fit the map");
-      if (!next.add_base_task(m.task_name, &problem)) throw std::runtime_error(problem);
-      for (std::size_t g = 0; g < w->domain.goal_count(); ++g)
-        if (std::abs(m.q.at(w->domain.goal_state(g), g, kStay) - w->family.spec().r_full) < 1e-6) next.toggle_goal_of_base(next.bases().names.size() - 1, g);
-    }
     auto snap = std::make_shared<TrainingSnapshot>();
+    for (std::size_t i : by) {
+      const io::EvfModel& m = set.models[i];
+      if (m.q.states != w->domain.state_count() || m.q.goals != w->domain.goal_count()) throw std::runtime_error(set.paths[i] + ": the EVF does not fit the map");
+      const auto goals = io::goals_of(set.tasks[i], set.spec);
+      if (!goals) throw std::runtime_error(set.paths[i] + ": task '" + m.task + "' is dense; base tasks in the app are Boolean");
+      if (!next.add_base_task(m.task_name, &problem)) throw std::runtime_error(problem);
+      for (std::size_t g : goals->members()) next.toggle_goal_of_base(next.bases().names.size() - 1, g);
+      snap->bases.push_back(m.q);
+      snap->samples += m.samples;
+    }
+    const io::EvfModel& bounds = set.models[*set.bounds];
     snap->world = w;
     snap->generation = next.generation();
-    snap->learner = parse_learner(first.learner).value_or(LearnerKind::Exact);
+    snap->learner = parse_learner(bounds.learner).value_or(LearnerKind::Exact);
     snap->names = next.bases().names;
     snap->sets = next.bases().sets;
-    for (const auto& m : models) snap->bases.push_back(m.q);
-    snap->sup = *first.sup;
-    snap->inf = *first.inf;
-    snap->samples = first.samples;
+    snap->sup = *bounds.sup;
+    snap->inf = *bounds.inf;
     snap->finished = true;
     snap->converged = true;
-    snap->source = "loaded from " + path;
+    snap->source = "loaded from " + folder.string();
     trainer_.cancel();
     session_ = std::move(next);  // (loading is not an undo step: the loaded set replaces the document)
     trained_generation_ = session_.generation();  // loaded: no automatic exact training
     session_.accept(snap);
-    settings_edit_ = session_.world()->settings;
-    expr_text_ = session_.expression().text;
-    notice_ = "loaded " + std::to_string(models.size()) + " EVFs from " + fs::path(path).parent_path().string();
+    document_changed();
+    notice_ = "loaded " + std::to_string(set.models.size()) + " EVFs from " + folder.string() + (skipped ? " (" + std::to_string(skipped) + " other files skipped: another map or rewards)" : "");
   } catch (const std::exception& e) {
     notice_ = std::string("error: ") + e.what();
   }

@@ -1,0 +1,77 @@
+#include "model_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "map_tasks.hpp"
+
+namespace ta::io {
+namespace {
+
+std::string cell_text(Cell c) { return "(" + std::to_string(c.row) + ", " + std::to_string(c.col) + ")"; }
+
+bool is_wall_cell(char c) { return c == '#'; }
+
+}  // namespace
+
+std::string structural_difference(const GridMap& a, const RewardSpec& sa, const GridMap& b, const RewardSpec& sb) {
+  if (a.rows != b.rows || a.cols != b.cols)
+    return "another grid: " + std::to_string(b.rows) + " x " + std::to_string(b.cols) + " against " + std::to_string(a.rows) + " x " + std::to_string(a.cols);
+  for (int r = 0; r < a.rows; ++r)
+    for (int c = 0; c < a.cols; ++c)
+      if (is_wall_cell(a.at(r, c)) != is_wall_cell(b.at(r, c))) return "another map: the walls differ at cell " + cell_text({r, c});
+  if (a.goals.size() != b.goals.size()) return "another map: " + std::to_string(b.goals.size()) + " goals against " + std::to_string(a.goals.size());
+  for (std::size_t g = 0; g < a.goals.size(); ++g)
+    if (!(a.goals[g] == b.goals[g])) return "another map: goal " + std::to_string(g + 1) + " is at " + cell_text(b.goals[g]) + ", not " + cell_text(a.goals[g]);
+  if (sa.task_class != sb.task_class) return std::string("another task class: ") + class_name(sb.task_class) + " against " + class_name(sa.task_class);
+  const auto same = [](double x, double y) { return x == y || std::abs(x - y) <= 1e-12 * std::max(std::abs(x), std::abs(y)); };
+  if (!same(sa.r_full, sb.r_full) || !same(sa.r_empty, sb.r_empty) || !same(sa.step_reward, sb.step_reward) || !same(sa.gamma, sb.gamma) ||
+      !same(sa.rbar_min, sb.rbar_min))
+    return "other reward constants (r_U, r_∅, step reward, γ or r̄_MIN)";
+  return "";
+}
+
+std::optional<GoalSet> goals_of(const Task& task, const RewardSpec& spec) {
+  GoalSet s(task.goal_reward.size());
+  for (std::size_t g = 0; g < task.goal_reward.size(); ++g) {
+    if (task.goal_reward[g] == spec.r_full) s.insert(g);
+    else if (task.goal_reward[g] != spec.r_empty) return std::nullopt;  // a dense task
+  }
+  return s;
+}
+
+ModelSet load_model_set(const std::vector<std::string>& paths) {
+  if (paths.empty()) throw ModelFileError("(no file)", "no model to load");
+  ModelSet set;
+  for (const auto& path : paths) {
+    EvfModel m = load_evf_model(path);
+    GridMap map;
+    try {
+      map = parse_map(m.map_text, path + " (its map)");
+    } catch (const MapError& e) {
+      throw ModelFileError(path, std::string("its map does not read: ") + e.what());
+    }
+    if (set.models.empty()) {
+      set.map = map;
+      set.spec = m.spec;
+    } else if (const std::string why = structural_difference(set.map, set.spec, map, m.spec); !why.empty()) {
+      throw ModelFileError(path, "does not compose with " + set.paths.front() + ": " + why);
+    }
+    for (const auto& other : set.models)
+      if (other.task_name == m.task_name) throw ModelFileError(path, "two models are both named '" + m.task_name + "'");
+    // the task from its stored expression, over the named tasks of the model's own map
+    try {
+      const MapTasks named(map, m.spec);
+      set.tasks.push_back(named.task_of(named.parse(m.task)));
+    } catch (const std::exception& e) {
+      throw ModelFileError(path, "the stored task '" + m.task + "' does not read over its map's tasks: " + e.what());
+    }
+    set.paths.push_back(path);
+    set.models.push_back(std::move(m));
+  }
+  for (std::size_t i = 0; i < set.models.size() && !set.bounds; ++i)
+    if (set.models[i].sup && set.models[i].inf) set.bounds = i;
+  return set;
+}
+
+}  // namespace ta::io

@@ -1,0 +1,34 @@
+#pragma once
+// Saved models that compose together, matched by structure rather than by the text of their
+// maps: the same grid (walls), the same goal cells in the same (well) order, the same task class
+// and reward constants. Two files learned on one map compose however each wrote the map (goal
+// letters or "r,c" cells, other task lines, comments); a model of another map is refused with
+// what differs. Each model's task comes from its stored expression, read over its own map.
+#include <string>
+#include <vector>
+
+#include "evf_file.hpp"
+#include "grid_map.hpp"
+
+namespace ta::io {
+
+struct ModelSet {
+  GridMap map;                   // the first model's map
+  RewardSpec spec;
+  std::vector<std::string> paths;
+  std::vector<EvfModel> models;  // in the order given
+  std::vector<Task> tasks;       // each model's task: its expression over its own map's tasks
+  std::optional<std::size_t> bounds;  // the first model that carries Q_sup and Q_inf, if any
+};
+
+// "" when a model made on map b with spec sb composes with one made on a with sa; else what differs.
+std::string structural_difference(const GridMap& a, const RewardSpec& sa, const GridMap& b, const RewardSpec& sb);
+
+// Loads and checks the files; throws ModelFileError naming the file (and the first one) and the
+// difference: another map, other rewards, a name used twice, a task that does not read.
+ModelSet load_model_set(const std::vector<std::string>& paths);
+
+// The desired goals of a Boolean task (its goals paying r_U), or nothing for a dense task.
+std::optional<GoalSet> goals_of(const Task& task, const RewardSpec& spec);
+
+}  // namespace ta::io
