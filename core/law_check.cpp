@@ -16,7 +16,7 @@ struct Axiom {
   int arity;
 };
 
-// The axioms of a Boolean algebra (thesis Def. 3.2.1) and the laws that follow from them.
+// The axioms of a Boolean algebra (thesis Def. 2.3.6) and the laws that follow from them.
 const Axiom kAxioms[] = {
     {"commutative  a ∨ b = b ∨ a", "a | b", "b | a", 2},
     {"commutative  a ∧ b = b ∧ a", "a & b", "b & a", 2},

@@ -1,5 +1,5 @@
 #pragma once
-// One entry point to every learner, for the CLI, the experiments and (later) the app's worker:
+// One entry point to every learner, for the CLI, the experiments and the app's worker (through LearningRun):
 // learn the EVFs of some tasks of a family and say what it cost in environment steps.
 #include <optional>
 #include <string>

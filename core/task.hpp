@@ -1,7 +1,7 @@
 #pragma once
 // Tasks of one family differ only in their rewards on the absorbing set G (thesis Assumption 3.3.1),
 // so a task is its vector of goal rewards; the shared internal rewards and constants live in
-// RewardSpec (REFERENCE.md: DSP -0.1 / -0.1 / 2, gamma 1; discounted 0 / 0 / 2, gamma 0.95).
+// RewardSpec (the authors' code: DSP -0.1 / -0.1 / 2, gamma 1; discounted 0 / 0 / 2, gamma 0.95).
 #include <optional>
 #include <string>
 #include <vector>

@@ -131,14 +131,14 @@ struct LatticeData {
   std::size_t hidden_lower = 0, hidden_upper = 0;             // neighbours left out for space
 };
 
-// Beyond 5 goals the lattice is too big to draw whole: the neighbourhood of one task, namely the
-// tasks it covers (rank 0), the task (rank 1) and the tasks that cover it (rank 2), each with its
-// goal rewards as thumbnail and its minimal expression.
-// Neighbours are labelled by the goals they add (+) or drop (−); at most max_per_side each way.
 // The whole lattice of the generated tasks (up to 2^max_log2 of them) with the Boolean table;
 // each thumbnail is the task's goal rewards unless `thumbnail` draws something else.
 LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const RewardSpec& spec,
                           const std::function<CellGrid(const GeneratedTask&)>& thumbnail = {}, std::size_t max_log2 = 6);
+// Beyond 5 goals the lattice is too big to draw whole: the neighbourhood of one task, namely the
+// tasks it covers (rank 0), the task (rank 1) and the tasks that cover it (rank 2), each with its
+// goal rewards as thumbnail and its minimal expression, and the base tasks' rows of the table.
+// Neighbours are labelled by the goals they add (+) or drop (−); at most max_per_side each way.
 LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattice, const GoalSet& centre, const RewardSpec& spec,
                                   std::size_t max_per_side = 8);
 

@@ -144,9 +144,25 @@ TEST_CASE("every view of Four Rooms draws, fills its area and is not blank") {
     const render::Image img = run(app, 4);
     CHECK(img.width == 1600);
     CHECK(img.height == 1000);
-    CHECK(distinct_colours(img) > 20);
     CHECK(app.view() == v);
     REQUIRE(app.rect("figure"));
+    // the figure itself: wide enough to fill the view (half of it beside the Laws table), and
+    // more in it than a blank page (its own colours, not the panels')
+    const Rect r = *app.rect("figure");
+    const ImGuiWindow* view = ImGui::FindWindowByName("View");
+    REQUIRE(view);
+    CHECK(r.max.x - r.min.x >= (v == View::Laws ? 0.4f : 0.85f) * view->Size.x);
+    std::set<std::uint32_t> inside;
+    std::size_t white = 0, seen = 0;
+    for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 3)
+      for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 3) {
+        const render::Rgba p = img.at(x, y);
+        inside.insert(p.packed());
+        white += p.r == 255 && p.g == 255 && p.b == 255;
+        ++seen;
+      }
+    CHECK(inside.size() > 8);
+    CHECK(white < seen);  // something is drawn on the white page
   }
 }
 

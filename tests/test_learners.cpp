@@ -78,7 +78,7 @@ TEST_CASE("the reference protocol: eql needs several times the samples of ql (th
     CHECK(max_abs_difference(standard.q(), q) <= 1e-5);
     ql += static_cast<double>(p.steps);
   }
-  // REFERENCE.md: 46,752 ± 3,256 and 13,242 ± 2,829 steps for task T (n = 10)
+  // the authors' code: 46,752 ± 3,256 and 13,242 ± 2,829 steps for task T (n = 10)
   CHECK(eql / 5 > 30000);
   CHECK(eql / 5 < 60000);
   CHECK(ql / 5 > 6000);

@@ -25,7 +25,7 @@ const std::string kSmall = "name small\n#####\n#a.b#\n#####\n";
 
 }  // namespace
 
-TEST_CASE("four-rooms matches REFERENCE.md") {
+TEST_CASE("four-rooms matches thesis Fig. 3.4 and the authors' layout") {
   const GridMap m = load_shipped_map("four-rooms");
   CHECK(m.name == "four-rooms");
   CHECK(m.rows == 13);
@@ -50,7 +50,7 @@ TEST_CASE("four-rooms matches REFERENCE.md") {
   CHECK(d.diameter() == 20);
 }
 
-TEST_CASE("four-rooms-40 has the 40 goals of REFERENCE.md and 6 generators") {
+TEST_CASE("four-rooms-40 has the 40 goals of thesis Fig. 5.18 and 6 generators") {
   const GridMap m = load_shipped_map("four-rooms-40");
   REQUIRE(m.goals.size() == 40);
   int border = 0;

@@ -92,7 +92,7 @@ TEST_CASE("Proposition 3.5.1: F(P(G)) -> M commutes with every expression") {
   }
 }
 
-TEST_CASE("reward constants of REFERENCE.md and r̄_MIN from the diameter") {
+TEST_CASE("reward constants of the authors' code and r̄_MIN from the diameter (thesis 4.2.2)") {
   const RewardSpec d = RewardSpec::dsp(22);
   CHECK(d.rbar_min == doctest::Approx(-46.2));  // the reference code's bound D = 22
   const RewardSpec d20 = RewardSpec::dsp(20);

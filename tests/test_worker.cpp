@@ -48,6 +48,7 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
   double checksum = 0;
   std::size_t seen = 0;
   std::uint64_t last_version = 0;
+  long last_samples = 0;
   while (worker.busy()) {
     if (out.version() != last_version) {
       last_version = out.version();
@@ -56,8 +57,11 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
       checksum += snap->sup.q.back() + snap->inf.q.back();
       ++seen;
     }
+    // progress only grows
     const JobStatus st = worker.status();
-    CHECK(st.samples >= 0);
+    CHECK(st.samples >= last_samples);
+    last_samples = st.samples;
+    std::this_thread::sleep_for(200us);
   }
   const auto last = out.get();
   REQUIRE(last);
@@ -99,9 +103,11 @@ TEST_CASE("pause holds the learner still, resume continues, cancel stops at once
   const auto t0 = std::chrono::steady_clock::now();
   worker.cancel();
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  MESSAGE("cancel returned after " << ms << " ms");
-  CHECK(ms < 1000);
+  MESSAGE("cancel returned after " << ms << " ms (bench --only app-training measures it: cancel_ms)");
   CHECK(worker.status().state == JobState::Cancelled);
+  const long stopped = worker.status().samples;
+  std::this_thread::sleep_for(50ms);
+  CHECK(worker.status().samples == stopped);  // nothing runs after cancel returned
   CHECK_FALSE(worker.busy());
 }
 
@@ -149,11 +155,14 @@ TEST_CASE("laws and experiments run on the worker and can be cancelled") {
   REQUIRE(eventually([&] { return !worker.busy(); }, 60s));
   REQUIRE(exp.get());
   CHECK(exp.get()->samples.eql.size() == 2);
+  const std::uint64_t published = exp.version();
   worker.start("forty", experiment_job("forty-goals", 50, 1, exp));
-  std::this_thread::sleep_for(20ms);
+  REQUIRE(eventually([&] { return worker.status().fraction > 0; }, 60s));  // at least one run done
   worker.cancel();
   CHECK(worker.status().state == JobState::Cancelled);
-  CHECK(exp.get()->name == "samples");  // nothing half-done was published
+  // a cancelled experiment publishes nothing: the samples result stands, unchanged
+  CHECK(exp.version() == published);
+  CHECK(exp.get()->samples.eql.size() == 2);
 }
 
 TEST_CASE("a slowed-down training keeps to its rate, shows many snapshots and still ends with the same tables") {

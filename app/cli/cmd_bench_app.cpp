@@ -119,6 +119,25 @@ nlohmann::ordered_json bench_app_training(int runs) {
     (void)start;
     app_steps = out.get()->samples;
   }
+  // Cancel's latency mid-training: a job far from converging (slip), cancelled after 50 ms
+  std::vector<double> cancel_ms;
+  {
+    app::WorldSettings slippery;
+    slippery.slip = 0.3;
+    const auto w = app::make_world(load_shipped_map("four-rooms"), slippery);
+    const BaseTasks fb = named_boolean_tasks(w->map());
+    LearnOptions long_run;
+    long_run.max_steps = 2'000'000'000;
+    for (int r = 0; r < runs; ++r) {
+      app::Latest<app::TrainingSnapshot> out;
+      app::Worker worker;
+      worker.start("train", app::training_job(w, fb.names, fb.sets, LearnerKind::Stream, long_run, 1, out));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      const auto t0 = Clock::now();
+      worker.cancel();
+      cancel_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  }
   sched_setaffinity(0, sizeof before, &before);
   nlohmann::ordered_json j;
   j["name"] = "app-training";
@@ -132,6 +151,7 @@ nlohmann::ordered_json bench_app_training(int runs) {
   j["snapshots_read"] = snapshots;
   j["runs"] = runs;
   j["pinned_cpu"] = pinned ? cpu : -1;
+  j["cancel_ms"] = median(cancel_ms);
   return j;
 }
 

@@ -182,7 +182,7 @@ class App {
   double play_clock_ = 0;
   std::size_t law_row_ = 0;
   std::uint64_t laws_checked_ = 0;
-  std::uint64_t laws_shown_ = 0;  // the laws snapshot the table last showed  // the result version the laws were last started for
+  std::uint64_t laws_shown_ = 0;  // the laws snapshot the table last showed
   int experiment_choice_ = 0, experiment_runs_ = 5;
   int tour_step_ = 0;
   std::optional<std::vector<render::Figure>> tour_figures_;

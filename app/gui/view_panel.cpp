@@ -337,7 +337,7 @@ void App::tour_panel(ImVec2) {
        "evf-dsp"},
       {"5. Zero-shot composition",
        "The same operators on EVFs - max, min, Q̄_SUP + Q̄_INF - Q̄ - give the EVF of any Boolean expression with no further learning; acting "
-       "greedily on it is optimal (thesis Theorem 5.2).",
+       "greedily on it is optimal (thesis Theorem 5.2.3; Theorem 4.2.1 for acting).",
        "compose-dsp"},
       {"6. The explosion",
        "n base tasks generate 2^(2^n) tasks; ceil(log2 |G|) base tasks reach all 2^|G| of them. Forty goals: 6 generators and Q̄_SUP, then "
