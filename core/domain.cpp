@@ -12,8 +12,13 @@ const char* action_name(int action) {
   return action >= 0 && action < 5 ? names[action] : "?";
 }
 
+std::string slip_problem(double slip) {
+  if (slip >= 0.0 && slip <= kMaxSlip) return "";
+  return "slip must be in [0, " + std::to_string(kMaxSlip).substr(0, 4) + "], got " + std::to_string(slip);
+}
+
 GridDomain::GridDomain(GridMap map, double slip) : map_(std::move(map)), slip_(slip) {
-  if (!(slip >= 0.0 && slip <= 1.0)) throw std::invalid_argument("slip must be in [0, 1], got " + std::to_string(slip));
+  if (const std::string why = slip_problem(slip); !why.empty()) throw std::invalid_argument(why);
   state_of_cell_.assign(static_cast<std::size_t>(map_.rows * map_.cols), -1);
   for (int r = 0; r < map_.rows; ++r)
     for (int c = 0; c < map_.cols; ++c)

@@ -10,13 +10,19 @@
 
 namespace ta {
 
+// The slip probabilities accepted everywhere (CLI, app, maps): [0, kMaxSlip]. At 1 no move could
+// be chosen at all; 0.99 still lets every goal be reached.
+inline constexpr double kMaxSlip = 0.99;
+// "" for an accepted slip probability, else why not (NaN included).
+std::string slip_problem(double slip);
+
 enum Action : int { kUp = 0, kRight = 1, kDown = 2, kLeft = 3, kStay = 4 };
 inline constexpr std::size_t kActions = 5;
 const char* action_name(int action);
 
 class GridDomain {
  public:
-  explicit GridDomain(GridMap map, double slip = 0.0);
+  explicit GridDomain(GridMap map, double slip = 0.0);  // throws std::invalid_argument for slip_problem
 
   const GridMap& map() const { return map_; }
   double slip() const { return slip_; }

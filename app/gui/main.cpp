@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
   cli.add_option("--expr", opt.expr, "the expression to compose, e.g. \"(T | L) & !(T & L)\"");
   cli.add_option("--view", opt.view, "the view to show: " + view_names())->capture_default_str();
-  cli.add_option("--slip", opt.slip, "slip probability of the moves")->check(CLI::Range(0.0, 0.99))->capture_default_str();
+  cli.add_option("--slip", opt.slip, "slip probability of the moves")->check(CLI::Range(0.0, kMaxSlip))->capture_default_str();
   cli.add_option("--class", opt.task_class, "task class: dsp or discounted")->check(CLI::IsMember({"dsp", "discounted"}))->capture_default_str();
   cli.add_option("--learner", opt.learner, "train the base tasks at start with exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));

@@ -14,7 +14,7 @@ RewardSpec spec_of(const WorldSettings& s, int diameter) {
 }  // namespace
 
 std::string settings_problem(const WorldSettings& s) {
-  if (!(s.slip >= 0 && s.slip < 1)) return "slip must be in [0, 1)";
+  if (const std::string why = slip_problem(s.slip); !why.empty()) return why;
   if (!std::isfinite(s.r_full) || !std::isfinite(s.r_empty) || !std::isfinite(s.step)) return "rewards must be finite";
   if (s.task_class == TaskClass::Dsp) {
     if (!(s.r_full > s.r_empty)) return "r_U must be larger than r_∅";
