@@ -875,3 +875,17 @@ TEST_CASE("models saved by the app and learned by the CLI on the same map compos
   CHECK(other.notice().find("loaded 3 EVFs") == 0);
   CHECK(other.notice().find("1 other files skipped") != std::string::npos);
 }
+
+TEST_CASE("figure text grows with --ui-scale (the panels grow too, the figures' text must not shrink)") {
+  AppOptions small, large;
+  small.view = large.view = "hasse";
+  large.ui_scale = 1.5f;
+  App a(small, platform().font()), b(large, platform().font());
+  run(a, 3);
+  const float at_1 = a.figure_style().scale;
+  run(b, 3);
+  const float at_15 = b.figure_style().scale;
+  MESSAGE("figure text scale at 1600x1000: " << at_1 << " at --ui-scale 1, " << at_15 << " at 1.5");
+  CHECK(at_15 > 1.15f * at_1);
+  CHECK(at_1 >= 1.0f);  // at 1600x1000 the figures' text is at least its natural size
+}
