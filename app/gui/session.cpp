@@ -305,6 +305,15 @@ void Session::use_generators() {
 void Session::bases_changed() {
   ++generation_;
   lattice_.emplace(world_->domain.goal_count(), bases_);
+  // the history keeps what still reads over these base tasks (another map's names go)
+  std::erase_if(history_, [&](const std::string& h) {
+    try {
+      (void)parse_expr(h, bases_.names);
+      return false;
+    } catch (const ExprError&) {
+      return true;
+    }
+  });
   trained_.reset();
   picked_ = GoalSet(world_->domain.goal_count());
   // the expression may name tasks that are gone: parse it again
