@@ -222,20 +222,24 @@ TEST_CASE("a slowed training: pause and resume do not jump ahead, a new speed ap
   LearnOptions opt;
   opt.max_steps = 2'000'000'000;
   const Rate rate = make_rate(1000);
+  const auto began = std::chrono::steady_clock::now();
   worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Stream, opt, 1, out, rate));
   std::this_thread::sleep_for(300ms);
   worker.pause();
+  const auto paused_at = std::chrono::steady_clock::now();
   REQUIRE(eventually([&] { return worker.parked(); }));
   const long before = worker.status().samples;
   std::this_thread::sleep_for(700ms);
+  const double paused_for = std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
   worker.resume();
   std::this_thread::sleep_for(300ms);
   const JobStatus st = worker.status();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   MESSAGE("1k steps/s: " << before << " steps before the pause, " << st.samples << " after 0.3 s more; " << st.seconds << " s running");
   // about 600 steps in 0.6 s of running; the pause's 0.7 s would have added 700 at once
   CHECK(st.samples <= static_cast<long>(1000 * st.seconds) + 100);
   CHECK(st.samples - before < 500);
-  CHECK(st.seconds < 0.9);  // the pause is not counted as running time
+  CHECK(st.seconds <= wall - paused_for + 0.01);  // the pause is not counted as running time
   // faster while it runs
   rate->store(50'000);
   const long at_change = worker.status().samples;
