@@ -1,6 +1,6 @@
 # The engine: domains, tasks, the expression language, EVFs, solvers. Standard library and Eigen only.
 add_library(taskalgebra_core STATIC
-  boolean_table.cpp
+  task_lattice.cpp
   domain.cpp
   evaluation.cpp
   evf.cpp

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evf_algebra.hpp"
 #include "rng.hpp"
 #include "exact_solver.hpp"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evf.hpp"
 #include "task_family.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "colormap.hpp"
 #include "domain.hpp"
 #include "evf.hpp"

@@ -1,7 +1,7 @@
 #include "figures.hpp"
 
 #include "algebra.hpp"
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evf_algebra.hpp"
 #include <memory>
 #include <optional>

@@ -1,7 +1,7 @@
 # doctest unit tests of the core, and command-line contract tests of taskalgebra-cli.
 add_executable(core_tests
   main.cpp
-  test_boolean_table.cpp
+  test_task_lattice.cpp
   test_env.cpp
   test_evf_algebra.cpp
   test_expr.cpp

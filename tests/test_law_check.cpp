@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
 #include "law_check.hpp"

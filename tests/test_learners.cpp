@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"

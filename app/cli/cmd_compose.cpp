@@ -4,7 +4,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "cli_common.hpp"
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"

@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "cli_common.hpp"
 #include "evaluation.hpp"
 #include "evf_algebra.hpp"

@@ -1,7 +1,7 @@
 // parse: the canonical form of an expression (with a map, unknown task names are errors).
 #include <iostream>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "cli_common.hpp"
 #include "task_expr.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "evf.hpp"
 #include "jobs.hpp"
 #include "task_expr.hpp"

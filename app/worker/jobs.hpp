@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "experiments.hpp"
 #include "law_check.hpp"
 #include "learning.hpp"

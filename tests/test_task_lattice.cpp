@@ -3,7 +3,7 @@
 #include <set>
 
 #include "algebra.hpp"
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 #include "fixtures.hpp"
 #include "rng.hpp"
 

@@ -1,4 +1,4 @@
-#include "boolean_table.hpp"
+#include "task_lattice.hpp"
 
 #include <algorithm>
 #include <bit>
