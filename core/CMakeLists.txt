@@ -2,7 +2,7 @@
 add_library(taskalgebra_core STATIC
   task_lattice.cpp
   domain.cpp
-  evaluation.cpp
+  rollouts.cpp
   evf.cpp
   evf_algebra.cpp
   exact_solver.cpp

@@ -64,7 +64,7 @@ void check_task(const TaskFamily& f, const Task& t) {
 
 }  // namespace
 
-PolicyValues evaluate_policy(const TaskFamily& f, const Task& task, const std::vector<int>& policy, const SolveOptions& opt) {
+PolicyValues policy_values(const TaskFamily& f, const Task& task, const std::vector<int>& policy, const SolveOptions& opt) {
   check_task(f, task);
   if (policy.size() != f.states()) throw std::invalid_argument("policy has the wrong number of states");
   const std::size_t n = f.states();

@@ -31,6 +31,6 @@ struct PolicyValues {
   std::vector<double> v;
   bool proper = true;
 };
-PolicyValues evaluate_policy(const TaskFamily& family, const Task& task, const std::vector<int>& policy, const SolveOptions& opt = {});
+PolicyValues policy_values(const TaskFamily& family, const Task& task, const std::vector<int>& policy, const SolveOptions& opt = {});
 
 }  // namespace ta

@@ -177,7 +177,7 @@ RelaxedResult relaxed_experiment(std::size_t episodes, std::uint64_t seed, const
     point.slip = p;
     for (const auto& t : tasks) {
       const Task task = boolean_task(t.goals, spec);
-      const PolicyValues pv = evaluate_policy(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
+      const PolicyValues pv = policy_values(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
       const auto v = values_of_q(solve_q(f, task));
       double m = 0, c = 0;
       for (std::size_t s = 0; s < v.size(); ++s) {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 
 namespace ta {
 

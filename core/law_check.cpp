@@ -121,7 +121,7 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
     // judged in the family's own rewards, the Q* above serves again
     const Task judged = boolean_task(h, judge.spec());
     const std::vector<double> best = values_of_q(&judge == &family ? optimal.q : solve_q(judge, judged));
-    const PolicyValues pv = evaluate_policy(judge, judged, composed.greedy_policy());
+    const PolicyValues pv = policy_values(judge, judged, composed.greedy_policy());
     std::vector<double> gap(best.size());
     for (std::size_t st = 0; st < best.size(); ++st)
       // a policy that never stops from here: counted as the largest gap a map can show

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "task_lattice.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "rng.hpp"
@@ -57,7 +57,7 @@ VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
     }
     r.isomorphism_max_abs_error = std::max(r.isomorphism_max_abs_error, max_abs_difference(evf_of_goal_set(desired, sup, inf).q, direct.q));
     // the composed greedy policy against V* of the task (Theorem 4.2.1: V* = max_g V̄*)
-    const StartEvaluation ev = evaluate_from_every_start(family, task, composed.greedy_policy(), direct.values());
+    const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), direct.values());
     r.suboptimal_starts += family.states() - ev.optimal_starts;
     ++r.tasks;
     if (opt.progress) opt.progress(i + 1, tasks.size());

@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "task_lattice.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
@@ -94,7 +94,7 @@ TEST_CASE("Theorems 5.2.1-5.2.3: composed exact EVFs equal directly solved ones,
       CHECK(max_abs_difference(composed.q, compose_naive(t.expression.expr, ptrs, bd.sup, bd.inf).q) == 0.0);
       // section 5.3: the same EVF built from Q̄_SUP and Q̄_INF alone
       CHECK(max_abs_difference(evf_of_goal_set(t.goals, bd.sup, bd.inf).q, direct.q) <= 1e-9);
-      const auto ev = evaluate_from_every_start(sc.family, task, composed.greedy_policy(), direct.values());
+      const auto ev = returns_from_every_start(sc.family, task, composed.greedy_policy(), direct.values());
       CHECK(ev.optimal_starts == sc.domain.state_count());
     }
   }

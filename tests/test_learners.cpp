@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "task_lattice.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
@@ -49,7 +49,7 @@ TEST_CASE("extended Q-learning converges to the exact EVF; composed learned EVFs
       CAPTURE(print_expr(t.expression.expr, lattice.bases().names));
       const Task task = boolean_task(t.goals, spec);
       const Evf composed = compose(t.expression.expr, ptrs, sup, inf);
-      const auto ev = evaluate_from_every_start(sc.family, task, composed.greedy_policy(), values_of_q(solve_q(sc.family, task)));
+      const auto ev = returns_from_every_start(sc.family, task, composed.greedy_policy(), values_of_q(solve_q(sc.family, task)));
       CHECK(ev.optimal_starts == sc.domain.state_count());
     }
   }
@@ -185,7 +185,7 @@ TEST_CASE("episode-budget mode stops after exactly that many episodes") {
   std::size_t optimal = 0;
   for (const auto& task : lattice.enumerate()) {
     const Task tk = boolean_task(task.goals, sc.family.spec());
-    const auto ev = evaluate_from_every_start(sc.family, tk, compose(task.expression.expr, ptrs, t.evfs[2], inf).greedy_policy(),
+    const auto ev = returns_from_every_start(sc.family, tk, compose(task.expression.expr, ptrs, t.evfs[2], inf).greedy_policy(),
                                               values_of_q(solve_q(sc.family, tk)));
     optimal += ev.optimal_starts == sc.domain.state_count();
   }

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
 
@@ -46,7 +46,7 @@ TEST_CASE("Theorem 4.2.1: Q* = max_g Q̄*, and the greedy EVF policy is optimal"
       const Evf evf = solve_evf(sc.family, task);
       const auto q = solve_q(sc.family, task);
       CHECK(max_abs_difference(evf.max_over_goals(), q) < 1e-12);
-      const auto ev = evaluate_from_every_start(sc.family, task, evf.greedy_policy(), values_of_q(q));
+      const auto ev = returns_from_every_start(sc.family, task, evf.greedy_policy(), values_of_q(q));
       CHECK(ev.optimal_starts == sc.domain.state_count());
     }
   }
@@ -105,13 +105,13 @@ TEST_CASE("policy evaluation: the optimal policy's value is V*, also under slip;
     Scenario sc("four-rooms", TaskClass::Dsp, slip);
     const Task task = boolean_task(all_goal_sets(4)[0b0110], sc.family.spec());
     const auto q = solve_q(sc.family, task);
-    const PolicyValues pv = evaluate_policy(sc.family, task, greedy_policy_of_q(q));
+    const PolicyValues pv = policy_values(sc.family, task, greedy_policy_of_q(q));
     CHECK(pv.proper);
     CHECK(max_abs_difference(pv.v, values_of_q(q)) < 1e-9);
   }
   Scenario sc("four-rooms", TaskClass::Dsp);
   const std::vector<int> always_up(sc.domain.state_count(), kUp);
-  const PolicyValues pv = evaluate_policy(sc.family, task_sup(4, sc.family.spec()), always_up);
+  const PolicyValues pv = policy_values(sc.family, task_sup(4, sc.family.spec()), always_up);
   CHECK_FALSE(pv.proper);
   CHECK(std::isinf(pv.v[0]));
 }

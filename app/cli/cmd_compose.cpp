@@ -6,7 +6,7 @@
 
 #include "task_lattice.hpp"
 #include "cli_common.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "evf_file.hpp"
 #include "model_set.hpp"
@@ -23,7 +23,7 @@ namespace {
 // The composed greedy policy's return from every start against the task's optimum.
 nlohmann::ordered_json judge(const TaskFamily& family, const Task& task, const Evf& composed, const std::string& expr) {
   const auto optimal = values_of_q(solve_q(family, task));
-  const StartEvaluation ev = evaluate_from_every_start(family, task, composed.greedy_policy(), optimal);
+  const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), optimal);
   nlohmann::ordered_json j;
   j["expr"] = expr;
   j["starts"] = family.states();

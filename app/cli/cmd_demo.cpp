@@ -4,7 +4,7 @@
 
 #include "task_lattice.hpp"
 #include "cli_common.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "map_catalog.hpp"
@@ -44,7 +44,7 @@ int demo(const GridMap& map, TaskClass task_class) {
     const Task task = boolean_task(t.goals, spec);
     const Evf composed = compose(t.expression.expr, ptrs, sup, inf);
     const Evf direct = solve_evf(family, task);
-    const StartEvaluation ev = evaluate_from_every_start(family, task, composed.greedy_policy(), direct.values());
+    const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), direct.values());
     std::string bits, desired;
     for (std::size_t g = 0; g < n; ++g) {
       bits += t.goals.contains(g) ? '1' : '0';

@@ -5,7 +5,7 @@
 
 #include "task_lattice.hpp"
 #include "cli_common.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "experiments.hpp"

@@ -7,7 +7,7 @@
 
 #include "cli_common.hpp"
 #include "evf_algebra.hpp"
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "exact_solver.hpp"
 #include "figures.hpp"
 #include "learning.hpp"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "map_catalog.hpp"
@@ -338,8 +338,8 @@ ViewFigure standard_vs_evf_view() {
   const CellGrid vs = render::state_values(d, standard.values());
   const render::PolicyData pc = render::policy_of(d, composed);
   const Task task = named.task_of(e);
-  const StartEvaluation se_std = evaluate_from_every_start(f, task, greedy_policy_of_q(standard.q), values_of_q(solve_q(f, task)));
-  const StartEvaluation se_evf = evaluate_from_every_start(f, task, composed.greedy_policy(), values_of_q(solve_q(f, task)));
+  const StartReturns se_std = returns_from_every_start(f, task, greedy_policy_of_q(standard.q), values_of_q(solve_q(f, task)));
+  const StartReturns se_evf = returns_from_every_start(f, task, composed.greedy_policy(), values_of_q(solve_q(f, task)));
   const Scale scale = render::scale_of({&vs, &pc.values}, render::ColorMap::Viridis);
   const std::string a = "min(Q_T, Q_L): optimal from " + std::to_string(se_std.optimal_starts) + " of " + std::to_string(d.state_count()) + " starts";
   const std::string b = "min of the EVFs: optimal from " + std::to_string(se_evf.optimal_starts) + " of " + std::to_string(d.state_count()) + " starts";

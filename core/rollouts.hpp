@@ -37,7 +37,7 @@ struct ReturnSummary {
 ReturnSummary summarise_random_starts(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
                                       std::size_t episodes, int step_limit, Rng& rng);
 
-struct StartEvaluation {
+struct StartReturns {
   std::vector<double> returns;   // per start state (a truncated episode keeps its partial return)
   std::vector<double> optimal;   // V*(s) of the task
   std::size_t optimal_starts = 0;
@@ -47,7 +47,7 @@ struct StartEvaluation {
 };
 
 // The greedy policy's return from every start state of a deterministic family, against V*.
-StartEvaluation evaluate_from_every_start(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
+StartReturns returns_from_every_start(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
                                           const std::vector<double>& optimal_values, int step_limit = 0);
 
 // Tolerance for "as good as optimal" when comparing returns summed in different orders.

@@ -1,4 +1,4 @@
-#include "evaluation.hpp"
+#include "rollouts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,11 +79,11 @@ ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, con
   return out;
 }
 
-StartEvaluation evaluate_from_every_start(const TaskFamily& f, const Task& task, const std::vector<int>& policy,
+StartReturns returns_from_every_start(const TaskFamily& f, const Task& task, const std::vector<int>& policy,
                                           const std::vector<double>& optimal, int step_limit) {
   if (!f.deterministic()) throw std::invalid_argument("evaluation from every start needs deterministic dynamics");
   if (step_limit <= 0) step_limit = static_cast<int>(4 * f.states() + 10);
-  StartEvaluation e;
+  StartReturns e;
   e.optimal = optimal;
   for (std::size_t s = 0; s < f.states(); ++s) {
     const Trajectory t = rollout(f, task, policy, s, step_limit);
