@@ -889,3 +889,17 @@ TEST_CASE("figure text grows with --ui-scale (the panels grow too, the figures' 
   CHECK(at_15 > 1.15f * at_1);
   CHECK(at_1 >= 1.0f);  // at 1600x1000 the figures' text is at least its natural size
 }
+
+TEST_CASE("removing a goal that base tasks hold is an edit like any other: the tasks lose it") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  Session& s = app.session();
+  const Cell a = s.world()->map().goals[0];  // a: in T and in L
+  REQUIRE(s.toggle_goal(a));
+  CHECK(s.map_problem().empty());
+  CHECK(s.world()->domain.goal_count() == 3);
+  CHECK(s.bases().sets[0].count() == 1);  // T: b
+  CHECK(s.bases().sets[1].count() == 1);  // L: c
+  REQUIRE(s.undo());
+  CHECK(s.bases().sets[0].count() == 2);
+}

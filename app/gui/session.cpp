@@ -1,7 +1,6 @@
 #include "session.hpp"
 
 #include <algorithm>
-#include <sstream>
 
 #include "algebra.hpp"
 #include "evf_algebra.hpp"
@@ -15,8 +14,6 @@ std::vector<Cell> cells_of(const GridMap& m, const GoalSet& s) {
   for (std::size_t g : s.members()) out.push_back(m.goals[g]);
   return out;
 }
-
-std::string cell_text(Cell c) { return std::to_string(c.row) + "," + std::to_string(c.col); }
 
 char next_free_letter(const std::vector<char>& cells) {
   for (char c = 'a'; c <= 'z'; ++c)
@@ -152,18 +149,12 @@ std::string Session::map_text() const {
 }
 
 std::string Session::draft_text() const {
-  const GridMap& m = world_->map();
-  std::ostringstream out;
-  out << "name " << m.name << "\n";
-  if (m.goals_all) out << "goals all\n";
-  for (int r = 0; r < m.rows; ++r) out << std::string(draft_.begin() + r * m.cols, draft_.begin() + (r + 1) * m.cols) << "\n";
-  for (std::size_t i = 0; i < bases_.names.size(); ++i) {
-    if (bases_.sets[i].empty()) continue;  // a task line needs at least one goal
-    out << "task " << bases_.names[i] << " =";
-    for (std::size_t g : bases_.sets[i].members()) out << " " << cell_text(m.goals[g]);
-    out << "\n";
-  }
-  return out.str();
+  // the grid alone: the base tasks follow their goals by cell (set_world), so a goal removed from
+  // the grid leaves the tasks that had it instead of making their lines wrong
+  GridMap m = world_->map();
+  m.cells = draft_;
+  m.tasks.clear();
+  return write_map(m);
 }
 
 bool Session::rebuild_from_draft() {

@@ -102,7 +102,7 @@ class Session {
   bool set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
                  const std::vector<std::vector<Cell>>& cells);
   bool rebuild_from_draft();
-  std::string draft_text() const;  // the draft grid, tasks by cell (goal indices may have moved)
+  std::string draft_text() const;  // the draft grid in the map format (through write_map)
 
   // Everything an undo step restores.
   struct Document {
