@@ -87,6 +87,10 @@ expect 0 "$cli" experiment solvable --json
 json_check "$out" "assert d['solvable'][2]['boolean_log10'] > 2.4 and [r['boolean'] for r in d['base_tasks_needed'] if r['goals']==40] == [] and d['base_tasks_needed'][-1]=={'goals':1024,'boolean':10,'disjunction':1024}"
 expect 0 "$cli" bench --only eql --runs 1
 json_check "$out" "assert d['eql_steps_per_sec']>0"
+# the app's benchmarks run as taskalgebra-bench-app: same names and keys, and no GLFW or libGL here
+expect 0 "$cli" bench --only frame --runs 3
+json_check "$out" "assert d['name']=='frame' and d['frame_ms']>0 and d['frames']==3"
+if ldd "$cli" | grep -Eq "libglfw|libGL\.so|libGLX"; then fail "taskalgebra-cli links GLFW or libGL"; fi
 
 # learn, save, load, compose; numpy reads what we write and we read what numpy writes
 tmp=$(mktemp -d)

@@ -3,7 +3,6 @@ add_executable(taskalgebra-cli
   main.cpp
   cli_common.cpp
   cmd_bench.cpp
-  cmd_bench_app.cpp
   cmd_demo.cpp
   cmd_compose.cpp
   cmd_experiment.cpp
@@ -13,4 +12,7 @@ add_executable(taskalgebra-cli
   cmd_table.cpp
   cmd_verify.cpp
 )
-target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless taskalgebra_gui CLI11::CLI11 nlohmann_json::nlohmann_json)
+# core, io, render and headless only: the app's benchmarks run as taskalgebra-bench-app
+target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(taskalgebra-cli PRIVATE TASKALGEBRA_BENCH_APP="$<TARGET_FILE:taskalgebra-bench-app>")
+add_dependencies(taskalgebra-cli taskalgebra-bench-app)

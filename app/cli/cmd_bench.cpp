@@ -1,7 +1,9 @@
 // bench: performance numbers as JSON lines (medians over repeated runs).
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
+#include <stdexcept>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,9 +18,18 @@ namespace ta::cli {
 
 // In cmd_figures.cpp: renders every canonical figure to memory, returns how many.
 std::size_t render_all_figures_for_bench();
-// In cmd_bench_app.cpp: the desktop app's frame and training costs.
-nlohmann::ordered_json bench_frame(int runs);
-nlohmann::ordered_json bench_app_training(int runs);
+// The desktop app's frame and training costs come from taskalgebra-bench-app (it links the UI,
+// this program does not): its JSON lines are passed on as they are.
+int bench_app(const std::string& name, int runs) {
+  const std::string cmd = std::string(TASKALGEBRA_BENCH_APP) + " --only " + name + (runs ? " --runs " + std::to_string(runs) : "");
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw std::runtime_error("cannot run " + std::string(TASKALGEBRA_BENCH_APP));
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) std::cout << buf << std::flush;
+  const int status = pclose(p);
+  if (status != 0) throw std::runtime_error(std::string(TASKALGEBRA_BENCH_APP) + " failed (status " + std::to_string(status) + "); build it with scripts/build");
+  return 0;
+}
 
 namespace {
 
@@ -154,8 +165,8 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
       if (wanted("figures")) std::cout << bench_figures(args->runs ? args->runs : 3).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
-      if (wanted("frame")) std::cout << bench_frame(args->runs ? args->runs : 201).dump() << std::endl;
-      if (wanted("app-training")) std::cout << bench_app_training(args->runs ? args->runs : 5).dump() << std::endl;
+      if (wanted("frame")) bench_app("frame", args->runs);
+      if (wanted("app-training")) bench_app("app-training", args->runs);
       return kOk;
     };
   });

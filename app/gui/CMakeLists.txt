@@ -13,3 +13,7 @@ target_link_libraries(taskalgebra_platform PUBLIC taskalgebra_gui PkgConfig::GLF
 
 add_executable(taskalgebra main.cpp)
 target_link_libraries(taskalgebra PRIVATE taskalgebra_platform CLI11::CLI11)
+
+# the app's frame and training benchmarks, run by `taskalgebra-cli bench` (no window, no GL)
+add_executable(taskalgebra-bench-app bench_app.cpp)
+target_link_libraries(taskalgebra-bench-app PRIVATE taskalgebra_gui CLI11::CLI11 nlohmann_json::nlohmann_json)

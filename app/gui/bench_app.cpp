@@ -1,6 +1,10 @@
-// bench frame and bench app-training: the desktop app's costs, measured without a window. The
+// taskalgebra-bench-app: the desktop app's costs, measured without a window, for `taskalgebra-cli
+// bench --only frame | app-training` (which runs this program, so the CLI itself links no UI). The
 // UI is plain ImGui + render/, so its frames can be built (everything before GL) in a bare context.
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
+#include <iostream>
 #include <chrono>
 #include <nlohmann/json.hpp>
 #include <sched.h>
@@ -12,7 +16,7 @@
 #include "learning.hpp"
 #include "map_catalog.hpp"
 
-namespace ta::cli {
+namespace ta::app {
 
 namespace {
 
@@ -24,7 +28,7 @@ double median(std::vector<double> v) {
 }
 
 // One UI frame of the app as the window would build it, up to the draw data GL would get.
-double frame_seconds(app::App& a) {
+double frame_seconds(App& a) {
   const auto start = Clock::now();
   ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
   ImGui::NewFrame();
@@ -46,10 +50,10 @@ nlohmann::ordered_json bench_frame(int runs) {
   io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);  // what a renderer backend would upload
   nlohmann::ordered_json j;
   {
-    app::AppOptions opt;
+    AppOptions opt;
     opt.map = "four-rooms-40";
     opt.view = "evf";
-    app::App a(opt, font);
+    App a(opt, font);
     // until the exact EVFs are in and drawn
     for (int i = 0; i < 10 || !a.idle(); ++i) {
       frame_seconds(a);
@@ -79,7 +83,7 @@ nlohmann::ordered_json bench_frame(int runs) {
 nlohmann::ordered_json bench_app_training(int runs) {
   // the 40-goal map's 6 generators and Q̄_SUP by eql: learn_tables (as the CLI runs it) against
   // the app's worker job (chunks, progress reports, live snapshots)
-  auto world = app::make_world(load_shipped_map("four-rooms-40"), app::WorldSettings{});
+  auto world = make_world(load_shipped_map("four-rooms-40"), WorldSettings{});
   const BaseTasks b = generators_from_well_order(world->domain.goal_count());
   std::vector<Task> tasks;
   for (const auto& s : b.sets) tasks.push_back(boolean_task(s, world->family.spec()));
@@ -100,10 +104,10 @@ nlohmann::ordered_json bench_app_training(int runs) {
     auto start = Clock::now();
     steps = learn_tables(world->family, tasks, LearnerKind::Eql, opt).samples;
     cli.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    app::Latest<app::TrainingSnapshot> out;
-    app::Worker worker;
+    Latest<TrainingSnapshot> out;
+    Worker worker;
     start = Clock::now();
-    worker.start("train", app::training_job(world, b.names, b.sets, LearnerKind::Eql, opt, 1, out));
+    worker.start("train", training_job(world, b.names, b.sets, LearnerKind::Eql, opt, 1, out));
     std::uint64_t seen = 0;
     while (worker.busy()) {
       // a UI at 60 frames a second, reading each new snapshot
@@ -122,16 +126,16 @@ nlohmann::ordered_json bench_app_training(int runs) {
   // Cancel's latency mid-training: a job far from converging (slip), cancelled after 50 ms
   std::vector<double> cancel_ms;
   {
-    app::WorldSettings slippery;
+    WorldSettings slippery;
     slippery.slip = 0.3;
-    const auto w = app::make_world(load_shipped_map("four-rooms"), slippery);
+    const auto w = make_world(load_shipped_map("four-rooms"), slippery);
     const BaseTasks fb = named_boolean_tasks(w->map());
     LearnOptions long_run;
     long_run.max_steps = 2'000'000'000;
     for (int r = 0; r < runs; ++r) {
-      app::Latest<app::TrainingSnapshot> out;
-      app::Worker worker;
-      worker.start("train", app::training_job(w, fb.names, fb.sets, LearnerKind::Stream, long_run, 1, out));
+      Latest<TrainingSnapshot> out;
+      Worker worker;
+      worker.start("train", training_job(w, fb.names, fb.sets, LearnerKind::Stream, long_run, 1, out));
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       const auto t0 = Clock::now();
       worker.cancel();
@@ -155,4 +159,21 @@ nlohmann::ordered_json bench_app_training(int runs) {
   return j;
 }
 
-}  // namespace ta::cli
+}  // namespace ta::app
+
+int main(int argc, char** argv) {
+  CLI::App cli{"taskalgebra-bench-app: the desktop app's frame and training costs, one JSON object per line"};
+  std::vector<std::string> only;
+  int runs = 0;
+  cli.add_option("--only", only, "frame, app-training (default: both)")->check(CLI::IsMember({"frame", "app-training"}));
+  cli.add_option("--runs", runs, "repetitions (default: 201 frames, 5 trainings)")->check(CLI::Range(1, 1000));
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? 0 : 2;
+  }
+  auto wanted = [&](const std::string& n) { return only.empty() || std::find(only.begin(), only.end(), n) != only.end(); };
+  if (wanted("frame")) std::cout << ta::app::bench_frame(runs ? runs : 201).dump() << std::endl;
+  if (wanted("app-training")) std::cout << ta::app::bench_app_training(runs ? runs : 5).dump() << std::endl;
+  return 0;
+}
