@@ -29,6 +29,7 @@ grep -q "views: map, evf" "$tmp/err" || { echo "FAIL unknown view message"; cat 
 check "unknown map" 2 "$app" --map atlantis --frames 1 --screenshot "$tmp/x.png"
 grep -q "four-rooms" "$tmp/err" || { echo "FAIL unknown map message lists the maps"; cat "$tmp/err"; fail=1; }
 check "broken map file" 2 "$app" --map-file "$data/ragged.map" --frames 1 --screenshot "$tmp/x.png"
+check "--slip nan" 2 "$app" --slip nan --frames 1 --screenshot "$tmp/x.png"
 check "both --map and --map-file" 2 "$app" --map four-rooms --map-file "$data/tiny.map"
 [ ! -e "$tmp/x.png" ] || { echo "FAIL a refused run wrote a screenshot"; fail=1; }
 check "--ui-scale 1.5" 0 "$app" --ui-scale 1.5 --frames 2 --screenshot "$tmp/big.png"

@@ -135,21 +135,19 @@ void App::load_models(const std::string& path) {
   // the models saved together: the chosen file and every .npz beside it that composes with it
   // (core/io's structural rule), in the saved order, each task read from its stored expression
   try {
-    std::vector<std::string> paths{path};
-    (void)io::load_model_set(paths);  // the chosen file itself must load
+    io::ModelSet set;
+    set.add(path);  // the chosen file itself must load
     std::error_code ec;
     const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
     std::size_t skipped = 0;
     for (const auto& e : fs::directory_iterator(folder, ec)) {
       if (e.path().extension() != ".npz" || fs::equivalent(e.path(), path, ec)) continue;
       try {
-        (void)io::load_model_set({path, e.path().string()});
-        paths.push_back(e.path().string());
+        set.add(e.path().string());  // each file read once
       } catch (const std::exception&) {
         ++skipped;  // not one of this set
       }
     }
-    io::ModelSet set = io::load_model_set(paths);
     // the saved order: the order of the task lines in the models' map, then by name
     const std::vector<std::string> order = named_boolean_tasks(set.map).names;
     std::vector<std::size_t> by(set.models.size());

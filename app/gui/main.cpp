@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
     // --help prints and exits 0; a usage error exits 2, as taskalgebra-cli does
     return cli.exit(e) == 0 ? 0 : 2;
   }
+  // CLI11's range check lets NaN through: the domain's own rule decides
+  if (const std::string why = slip_problem(opt.slip); !why.empty()) {
+    std::cerr << "error: --slip: " << why << "\n";
+    return 2;
+  }
   if (!parse_view(opt.view)) {
     std::cerr << "error: unknown view '" << opt.view << "'; views: " << view_names() << "\n";
     return 2;

@@ -40,37 +40,41 @@ std::optional<GoalSet> goals_of(const Task& task, const RewardSpec& spec) {
   return s;
 }
 
+void ModelSet::add(const std::string& path) {
+  EvfModel m = load_evf_model(path);
+  GridMap own;
+  try {
+    own = parse_map(m.map_text, path + " (its map)");
+  } catch (const MapError& e) {
+    throw ModelFileError(path, std::string("its map does not read: ") + e.what());
+  }
+  if (!models.empty())
+    if (const std::string why = structural_difference(map, spec, own, m.spec); !why.empty())
+      throw ModelFileError(path, "does not compose with " + paths.front() + ": " + why);
+  for (const auto& other : models)
+    if (other.task_name == m.task_name) throw ModelFileError(path, "two models are both named '" + m.task_name + "'");
+  // the task from its stored expression, over the named tasks of the model's own map
+  Task task;
+  try {
+    const MapTasks named(own, m.spec);
+    task = named.task_of(named.parse(m.task));
+  } catch (const std::exception& e) {
+    throw ModelFileError(path, "the stored task '" + m.task + "' does not read over its map's tasks: " + e.what());
+  }
+  if (models.empty()) {
+    map = std::move(own);
+    spec = m.spec;
+  }
+  if (!bounds && m.sup && m.inf) bounds = models.size();
+  tasks.push_back(std::move(task));
+  paths.push_back(path);
+  models.push_back(std::move(m));
+}
+
 ModelSet load_model_set(const std::vector<std::string>& paths) {
   if (paths.empty()) throw ModelFileError("(no file)", "no model to load");
   ModelSet set;
-  for (const auto& path : paths) {
-    EvfModel m = load_evf_model(path);
-    GridMap map;
-    try {
-      map = parse_map(m.map_text, path + " (its map)");
-    } catch (const MapError& e) {
-      throw ModelFileError(path, std::string("its map does not read: ") + e.what());
-    }
-    if (set.models.empty()) {
-      set.map = map;
-      set.spec = m.spec;
-    } else if (const std::string why = structural_difference(set.map, set.spec, map, m.spec); !why.empty()) {
-      throw ModelFileError(path, "does not compose with " + set.paths.front() + ": " + why);
-    }
-    for (const auto& other : set.models)
-      if (other.task_name == m.task_name) throw ModelFileError(path, "two models are both named '" + m.task_name + "'");
-    // the task from its stored expression, over the named tasks of the model's own map
-    try {
-      const MapTasks named(map, m.spec);
-      set.tasks.push_back(named.task_of(named.parse(m.task)));
-    } catch (const std::exception& e) {
-      throw ModelFileError(path, "the stored task '" + m.task + "' does not read over its map's tasks: " + e.what());
-    }
-    set.paths.push_back(path);
-    set.models.push_back(std::move(m));
-  }
-  for (std::size_t i = 0; i < set.models.size() && !set.bounds; ++i)
-    if (set.models[i].sup && set.models[i].inf) set.bounds = i;
+  for (const auto& path : paths) set.add(path);
   return set;
 }
 

@@ -19,13 +19,17 @@ struct ModelSet {
   std::vector<EvfModel> models;  // in the order given
   std::vector<Task> tasks;       // each model's task: its expression over its own map's tasks
   std::optional<std::size_t> bounds;  // the first model that carries Q_sup and Q_inf, if any
+
+  // Loads one more file into the set; throws ModelFileError (the set unchanged) when it cannot
+  // be read or does not compose with the first: another map, other rewards, a name used twice,
+  // a task that does not read.
+  void add(const std::string& path);
 };
 
 // "" when a model made on map b with spec sb composes with one made on a with sa; else what differs.
 std::string structural_difference(const GridMap& a, const RewardSpec& sa, const GridMap& b, const RewardSpec& sb);
 
-// Loads and checks the files; throws ModelFileError naming the file (and the first one) and the
-// difference: another map, other rewards, a name used twice, a task that does not read.
+// Loads and checks the files (ModelSet::add on each); throws on the first that does not compose.
 ModelSet load_model_set(const std::vector<std::string>& paths);
 
 // The desired goals of a Boolean task (its goals paying r_U), or nothing for a dense task.
