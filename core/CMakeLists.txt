@@ -3,6 +3,8 @@ add_library(taskalgebra_core STATIC
   task_lattice.cpp
   domain.cpp
   rollouts.cpp
+  scenarios.cpp
+  solvable.cpp
   evf.cpp
   evf_algebra.cpp
   exact_solver.cpp

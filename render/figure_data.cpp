@@ -94,16 +94,13 @@ EvfGridData evf_grid(const GridDomain& d, const Evf& evf) {
   return out;
 }
 
-PolicyData policy_of(const GridDomain& d, const Evf& evf) {
-  PolicyData p{state_values(d, evf.values()), {}};
-  p.action.assign(static_cast<std::size_t>(p.values.rows * p.values.cols), -1);
-  const auto pi = evf.greedy_policy();
-  for (std::size_t s = 0; s < d.state_count(); ++s) {
-    const Cell c = d.cell_of(s);
-    p.action[static_cast<std::size_t>(c.row * p.values.cols + c.col)] = pi[s];
-  }
-  return p;
+std::vector<int> arrows_of(const GridDomain& d, const std::vector<int>& per_state) {
+  std::vector<int> out(static_cast<std::size_t>(d.map().rows * d.map().cols), -1);
+  for (std::size_t s = 0; s < d.state_count(); ++s) out[static_cast<std::size_t>(d.cell_of(s).row * d.map().cols + d.cell_of(s).col)] = per_state[s];
+  return out;
 }
+
+PolicyData policy_of(const GridDomain& d, const Evf& evf) { return {state_values(d, evf.values()), arrows_of(d, evf.greedy_policy())}; }
 
 }  // namespace ta::render
 

@@ -72,6 +72,8 @@ struct PolicyData {
   std::vector<int> action;  // per cell, -1 for walls
 };
 PolicyData policy_of(const GridDomain& d, const Evf& evf);
+// A per-state policy as per-cell arrows (-1 on walls).
+std::vector<int> arrows_of(const GridDomain& d, const std::vector<int>& per_state);
 
 }  // namespace ta::render
 

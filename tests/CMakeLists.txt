@@ -20,7 +20,7 @@ add_test(NAME core_tests COMMAND core_tests)
 
 # figures, through OSMesa: their own executable (no libGL anywhere near it)
 add_executable(figure_tests test_figures.cpp)
-target_link_libraries(figure_tests PRIVATE taskalgebra_headless doctest::doctest)
+target_link_libraries(figure_tests PRIVATE taskalgebra_headless taskalgebra_figures doctest::doctest)
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
@@ -46,6 +46,9 @@ if(XVFB_RUN)
            ${CMAKE_CURRENT_SOURCE_DIR}/app_contract.sh $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   add_test(NAME app_every_view COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
            ${CMAKE_CURRENT_SOURCE_DIR}/app_every_view.sh $<TARGET_FILE:taskalgebra>)
+  # the app's --export and `render` draw with one builder: the same PNG within 1% of pixels
+  add_test(NAME app_export_matches_render COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+           ${CMAKE_CURRENT_SOURCE_DIR}/export_matches_render.sh $<TARGET_FILE:taskalgebra> $<TARGET_FILE:taskalgebra-cli>)
 else()
   add_test(NAME app_tests COMMAND sh -c "echo 'xvfb-run is missing: scripts/install-deps installs it' >&2; exit 1")
 endif()
@@ -58,4 +61,5 @@ set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 900)
 if(XVFB_RUN)
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
   set_tests_properties(app_every_view PROPERTIES LABELS app TIMEOUT 1800)
+  set_tests_properties(app_export_matches_render PROPERTIES LABELS "app;contract" TIMEOUT 600)
 endif()

@@ -65,4 +65,5 @@ def main():
     print(f"{w} {h} {len(every)} {len(region)}")
 
 
-main()
+if __name__ == "__main__":
+    main()

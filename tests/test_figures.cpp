@@ -5,7 +5,7 @@
 #include <set>
 
 #include "exact_solver.hpp"
-#include "figures.hpp"
+#include "canonical.hpp"
 #include "map_catalog.hpp"
 #include "offscreen.hpp"
 
@@ -29,7 +29,8 @@ std::size_t distinct_colours(const Image& img) {
 }  // namespace
 
 TEST_CASE("every canonical figure renders to a PNG of its size that is not blank") {
-  for (const Figure& f : canonical_figures()) {
+  for (const auto& c : figures::canonical_figures()) {
+    const Figure f = c.build();
     CAPTURE(f.name);
     const Image img = renderer().render(f.width, f.height, f.draw);
     const Image back = decode_png(encode_png(img));
@@ -43,7 +44,7 @@ TEST_CASE("every canonical figure renders to a PNG of its size that is not blank
 
 TEST_CASE("the figures the headless program promises are all there") {
   std::set<std::string> names;
-  for (const Figure& f : canonical_figures()) names.insert(f.name);
+  for (const auto& c : figures::canonical_figures()) names.insert(c.name);
   for (const char* n : {"four-rooms-layout", "rewards-boolean", "rewards-dense", "boolean-table", "hasse-tasks", "hasse-evfs", "avg-vs-min",
                         "evf-dsp", "evf-discounted", "action-values", "policy", "compose-dsp", "compose-discounted", "samples", "solvable",
                         "forty-goals", "relaxed"})
@@ -51,7 +52,7 @@ TEST_CASE("the figures the headless program promises are all there") {
 }
 
 TEST_CASE("two renders of a figure are byte-identical") {
-  const Figure f = canonical_figures()[3];
+  const Figure f = figures::canonical_figures()[3].build();
   CHECK(encode_png(renderer().render(f.width, f.height, f.draw)) == encode_png(renderer().render(f.width, f.height, f.draw)));
 }
 

@@ -10,6 +10,7 @@
 #include "exact_solver.hpp"
 #include "experiments.hpp"
 #include "rng.hpp"
+#include "solvable.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 #include "model_learner.hpp"
@@ -130,29 +131,20 @@ int forty_goals(int runs, std::uint64_t seed, bool json) {
 }
 
 // Thesis Fig. 5.5: (a) tasks solvable after learning n tasks, (b) tasks to learn for |G| goals.
-// The Boolean counts come from the lattice the generators actually produce.
 int solvable(bool json) {
   nlohmann::ordered_json j;
   j["experiment"] = "solvable";
   j["solvable"] = nlohmann::json::array();
-  for (std::size_t k = 1; k <= 10; ++k) {
-    const std::size_t goals = std::size_t{1} << k;  // k generators separate at most 2^k goals
-    const TaskLattice lattice(goals, generators_from_well_order(goals));
-    // log10 of 2^(classes): Boolean; 2^k - 1 non-empty unions: disjunction; k: no transfer
-    j["solvable"].push_back({{"learned", k},
-                             {"boolean_log10", static_cast<double>(lattice.log2_task_count()) * std::log10(2.0)},
-                             {"disjunction_log10", std::log10(std::pow(2.0, static_cast<double>(k)) - 1.0)},
-                             {"no_transfer_log10", std::log10(static_cast<double>(k))}});
-  }
+  for (const SolvableCount& c : solvable_after_learning(10))
+    j["solvable"].push_back({{"learned", c.learned}, {"boolean_log10", c.boolean_log10}, {"disjunction_log10", c.disjunction_log10},
+                             {"no_transfer_log10", c.no_transfer_log10}});
+  // just below and at each power of two, where the Boolean count steps up
+  std::vector<std::size_t> goal_counts;
+  for (std::size_t goals = 2; goals <= 1024; goals *= 2)
+    for (std::size_t g = goals > 2 ? goals - 1 : goals; g <= goals; ++g) goal_counts.push_back(g);
   j["base_tasks_needed"] = nlohmann::json::array();
-  for (std::size_t goals = 2; goals <= 1024; goals *= 2) {
-    // just below and at each power of two, where the Boolean count steps up
-    for (std::size_t g = goals > 2 ? goals - 1 : goals; g <= goals; ++g) {
-      const TaskLattice lattice(g, generators_from_well_order(g));
-      if (!lattice.separates_all_goals()) throw std::logic_error("generators do not separate the goals");
-      j["base_tasks_needed"].push_back({{"goals", g}, {"boolean", lattice.k()}, {"disjunction", g}});
-    }
-  }
+  for (const BaseTasksNeeded& b : base_tasks_needed(goal_counts))
+    j["base_tasks_needed"].push_back({{"goals", b.goals}, {"boolean", b.boolean}, {"disjunction", b.disjunction}});
   if (json) {
     std::cout << j.dump() << "\n";
   } else {

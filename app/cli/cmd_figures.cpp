@@ -6,15 +6,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "canonical.hpp"
 #include "evf_algebra.hpp"
-#include "rollouts.hpp"
-#include "exact_solver.hpp"
-#include "figures.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 #include "map_tasks.hpp"
 #include "npz.hpp"
 #include "offscreen.hpp"
+#include "rollouts.hpp"
+#include "view_figures.hpp"
 
 namespace ta::cli {
 
@@ -24,19 +24,23 @@ namespace {
 
 std::string font_path() { return asset_dir() + "/fonts/DejaVuSans.ttf"; }
 
-void write_png(render::OffscreenRenderer& r, const std::string& path, int w, int h,
-               const std::function<void(ImDrawList*, const render::Style&, ImVec2)>& draw) {
-  const render::Image img = r.render(w, h, draw);
+// A figure at its natural size times the renderer's scale, written atomically.
+void write_png(render::OffscreenRenderer& r, const std::string& path, const render::Figure& f) {
+  const float scale = r.style().scale;
+  const render::Image img = r.render(static_cast<int>(static_cast<float>(f.width) * scale), static_cast<int>(static_cast<float>(f.height) * scale), f.draw);
   io::write_file_atomically(path, render::encode_png(img));
 }
 
 }  // namespace
 
 std::size_t render_all_figures_for_bench() {
-  const auto figures = render::canonical_figures();
+  const auto& figures = figures::canonical_figures();
   render::OffscreenRenderer r(font_path(), 1.0f);
   std::size_t bytes = 0;
-  for (const auto& f : figures) bytes += render::encode_png(r.render(f.width, f.height, f.draw)).size();
+  for (const auto& c : figures) {
+    const render::Figure f = c.build();
+    bytes += render::encode_png(r.render(f.width, f.height, f.draw)).size();
+  }
   return bytes > 0 ? figures.size() : 0;
 }
 
@@ -56,16 +60,14 @@ void register_figures(CLI::App& app, std::function<int()>& run) {
   cmd->callback([&run, args] {
     run = [args] {
       const auto start = std::chrono::steady_clock::now();
-      const auto figures = render::canonical_figures();
+      const auto& figures = figures::canonical_figures();
       if (args->list) {
         for (const auto& f : figures) std::cout << f.name << "\t" << f.caption << "\n";
         return kOk;
       }
       if (args->out.empty()) throw UsageError("figures needs --out DIR (or --list)");
       for (const auto& name : args->only) {
-        bool known = false;
-        for (const auto& f : figures) known = known || f.name == name;
-        if (!known) {
+        if (!figures::find_canonical(name)) {
           std::string names;
           for (const auto& f : figures) names += (names.empty() ? "" : ", ") + f.name;
           throw UsageError("unknown figure '" + name + "'; figures: " + names);
@@ -74,10 +76,10 @@ void register_figures(CLI::App& app, std::function<int()>& run) {
       std::filesystem::create_directories(args->out);
       render::OffscreenRenderer r(font_path(), args->scale);
       int count = 0;
-      for (const auto& f : figures) {
-        if (!args->only.empty() && std::find(args->only.begin(), args->only.end(), f.name) == args->only.end()) continue;
-        const std::string path = args->out + "/" + f.name + ".png";
-        write_png(r, path, static_cast<int>(static_cast<float>(f.width) * args->scale), static_cast<int>(static_cast<float>(f.height) * args->scale), f.draw);
+      for (const auto& c : figures) {
+        if (!args->only.empty() && std::find(args->only.begin(), args->only.end(), c.name) == args->only.end()) continue;
+        const std::string path = args->out + "/" + c.name + ".png";
+        write_png(r, path, c.build());
         std::cerr << "wrote " << path << "\n";
         ++count;
       }
@@ -117,11 +119,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       const TaskExpr expr = named.parse(args->expr);
       const std::string title = print_expr(expr, named.names, Notation::Unicode);
       // auto: chosen per view from its values (viridis, or diverging when they have both signs)
-      const bool auto_map = args->colormap == "auto";
-      const render::ColorMap chosen = auto_map ? render::ColorMap::Viridis : *render::parse_colormap(args->colormap);
-      auto pick = [&](const std::vector<const render::CellGrid*>& grids, double clip = render::kNoValue) {
-        return auto_map ? render::default_map_for(grids, clip) : chosen;
-      };
+      const std::optional<render::ColorMap> colors = args->colormap == "auto" ? std::nullopt : render::parse_colormap(args->colormap);
       // start cells for trajectories, checked before anything is computed
       std::vector<std::size_t> starts;
       for (const auto& text : args->starts) {
@@ -133,20 +131,15 @@ void register_render(CLI::App& app, std::function<int()>& run) {
         starts.push_back(static_cast<std::size_t>(domain.state_at({r, c})));
       }
       render::OffscreenRenderer r(font_path(), args->scale);
-      const auto px = [&](int v) { return static_cast<int>(static_cast<float>(v) * args->scale); };
       if (args->view == "rewards") {
         const render::CellGrid g = render::goal_rewards(domain, named.task_of(expr));
-        const render::Scale s = render::scale_of({&g}, pick({&g}));
-        write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-          render::draw_panel_row(dl, st, size, "Rewards of " + title, {{title, g, {}}}, s, "goal reward");
-        });
+        write_png(r, args->out, render::rewards_figure(g, title, render::value_scale({&g}, colors)));
         return kOk;
       }
       // the base EVFs and the bounds, then zero-shot composition
       std::vector<Task> tasks = named.tasks;
       tasks.push_back(task_sup(domain.goal_count(), family.spec()));
-      LearnOptions opt;
-      const LearnedTables learned = learn_tables(family, tasks, learner_from(args->learner), opt);
+      const LearnedTables learned = learn_tables(family, tasks, learner_from(args->learner), LearnOptions{});
       const Evf& sup = learned.evfs.back();
       const Evf inf = inf_from_sup(family, sup);
       std::vector<const Evf*> ptrs;
@@ -154,48 +147,27 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       const Evf evf = compose(expr, ptrs, sup, inf);
       if (args->view == "actions") {
         const render::ActionValueData data = render::action_values(domain, evf);
-        render::CellGrid all = render::empty_grid(domain);
-        all.value = data.q;
-        const render::Scale s = render::scale_of({&all}, pick({&all}));
-        write_png(r, args->out, px(700), px(620), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-          render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Action values of " + title, 0.5f);
-          const render::GridLayout g = render::layout_grid({st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data.rows, data.cols);
-          render::draw_action_values(dl, st, g, data, s);
-          render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), size.y - st.size(12)}, s, "Q(s, a)");
-        });
-      } else if (args->view == "trajectories") {
+        write_png(r, args->out, render::actions_figure(data, title, render::actions_scale(data, colors)));
+      } else if (args->view == "trajectories" || args->view == "policy") {
         const render::PolicyData p = render::policy_of(domain, evf);
-        const render::Scale s = render::scale_of({&p.values}, pick({&p.values}));
-        if (starts.empty()) starts = domain.corner_starts();
-        const Task task = named.task_of(expr);
-        const render::Rgba colors[] = {{220, 40, 60, 255}, {250, 140, 20, 255}, {30, 120, 220, 255}, {150, 60, 200, 255}};
-        render::Panel panel{title, p.values, {}};
-        for (std::size_t i = 0; i < starts.size(); ++i) {
-          const Trajectory t = rollout(family, task, evf.greedy_policy(), starts[i], static_cast<int>(4 * domain.state_count()));
-          render::Path path{{}, t.terminated, colors[i % 4]};
-          for (std::size_t x : t.states) path.cells.push_back(domain.cell_of(x));
-          panel.paths.push_back(std::move(path));
+        const render::Scale s = render::value_scale({&p.values}, colors);
+        if (args->view == "policy") {
+          write_png(r, args->out, render::policy_figure(p, title, s));
+          return kOk;
         }
-        write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-          render::draw_panel_row(dl, st, size, "Greedy trajectories of " + title, {panel}, s, "value");
-        });
-      } else if (args->view == "policy") {
-        const render::PolicyData p = render::policy_of(domain, evf);
-        const render::Scale s = render::scale_of({&p.values}, pick({&p.values}));
-        write_png(r, args->out, px(640), px(600), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-          render::draw_panel_row(dl, st, size, "Value and policy of " + title, {{title, p.values, p.action}}, s, "value");
-        });
+        if (starts.empty()) starts = domain.corner_starts();
+        std::vector<render::Path> paths;
+        for (std::size_t i = 0; i < starts.size(); ++i) {
+          const Trajectory t = rollout(family, named.task_of(expr), evf.greedy_policy(), starts[i], static_cast<int>(4 * domain.state_count()));
+          render::Path path{{}, t.terminated, render::path_color(i)};
+          for (std::size_t x : t.states) path.cells.push_back(domain.cell_of(x));
+          paths.push_back(std::move(path));
+        }
+        write_png(r, args->out, render::trajectories_figure(p, std::move(paths), title, s));
       } else {
         const render::EvfGridData data = render::evf_grid(domain, evf);
-        std::vector<const render::CellGrid*> grids;
-        for (const auto& p : data.panels) grids.push_back(&p.values);
         const double clip = family.spec().task_class == TaskClass::Dsp ? family.spec().rbar_min : render::kNoValue;
-        const render::Scale s = render::scale_of(grids, pick(grids, clip), clip);
-        write_png(r, args->out, px(760), px(700), [&](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-          render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "EVF of " + title + " per goal", 0.5f);
-          render::draw_evf_grid(dl, st, {st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}, data, s);
-          render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), size.y - st.size(12)}, s, "value");
-        });
+        write_png(r, args->out, render::evf_figure(data, title, render::value_scale(render::grids_of(data), colors, clip)));
       }
       return kOk;
     };

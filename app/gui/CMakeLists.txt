@@ -2,7 +2,7 @@
 # benchmark and the tests can drive it; the executable adds GLFW and OpenGL 3.
 add_library(taskalgebra_gui STATIC app.cpp app_files.cpp panels.cpp view_panel.cpp views.cpp session.cpp file_browser.cpp)
 target_include_directories(taskalgebra_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(taskalgebra_gui PUBLIC taskalgebra_worker taskalgebra_render taskalgebra_io)
+target_link_libraries(taskalgebra_gui PUBLIC taskalgebra_worker taskalgebra_figures taskalgebra_io)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)

@@ -185,7 +185,7 @@ class App {
   std::uint64_t laws_shown_ = 0;  // the laws snapshot the table last showed
   int experiment_choice_ = 0, experiment_runs_ = 5;
   int tour_step_ = 0;
-  std::optional<std::vector<render::Figure>> tour_figures_;
+  std::map<std::string, ViewFigure> tour_figures_;  // the canonical figures the tour has shown, by name
   std::optional<ViewFigure> tour_standard_;
   Cell last_drag_{-1, -1};
   std::string notice_;

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app.hpp"
+#include "frame.hpp"
 #include "jobs.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
@@ -44,7 +45,7 @@ nlohmann::ordered_json bench_frame(int runs) {
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;
   io.DisplaySize = {1600, 1000};
-  ImFont* font = io.Fonts->AddFontFromFileTTF((asset_dir() + "/fonts/DejaVuSans.ttf").c_str(), 16.0f);
+  ImFont* font = render::load_figure_font(io, 16.0f);  // the app's font, as the window loads it
   unsigned char* px = nullptr;
   int w = 0, h = 0;
   io.Fonts->GetTexDataAsRGBA32(&px, &w, &h);  // what a renderer backend would upload

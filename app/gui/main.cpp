@@ -1,5 +1,6 @@
-// taskalgebra: the desktop app. With --screenshot it draws --frames frames (and waits for the
-// worker to finish what the options started), writes the window as PNG and exits.
+// taskalgebra: the desktop app. With --screenshot (the window) or --export (the current view's
+// figure, as File > Export writes it) it draws --frames frames, waits for the worker to finish
+// what the options started, writes the PNG and exits.
 #include <CLI/CLI.hpp>
 
 #include <cfloat>
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"taskalgebra: train base tasks, compose Boolean expressions of them zero-shot, and explore every view"};
   AppOptions opt;
   int frames = 0, width = 1600, height = 1000;
-  std::string screenshot;
+  std::string screenshot, exported;
   auto* map = cli.add_option("--map", opt.map, "a shipped map: " + [] {
     std::string s;
     for (const auto& n : shipped_map_names()) s += (s.empty() ? "" : ", ") + n;
@@ -39,11 +40,12 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));
   cli.add_option("--speed", opt.speed, "with --learner: at most this many steps a second (0: full speed)")->check(CLI::Range(0.0, 1e12))->capture_default_str();
   bool no_wait = false;
-  cli.add_flag("--no-wait", no_wait, "with --screenshot: capture after --frames frames even while training runs");
+  cli.add_flag("--no-wait", no_wait, "with --screenshot or --export: capture after --frames frames even while training runs");
   cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing (the last one given counts)")
       ->check(CLI::Range(1, 100000))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
+  cli.add_option("--export", exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
   cli.add_option("--height", height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
@@ -69,8 +71,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  if (!screenshot.empty() && std::filesystem::path(screenshot).extension() != ".png") screenshot += ".png";
-  const bool shooting = !screenshot.empty();
+  for (std::string* path : {&screenshot, &exported})
+    if (!path->empty() && std::filesystem::path(*path).extension() != ".png") *path += ".png";
+  const bool shooting = !screenshot.empty() || !exported.empty();
   try {
     PlatformOptions po;
     po.width = width;
@@ -106,9 +109,17 @@ int main(int argc, char** argv) {
         const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
         if (drawn >= std::max(frames, 1) && (no_wait || app.idle() || waited_out)) {
           render::Image img;
-          platform.frame([&] { app.frame(); }, inject, &img);
-          io::write_file_atomically(screenshot, render::encode_png(img));
-          std::cerr << "wrote " << screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
+          platform.frame([&] { app.frame(); }, inject, screenshot.empty() ? nullptr : &img);
+          if (!screenshot.empty()) {
+            io::write_file_atomically(screenshot, render::encode_png(img));
+            std::cerr << "wrote " << screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
+          }
+          if (!exported.empty()) {
+            const ViewFigure& f = app.current_figure();
+            std::string error;
+            if (!platform.export_png(f, exported, &error)) throw std::runtime_error("cannot export " + exported + ": " + error);
+            std::cerr << "wrote " << exported << " (the " << f.name << " view, " << f.width << "x" << f.height << ")\n";
+          }
           return 0;
         }
       }

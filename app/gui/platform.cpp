@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "frame.hpp"
 #include "map_catalog.hpp"
 #include "npz.hpp"
 
@@ -37,21 +38,6 @@ void count_events(GLFWwindow* w) {
   glfwSetCursorEnterCallback(w, [](GLFWwindow*, int) { ++g_events; });
   glfwSetFramebufferSizeCallback(w, [](GLFWwindow*, int, int) { ++g_events; });
   glfwSetWindowRefreshCallback(w, [](GLFWwindow*) { ++g_events; });
-}
-
-// The shipped font with the symbols the expressions and figures use.
-ImFont* load_font(ImGuiIO& io, float px) {
-  static ImVector<ImWchar> ranges;
-  if (ranges.empty()) {
-    ImFontGlyphRangesBuilder b;
-    b.AddRanges(io.Fonts->GetGlyphRangesDefault());
-    b.AddText("∨∧¬⊻⊤⊥≤≥−×γ±…∅̄→²");
-    b.BuildRanges(&ranges);
-  }
-  const std::string path = asset_dir() + "/fonts/DejaVuSans.ttf";
-  ImFont* f = io.Fonts->AddFontFromFileTTF(path.c_str(), px, nullptr, ranges.Data);
-  if (!f) throw std::runtime_error("cannot load the font " + path);
-  return f;
 }
 
 }  // namespace
@@ -102,7 +88,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale_);
-  font_ = load_font(io, std::round(16.0f * scale_));
+  font_ = render::load_figure_font(io, std::round(16.0f * scale_));
   ImGui_ImplGlfw_InitForOpenGL(window_, true);
   ImGui_ImplOpenGL3_Init("#version 330");
   // Space is the app's play key: navigation's "activate" goes to a key index no key reaches
@@ -113,7 +99,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   export_ = ImGui::CreateContext();
   ImGui::SetCurrentContext(export_);
   ImGui::GetIO().IniFilename = nullptr;
-  export_font_ = load_font(ImGui::GetIO(), 17.0f);
+  export_font_ = render::load_figure_font(ImGui::GetIO(), 17.0f);
   ImGui_ImplOpenGL3_Init("#version 330");
   ImGui::SetCurrentContext(ui_);
 }
@@ -212,30 +198,19 @@ bool Platform::export_png(const ViewFigure& f, const std::string& path, std::str
   const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   render::Image img;
   if (complete) {
-    // the headless renderer's frame: one background draw list over a white page
-    ImGuiContext* previous = ImGui::GetCurrentContext();
-    ImGui::SetCurrentContext(export_);
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = {static_cast<float>(w), static_cast<float>(h)};
-    io.DisplayFramebufferScale = {1, 1};
-    io.DeltaTime = 1.0f / 60.0f;
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui::NewFrame();
-    ImGui::PushFont(export_font_);
     render::Style st;
     st.font = export_font_;
-    f.draw(ImGui::GetBackgroundDrawList(), st, io.DisplaySize);
-    ImGui::PopFont();
-    ImGui::Render();
-    glViewport(0, 0, w, h);
-    glClearColor(1, 1, 1, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-    img = render::image_from_gl_rows(w, h, px);
-    ImGui::SetCurrentContext(previous);
+    const render::FrameBackend gl3{ImGui_ImplOpenGL3_NewFrame, [&img](ImDrawData* data, int width, int height) {
+                                     glViewport(0, 0, width, height);
+                                     glClearColor(1, 1, 1, 1);
+                                     glClear(GL_COLOR_BUFFER_BIT);
+                                     ImGui_ImplOpenGL3_RenderDrawData(data);
+                                     std::vector<std::uint8_t> px(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+                                     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+                                     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+                                     img = render::image_from_gl_rows(width, height, px);
+                                   }};
+    render::render_frame(export_, st, w, h, f.draw, gl3);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteRenderbuffers(1, &rb);

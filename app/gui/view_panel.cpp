@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "app.hpp"
-#include "figures.hpp"
+#include "canonical.hpp"
 
 namespace ta::app {
 
@@ -374,17 +374,14 @@ void App::tour_panel(ImVec2) {
     draw_figure(*tour_standard_, avail, false);
     return;
   }
-  if (!tour_figures_) tour_figures_ = render::canonical_figures();
-  for (const auto& fig : *tour_figures_)
-    if (fig.name == s.figure) {
-      ViewFigure f;
-      f.name = fig.name;
-      f.width = fig.width;
-      f.height = fig.height;
-      f.draw = fig.draw;
-      f.keep_aspect = true;  // the thesis figures are composed for their proportions
-      draw_figure(f, avail, false);
-    }
+  auto built = tour_figures_.find(s.figure);
+  if (built == tour_figures_.end()) {
+    const figures::CanonicalFigure* c = figures::find_canonical(s.figure);
+    if (!c) return;
+    built = tour_figures_.emplace(s.figure, c->build()).first;
+    built->second.keep_aspect = true;  // the thesis figures are composed for their proportions
+  }
+  draw_figure(built->second, avail, false);
 }
 
 }  // namespace ta::app

@@ -1,14 +1,13 @@
 #pragma once
-// Every view of the app as a figure: a title, a natural size and a draw call, built from the
-// session by the same render/ code the headless figures use. The window draws it scaled to
-// fit; Export draws the very same call at its natural size into a PNG.
+// Every view of the app as a figure, built from the session by render/'s view builders (the ones
+// `render` and `figures` use). The window draws it scaled to fit; Export draws the very same
+// call at its natural size into a PNG.
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "draw.hpp"
-#include "figures.hpp"
+#include "view_figures.hpp"
 #include "law_check.hpp"
 #include "session.hpp"
 
@@ -22,24 +21,9 @@ const char* view_label(View v);  // the tab's label
 std::optional<View> parse_view(const std::string& name);
 std::string view_names();  // "map, evf, ..." for messages
 
-struct ViewFigure {
-  std::string name;
-  int width = 800, height = 600;  // natural size, at scale 1 (the exported PNG's)
-  float min_width = 0, min_height = 0;  // the smallest readable layout at scale 1: smaller views scroll
-  bool keep_aspect = false;             // drawn at its natural proportions (the thesis figures)
-  render::DrawFn draw;
-  // single-grid views: where the grid lies in figure coordinates, for clicks on cells
-  std::function<render::GridLayout(const render::Style&, ImVec2 size)> grid;
-  // the Hasse view: node positions and the expression each node composes
-  std::function<render::HasseLayout(const render::Style&, ImVec2 size)> hasse;
-  // the Boolean table view: which task row is at a height
-  std::function<int(const render::Style&, ImVec2 size, float y)> table_row;
-  std::vector<std::string> node_expressions;  // per lattice node or table row: its expression
-  std::optional<render::Scale> colors;        // value views: the colour scale drawn
-};
-
-// A figure that only says something (no EVFs yet, nothing run yet).
-ViewFigure message_figure(const std::string& name, const std::string& text);
+// A view is a render::Figure, built by render/'s view builders from the session's data.
+using ViewFigure = render::Figure;
+using render::message_figure;
 
 ViewFigure map_view(const Session& s);
 ViewFigure evf_view(const Session& s);

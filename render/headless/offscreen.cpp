@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "frame.hpp"
+#include "gl2_draw.hpp"
+
 namespace ta::render {
 
 OffscreenRenderer::OffscreenRenderer(const std::string& font_path, float scale) {
@@ -25,16 +28,10 @@ OffscreenRenderer::OffscreenRenderer(const std::string& font_path, float scale) 
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // output must not depend on a saved layout
   io.LogFilename = nullptr;
-  ImFontGlyphRangesBuilder ranges;
-  ranges.AddRanges(io.Fonts->GetGlyphRangesDefault());
-  for (const char* s : {"∨∧¬⊻⊤⊥≤≥−×γ±…"}) ranges.AddText(s);
-  static ImVector<ImWchar> built;
-  built.clear();
-  ranges.BuildRanges(&built);
   style_.scale = scale;
-  style_.font = io.Fonts->AddFontFromFileTTF(font_path.c_str(), 17.0f * scale, nullptr, built.Data);
-  if (!style_.font) throw std::runtime_error("cannot load the font " + font_path);
+  style_.font = load_figure_font(io, 17.0f * scale, font_path);
   ImGui_ImplOpenGL2_Init();
+  enable_vertex_offsets(io);
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
@@ -49,21 +46,7 @@ Image OffscreenRenderer::render(int width, int height, const std::function<void(
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(osmesa_), buffer_.data(), GL_UNSIGNED_BYTE, width, height))
     throw std::runtime_error("OSMesa could not bind the framebuffer");
   OSMesaPixelStore(OSMESA_Y_UP, 0);
-  ImGui::SetCurrentContext(imgui_);
-  ImGuiIO& io = ImGui::GetIO();
-  io.DisplaySize = {static_cast<float>(width), static_cast<float>(height)};
-  io.DeltaTime = 1.0f / 60.0f;
-  ImGui_ImplOpenGL2_NewFrame();
-  ImGui::NewFrame();
-  ImGui::PushFont(style_.font);
-  draw(ImGui::GetBackgroundDrawList(), style_, io.DisplaySize);
-  ImGui::PopFont();
-  ImGui::Render();
-  glViewport(0, 0, width, height);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT);
-  ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
-  glFinish();
+  render_frame(imgui_, style_, width, height, draw, {ImGui_ImplOpenGL2_NewFrame, draw_gl2});
   Image img{width, height, buffer_};
   for (std::size_t i = 3; i < img.rgba.size(); i += 4) img.rgba[i] = 255;  // opaque PNGs
   return img;

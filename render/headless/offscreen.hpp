@@ -1,7 +1,8 @@
 #pragma once
 // Headless rendering: an OSMesa context the program owns (compatibility profile, so ImGui's
-// OpenGL2 backend works), one ImGui context with the shipped TTF font, and PNG encoding with
-// stb_image_write. Links libOSMesa, so only the headless executable may use it, never the GUI.
+// OpenGL2 backend works) and one ImGui context with the figure font; each figure is drawn by
+// render_frame(), as the app's export draws it. Links libOSMesa, so only the headless
+// executables may use it, never the GUI.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -11,7 +12,6 @@
 #include "png.hpp"
 
 namespace ta::render {
-
 
 class OffscreenRenderer {
  public:
@@ -31,6 +31,5 @@ class OffscreenRenderer {
   std::vector<std::uint8_t> buffer_;
   Style style_;
 };
-
 
 }  // namespace ta::render

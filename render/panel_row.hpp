@@ -1,34 +1,19 @@
 #pragma once
-// The canonical figures (Four Rooms with T and L, the xy-plane), each a name, a caption naming the
-// thesis figure it reproduces, a fixed size and a draw call. Their data come from the exact solver.
-#include <functional>
+// A row of grid panels under one title, sharing one colour scale and one colour bar: the layout
+// of every single-grid view (value, policy, rewards, trajectories) and of the thesis's rows.
 #include <string>
 #include <vector>
 
 #include "draw.hpp"
-#include "experiments.hpp"
 
 namespace ta::render {
 
-struct Figure {
-  std::string name;
-  std::string caption;
-  int width = 0, height = 0;  // at scale 1
-  std::function<void(ImDrawList*, const Style&, ImVec2 size)> draw;
-};
-
-std::vector<Figure> canonical_figures();
-
-// The experiment plots of thesis Figs. 4.5 and 5.18 from their results.
-PlotData samples_plot(const SampleCounts& counts);
-PlotData forty_goals_plot(const FortyGoalSamples& samples);
-
-// One panel of a row: a grid with its title, optionally with policy arrows.
 struct Path {
   std::vector<Cell> cells;
-  bool stopped = false;
+  bool stopped = false;  // reached an absorbing goal: drawn with a stop mark
   Rgba color;
 };
+// One panel of a row: a grid with its title, optionally with policy arrows and paths.
 struct Panel {
   std::string title;
   CellGrid grid;

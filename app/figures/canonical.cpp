@@ -1,0 +1,60 @@
+#include "canonical.hpp"
+
+#include "parts.hpp"
+
+namespace ta::figures {
+
+render::Figure CanonicalFigure::build() const {
+  render::Figure f = make();
+  f.name = name;
+  f.caption = caption;
+  return f;
+}
+
+const std::vector<CanonicalFigure>& canonical_figures() {
+  static const std::vector<CanonicalFigure> all = {
+      {"four-rooms-layout", "The Four Rooms domain: walls, the four goals a-d (green) and the four hallways (blue) (thesis Fig. 3.4).", four_rooms_layout},
+      {"rewards-boolean", "Goal rewards of the base tasks L and T and of L ∨ T, L ∧ T, ¬L and L ⊻ T in Four Rooms (thesis Fig. 3.5).", rewards_boolean},
+      {"rewards-dense", "Dense goal rewards on the xy-plane: left, down, their join and meet, ¬left and the contradiction that is not the bottom task (thesis Figs. 3.1-3.2).",
+       rewards_dense},
+      {"boolean-table", "The Boolean table: the goals' bits in the generators T and L, and the bits and minimal expression of all 16 tasks they generate (thesis Figs. 3.6a, 5.10a).",
+       boolean_table},
+      {"hasse-tasks", "The Hasse diagram of the Boolean task algebra: each node a task's goal rewards, its goal bits and its expression; edges are the cover relation (thesis Fig. 3.6b).",
+       [] { return hasse(false); }},
+      {"hasse-evfs", "The Hasse diagram of the 16 composed EVFs: each node the value max_g V̄ of a task composed from L and T, with its goal bits and expression (thesis Figs. 5.10b, 5.11b).",
+       [] { return hasse(true); }},
+      {"avg-vs-min", "Averaging rewards is not conjunction: after three averages every goal is rewarded alike (top), while min keeps the meaning (bottom) (thesis Fig. 3.7).",
+       avg_vs_min},
+      {"evf-dsp", "The EVF of L (shortest path): one value map V̄(s, g) per goal g, drawn where g is; the white square is the panel's goal (thesis Figs. 4.3a, 4.4a).",
+       [] { return evf_of_l(TaskClass::Dsp); }},
+      {"evf-discounted", "The EVF of L (discounted): one value map V̄(s, g) per goal g, drawn where g is; the white square is the panel's goal (thesis Figs. 4.3a, 4.4a).",
+       [] { return evf_of_l(TaskClass::Discounted); }},
+      {"action-values", "Action values Q(s, a) = max_g Q̄(s, g, a) of L: four wedges per cell for UP RIGHT DOWN LEFT and a circle for STAY (thesis Fig. 4.3b).",
+       action_values_of_l},
+      {"policy", "Value and greedy policy of L ⊻ T composed from the EVFs of L and T (arrows; a dot for STAY) (thesis Fig. 4.3c).", policy_of_xor},
+      {"compose-dsp", "Zero-shot composition of the EVFs of L and T (dsp): values max_g V̄ and greedy actions of L, T, L ∨ T, L ∧ T, ¬L, L ⊻ T (thesis Fig. 5.8).",
+       [] { return compose_six(TaskClass::Dsp); }},
+      {"compose-discounted",
+       "Zero-shot composition of the EVFs of L and T (discounted): values max_g V̄ and greedy actions of L, T, L ∨ T, L ∧ T, ¬L, L ⊻ T (thesis Fig. 5.9).",
+       [] { return compose_six(TaskClass::Discounted); }},
+      {"solvable", "Tasks solvable after learning n base tasks, on a log scale (Boolean 2^(2^n), disjunction 2^n - 1, no transfer n), and base tasks needed for |G| goals (thesis Fig. 5.5).",
+       solvable},
+      {"samples", "Cumulative environment steps to learn the 16 Four Rooms tasks to 1e-5 of the exact tables, mean ± sd of 10 seeded runs: EVFs cost more per task than standard value functions, the model-based learner far less (thesis Fig. 4.5).",
+       samples},
+      {"forty-goals", "Cumulative steps, mean ± sd of 3 runs, until all 2^40 tasks of the 40-goal map are solvable: 7 Boolean tables against 40 disjunctive ones, and the same 7 tables from one stream or by the model-based learner (thesis Fig. 5.18).",
+       forty_goals},
+      {"relaxed", "Returns of all 16 composed tasks from 10,000 random starts each under four relaxations (box: quartiles; white: median; green diamond: the optimal mean; red: failed episodes), and under slip (thesis Fig. 5.17).",
+       relaxed},
+      {"hasse-neighbourhood", "Beyond 5 goals the lattice is too large to draw (2^40 tasks here): the neighbourhood of the generator B0 of the 40-goal map, the tasks it covers (below) and those covering it (above).",
+       hasse_neighbourhood},
+  };
+  return all;
+}
+
+const CanonicalFigure* find_canonical(const std::string& name) {
+  for (const auto& f : canonical_figures())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+}  // namespace ta::figures

@@ -1,0 +1,88 @@
+// The Boolean table and Hasse diagrams of the tasks L and T generate, the 40-goal neighbourhood,
+// and the counts of solvable tasks (thesis Figs. 3.6, 5.5, 5.10).
+#include "parts.hpp"
+#include "scenarios.hpp"
+#include "solvable.hpp"
+#include "task_expr.hpp"
+#include "task_lattice.hpp"
+#include "view_figures.hpp"
+
+namespace ta::figures {
+
+using render::Style;
+
+namespace {
+
+// The lattice of Four Rooms' generated tasks, thumbnails their goal rewards or composed values.
+render::LatticeData four_rooms_lattice(const Scenario& fr, bool evfs) {
+  const TaskLattice lattice = map_generators(fr.domain.map()).lattice;
+  std::function<render::CellGrid(const GeneratedTask&)> values;
+  if (evfs)
+    values = [&](const GeneratedTask& t) { return render::state_values(fr.domain, fr.evf_of(print_expr(t.expression.expr, lattice.bases().names)).values()); };
+  return render::lattice_table(fr.domain, lattice, fr.family.spec(), values);
+}
+
+}  // namespace
+
+render::Figure boolean_table() {
+  const Scenario fr("four-rooms", TaskClass::Dsp, false);
+  return render::table_figure(four_rooms_lattice(fr, false), "Boolean table of Four Rooms");
+}
+
+render::Figure hasse(bool evfs) {
+  const Scenario fr("four-rooms", TaskClass::Dsp, evfs);
+  const render::LatticeData data = four_rooms_lattice(fr, evfs);
+  return render::hasse_figure(data, evfs ? "The lattice of composed EVFs (DSP)" : "The lattice of tasks (DSP goal rewards)",
+                              render::scale_of(render::thumbnails(data), render::ColorMap::Viridis), evfs ? "value" : "goal reward");
+}
+
+render::Figure hasse_neighbourhood() {
+  const Scenario forty("four-rooms-40", TaskClass::Dsp, false);
+  const TaskLattice lattice = map_generators(forty.domain.map()).lattice;
+  const render::LatticeData data = render::lattice_neighbourhood(forty.domain, lattice, lattice.bases().sets[0], forty.family.spec());
+  const render::Scale scale = render::scale_of(render::thumbnails(data), render::ColorMap::Viridis);
+  render::Figure f;
+  f.width = 1800;
+  f.height = 620;
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Around B0 in the lattice of the 40-goal map", 0.5f);
+    render::draw_hasse(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, data, scale);
+  };
+  return f;
+}
+
+render::Figure solvable() {
+  const render::Rgba boolean_color = render::sample(render::ColorMap::Viridis, 0.15), disjunction_color{230, 120, 30, 255};
+  render::PlotData counts{"Tasks solvable without further learning (thesis Fig. 5.5a)", "tasks learned", "log10 tasks solvable", false, {}};
+  render::Series b{"Boolean task algebra", {}, {}, {}, boolean_color}, d{"Disjunction only", {}, {}, {}, disjunction_color},
+      n{"No transfer", {}, {}, {}, render::Rgba{120, 120, 120, 255}};
+  for (const SolvableCount& c : solvable_after_learning(10)) {
+    const auto x = static_cast<double>(c.learned);
+    for (const auto& [s, y] : {std::pair{&b, c.boolean_log10}, std::pair{&d, c.disjunction_log10}, std::pair{&n, c.no_transfer_log10}}) {
+      s->x.push_back(x);
+      s->y.push_back(y);
+    }
+  }
+  counts.series = {b, d, n};
+  render::PlotData need{"Base tasks needed (thesis Fig. 5.5b)", "number of goals", "tasks to learn", false, {}};
+  render::Series nb{"Boolean task algebra", {}, {}, {}, boolean_color}, nd{"Disjunction only", {}, {}, {}, disjunction_color};
+  std::vector<std::size_t> goals;
+  for (std::size_t g = 2; g <= 64; ++g) goals.push_back(g);
+  for (const BaseTasksNeeded& t : base_tasks_needed(goals)) {
+    nb.x.push_back(static_cast<double>(t.goals));
+    nb.y.push_back(static_cast<double>(t.boolean));
+    nd.x.push_back(static_cast<double>(t.goals));
+    nd.y.push_back(static_cast<double>(t.disjunction));
+  }
+  need.series = {nb, nd};
+  render::Figure f;
+  f.width = 1200;
+  f.height = 460;
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    render::draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x / 2 - st.size(10), size.y - st.size(4)}, counts);
+    render::draw_plot(dl, st, {size.x / 2 + st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, need);
+  };
+  return f;
+}
+
+}  // namespace ta::figures

@@ -1,0 +1,28 @@
+#pragma once
+// The builders behind the canonical figures (canonical.cpp lists them with their names).
+#include "figure.hpp"
+#include "task.hpp"
+
+namespace ta::figures {
+
+// task and reward figures (task_figures.cpp)
+render::Figure four_rooms_layout();
+render::Figure rewards_boolean();
+render::Figure rewards_dense();
+render::Figure avg_vs_min();
+// value figures of composed EVFs (value_figures.cpp)
+render::Figure evf_of_l(TaskClass c);
+render::Figure compose_six(TaskClass c);
+render::Figure policy_of_xor();
+render::Figure action_values_of_l();
+// lattice and counting figures (lattice_figures.cpp)
+render::Figure boolean_table();
+render::Figure hasse(bool evfs);
+render::Figure hasse_neighbourhood();
+render::Figure solvable();
+// learning experiments (experiment_figures.cpp)
+render::Figure samples();
+render::Figure forty_goals();
+render::Figure relaxed();
+
+}  // namespace ta::figures

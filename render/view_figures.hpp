@@ -1,0 +1,45 @@
+#pragma once
+// One builder per view kind: plain figure data in, a Figure (draw call, natural size, click
+// layout) out. The app's views, `taskalgebra-cli render` and the canonical figures all call
+// these, so a view exported from the app is the PNG `render` writes.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "figure.hpp"
+#include "panel_row.hpp"
+
+namespace ta::render {
+
+// The colours of value grids: `map` if given, else viridis, or the diverging map for signed
+// values; values at or below clip (DSP's r̄_MIN, NaN for none) get their own colour.
+Scale value_scale(const std::vector<const CellGrid*>& grids, std::optional<ColorMap> map = std::nullopt, double clip = kNoValue);
+// The grids a scale spans: an EVF figure's per-goal maps, a lattice's thumbnails.
+std::vector<const CellGrid*> grids_of(const EvfGridData& data);
+std::vector<const CellGrid*> thumbnails(const LatticeData& data);
+// The scale over every action value of the wedge figure.
+Scale actions_scale(const ActionValueData& data, std::optional<ColorMap> map = std::nullopt);
+// The colour of the i-th trajectory.
+Rgba path_color(std::size_t i);
+
+// A figure that only says something (no EVFs yet, nothing run yet).
+Figure message_figure(const std::string& name, const std::string& text);
+// One grid under a title with its colour bar; its cells are clickable.
+Figure panel_figure(const std::string& name, const std::string& title, Panel panel, const Scale& scale, const std::string& bar_label);
+
+// The views of one task, named after it (`task`: its expression in unicode).
+Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale& scale);           // "evf"
+Figure actions_figure(const ActionValueData& data, const std::string& task, const Scale& scale);   // "actions"
+Figure policy_figure(const PolicyData& policy, const std::string& task, const Scale& scale);       // "policy"
+Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, const std::string& task, const Scale& scale);  // "trajectories"
+Figure rewards_figure(const CellGrid& rewards, const std::string& task, const Scale& scale);       // "rewards"
+
+// The lattice of generated tasks: its Boolean table (a note says what is shown of a large one)
+// and its Hasse diagram.
+Figure table_figure(const LatticeData& data, const std::string& title, const std::string& note = "");  // "table"
+Figure hasse_figure(const LatticeData& data, const std::string& title, const Scale& scale, const std::string& bar_label);  // "hasse"
+
+// A line plot filling the figure.
+Figure plot_figure(const std::string& name, const PlotData& plot, int width, int height);
+
+}  // namespace ta::render
