@@ -33,7 +33,7 @@ std::vector<Token> split_words(const std::string& line) {
   std::vector<Token> out;
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;  // as is_blank
     if (i >= line.size()) break;
     std::size_t j = i;
     while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j]))) ++j;
@@ -114,210 +114,229 @@ const NamedTask* GridMap::find_task(const std::string& task_name) const {
   return nullptr;
 }
 
-GridMap parse_map(const std::string& text, const std::string& source) {
-  GridMap map;
+namespace {
+
+// One definition of blank for trimming and for splitting words: the C locale's isspace.
+bool is_blank(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+
+// What the line scan finds: the grid block, and the task lines kept until the goals are known.
+struct ScannedLines {
   std::vector<std::string> grid;
   int grid_first_line = 0;
+  std::vector<PendingTask> pending;
+};
+
+// Pass 1: every line is a comment, a grid row or a directive (name, goals, task, dense).
+ScannedLines scan_lines(const std::string& text, const std::string& source, GridMap& map) {
+  ScannedLines out;
   bool grid_done = false;
   int name_line = 0, goals_all_line = 0;
-  std::vector<PendingTask> pending;
-
-  auto fail = [&](int line, int column, const std::string& what) -> MapError {
-    return MapError(source, line, column, what);
-  };
-
   std::istringstream in(text);
   std::string raw;
   int line_no = 0;
   while (std::getline(in, raw)) {
     ++line_no;
-    // tolerate Windows line ends and trailing blanks
-    while (!raw.empty() && (raw.back() == '\r' || raw.back() == ' ' || raw.back() == '\t')) raw.pop_back();
-    if (raw.empty()) {
-      if (!grid.empty()) grid_done = true;
+    while (!raw.empty() && is_blank(raw.back())) raw.pop_back();  // Windows line ends, trailing blanks
+    if (raw.empty() || split_words(raw).empty()) {
+      if (!out.grid.empty()) grid_done = true;
       continue;
     }
     if (raw[0] == ';') continue;
-
-    auto words = split_words(raw);
+    const auto words = split_words(raw);
     const std::string& head = words[0].text;
     const bool directive = words.size() > 1 || head == "name" || head == "goals" || head == "task" || head == "dense";
     if (!directive && words[0].column == 1) {
-      // a grid row
-      if (grid_done) throw fail(line_no, 1, "a second grid block starts here; the grid must be one block of consecutive lines (first block at line " + std::to_string(grid_first_line) + ")");
+      if (grid_done)
+        throw MapError(source, line_no, 1, "a second grid block starts here; the grid must be one block of consecutive lines (first block at line " + std::to_string(out.grid_first_line) + ")");
       for (std::size_t c = 0; c < raw.size(); ++c)
         if (!is_grid_char(raw[c]))
-          throw fail(line_no, static_cast<int>(c + 1), std::string("unexpected character '") + raw[c] + "' in a grid row; expected '#' (wall), '.' (free) or a goal letter a-z A-Z");
-      if (grid.empty()) grid_first_line = line_no;
-      else if (raw.size() != grid[0].size())
-        throw fail(line_no, static_cast<int>(std::min(raw.size(), grid[0].size()) + 1),
-                   "grid row has " + std::to_string(raw.size()) + " cells, expected " + std::to_string(grid[0].size()) + " as on line " + std::to_string(grid_first_line));
-      grid.push_back(raw);
+          throw MapError(source, line_no, static_cast<int>(c + 1), std::string("unexpected character '") + raw[c] + "' in a grid row; expected '#' (wall), '.' (free) or a goal letter a-z A-Z");
+      if (out.grid.empty()) out.grid_first_line = line_no;
+      else if (raw.size() != out.grid[0].size())
+        throw MapError(source, line_no, static_cast<int>(std::min(raw.size(), out.grid[0].size()) + 1),
+                       "grid row has " + std::to_string(raw.size()) + " cells, expected " + std::to_string(out.grid[0].size()) + " as on line " + std::to_string(out.grid_first_line));
+      out.grid.push_back(raw);
       continue;
     }
-    if (!grid.empty()) grid_done = true;
-    if (words[0].column != 1) throw fail(line_no, 1, "unexpected indentation; directives and grid rows start at column 1");
-
+    if (!out.grid.empty()) grid_done = true;
+    if (words[0].column != 1) throw MapError(source, line_no, 1, "unexpected indentation; directives and grid rows start at column 1");
     if (head == "name") {
-      if (name_line) throw fail(line_no, 1, "the map is named twice (first at line " + std::to_string(name_line) + ")");
-      if (words.size() != 2) throw fail(line_no, words.size() < 2 ? static_cast<int>(raw.size() + 1) : words[2].column, "expected 'name NAME' with one word for the name");
+      if (name_line) throw MapError(source, line_no, 1, "the map is named twice (first at line " + std::to_string(name_line) + ")");
+      if (words.size() != 2) throw MapError(source, line_no, words.size() < 2 ? static_cast<int>(raw.size() + 1) : words[2].column, "expected 'name NAME' with one word for the name");
       map.name = words[1].text;
       name_line = line_no;
     } else if (head == "goals") {
       if (words.size() != 2 || words[1].text != "all")
-        throw fail(line_no, words.size() < 2 ? static_cast<int>(raw.size() + 1) : words[1].column, "expected 'goals all'");
-      if (goals_all_line) throw fail(line_no, 1, "'goals all' given twice (first at line " + std::to_string(goals_all_line) + ")");
+        throw MapError(source, line_no, words.size() < 2 ? static_cast<int>(raw.size() + 1) : words[1].column, "expected 'goals all'");
+      if (goals_all_line) throw MapError(source, line_no, 1, "'goals all' given twice (first at line " + std::to_string(goals_all_line) + ")");
       map.goals_all = true;
       goals_all_line = line_no;
     } else if (head == "task" || head == "dense") {
-      pending.push_back({head == "dense", line_no, words});
+      out.pending.push_back({head == "dense", line_no, words});
     } else {
-      throw fail(line_no, 1, "unknown directive '" + head + "'; expected name, goals, task, dense, a comment (;) or a grid row");
+      throw MapError(source, line_no, 1, "unknown directive '" + head + "'; expected name, goals, task, dense, a comment (;) or a grid row");
     }
   }
+  if (out.grid.empty()) throw MapError(source, 0, 0, "no grid: expected consecutive rows of '#', '.' and goal letters");
+  return out;
+}
 
-  if (grid.empty()) throw fail(0, 0, "no grid: expected consecutive rows of '#', '.' and goal letters");
-  map.rows = static_cast<int>(grid.size());
-  map.cols = static_cast<int>(grid[0].size());
-  if (map.name.empty()) {
-    auto slash = source.find_last_of('/');
-    std::string stem = slash == std::string::npos ? source : source.substr(slash + 1);
-    auto dot = stem.rfind('.');
-    map.name = dot == std::string::npos || dot == 0 ? stem : stem.substr(0, dot);
-  }
-
-  // cells and goals, row-major
+// Pass 2: the cells and the goals, row-major; each letter names one goal.
+void place_cells_and_goals(GridMap& map, const ScannedLines& scan, const std::string& source) {
+  map.rows = static_cast<int>(scan.grid.size());
+  map.cols = static_cast<int>(scan.grid[0].size());
   std::map<char, std::pair<int, int>> seen_letter;
-  for (int r = 0; r < map.rows; ++r) {
+  for (int r = 0; r < map.rows; ++r)
     for (int c = 0; c < map.cols; ++c) {
-      char ch = grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+      const char ch = scan.grid[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
       map.cells.push_back(ch);
-      const int line = grid_first_line + r;
+      const int line = scan.grid_first_line + r;
       if (is_letter(ch)) {
         auto [it, fresh] = seen_letter.emplace(ch, std::make_pair(line, c + 1));
         if (!fresh)
-          throw fail(line, c + 1, std::string("goal letter '") + ch + "' appears twice (first at line " + std::to_string(it->second.first) + ", column " + std::to_string(it->second.second) + "); each letter names one goal");
+          throw MapError(source, line, c + 1, std::string("goal letter '") + ch + "' appears twice (first at line " + std::to_string(it->second.first) + ", column " + std::to_string(it->second.second) + "); each letter names one goal");
       }
       if (is_letter(ch) || (map.goals_all && ch == '.')) {
         map.goals.push_back({r, c});
         map.goal_letters.push_back(is_letter(ch) ? ch : 0);
       }
     }
+  if (map.goals.empty()) throw MapError(source, scan.grid_first_line, 0, "the map has no goal: put a letter on a free cell, or add 'goals all'");
+}
+
+// Pass 3: every free cell must be able to finish an episode, so its region needs a goal
+// (one flood fill over the cells: linear in the grid's size).
+void check_regions(const GridMap& map, int grid_first_line, const std::string& source) {
+  std::vector<char> goal_cell(map.cells.size(), 0);
+  for (const Cell g : map.goals) goal_cell[static_cast<std::size_t>(g.row * map.cols + g.col)] = 1;
+  std::vector<char> seen(map.cells.size(), 0);
+  for (int start = 0; start < static_cast<int>(map.cells.size()); ++start) {
+    if (map.cells[static_cast<std::size_t>(start)] == '#' || seen[static_cast<std::size_t>(start)]) continue;
+    bool has_goal = false;
+    std::queue<int> q;
+    q.push(start);
+    seen[static_cast<std::size_t>(start)] = 1;
+    while (!q.empty()) {
+      const int at = q.front(), r = at / map.cols, c = at % map.cols;
+      q.pop();
+      has_goal = has_goal || goal_cell[static_cast<std::size_t>(at)];
+      const int dr[] = {-1, 0, 1, 0}, dc[] = {0, 1, 0, -1};
+      for (int k = 0; k < 4; ++k) {
+        const int nr = r + dr[k], nc = c + dc[k], n = nr * map.cols + nc;
+        if (map.is_wall(nr, nc) || seen[static_cast<std::size_t>(n)]) continue;
+        seen[static_cast<std::size_t>(n)] = 1;
+        q.push(n);
+      }
+    }
+    if (!has_goal)
+      throw MapError(source, grid_first_line + start / map.cols, start % map.cols + 1,
+                     "this free cell is in a region with no goal, so an episode started there could never end; add a goal to the region or wall it off");
   }
-  if (map.goals.empty()) throw fail(grid_first_line, 0, "the map has no goal: put a letter on a free cell, or add 'goals all'");
+}
 
-  // every free cell must be able to finish an episode: its region needs a goal
-  {
-    std::vector<int> region(map.cells.size(), -1);
-    int regions = 0;
-    for (int start = 0; start < static_cast<int>(map.cells.size()); ++start) {
-      if (map.cells[static_cast<std::size_t>(start)] == '#' || region[static_cast<std::size_t>(start)] >= 0) continue;
-      bool has_goal = false;
-      std::queue<int> q;
-      q.push(start);
-      region[static_cast<std::size_t>(start)] = regions;
-      while (!q.empty()) {
-        int at = q.front();
-        q.pop();
-        int r = at / map.cols, c = at % map.cols;
-        if (map.goal_at({r, c}) >= 0) has_goal = true;
-        const int dr[] = {-1, 0, 1, 0}, dc[] = {0, 1, 0, -1};
-        for (int k = 0; k < 4; ++k) {
-          int nr = r + dr[k], nc = c + dc[k];
-          if (map.is_wall(nr, nc)) continue;
-          int n = nr * map.cols + nc;
-          if (region[static_cast<std::size_t>(n)] < 0) {
-            region[static_cast<std::size_t>(n)] = regions;
-            q.push(n);
-          }
-        }
-      }
-      if (!has_goal)
-        throw fail(grid_first_line + start / map.cols, start % map.cols + 1,
-                   "this free cell is in a region with no goal, so an episode started there could never end; add a goal to the region or wall it off");
-      ++regions;
-    }
+// A dense task's levels rising linearly across the goals' extent towards one side.
+std::vector<double> ramp_levels(const GridMap& map, const std::string& dir) {
+  int rmin = map.rows, rmax = -1, cmin = map.cols, cmax = -1;
+  for (auto g : map.goals) {
+    rmin = std::min(rmin, g.row);
+    rmax = std::max(rmax, g.row);
+    cmin = std::min(cmin, g.col);
+    cmax = std::max(cmax, g.col);
   }
+  auto frac = [](int v, int lo, int hi) { return hi == lo ? 1.0 : static_cast<double>(v - lo) / (hi - lo); };
+  std::vector<double> levels;
+  for (const Cell cell : map.goals)
+    levels.push_back(dir == "left" ? 1.0 - frac(cell.col, cmin, cmax) : dir == "right" ? frac(cell.col, cmin, cmax)
+                     : dir == "top" ? 1.0 - frac(cell.row, rmin, rmax) : frac(cell.row, rmin, rmax));
+  return levels;
+}
 
-  // tasks, now that goals are known
-  const std::size_t n_goals = map.goals.size();
-  for (const auto& p : pending) {
-    const auto& w = p.words;
-    const std::string kind = p.dense ? "dense" : "task";
-    if (w.size() < 3 || w[2].text != "=")
-      throw fail(p.line, w.size() < 3 ? (w.size() < 2 ? w[0].column + static_cast<int>(w[0].text.size()) + 1 : w[1].column + static_cast<int>(w[1].text.size()) + 1) : w[2].column,
-                 "expected '" + kind + " NAME = ...' (with spaces around '=')");
-    const std::string& name = w[1].text;
-    if (!is_valid_task_name(name))
-      throw fail(p.line, w[1].column, "'" + name + "' is not a valid task name: use letters, digits and '_', starting with a letter or '_', and not a keyword (or, and, not, xor, true, false, top, bottom)");
-    if (const NamedTask* prev = map.find_task(name))
-      throw fail(p.line, w[1].column, "task '" + name + "' is defined twice (first at line " + std::to_string(prev->line) + ")");
-    NamedTask task{name, p.dense, std::vector<double>(n_goals, 0.0), p.line};
-
-    if (p.dense && w.size() >= 4 && w[3].text == "ramp") {
-      if (w.size() != 5) throw fail(p.line, w.size() < 5 ? w[3].column + 5 : w[5].column, "expected 'dense NAME = ramp left|right|top|bottom'");
-      const std::string& dir = w[4].text;
-      if (dir != "left" && dir != "right" && dir != "top" && dir != "bottom")
-        throw fail(p.line, w[4].column, "unknown ramp direction '" + dir + "'; expected left, right, top or bottom");
-      int rmin = map.rows, rmax = -1, cmin = map.cols, cmax = -1;
-      for (auto g : map.goals) {
-        rmin = std::min(rmin, g.row); rmax = std::max(rmax, g.row);
-        cmin = std::min(cmin, g.col); cmax = std::max(cmax, g.col);
-      }
-      for (std::size_t g = 0; g < n_goals; ++g) {
-        const auto cell = map.goals[g];
-        auto frac = [](int v, int lo, int hi) { return hi == lo ? 1.0 : static_cast<double>(v - lo) / (hi - lo); };
-        double f = dir == "left" ? 1.0 - frac(cell.col, cmin, cmax)
-                 : dir == "right" ? frac(cell.col, cmin, cmax)
-                 : dir == "top" ? 1.0 - frac(cell.row, rmin, rmax)
-                 : frac(cell.row, rmin, rmax);
-        task.levels[g] = f;
-      }
-      map.tasks.push_back(std::move(task));
-      continue;
+// The goals one task item names: a letter, a cell 'r,c', or 'rows:R1-R2' / 'cols:C1-C2'.
+std::vector<std::size_t> goals_of_item(const GridMap& map, const std::string& item, int line, int col, const std::string& source) {
+  std::vector<std::size_t> hits;
+  int lo = 0, hi = 0, r = 0, c = 0;
+  if (item.size() == 1 && is_letter(item[0])) {
+    const int g = map.goal_by_letter(item[0]);
+    if (g < 0) throw MapError(source, line, col, "unknown goal '" + item + "': no cell of the grid has this letter");
+    hits.push_back(static_cast<std::size_t>(g));
+  } else if (item.rfind("rows:", 0) == 0 || item.rfind("cols:", 0) == 0) {
+    const bool rows = item[0] == 'r';
+    if (!parse_range(item.substr(5), lo, hi)) throw MapError(source, line, col + 5, "expected a range like " + std::string(rows ? "rows:1-3" : "cols:1-3"));
+    for (std::size_t g = 0; g < map.goals.size(); ++g) {
+      const int v = rows ? map.goals[g].row : map.goals[g].col;
+      if (v >= lo && v <= hi) hits.push_back(g);
     }
+    if (hits.empty()) throw MapError(source, line, col, "'" + item + "' contains no goal");
+  } else if (auto comma = item.find(','); comma != std::string::npos && parse_int(item.substr(0, comma), r) && parse_int(item.substr(comma + 1), c)) {
+    const int g = map.goal_at({r, c});
+    if (g < 0) throw MapError(source, line, col, "cell (" + std::to_string(r) + "," + std::to_string(c) + ") is not a goal");
+    hits.push_back(static_cast<std::size_t>(g));
+  } else {
+    throw MapError(source, line, col, "'" + item + "' is not a goal: expected a goal letter, a cell 'r,c', 'rows:R1-R2' or 'cols:C1-C2'");
+  }
+  return hits;
+}
 
-    for (std::size_t i = 3; i < w.size(); ++i) {
-      const std::string& item = w[i].text;
-      const int col = w[i].column;
-      std::string goal_part = item;
-      double level = 1.0;
-      if (p.dense) {
-        auto eq = item.find('=');
-        if (eq == std::string::npos || eq + 1 >= item.size())
-          throw fail(p.line, col, "expected GOAL=LEVEL (e.g. a=0.5) or 'ramp DIRECTION' in a dense task");
-        goal_part = item.substr(0, eq);
-        const std::string value = item.substr(eq + 1);
-        char* end = nullptr;
-        level = std::strtod(value.c_str(), &end);
-        if (end == value.c_str() || *end != '\0' || !std::isfinite(level) || level < 0.0 || level > 1.0)
-          throw fail(p.line, col + static_cast<int>(eq) + 1, "level '" + value + "' is not a number in [0, 1]");
-      }
-      std::vector<std::size_t> hits;
-      int lo = 0, hi = 0, r = 0, c = 0;
-      if (goal_part.size() == 1 && is_letter(goal_part[0])) {
-        int g = map.goal_by_letter(goal_part[0]);
-        if (g < 0) throw fail(p.line, col, "unknown goal '" + goal_part + "': no cell of the grid has this letter");
-        hits.push_back(static_cast<std::size_t>(g));
-      } else if (goal_part.rfind("rows:", 0) == 0 || goal_part.rfind("cols:", 0) == 0) {
-        const bool rows = goal_part[0] == 'r';
-        if (!parse_range(goal_part.substr(5), lo, hi))
-          throw fail(p.line, col + 5, "expected a range like " + std::string(rows ? "rows:1-3" : "cols:1-3"));
-        for (std::size_t g = 0; g < n_goals; ++g) {
-          int v = rows ? map.goals[g].row : map.goals[g].col;
-          if (v >= lo && v <= hi) hits.push_back(g);
-        }
-        if (hits.empty()) throw fail(p.line, col, "'" + goal_part + "' contains no goal");
-      } else if (auto comma = goal_part.find(','); comma != std::string::npos &&
-                 parse_int(goal_part.substr(0, comma), r) && parse_int(goal_part.substr(comma + 1), c)) {
-        int g = map.goal_at({r, c});
-        if (g < 0) throw fail(p.line, col, "cell (" + std::to_string(r) + "," + std::to_string(c) + ") is not a goal");
-        hits.push_back(static_cast<std::size_t>(g));
-      } else {
-        throw fail(p.line, col, "'" + goal_part + "' is not a goal: expected a goal letter, a cell 'r,c', 'rows:R1-R2' or 'cols:C1-C2'");
-      }
-      for (auto g : hits) task.levels[g] = level;
+// Pass 4: one task line, now that the goals are known.
+NamedTask parse_task(const GridMap& map, const PendingTask& p, const std::string& source) {
+  const auto& w = p.words;
+  const std::string kind = p.dense ? "dense" : "task";
+  if (w.size() < 3 || w[2].text != "=")
+    throw MapError(source, p.line, w.size() < 3 ? (w.size() < 2 ? w[0].column + static_cast<int>(w[0].text.size()) + 1 : w[1].column + static_cast<int>(w[1].text.size()) + 1) : w[2].column,
+                   "expected '" + kind + " NAME = ...' (with spaces around '=')");
+  const std::string& name = w[1].text;
+  if (!is_valid_task_name(name))
+    throw MapError(source, p.line, w[1].column, "'" + name + "' is not a valid task name: use letters, digits and '_', starting with a letter or '_', and not a keyword (or, and, not, xor, true, false, top, bottom)");
+  NamedTask task{name, p.dense, std::vector<double>(map.goals.size(), 0.0), p.line};
+  if (p.dense && w.size() >= 4 && w[3].text == "ramp") {
+    if (w.size() != 5) throw MapError(source, p.line, w.size() < 5 ? w[3].column + 5 : w[5].column, "expected 'dense NAME = ramp left|right|top|bottom'");
+    const std::string& dir = w[4].text;
+    if (dir != "left" && dir != "right" && dir != "top" && dir != "bottom")
+      throw MapError(source, p.line, w[4].column, "unknown ramp direction '" + dir + "'; expected left, right, top or bottom");
+    task.levels = ramp_levels(map, dir);
+    return task;
+  }
+  for (std::size_t i = 3; i < w.size(); ++i) {
+    const std::string& item = w[i].text;
+    std::string goal_part = item;
+    double level = 1.0;
+    if (p.dense) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq + 1 >= item.size())
+        throw MapError(source, p.line, w[i].column, "expected GOAL=LEVEL (e.g. a=0.5) or 'ramp DIRECTION' in a dense task");
+      goal_part = item.substr(0, eq);
+      const std::string value = item.substr(eq + 1);
+      char* end = nullptr;
+      level = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !std::isfinite(level) || level < 0.0 || level > 1.0)
+        throw MapError(source, p.line, w[i].column + static_cast<int>(eq) + 1, "level '" + value + "' is not a number in [0, 1]");
     }
+    for (auto g : goals_of_item(map, goal_part, p.line, w[i].column, source)) task.levels[g] = level;
+  }
+  return task;
+}
+
+// A map without a name line is named after its file.
+std::string name_from_source(const std::string& source) {
+  const auto slash = source.find_last_of('/');
+  const std::string stem = slash == std::string::npos ? source : source.substr(slash + 1);
+  const auto dot = stem.rfind('.');
+  return dot == std::string::npos || dot == 0 ? stem : stem.substr(0, dot);
+}
+
+}  // namespace
+
+GridMap parse_map(const std::string& text, const std::string& source) {
+  GridMap map;
+  const ScannedLines scan = scan_lines(text, source, map);
+  if (map.name.empty()) map.name = name_from_source(source);
+  place_cells_and_goals(map, scan, source);
+  check_regions(map, scan.grid_first_line, source);
+  std::map<std::string, int> defined;  // task name -> its line
+  for (const auto& p : scan.pending) {
+    NamedTask task = parse_task(map, p, source);
+    if (const auto [it, fresh] = defined.emplace(task.name, p.line); !fresh)
+      throw MapError(source, p.line, p.words[1].column, "task '" + task.name + "' is defined twice (first at line " + std::to_string(it->second) + ")");
     map.tasks.push_back(std::move(task));
   }
   return map;

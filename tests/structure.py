@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""Checks the code's shape: includes run one way (core <- render <- app; render includes nothing
+that learns, solves or runs experiments), no source file over 400 lines and no function over 80.
+
+usage: structure.py ROOT     Prints each breach and exits 1 if there is any.
+Functions are found as the code is written here: a definition starts at column 0 and ends at
+the first '}' at column 0 after it.
+"""
+import os
+import re
+import sys
+
+MAX_FILE_LINES = 400
+MAX_FUNCTION_LINES = 80
+# headers of core/ that learn, solve, evaluate or run experiments: not for render/
+LEARNING = {"exact_solver.hpp", "experiments.hpp", "learning.hpp", "learning_run.hpp", "tabular_learner.hpp", "model_learner.hpp",
+            "law_check.hpp", "rollouts.hpp", "verify.hpp", "scenarios.hpp", "solvable.hpp", "grid_env.hpp"}
+DEFINITION = re.compile(r"^[A-Za-z_][\w:<>,\s\*&~\[\]]*\([^;]*$")
+
+
+def sources(root, folder):
+    for base, _, files in os.walk(os.path.join(root, folder)):
+        for f in sorted(files):
+            if f.endswith((".cpp", ".hpp")):
+                yield os.path.join(base, f)
+
+
+def headers_of(root, folder):
+    return {os.path.basename(p) for p in sources(root, folder) if p.endswith(".hpp")}
+
+
+def long_functions(lines):
+    start = None
+    for i, line in enumerate(lines):
+        if start is None:
+            if DEFINITION.match(line) and not line.startswith(("namespace", "struct", "class", "enum", "using", "template", "#")):
+                start = i
+        elif line.startswith("}"):
+            if i - start + 1 > MAX_FUNCTION_LINES:
+                yield start + 1, i - start + 1, lines[start].strip()
+            start = None
+        elif line and not line[0].isspace() and not line.startswith(("//", "#", ")")) and "{" not in lines[start] + "".join(lines[start + 1:i + 1]):
+            start = None  # a declaration, not a definition
+
+
+def main():
+    root = sys.argv[1]
+    breaches = []
+    forbidden = {"core": headers_of(root, "render") | headers_of(root, "app"), "render": LEARNING | headers_of(root, "app")}
+    for folder in ("core", "render", "app", "tests"):
+        for path in sources(root, folder):
+            rel = os.path.relpath(path, root)
+            lines = open(path, encoding="utf-8").read().split("\n")
+            if len(lines) - 1 > MAX_FILE_LINES:
+                breaches.append(f"{rel}: {len(lines) - 1} lines (at most {MAX_FILE_LINES})")
+            for number, length, head in long_functions(lines):
+                breaches.append(f"{rel}:{number}: a function of {length} lines (at most {MAX_FUNCTION_LINES}): {head[:70]}")
+            for number, line in enumerate(lines, 1):
+                m = re.match(r'#include "([^"]+)"', line)
+                if m and os.path.basename(m.group(1)) in forbidden.get(folder, set()):
+                    breaches.append(f"{rel}:{number}: {folder}/ must not include {m.group(1)}")
+    for b in breaches:
+        print(b)
+    print(f"{len(breaches)} breaches" if breaches else "the includes run one way; no file or function too long")
+    return 1 if breaches else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
