@@ -1,0 +1,131 @@
+// Line plots with ± bands, and box plots of returns.
+#include "draw.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ta::render {
+
+
+void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y0, double y1) {
+  const float text = st.text * 0.75f;
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.text, kInk, plot.title, 0.5f);
+  const ImVec2 a{min.x + st.size(46), min.y + st.size(st.text) * 1.5f + st.size(12)}, b{max.x - st.size(6), max.y - st.size(46)};
+  auto py = [&](double y) { return b.y - static_cast<float>((std::clamp(y, y0, y1) - y0) / (y1 - y0)) * (b.y - a.y); };
+  dl->AddRect(a, b, kInk.packed());
+  for (double y = std::ceil(y0); y <= y1 + 1e-9; y += 1.0) {
+    dl->AddLine({a.x, py(y)}, {b.x, py(y)}, Rgba{225, 225, 225, 255}.packed());
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%g", y);
+    draw_text(dl, st, {a.x - st.size(4), py(y) - st.size(text) / 2}, text, kInk, buf, 1.0f);
+  }
+  draw_text(dl, st, {min.x, a.y - st.size(text) * 1.5f}, text, kInk, plot.y_label);
+  const float w = (b.x - a.x) / static_cast<float>(std::max<std::size_t>(1, plot.boxes.size()));
+  for (std::size_t i = 0; i < plot.boxes.size(); ++i) {
+    const Box& bx = plot.boxes[i];
+    const float cx = a.x + w * (static_cast<float>(i) + 0.5f), hw = w * 0.3f;
+    const ImU32 ink = kInk.packed();
+    dl->AddLine({cx, py(bx.whisker_low)}, {cx, py(bx.q1)}, ink);
+    dl->AddLine({cx, py(bx.q3)}, {cx, py(bx.whisker_high)}, ink);
+    dl->AddLine({cx - hw / 2, py(bx.whisker_low)}, {cx + hw / 2, py(bx.whisker_low)}, ink);
+    dl->AddLine({cx - hw / 2, py(bx.whisker_high)}, {cx + hw / 2, py(bx.whisker_high)}, ink);
+    dl->AddRectFilled({cx - hw, py(bx.q3)}, {cx + hw, py(bx.q1) + 1}, sample(ColorMap::Viridis, 0.55).packed());
+    dl->AddRect({cx - hw, py(bx.q3)}, {cx + hw, py(bx.q1) + 1}, ink);
+    dl->AddLine({cx - hw, py(bx.median)}, {cx + hw, py(bx.median)}, Rgba{250, 250, 250, 255}.packed(), st.size(2));
+    if (bx.has_optimum) {
+      const ImVec2 m{cx, py(bx.optimum)};
+      const float r = st.size(4);
+      dl->AddQuadFilled({m.x, m.y - r}, {m.x + r, m.y}, {m.x, m.y + r}, {m.x - r, m.y}, kGoal.packed());
+    }
+    if (bx.failures > 0) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%zu fail", bx.failures);
+      draw_text(dl, st, {cx, a.y + st.size(2)}, text * 0.9f, Rgba{200, 30, 30, 255}, buf, 0.5f);
+    }
+    // the task's expression under the axis, alternating rows so neighbours do not collide
+    draw_text(dl, st, {cx, b.y + st.size(4) + (i % 2) * st.size(text) * 1.1f}, text, kInk, bx.label, 0.5f);
+  }
+}
+
+void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot) {
+  const float text = st.text * 0.85f;
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  auto ty = [&](double y) { return plot.log_y ? std::log10(std::max(y, 1e-300)) : y; };
+  for (const auto& s : plot.series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const double band = s.band.empty() ? 0.0 : s.band[i];
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, ty(s.y[i] - band));
+      y1 = std::max(y1, ty(s.y[i] + band));
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  if (!plot.log_y && y0 > 0 && y0 < 0.3 * y1) y0 = 0;
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.title, kInk, plot.title, 0.5f);
+  // the legend: rows of entries between the title and the axes, so no line runs through it
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  const float legend_y = min.y + st.size(st.title) * 1.5f, entry_h = st.size(20);
+  std::vector<ImVec2> entry_at;
+  {
+    float x = min.x + st.size(70), y = legend_y;
+    for (const auto& s : plot.series) {
+      const float w = st.size(34) + font->CalcTextSizeA(st.size(text), FLT_MAX, 0.0f, s.name.c_str()).x + st.size(18);
+      if (x + w > max.x && x > min.x + st.size(70)) {
+        x = min.x + st.size(70);
+        y += entry_h;
+      }
+      entry_at.push_back({x, y});
+      x += w;
+    }
+  }
+  const float legend_h = plot.series.empty() ? 0.0f : entry_at.back().y - legend_y + entry_h;
+  const ImVec2 a{min.x + st.size(70), legend_y + legend_h + st.size(st.text) * 1.6f}, b{max.x - st.size(10), max.y - st.size(48)};
+  auto px = [&](double x, double y) {
+    return ImVec2{a.x + static_cast<float>((x - x0) / (x1 - x0)) * (b.x - a.x), b.y - static_cast<float>((ty(y) - y0) / (y1 - y0)) * (b.y - a.y)};
+  };
+  dl->AddRect(a, b, kInk.packed());
+  // ticks at round steps (1, 2 or 5 times a power of ten), at most about six per axis
+  auto step_of = [](double span) {
+    const double raw = span / 5, p = std::pow(10.0, std::floor(std::log10(raw)));
+    return raw <= p ? p : raw <= 2 * p ? 2 * p : raw <= 5 * p ? 5 * p : 10 * p;
+  };
+  const double xs = step_of(x1 - x0), ys = step_of(y1 - y0);
+  char buf[32];
+  for (double xv = std::ceil(x0 / xs - 1e-9) * xs; xv <= x1 + 1e-9 * xs; xv += xs) {
+    const float x = px(xv, plot.log_y ? std::pow(10.0, y0) : y0).x;
+    dl->AddLine({x, b.y}, {x, b.y + st.size(4)}, kInk.packed());
+    std::snprintf(buf, sizeof buf, "%g", std::abs(xv) < 1e-12 * xs ? 0.0 : xv);
+    draw_text(dl, st, {x, b.y + st.size(6)}, text, kInk, buf, 0.5f);
+  }
+  for (double yv = std::ceil(y0 / ys - 1e-9) * ys; yv <= y1 + 1e-9 * ys; yv += ys) {
+    const float y = b.y - static_cast<float>((yv - y0) / (y1 - y0)) * (b.y - a.y);
+    dl->AddLine({a.x - st.size(4), y}, {a.x, y}, kInk.packed());
+    dl->AddLine({a.x, y}, {b.x, y}, Rgba{225, 225, 225, 255}.packed());
+    if (std::abs(yv) < 1e-12 * ys) yv = 0;  // no "-0"
+    if (plot.log_y) std::snprintf(buf, sizeof buf, "1e%g", yv);
+    else std::snprintf(buf, sizeof buf, std::abs(yv) >= 100000 ? "%.3g" : "%g", yv);
+    draw_text(dl, st, {a.x - st.size(6), y - st.size(text) / 2}, text, kInk, buf, 1.0f);
+  }
+  draw_text(dl, st, {(a.x + b.x) / 2, b.y + st.size(26)}, st.text, kInk, plot.x_label, 0.5f);
+  draw_text(dl, st, {min.x, a.y - st.size(st.text) * 1.4f}, st.text, kInk, plot.y_label);
+  for (const auto& s : plot.series) {
+    if (!s.band.empty())
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+        const ImVec2 p0 = px(s.x[i], s.y[i] + s.band[i]), p1 = px(s.x[i + 1], s.y[i + 1] + s.band[i + 1]);
+        const ImVec2 q0 = px(s.x[i], s.y[i] - s.band[i]), q1 = px(s.x[i + 1], s.y[i + 1] - s.band[i + 1]);
+        Rgba light = s.color;
+        light.a = 60;
+        dl->AddQuadFilled(p0, p1, q1, q0, light.packed());
+      }
+    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dl->AddLine(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color.packed(), st.size(2));
+    for (std::size_t i = 0; i < s.x.size(); ++i) dl->AddCircleFilled(px(s.x[i], s.y[i]), st.size(3), s.color.packed());
+  }
+  for (std::size_t i = 0; i < plot.series.size(); ++i) {
+    const ImVec2 at = entry_at[i];
+    dl->AddLine({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color.packed(), st.size(3));
+    draw_text(dl, st, {at.x + st.size(32), at.y}, text, kInk, plot.series[i].name);
+  }
+}
+
+}  // namespace ta::render
