@@ -2,36 +2,13 @@
 
 #include <cmath>
 
+#include "boolean_laws.hpp"
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "rng.hpp"
 
 namespace ta {
 namespace {
-
-struct Axiom {
-  const char* name;
-  const char* lhs;
-  const char* rhs;
-  int arity;
-};
-
-// The axioms of a Boolean algebra (thesis Def. 2.3.6) and the laws that follow from them.
-const Axiom kAxioms[] = {
-    {"commutative  a ∨ b = b ∨ a", "a | b", "b | a", 2},
-    {"commutative  a ∧ b = b ∧ a", "a & b", "b & a", 2},
-    {"associative  (a ∨ b) ∨ c = a ∨ (b ∨ c)", "(a | b) | c", "a | (b | c)", 3},
-    {"associative  (a ∧ b) ∧ c = a ∧ (b ∧ c)", "(a & b) & c", "a & (b & c)", 3},
-    {"distributive  a ∧ (b ∨ c) = (a ∧ b) ∨ (a ∧ c)", "a & (b | c)", "(a & b) | (a & c)", 3},
-    {"distributive  a ∨ (b ∧ c) = (a ∨ b) ∧ (a ∨ c)", "a | (b & c)", "(a | b) & (a | c)", 3},
-    {"identity  a ∨ ⊥ = a", "a | 0", "a", 1},
-    {"identity  a ∧ ⊤ = a", "a & 1", "a", 1},
-    {"complement  a ∨ ¬a = ⊤", "a | !a", "1", 1},
-    {"complement  a ∧ ¬a = ⊥", "a & !a", "0", 1},
-    {"absorption  a ∨ (a ∧ b) = a", "a | (a & b)", "a", 2},
-    {"De Morgan  ¬(a ∨ b) = ¬a ∧ ¬b", "!(a | b)", "!a & !b", 2},
-    {"double negation  ¬¬a = a", "!!a", "a", 1},
-};
 
 // Folds one instance's largest error per state into a law's result.
 void fold(LawResult& law, const std::vector<double>& per_state, const std::string& instance) {
@@ -56,6 +33,57 @@ void accumulate(LawResult& law, const Evf& x, const Evf& y, const std::string& i
   fold(law, per_state, instance);
 }
 
+LawResult empty_law(const std::string& name, bool homomorphism, std::size_t states) { return {name, homomorphism, 0, "", 0, std::vector<double>(states, 0.0)}; }
+
+// One law of the algebra over every choice of base tasks when there are few, else a seeded sample.
+LawResult check_law(const BooleanLaw& law, const std::vector<const Evf*>& bases, const std::vector<std::string>& names, const Evf& sup,
+                    const Evf& inf, std::size_t max_instances, Rng& rng) {
+  LawResult out = empty_law(law.name, false, sup.states);
+  const auto& vars = law_variables();
+  const TaskExpr lhs = parse_expr(law.lhs, vars), rhs = parse_expr(law.rhs, vars);
+  const std::size_t k = bases.size();
+  std::size_t choices = 1;
+  for (int i = 0; i < law.arity; ++i) choices *= k;
+  const std::size_t n = std::min(choices, max_instances);
+  for (std::size_t t = 0; t < n && k > 0; ++t) {
+    std::size_t code = choices <= max_instances ? t : static_cast<std::size_t>(rng.below(choices));
+    std::vector<const Evf*> picked;
+    std::string instance;
+    for (int i = 0; i < law.arity; ++i) {
+      picked.push_back(bases[code % k]);
+      instance += std::string(i ? ", " : "") + vars[static_cast<std::size_t>(i)] + " = " + names[code % k];
+      code /= k;
+    }
+    while (picked.size() < 3) picked.push_back(picked.front());
+    accumulate(out, compose(lhs, picked, sup, inf), compose(rhs, picked, sup, inf), instance);
+  }
+  return out;
+}
+
+// The homomorphism, Theorem 4.2.1's recovery and the acting gap on one task of the lattice.
+struct TaskChecks {
+  LawResult hom, recovery, acting;
+};
+void check_task(TaskChecks& c, const TaskFamily& family, const TaskFamily& judge, const TaskExpr& e, const GoalSet& h, const std::vector<const Evf*>& bases,
+                const Evf& sup, const Evf& inf, const std::string& text) {
+  const Task task = boolean_task(h, family.spec());
+  const Evf composed = compose(e, bases, sup, inf);
+  accumulate(c.hom, composed, solve_evf(family, task), text);
+  Evf recovered(family.states(), 1), optimal(family.states(), 1);
+  recovered.q = composed.max_over_goals();
+  optimal.q = solve_q(family, task);
+  accumulate(c.recovery, recovered, optimal, text);
+  // judged in the family's own rewards, the Q* above serves again
+  const Task judged = boolean_task(h, judge.spec());
+  const std::vector<double> best = values_of_q(&judge == &family ? optimal.q : solve_q(judge, judged));
+  const PolicyValues pv = policy_values(judge, judged, composed.greedy_policy());
+  std::vector<double> gap(best.size());
+  for (std::size_t st = 0; st < best.size(); ++st)
+    // a policy that never stops from here: counted as the largest gap a map can show
+    gap[st] = std::isfinite(pv.v[st]) ? std::max(0.0, best[st] - pv.v[st]) : 1e3;
+  fold(c.acting, gap, text + (pv.proper ? "" : " (never stops from some states)"));
+}
+
 }  // namespace
 
 LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup,
@@ -63,82 +91,37 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
                      std::size_t max_instances, const TaskFamily* sparse) {
   const TaskFamily& judge = sparse ? *sparse : family;
   const auto& names = lattice.bases().names;
-  const std::size_t k = bases.size();
   const std::vector<GoalSet> sets = goal_sets_to_check(lattice, seed);
-  const std::size_t axioms = sizeof kAxioms / sizeof kAxioms[0];
-  const std::size_t total = axioms + sets.size() + 1;
+  const std::size_t total = boolean_laws().size() + sets.size() + 1;
   std::size_t done = 0;
   auto tick = [&] {
     if (progress) progress(++done, total);
   };
   LawReport report;
   Rng rng(seed);
-  const std::vector<std::string> vars = {"a", "b", "c"};
-  for (const Axiom& ax : kAxioms) {
-    LawResult law{ax.name, false, 0, "", 0, std::vector<double>(family.states(), 0.0)};
-    const TaskExpr lhs = parse_expr(ax.lhs, vars), rhs = parse_expr(ax.rhs, vars);
-    // every choice of base tasks when there are few, else a seeded sample of them
-    std::size_t choices = 1;
-    for (int i = 0; i < ax.arity; ++i) choices *= k;
-    const std::size_t n = std::min(choices, max_instances);
-    for (std::size_t t = 0; t < n && k > 0; ++t) {
-      std::size_t code = choices <= max_instances ? t : static_cast<std::size_t>(rng.below(choices));
-      std::vector<const Evf*> picked;
-      std::string instance;
-      for (int i = 0; i < ax.arity; ++i) {
-        picked.push_back(bases[code % k]);
-        instance += std::string(i ? ", " : "") + vars[static_cast<std::size_t>(i)] + " = " + names[code % k];
-        code /= k;
-      }
-      while (picked.size() < 3) picked.push_back(picked.front());
-      accumulate(law, compose(lhs, picked, sup, inf), compose(rhs, picked, sup, inf), instance);
-    }
-    report.laws.push_back(std::move(law));
+  for (const BooleanLaw& law : boolean_laws()) {
+    report.laws.push_back(check_law(law, bases, names, sup, inf, max_instances, rng));
     tick();
   }
-  // the homomorphism: composing the learned EVFs vs solving the composed task exactly
-  LawResult hom{"homomorphism  compose(expr) = exact EVF of the task", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
-  // Theorem 4.2.1: the task's optimal Q is the EVF maximised over goals (slip breaks this one)
-  LawResult recovery{"recovery  max_g Q̄(s, g, a) = Q*(s, a) of the task", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
-  // what matters in the end: the composed greedy policy's expected return against the optimum,
-  // in the task's own sparse rewards (exact policy evaluation, also under slip)
-  LawResult acting{"acting  V* - V of the composed greedy policy, sparse rewards", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
+  const std::size_t states = family.states();
+  TaskChecks c{empty_law("homomorphism  compose(expr) = exact EVF of the task", true, states),
+               // Theorem 4.2.1: the task's optimal Q is the EVF maximised over goals (slip breaks this one)
+               empty_law("recovery  max_g Q̄(s, g, a) = Q*(s, a) of the task", true, states),
+               // what matters in the end: the composed greedy policy's expected return against the
+               // optimum, in the task's own sparse rewards (exact policy evaluation, also under slip)
+               empty_law("acting  V* - V of the composed greedy policy, sparse rewards", true, states)};
   for (const GoalSet& h : sets) {
     const Expressibility ex = lattice.express(h);
-    if (!ex.expressible) {
-      tick();
-      continue;
-    }
-    const TaskExpr& e = ex.expression->expr;
-    const Task task = boolean_task(h, family.spec());
-    const Evf composed = compose(e, bases, sup, inf);
-    const std::string text = print_expr(e, names, Notation::Unicode);
-    accumulate(hom, composed, solve_evf(family, task), text);
-    Evf recovered(family.states(), 1), optimal(family.states(), 1);
-    recovered.q = composed.max_over_goals();
-    optimal.q = solve_q(family, task);
-    accumulate(recovery, recovered, optimal, text);
-    // judged in the family's own rewards, the Q* above serves again
-    const Task judged = boolean_task(h, judge.spec());
-    const std::vector<double> best = values_of_q(&judge == &family ? optimal.q : solve_q(judge, judged));
-    const PolicyValues pv = policy_values(judge, judged, composed.greedy_policy());
-    std::vector<double> gap(best.size());
-    for (std::size_t st = 0; st < best.size(); ++st)
-      // a policy that never stops from here: counted as the largest gap a map can show
-      gap[st] = std::isfinite(pv.v[st]) ? std::max(0.0, best[st] - pv.v[st]) : 1e3;
-    fold(acting, gap, text + (pv.proper ? "" : " (never stops from some states)"));
+    if (ex.expressible) check_task(c, family, judge, ex.expression->expr, h, bases, sup, inf, print_expr(ex.expression->expr, names, Notation::Unicode));
     tick();
   }
   // the learned bases and bounds themselves, against their exact EVFs
-  LawResult learned{"learning error  |learned - exact| of the bases and bounds", true, 0, "", 0, std::vector<double>(family.states(), 0.0)};
-  for (std::size_t i = 0; i < k; ++i) accumulate(learned, *bases[i], solve_evf(family, boolean_task(lattice.bases().sets[i], family.spec())), names[i]);
+  LawResult learned = empty_law("learning error  |learned - exact| of the bases and bounds", true, states);
+  for (std::size_t i = 0; i < bases.size(); ++i) accumulate(learned, *bases[i], solve_evf(family, boolean_task(lattice.bases().sets[i], family.spec())), names[i]);
   accumulate(learned, sup, solve_evf(family, task_sup(family.goals(), family.spec())), "⊤");
   accumulate(learned, inf, solve_evf(family, task_inf(family.goals(), family.spec())), "⊥");
   tick();
-  report.laws.push_back(std::move(hom));
-  report.laws.push_back(std::move(recovery));
-  report.laws.push_back(std::move(acting));
-  report.laws.push_back(std::move(learned));
+  for (LawResult* l : {&c.hom, &c.recovery, &c.acting, &learned}) report.laws.push_back(std::move(*l));
   return report;
 }
 

@@ -8,21 +8,22 @@
 
 namespace ta {
 
-Scenario::Scenario(const std::string& map, TaskClass c, bool with_evfs)
-    : domain(load_shipped_map(map)), family(domain, RewardSpec::for_class(c, domain.diameter())), named(domain.map(), family.spec()) {
-  if (!with_evfs) return;
+Scenario::Scenario(const std::string& map, TaskClass c, double slip)
+    : domain(load_shipped_map(map), slip), family(domain, RewardSpec::for_class(c, domain.diameter())), named(domain.map(), family.spec()) {}
+
+SolvedScenario::SolvedScenario(const std::string& map, TaskClass c, double slip) : Scenario(map, c, slip) {
   for (const auto& t : named.tasks) bases.push_back(solve_evf(family, t));
   sup = solve_evf(family, task_sup(domain.goal_count(), family.spec()));
   inf = solve_evf(family, task_inf(domain.goal_count(), family.spec()));
 }
 
-Evf Scenario::evf_of(const std::string& expr) const {
+Evf SolvedScenario::evf_of(const std::string& expr) const {
   std::vector<const Evf*> ptrs;
   for (const auto& b : bases) ptrs.push_back(&b);
   return compose(named.parse(expr), ptrs, sup, inf);
 }
 
-StandardVsEvf standard_vs_evf(const Scenario& fr) {
+StandardVsEvf standard_vs_evf(const SolvedScenario& fr) {
   const TaskFamily& f = fr.family;
   const std::size_t states = fr.domain.state_count();
   const Task task = fr.task_of("T & L");

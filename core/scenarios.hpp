@@ -1,7 +1,7 @@
 #pragma once
 // The thesis's worked examples as ready data: a shipped map with its domain, task family, named
-// tasks and (on request) their exact EVFs, from which any expression composes zero-shot. The
-// figures and the app's tour draw these; nothing here draws.
+// tasks and (solved) their exact EVFs, from which any expression composes zero-shot. The
+// figures, the app's tour and the tests use these; nothing here draws.
 #include <string>
 #include <vector>
 
@@ -13,22 +13,29 @@
 
 namespace ta {
 
+// A shipped map (four-rooms: T and L; xy-plane: the dense Left/Down/Top/Right; four-rooms-40)
+// with its domain, a task class's family and the map's named tasks.
 class Scenario {
  public:
-  // A shipped map (four-rooms: T and L; xy-plane: the dense Left/Down/Top/Right; four-rooms-40)
-  // in a task class; with_evfs solves the named tasks' EVFs and Q̄_SUP, Q̄_INF exactly.
-  Scenario(const std::string& map, TaskClass c, bool with_evfs = true);
+  Scenario(const std::string& map, TaskClass c, double slip = 0.0);
   Scenario(const Scenario&) = delete;  // the family refers to the domain
   Scenario& operator=(const Scenario&) = delete;
 
   GridDomain domain;
   TaskFamily family;
   MapTasks named;
-  std::vector<Evf> bases;  // exact EVFs of named.tasks (empty without EVFs)
-  Evf sup, inf;
 
   Task task_of(const std::string& expr) const { return named.task_of(named.parse(expr)); }
-  // The EVF of an expression over the named tasks, composed from the base EVFs (thesis 5.2).
+};
+
+// The same with the exact EVFs of the named tasks and of Q̄_SUP, Q̄_INF.
+class SolvedScenario : public Scenario {
+ public:
+  SolvedScenario(const std::string& map, TaskClass c, double slip = 0.0);
+
+  std::vector<Evf> bases;  // of named.tasks
+  Evf sup, inf;
+  // The EVF of an expression over the named tasks, composed zero-shot (thesis 5.2).
   Evf evf_of(const std::string& expr) const;
 };
 
@@ -40,6 +47,6 @@ struct StandardVsEvf {
   Evf composed;                      // min(Q̄_T, Q̄_L)
   StartReturns standard_returns, evf_returns;
 };
-StandardVsEvf standard_vs_evf(const Scenario& four_rooms);
+StandardVsEvf standard_vs_evf(const SolvedScenario& four_rooms);
 
 }  // namespace ta

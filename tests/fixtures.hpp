@@ -5,6 +5,7 @@
 #include "domain.hpp"
 #include "goal_set.hpp"
 #include "map_catalog.hpp"
+#include "scenarios.hpp"
 #include "task_family.hpp"
 
 namespace ta::test {
@@ -20,12 +21,6 @@ inline std::vector<GoalSet> all_goal_sets(std::size_t n) {
   return out;
 }
 
-struct Scenario {
-  GridDomain domain;
-  TaskFamily family;
-  Scenario(const Scenario&) = delete;
-  Scenario(const std::string& map, TaskClass c, double slip = 0.0)
-      : domain(load_shipped_map(map), slip), family(domain, RewardSpec::for_class(c, domain.diameter())) {}
-};
+using ta::Scenario;  // the shipped maps with their families (core/scenarios.hpp)
 
 }  // namespace ta::test

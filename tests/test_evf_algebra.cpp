@@ -5,7 +5,7 @@
 #include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
-#include "laws.hpp"
+#include "boolean_laws.hpp"
 #include "rng.hpp"
 
 using namespace ta;

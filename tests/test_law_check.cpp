@@ -3,6 +3,7 @@
 #include "task_lattice.hpp"
 #include "exact_solver.hpp"
 #include "fixtures.hpp"
+#include "boolean_laws.hpp"
 #include "law_check.hpp"
 
 using namespace ta;
@@ -33,7 +34,7 @@ const LawResult& law(const LawReport& r, const std::string& prefix) {
 TEST_CASE("exact EVFs of a deterministic sparse domain satisfy every law and the homomorphism") {
   const Scenario sc("four-rooms", TaskClass::Dsp);
   const LawReport r = report_for(sc);
-  CHECK(r.laws.size() == 17);
+  CHECK(r.laws.size() == boolean_laws().size() + 4);  // the laws, the homomorphism, recovery, acting, learning error
   for (const auto& l : r.laws) {
     CAPTURE(l.name);
     CHECK(l.instances > 0);

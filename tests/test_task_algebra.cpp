@@ -4,7 +4,7 @@
 
 #include "algebra.hpp"
 #include "fixtures.hpp"
-#include "laws.hpp"
+#include "boolean_laws.hpp"
 
 using namespace ta;
 using namespace ta::test;
@@ -18,7 +18,7 @@ double distance(const Task& x, const Task& y) {
 }
 
 // The largest violation of a law over every (a, b, c) drawn from `tasks`.
-double violation(const Law& law, const std::vector<Task>& tasks, const RewardSpec& spec) {
+double violation(const BooleanLaw& law, const std::vector<Task>& tasks, const RewardSpec& spec) {
   const TaskExpr lhs = parse_expr(law.lhs, law_variables());
   const TaskExpr rhs = parse_expr(law.rhs, law_variables());
   double worst = 0;
@@ -58,7 +58,7 @@ TEST_CASE("dense rewards form a De Morgan algebra, not a Boolean one (thesis Fig
     CAPTURE(law.name);
     const double v = violation(law, dense, spec);
     if (law.de_morgan) CHECK(v < 1e-12);
-    else if (std::string(law.name) != "exclusive or") CHECK(v > 0.5);  // fails by a wide margin, not by rounding
+    else if (std::string(law.lhs) != "a ^ b") CHECK(v > 0.5);  // fails by a wide margin, not by rounding
   }
   // Fig. 3.2f: (L ∧ ¬L) ∧ (D ∧ ¬D) is not the bottom task but "go to the centre"
   std::vector<std::string> names;

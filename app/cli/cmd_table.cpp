@@ -23,16 +23,92 @@ std::string bits_of(const GoalSet& s) {
   return out;
 }
 
+struct TableArgs {
+  MapOptions map;
+  bool json = false;
+  bool unicode = false;
+  std::size_t max_log2 = 12;
+};
+
+// What both outputs show: the generators, their goal bits and (when few enough) every task.
+struct Table {
+  GridMap map;
+  MapGenerators gens;
+  bool listed = false;
+  std::vector<GeneratedTask> tasks;
+  Notation notation = Notation::Ascii;
+};
+
+void print_json(const Table& t) {
+  const GridMap& map = t.map;
+  const TaskLattice& lattice = t.gens.lattice;
+  const auto& names = lattice.bases().names;
+  nlohmann::ordered_json j;
+  j["map"] = map.name;
+  j["generators"] = names;
+  j["generators_from"] = t.gens.from_map ? "map" : "boolean-table";
+  j["goals"] = nlohmann::json::array();
+  for (std::size_t g = 0; g < map.goals.size(); ++g) {
+    nlohmann::ordered_json row;
+    row["goal"] = map.goal_label(g);
+    row["cell"] = {map.goals[g].row, map.goals[g].col};
+    std::vector<int> bits;
+    for (int b = 0; b < lattice.k(); ++b) bits.push_back(static_cast<int>(lattice.code(g) >> b & 1U));
+    row["bits"] = bits;
+    j["goals"].push_back(row);
+  }
+  j["task_count_log2"] = lattice.log2_task_count();
+  j["tasks_listed"] = t.listed;
+  j["tasks"] = nlohmann::json::array();
+  for (const auto& task : t.tasks) {
+    nlohmann::ordered_json row;
+    row["expression"] = print_expr(task.expression.expr, names, t.notation);
+    row["goals"] = nlohmann::json::array();
+    for (auto g : task.goals.members()) row["goals"].push_back(map.goal_label(g));
+    row["bits"] = bits_of(task.goals);
+    row["minimal"] = task.expression.method;
+    row["exact"] = task.expression.exact;
+    j["tasks"].push_back(row);
+  }
+  if (t.listed) j["covers"] = lattice.covers(t.tasks);
+  std::cout << j.dump() << "\n";
+}
+
+void print_text(const Table& t) {
+  const GridMap& map = t.map;
+  const TaskLattice& lattice = t.gens.lattice;
+  const auto& names = lattice.bases().names;
+  const std::size_t n = map.goals.size();
+  std::cout << "map " << map.name << ": " << n << " goals, generators "
+            << (t.gens.from_map ? "(the map's named tasks)" : "(from the well order of the goals)") << "\n\n";
+  std::cout << std::left << std::setw(10) << "goal" << std::setw(9) << "cell";
+  for (const auto& name : names) std::cout << std::setw(static_cast<int>(std::max<std::size_t>(4, name.size() + 2))) << name;
+  std::cout << "\n";
+  for (std::size_t g = 0; g < n; ++g) {
+    std::ostringstream cell;
+    cell << "(" << map.goals[g].row << "," << map.goals[g].col << ")";
+    std::cout << std::setw(10) << map.goal_label(g) << std::setw(9) << cell.str();
+    for (int b = 0; b < lattice.k(); ++b)
+      std::cout << std::setw(static_cast<int>(std::max<std::size_t>(4, names[static_cast<std::size_t>(b)].size() + 2))) << (lattice.code(g) >> b & 1U);
+    std::cout << "\n";
+  }
+  std::cout << "\n" << "they generate 2^" << lattice.log2_task_count() << " tasks";
+  if (!t.listed) {
+    std::cout << ", too many to list (raise --max-log2 up to 20)\n";
+    return;
+  }
+  std::cout << ":\n\n" << std::setw(static_cast<int>(std::max<std::size_t>(6, n + 2))) << "goals" << "expression\n";
+  for (const auto& task : t.tasks) {
+    std::cout << std::setw(static_cast<int>(std::max<std::size_t>(6, n + 2))) << bits_of(task.goals)
+              << print_expr(task.expression.expr, names, t.notation) << "   {" << goal_list(map, task.goals) << "}"
+              << (task.expression.exact ? "" : "   (not proven minimal)") << "\n";
+  }
+}
+
 }  // namespace
 
 void register_table(CLI::App& app, std::function<int()>& run) {
-  struct Args {
-    MapOptions map;
-    bool json = false;
-    bool unicode = false;
-    std::size_t max_log2 = 12;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<TableArgs>();
   auto* cmd = app.add_subcommand("table",
       "the Boolean table of the generators (the map's named tasks when they separate every goal, else the "
       "Boolean-table ones) and the minimal expression and goal set of every task they generate");
@@ -43,74 +119,13 @@ void register_table(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::Range(std::size_t{0}, std::size_t{20}))->capture_default_str();
   cmd->callback([&run, args] {
     run = [args] {
-      const GridMap map = args->map.load();
-      const std::size_t n = map.goals.size();
-      const MapGenerators gens = map_generators(map);
-      const TaskLattice& lattice = gens.lattice;
-      const bool from_map = gens.from_map;
-      const auto& names = lattice.bases().names;
-      const bool listed = lattice.log2_task_count() <= args->max_log2;
-      std::vector<GeneratedTask> tasks;
-      if (listed) tasks = lattice.enumerate(args->max_log2);
-      const Notation notation = args->unicode ? Notation::Unicode : Notation::Ascii;
-
-      if (args->json) {
-        nlohmann::ordered_json j;
-        j["map"] = map.name;
-        j["generators"] = names;
-        j["generators_from"] = from_map ? "map" : "boolean-table";
-        j["goals"] = nlohmann::json::array();
-        for (std::size_t g = 0; g < n; ++g) {
-          nlohmann::ordered_json row;
-          row["goal"] = map.goal_label(g);
-          row["cell"] = {map.goals[g].row, map.goals[g].col};
-          std::vector<int> bits;
-          for (int b = 0; b < lattice.k(); ++b) bits.push_back(static_cast<int>(lattice.code(g) >> b & 1U));
-          row["bits"] = bits;
-          j["goals"].push_back(row);
-        }
-        j["task_count_log2"] = lattice.log2_task_count();
-        j["tasks_listed"] = listed;
-        j["tasks"] = nlohmann::json::array();
-        for (const auto& t : tasks) {
-          nlohmann::ordered_json row;
-          row["expression"] = print_expr(t.expression.expr, names, notation);
-          row["goals"] = nlohmann::json::array();
-          for (auto g : t.goals.members()) row["goals"].push_back(map.goal_label(g));
-          row["bits"] = bits_of(t.goals);
-          row["minimal"] = t.expression.method;
-          row["exact"] = t.expression.exact;
-          j["tasks"].push_back(row);
-        }
-        if (listed) j["covers"] = lattice.covers(tasks);
-        std::cout << j.dump() << "\n";
-        return kOk;
-      }
-
-      std::cout << "map " << map.name << ": " << n << " goals, generators "
-                << (from_map ? "(the map's named tasks)" : "(from the well order of the goals)") << "\n\n";
-      std::cout << std::left << std::setw(10) << "goal" << std::setw(9) << "cell";
-      for (const auto& name : names) std::cout << std::setw(static_cast<int>(std::max<std::size_t>(4, name.size() + 2))) << name;
-      std::cout << "\n";
-      for (std::size_t g = 0; g < n; ++g) {
-        std::ostringstream cell;
-        cell << "(" << map.goals[g].row << "," << map.goals[g].col << ")";
-        std::cout << std::setw(10) << map.goal_label(g) << std::setw(9) << cell.str();
-        for (int b = 0; b < lattice.k(); ++b)
-          std::cout << std::setw(static_cast<int>(std::max<std::size_t>(4, names[static_cast<std::size_t>(b)].size() + 2))) << (lattice.code(g) >> b & 1U);
-        std::cout << "\n";
-      }
-      std::cout << "\n" << "they generate 2^" << lattice.log2_task_count() << " tasks";
-      if (!listed) {
-        std::cout << ", too many to list (raise --max-log2 up to 20)\n";
-        return kOk;
-      }
-      std::cout << ":\n\n" << std::setw(static_cast<int>(std::max<std::size_t>(6, n + 2))) << "goals" << "expression\n";
-      for (const auto& t : tasks) {
-        std::cout << std::setw(static_cast<int>(std::max<std::size_t>(6, n + 2))) << bits_of(t.goals)
-                  << print_expr(t.expression.expr, names, notation) << "   {" << goal_list(map, t.goals) << "}"
-                  << (t.expression.exact ? "" : "   (not proven minimal)") << "\n";
-      }
+      GridMap map = args->map.load();
+      MapGenerators gens = map_generators(map);
+      Table t{std::move(map), std::move(gens), false, {}, args->unicode ? Notation::Unicode : Notation::Ascii};
+      t.listed = t.gens.lattice.log2_task_count() <= args->max_log2;
+      if (t.listed) t.tasks = t.gens.lattice.enumerate(args->max_log2);
+      if (args->json) print_json(t);
+      else print_text(t);
       return kOk;
     };
   });

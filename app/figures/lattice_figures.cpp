@@ -14,7 +14,7 @@ using render::Style;
 namespace {
 
 // The lattice of Four Rooms' generated tasks, thumbnails their goal rewards or composed values.
-render::LatticeData four_rooms_lattice(const Scenario& fr, bool evfs) {
+render::LatticeData four_rooms_lattice(const SolvedScenario& fr, bool evfs) {
   const TaskLattice lattice = map_generators(fr.domain.map()).lattice;
   std::function<render::CellGrid(const GeneratedTask&)> values;
   if (evfs)
@@ -25,19 +25,19 @@ render::LatticeData four_rooms_lattice(const Scenario& fr, bool evfs) {
 }  // namespace
 
 render::Figure boolean_table() {
-  const Scenario fr("four-rooms", TaskClass::Dsp, false);
+  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   return render::table_figure(four_rooms_lattice(fr, false), "Boolean table of Four Rooms");
 }
 
 render::Figure hasse(bool evfs) {
-  const Scenario fr("four-rooms", TaskClass::Dsp, evfs);
+  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   const render::LatticeData data = four_rooms_lattice(fr, evfs);
   return render::hasse_figure(data, evfs ? "The lattice of composed EVFs (DSP)" : "The lattice of tasks (DSP goal rewards)",
                               render::scale_of(render::thumbnails(data), render::ColorMap::Viridis), evfs ? "value" : "goal reward");
 }
 
 render::Figure hasse_neighbourhood() {
-  const Scenario forty("four-rooms-40", TaskClass::Dsp, false);
+  const Scenario forty("four-rooms-40", TaskClass::Dsp);
   const TaskLattice lattice = map_generators(forty.domain.map()).lattice;
   const render::LatticeData data = render::lattice_neighbourhood(forty.domain, lattice, lattice.bases().sets[0], forty.family.spec());
   const render::Scale scale = render::scale_of(render::thumbnails(data), render::ColorMap::Viridis);

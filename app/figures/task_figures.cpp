@@ -35,7 +35,7 @@ std::vector<Cell> hallways_of(const GridMap& m) {
 }  // namespace
 
 render::Figure four_rooms_layout() {
-  const Scenario fr("four-rooms", TaskClass::Dsp, false);
+  const Scenario fr("four-rooms", TaskClass::Dsp);
   const CellGrid g = render::empty_grid(fr.domain);
   const std::vector<Cell> hallways = hallways_of(fr.domain.map());
   render::Figure f;
@@ -54,7 +54,7 @@ render::Figure four_rooms_layout() {
 }
 
 render::Figure rewards_boolean() {
-  const Scenario fr("four-rooms", TaskClass::Dsp, false);
+  const Scenario fr("four-rooms", TaskClass::Dsp);
   std::vector<Panel> panels;
   for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
            {"L", "L"}, {"T", "T"}, {"L | T", "L ∨ T"}, {"L & T", "L ∧ T"}, {"!L", "¬L"}, {"L ^ T", "L ⊻ T"}})
@@ -63,7 +63,7 @@ render::Figure rewards_boolean() {
 }
 
 render::Figure rewards_dense() {
-  const Scenario xy("xy-plane", TaskClass::Dsp, false);
+  const Scenario xy("xy-plane", TaskClass::Dsp);
   std::vector<Panel> panels;
   for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
            {"Left_dense", "L"}, {"Down_dense", "D"}, {"Left_dense | Down_dense", "L ∨ D"}, {"Left_dense & Down_dense", "L ∧ D"},
@@ -73,7 +73,7 @@ render::Figure rewards_dense() {
 }
 
 render::Figure avg_vs_min() {
-  const Scenario xy("xy-plane", TaskClass::Dsp, false);
+  const Scenario xy("xy-plane", TaskClass::Dsp);
   auto r = [&](const char* n) { return xy.task_of(n).goal_reward; };
   const auto L = r("Left_dense"), D = r("Down_dense"), T = r("Top_dense"), R = r("Right_dense");
   auto zip = [](const std::vector<double>& a, const std::vector<double>& b, bool avg) {

@@ -9,14 +9,14 @@ using render::CellGrid;
 using render::Style;
 
 render::Figure evf_of_l(TaskClass c) {
-  const Scenario fr("four-rooms", c);
+  const SolvedScenario fr("four-rooms", c);
   const render::EvfGridData data = render::evf_grid(fr.domain, fr.evf_of("L"));
   const double clip = c == TaskClass::Dsp ? fr.family.spec().rbar_min : render::kNoValue;
   return render::evf_figure(data, "L (" + std::string(class_name(c)) + ")", render::value_scale(render::grids_of(data), std::nullopt, clip));
 }
 
 render::Figure compose_six(TaskClass c) {
-  const Scenario fr("four-rooms", c);
+  const SolvedScenario fr("four-rooms", c);
   std::vector<render::Panel> panels;
   for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
            {"L", "L"}, {"T", "T"}, {"L | T", "L ∨ T"}, {"L & T", "L ∧ T"}, {"!L", "¬L"}, {"L ^ T", "L ⊻ T"}}) {
@@ -35,13 +35,13 @@ render::Figure compose_six(TaskClass c) {
 }
 
 render::Figure policy_of_xor() {
-  const Scenario fr("four-rooms", TaskClass::Dsp);
+  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   const render::PolicyData p = render::policy_of(fr.domain, fr.evf_of("L ^ T"));
   return render::policy_figure(p, "L ⊻ T", render::scale_of({&p.values}, render::ColorMap::Viridis));
 }
 
 render::Figure action_values_of_l() {
-  const Scenario fr("four-rooms", TaskClass::Dsp);
+  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   const render::ActionValueData data = render::action_values(fr.domain, fr.evf_of("L"));
   return render::actions_figure(data, "L", render::actions_scale(data, render::ColorMap::Viridis));
 }

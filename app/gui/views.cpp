@@ -209,7 +209,7 @@ std::string experiment_caption(const std::string& name) {
 }
 
 ViewFigure standard_vs_evf_view() {
-  const Scenario fr("four-rooms", TaskClass::Dsp);
+  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   const StandardVsEvf r = standard_vs_evf(fr);
   const GridDomain& d = fr.domain;
   const CellGrid vs = render::state_values(d, r.standard.values());
