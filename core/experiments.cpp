@@ -115,6 +115,44 @@ FortyGoalSamples forty_goal_samples(int runs, std::uint64_t seed, const Progress
   return out;
 }
 
+namespace {
+
+// The composed policies of every task under slip p: expected returns from a uniform start,
+// computed exactly (policy evaluation), not sampled.
+SlipPoint slip_point(const GridMap& map, const TaskLattice& lattice, const std::vector<GeneratedTask>& tasks, const RewardSpec& spec, double p) {
+  const std::size_t n = map.goals.size();
+  const GridDomain slippery(map, p);
+  const TaskFamily f(slippery, spec);
+  std::vector<Evf> base;
+  for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(f, boolean_task(s, spec)));
+  const Evf sup = solve_evf(f, task_sup(n, spec));
+  const Evf inf = solve_evf(f, task_inf(n, spec));
+  std::vector<const Evf*> ptrs;
+  for (const auto& e : base) ptrs.push_back(&e);
+  SlipPoint point;
+  point.slip = p;
+  for (const auto& t : tasks) {
+    const Task task = boolean_task(t.goals, spec);
+    const PolicyValues pv = policy_values(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
+    const auto v = values_of_q(solve_q(f, task));
+    double m = 0, c = 0;
+    for (std::size_t s = 0; s < v.size(); ++s) {
+      m += v[s] / static_cast<double>(v.size());
+      c += pv.v[s] / static_cast<double>(v.size());
+    }
+    point.improper_policies += !pv.proper;
+    point.composed_mean_return += c / static_cast<double>(tasks.size());
+    point.optimal_mean_return += m / static_cast<double>(tasks.size());
+    if (m - c > point.worst_task_gap || point.worst_task.empty()) {
+      point.worst_task_gap = std::max(point.worst_task_gap, m - c);
+      point.worst_task = print_expr(t.expression.expr, lattice.bases().names);
+    }
+  }
+  return point;
+}
+
+}  // namespace
+
 RelaxedResult relaxed_experiment(std::size_t episodes, std::uint64_t seed, const std::function<void(const std::string&)>& progress) {
   const GridMap map = load_shipped_map("four-rooms");
   const GridDomain domain(map);
@@ -163,37 +201,8 @@ RelaxedResult relaxed_experiment(std::size_t episodes, std::uint64_t seed, const
   }
   // slip: the dynamics stop being deterministic (Theorem 4.2.1 and Corollary 4.2.2.1 need them)
   for (int step = 0; step <= 6; ++step) {
-    const double p = 0.05 * step;
-    const GridDomain slippery(map, p);
-    const TaskFamily f(slippery, spec);
-    std::vector<Evf> base;
-    for (const auto& s : lattice.bases().sets) base.push_back(solve_evf(f, boolean_task(s, spec)));
-    const Evf sup = solve_evf(f, task_sup(n, spec));
-    const Evf inf = solve_evf(f, task_inf(n, spec));
-    std::vector<const Evf*> ptrs;
-    for (const auto& e : base) ptrs.push_back(&e);
-    // expected returns from a uniform start, computed exactly (policy evaluation), not sampled
-    SlipPoint point;
-    point.slip = p;
-    for (const auto& t : tasks) {
-      const Task task = boolean_task(t.goals, spec);
-      const PolicyValues pv = policy_values(f, task, compose(t.expression.expr, ptrs, sup, inf).greedy_policy());
-      const auto v = values_of_q(solve_q(f, task));
-      double m = 0, c = 0;
-      for (std::size_t s = 0; s < v.size(); ++s) {
-        m += v[s] / static_cast<double>(v.size());
-        c += pv.v[s] / static_cast<double>(v.size());
-      }
-      point.improper_policies += !pv.proper;
-      point.composed_mean_return += c / static_cast<double>(tasks.size());
-      point.optimal_mean_return += m / static_cast<double>(tasks.size());
-      if (m - c > point.worst_task_gap || point.worst_task.empty()) {
-        point.worst_task_gap = std::max(point.worst_task_gap, m - c);
-        point.worst_task = print_expr(t.expression.expr, lattice.bases().names);
-      }
-    }
-    out.slip.push_back(point);
-    if (progress) progress("slip " + std::to_string(p));
+    out.slip.push_back(slip_point(map, lattice, tasks, spec, 0.05 * step));
+    if (progress) progress("slip " + std::to_string(out.slip.back().slip));
   }
   return out;
 }
