@@ -88,7 +88,7 @@ FortyGoalSamples forty_goal_samples(int runs, std::uint64_t seed, const Progress
   }
   FortyGoalSamples out;
   for (int r = 0; r < runs; ++r) {
-    LearnOptions opt;
+    LearnerOptions opt;
     opt.seed = seed + static_cast<std::uint64_t>(r) * 1000;
     std::vector<double> b, d;
     for (const Task& t : boolean) {

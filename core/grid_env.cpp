@@ -4,6 +4,12 @@
 
 namespace ta {
 
+Transition take_step(const TaskFamily& f, const Task& task, std::size_t s, int a, Rng* rng) {
+  if (f.ends_episode(task, s, a)) return {s, task.goal_reward[static_cast<std::size_t>(f.domain().goal_of(s))], true};
+  const Outcome& o = sample_outcome(f.outcomes(s, a), rng);
+  return {o.next, o.reward, false};
+}
+
 GridEnv::GridEnv(const TaskFamily& family, Task task, int step_limit)
     : family_(&family), task_(std::move(task)), step_limit_(step_limit) {
   if (task_.goal_reward.size() != family.goals()) throw std::invalid_argument("task and map have different goal counts");
@@ -29,17 +35,11 @@ StepResult GridEnv::step(int action) {
   if (done_) throw std::logic_error("step() after the episode ended; call reset()");
   if (action < 0 || action >= static_cast<int>(kActions)) throw std::out_of_range("action out of range");
   ++steps_;
-  const GridDomain& d = family_->domain();
-  if (family_->ends_episode(task_, state_, action)) {
-    done_ = true;
-    return {state_, task_.goal_reward[static_cast<std::size_t>(d.goal_of(state_))], true, false};
-  }
-  const auto outs = family_->outcomes(state_, action);
-  const Outcome* pick = &sample_outcome(outs, &rng_);
-  state_ = pick->next;
-  const bool truncated = steps_ >= step_limit_;
-  done_ = truncated;
-  return {state_, pick->reward, false, truncated};
+  const Transition t = take_step(*family_, task_, state_, action, &rng_);
+  state_ = t.next;
+  const bool truncated = !t.terminated && steps_ >= step_limit_;
+  done_ = t.terminated || truncated;
+  return {state_, t.reward, t.terminated, truncated};
 }
 
 }  // namespace ta

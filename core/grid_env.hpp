@@ -9,6 +9,17 @@
 
 namespace ta {
 
+// One step of a task's episode, the only place its dynamics and rewards are applied: STAY on a
+// goal where the task ends episodes pays the goal's reward and terminates; any other action
+// draws its outcome (the slip) from rng and pays the step reward. GridEnv, rollouts and
+// episode summaries all step through it.
+struct Transition {
+  std::size_t next;
+  double reward;
+  bool terminated;
+};
+Transition take_step(const TaskFamily& family, const Task& task, std::size_t state, int action, Rng* rng);
+
 struct StepResult {
   std::size_t next_state;
   double reward;

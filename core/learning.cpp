@@ -25,14 +25,11 @@ std::optional<LearnerKind> parse_learner(const std::string& s) {
   return std::nullopt;
 }
 
-LearnedTables learn_tables(const TaskFamily& f, const std::vector<Task>& tasks, LearnerKind kind, const LearnOptions& opt) {
+LearnedTables learn_tables(const TaskFamily& f, const std::vector<Task>& tasks, LearnerKind kind, const LearnerOptions& opt) {
   LearnedTables out;
   if (kind == LearnerKind::Ql) {
     // standard Q functions, one run per task (the baseline; a LearningRun learns only EVFs)
-    LearnerOptions lo;
-    lo.epsilon = opt.epsilon;
-    lo.alpha = opt.alpha;
-    lo.episode_budget = opt.max_episodes;
+    LearnerOptions lo = opt;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       const auto q = solve_q(f, tasks[i]);
       lo.seed = opt.seed + i;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "evf.hpp"
+#include "learner_options.hpp"
 #include "task_family.hpp"
 
 namespace ta {
@@ -13,14 +14,6 @@ namespace ta {
 enum class LearnerKind { Exact, Eql, Ql, Stream, Model };
 const char* learner_name(LearnerKind k);
 std::optional<LearnerKind> parse_learner(const std::string& s);
-
-struct LearnOptions {
-  std::uint64_t seed = 1;
-  long max_steps = 20'000'000;  // per learning run (per task for eql and ql)
-  long max_episodes = 0;        // the episode-budget mode (0: run to convergence or max_steps)
-  double epsilon = 1.0;
-  double alpha = 1.0;
-};
 
 struct LearnedTables {
   std::vector<Evf> evfs;  // one per task; for ql a standard Q stored as an Evf with one "goal"
@@ -30,7 +23,7 @@ struct LearnedTables {
 
 // Runs until every table is within 1e-5 of the exact one (the reference protocol) or the budget
 // is spent. exact: solved, 0 samples. eql, ql: one run per task. stream, model: one run for all.
-LearnedTables learn_tables(const TaskFamily& family, const std::vector<Task>& tasks, LearnerKind kind, const LearnOptions& opt);
+LearnedTables learn_tables(const TaskFamily& family, const std::vector<Task>& tasks, LearnerKind kind, const LearnerOptions& opt);
 
 // NOT without extra learning: Q̄_INF from Q̄_SUP. In both classes the two differ only by the goal
 // reward at the end of the same path: DSP Q̄_INF = Q̄_SUP - (r_U - r_∅), discounted

@@ -9,27 +9,14 @@
 #include "tabular_learner.hpp"
 
 namespace ta {
-namespace {
-
-LearnerOptions learner_options(const LearnOptions& opt) {
-  LearnerOptions lo;
-  lo.seed = opt.seed;
-  lo.epsilon = opt.epsilon;
-  lo.alpha = opt.alpha;
-  lo.episode_budget = opt.max_episodes;
-  return lo;
-}
-
-}  // namespace
-
-LearningRun::LearningRun(const TaskFamily& family, std::vector<Task> tasks, LearnerKind kind, const LearnOptions& opt)
+LearningRun::LearningRun(const TaskFamily& family, std::vector<Task> tasks, LearnerKind kind, const LearnerOptions& opt)
     : family_(&family), tasks_(std::move(tasks)), kind_(kind), opt_(opt) {
   if (kind == LearnerKind::Ql) throw std::invalid_argument("a learning run learns EVFs: exact, eql, stream or model");
   if (tasks_.empty()) throw std::invalid_argument("a learning run needs at least one task");
   for (const auto& t : tasks_) exact_.push_back(solve_evf(family, t));
   std::vector<const std::vector<double>*> targets;
   for (const auto& e : exact_) targets.push_back(&e.q);
-  LearnerOptions lo = learner_options(opt);
+  LearnerOptions lo = opt;
   if (kind == LearnerKind::Eql) {
     lo.target = targets[0];
     eql_ = std::make_unique<ExtendedQLearning>(family, tasks_[0], lo);
@@ -50,7 +37,7 @@ long LearningRun::samples() const {
 
 void LearningRun::step(long n) {
   if (finished_ || n <= 0) return;
-  LearnerOptions lo = learner_options(opt_);
+  LearnerOptions lo = opt_;
   auto budget_left = [&](const LearnerProgress& p) { return opt_.max_steps - p.steps; };
   switch (kind_) {
     case LearnerKind::Exact:

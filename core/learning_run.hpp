@@ -15,7 +15,7 @@ class ModelBasedExtendedLearner;
 class LearningRun {
  public:
   // kind: exact, eql, stream or model (ql learns standard Q tables, not EVFs)
-  LearningRun(const TaskFamily& family, std::vector<Task> tasks, LearnerKind kind, const LearnOptions& opt);
+  LearningRun(const TaskFamily& family, std::vector<Task> tasks, LearnerKind kind, const LearnerOptions& opt);
   ~LearningRun();
   LearningRun(const LearningRun&) = delete;
   LearningRun& operator=(const LearningRun&) = delete;
@@ -40,7 +40,7 @@ class LearningRun {
   const TaskFamily* family_;
   std::vector<Task> tasks_;
   LearnerKind kind_;
-  LearnOptions opt_;
+  LearnerOptions opt_;
   std::vector<Evf> exact_;
   std::vector<Evf> done_;  // eql: the tables of finished tasks
   std::unique_ptr<ExtendedQLearning> eql_;

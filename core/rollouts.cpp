@@ -4,48 +4,47 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "grid_env.hpp"
+
 namespace ta {
 
-Trajectory rollout(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t start,
-                   int step_limit, Rng* rng) {
-  if (policy.size() != f.states()) throw std::invalid_argument("policy has the wrong number of states");
-  const GridDomain& d = f.domain();
-  Trajectory t;
-  std::size_t s = start;
-  double discount = 1.0;
-  t.states.push_back(s);
-  for (int step = 0; step < step_limit; ++step) {
-    const int a = policy[s];
-    t.actions.push_back(a);
-    if (f.ends_episode(task, s, a)) {
-      t.goal = d.goal_of(s);
-      t.ret += discount * task.goal_reward[static_cast<std::size_t>(t.goal)];
-      t.terminated = true;
-      return t;
-    }
-    const auto outs = f.outcomes(s, a);
-    const Outcome* pick = &sample_outcome(outs, rng);
-    t.ret += discount * pick->reward;
-    discount *= f.spec().gamma;
-    s = pick->next;
-    t.states.push_back(s);
-  }
-  return t;
-}
+namespace {
 
-EpisodeOutcome run_episode(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t s, int step_limit,
-                           Rng& rng) {
+// The episode loop: a deterministic policy from `start` until the task ends it or the limit;
+// the path is recorded when `path` is given.
+EpisodeOutcome follow(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t s, int step_limit, Rng* rng,
+                      Trajectory* path) {
   double ret = 0.0, discount = 1.0;
   for (int step = 0; step < step_limit; ++step) {
     const int a = policy[s];
-    if (f.ends_episode(task, s, a)) return {ret + discount * task.goal_reward[static_cast<std::size_t>(f.domain().goal_of(s))], true};
-    const auto outs = f.outcomes(s, a);
-    const Outcome* pick = &sample_outcome(outs, &rng);
-    ret += discount * pick->reward;
+    const Transition t = take_step(f, task, s, a, rng);
+    ret += discount * t.reward;
+    if (path) path->actions.push_back(a);
+    if (t.terminated) {
+      if (path) path->goal = f.domain().goal_of(s);
+      return {ret, true};
+    }
     discount *= f.spec().gamma;
-    s = pick->next;
+    s = t.next;
+    if (path) path->states.push_back(s);
   }
   return {ret, false};
+}
+
+}  // namespace
+
+Trajectory rollout(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t start, int step_limit, Rng* rng) {
+  if (policy.size() != f.states()) throw std::invalid_argument("policy has the wrong number of states");
+  Trajectory t;
+  t.states.push_back(start);
+  const EpisodeOutcome e = follow(f, task, policy, start, step_limit, rng, &t);
+  t.ret = e.ret;
+  t.terminated = e.terminated;
+  return t;
+}
+
+EpisodeOutcome run_episode(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t s, int step_limit, Rng& rng) {
+  return follow(f, task, policy, s, step_limit, &rng, nullptr);
 }
 
 ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t episodes,

@@ -8,22 +8,10 @@
 
 #include "evf.hpp"
 #include "grid_env.hpp"
+#include "learner_options.hpp"
 #include "task_family.hpp"
 
 namespace ta {
-
-struct LearnerOptions {
-  double alpha = 1.0;
-  double epsilon = 1.0;           // probability of a uniform random action
-  std::uint64_t seed = 1;
-  int episode_step_limit = 10000; // truncation of one episode
-  long episode_budget = 0;        // the episode-budget mode: stop after this many episodes (0: no limit)
-  // the reference protocol's convergence test: every entry within `tolerance` of `target`
-  const std::vector<double>* target = nullptr;
-  double tolerance = 1e-5;
-  // start with every goal in G (Algorithm 1 starts empty); used by the throughput benchmark
-  bool all_goals_known = false;
-};
 
 struct LearnerProgress {
   long steps = 0;       // environment steps so far

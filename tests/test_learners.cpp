@@ -176,8 +176,8 @@ TEST_CASE("episode-budget mode stops after exactly that many episodes") {
   std::vector<Task> tasks;
   for (const auto& s : lattice.bases().sets) tasks.push_back(boolean_task(s, sc.family.spec()));
   tasks.push_back(task_sup(4, sc.family.spec()));
-  LearnOptions lo;
-  lo.max_episodes = 500;
+  LearnerOptions lo;
+  lo.episode_budget = 500;
   lo.seed = 5;
   const LearnedTables t = learn_tables(sc.family, tasks, LearnerKind::Eql, lo);
   const Evf inf = inf_from_sup(sc.family, t.evfs[2]);
@@ -199,7 +199,7 @@ TEST_CASE("a learning run stepped in small chunks gives exactly what learn_table
   for (LearnerKind kind : {LearnerKind::Exact, LearnerKind::Eql, LearnerKind::Stream, LearnerKind::Model}) {
     const std::string learner = learner_name(kind);
     CAPTURE(learner);
-    LearnOptions opt;
+    LearnerOptions opt;
     opt.seed = 7;
     const LearnedTables whole = learn_tables(fr.family, tasks, kind, opt);
     LearningRun run(fr.family, tasks, kind, opt);

@@ -41,7 +41,7 @@ TEST_CASE("training on the worker publishes snapshots the UI reads while it lear
   const BaseTasks b = bases_of(*w);
   Latest<TrainingSnapshot> out;
   Worker worker;
-  LearnOptions opt;
+  LearnerOptions opt;
   // slowed to about 0.4 s, so the UI thread below surely reads while the worker writes
   worker.start("train", training_job(w, b.names, b.sets, LearnerKind::Eql, opt, 3, out, make_rate(200'000)));
   // the UI thread: read every snapshot it can while the worker writes new ones
@@ -85,7 +85,7 @@ TEST_CASE("pause holds the learner still, resume continues, cancel stops at once
   const BaseTasks b = bases_of(*w);
   Latest<TrainingSnapshot> out;
   Worker worker;
-  LearnOptions opt;
+  LearnerOptions opt;
   opt.max_steps = 2'000'000'000;  // far more than needed: the job runs until cancelled
   opt.epsilon = 1.0;
   // an unreachable target is not possible; slip makes convergence slow enough to observe
@@ -115,7 +115,7 @@ TEST_CASE("a new job cancels the running one; a failing job reports its error; t
   const auto w = four_rooms(0.3);
   const BaseTasks b = bases_of(*w);
   Latest<TrainingSnapshot> out;
-  LearnOptions opt;
+  LearnerOptions opt;
   opt.max_steps = 2'000'000'000;
   {
     Worker worker;
@@ -219,7 +219,7 @@ TEST_CASE("a slowed training: pause and resume do not jump ahead, a new speed ap
   const BaseTasks b = bases_of(*w);
   Latest<TrainingSnapshot> out;
   Worker worker;
-  LearnOptions opt;
+  LearnerOptions opt;
   opt.max_steps = 2'000'000'000;
   const Rate rate = make_rate(1000);
   const auto began = std::chrono::steady_clock::now();

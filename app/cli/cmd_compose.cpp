@@ -45,7 +45,7 @@ int compose_all(const GridMap& map, TaskClass c, LearnerKind kind, std::uint64_t
   to_learn.push_back(task_sup(n, spec));
   // standard Q functions have no identity for the lower bound: learn it too
   if (kind == LearnerKind::Ql) to_learn.push_back(task_inf(n, spec));
-  LearnOptions opt;
+  LearnerOptions opt;
   opt.seed = seed;
   opt.max_steps = steps;
   const LearnedTables learned = learn_tables(family, to_learn, kind, opt);

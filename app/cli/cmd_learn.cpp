@@ -49,7 +49,7 @@ void register_learn(CLI::App& app, std::function<int()>& run) {
       const MapTasks named(map, family.spec());
       const TaskExpr expr = named.parse(args->task);
       const Task task = named.task_of(expr);
-      LearnOptions opt;
+      LearnerOptions opt;
       opt.seed = args->seed;
       opt.max_steps = args->steps;
       const LearnedTables learned = learn_tables(family, {task, task_sup(domain.goal_count(), family.spec())}, kind, opt);

@@ -42,7 +42,7 @@ std::vector<std::size_t> start_states(const GridDomain& domain, const std::vecto
 Evf composed_evf(const TaskFamily& family, const MapTasks& named, const TaskExpr& expr, LearnerKind learner) {
   std::vector<Task> tasks = named.tasks;
   tasks.push_back(task_sup(family.goals(), family.spec()));
-  const LearnedTables learned = learn_tables(family, tasks, learner, LearnOptions{});
+  const LearnedTables learned = learn_tables(family, tasks, learner, LearnerOptions{});
   const Evf& sup = learned.evfs.back();
   const Evf inf = inf_from_sup(family, sup);
   std::vector<const Evf*> ptrs;

@@ -58,7 +58,7 @@ std::optional<Rect> App::rect(const std::string& id) const {
 
 void App::train(LearnerKind kind, bool paused) {
   const auto& w = session_.world();
-  LearnOptions opt;
+  LearnerOptions opt;
   opt.seed = static_cast<std::uint64_t>(seed_);
   opt.max_steps = max_steps_;
   trained_generation_ = session_.generation();

@@ -89,7 +89,7 @@ nlohmann::ordered_json bench_app_training(int runs) {
   std::vector<Task> tasks;
   for (const auto& s : b.sets) tasks.push_back(boolean_task(s, world->family.spec()));
   tasks.push_back(task_sup(world->domain.goal_count(), world->family.spec()));
-  LearnOptions opt;
+  LearnerOptions opt;
   // both on one CPU (the worker thread inherits it): the cores of a shared machine can differ
   // by more than the 10% this compares
   cpu_set_t before, one;
@@ -131,7 +131,7 @@ nlohmann::ordered_json bench_app_training(int runs) {
     slippery.slip = 0.3;
     const auto w = make_world(load_shipped_map("four-rooms"), slippery);
     const BaseTasks fb = named_boolean_tasks(w->map());
-    LearnOptions long_run;
+    LearnerOptions long_run;
     long_run.max_steps = 2'000'000'000;
     for (int r = 0; r < runs; ++r) {
       Latest<TrainingSnapshot> out;

@@ -102,7 +102,7 @@ void App::domain_panel() {
   }
   float slip = static_cast<float>(w.slip);
   ImGui::SetNextItemWidth(160 * ui_scale_);
-  if (ImGui::SliderFloat("slip", &slip, 0.0f, 0.5f, "%.2f")) w.slip = slip;
+  if (ImGui::SliderFloat("slip", &slip, 0.0f, static_cast<float>(kMaxSlip), "%.2f")) w.slip = slip;
   ImGui::Checkbox("dense internal reward (thesis 5.5.1)", &w.dense_internal);
   const std::string problem = settings_problem(w);
   if (!problem.empty()) problem_text({problem, 0, 0});

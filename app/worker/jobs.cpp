@@ -44,7 +44,7 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate) {
+                         LearnerOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate) {
   return [world, names, sets, kind, opt, generation, &out, rate](JobControl& control) {
     const TaskFamily& f = world->family;
     std::vector<Task> tasks;

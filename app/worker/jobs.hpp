@@ -43,7 +43,7 @@ inline Rate make_rate(double steps_per_second) { return std::make_shared<std::at
 long step_chunk(double steps_per_second);
 
 Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::string> names, std::vector<GoalSet> sets, LearnerKind kind,
-                         LearnOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate = nullptr);
+                         LearnerOptions opt, std::uint64_t generation, Latest<TrainingSnapshot>& out, Rate rate = nullptr);
 
 struct LawSnapshot {
   std::uint64_t generation = 0;
