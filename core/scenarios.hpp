@@ -39,8 +39,8 @@ class SolvedScenario : public Scenario {
   Evf evf_of(const std::string& expr) const;
 };
 
-// Thesis Fig. 4.2's point on Four Rooms: T ∧ L from the min of the standard optimal Q functions
-// fails where the min of the EVFs succeeds (Theorem 5.2.3).
+// Thesis 3.6 on Four Rooms: T ∧ L from the min of the standard optimal Q functions fails
+// (each knows only its nearest goal), where the min of the EVFs succeeds (Theorem 5.2.3).
 struct StandardVsEvf {
   Evf standard;                      // min(Q_T, Q_L), one "goal"
   std::vector<int> standard_policy;  // its greedy policy, per state

@@ -189,9 +189,6 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   }
 }
 
-}  // namespace ta::render
-
-namespace ta::render {
 
 void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const ActionValueData& data, const Scale& scale) {
   for (int r = 0; r < data.rows; ++r)
@@ -220,9 +217,6 @@ void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const
   dl->AddCircle(g.cell_centre(path.front().row, path.front().col), g.cell * 0.3f, color.packed(), 20, std::max(st.size(2), g.cell * 0.1f));
   if (stopped) dl->AddCircleFilled(g.cell_centre(path.back().row, path.back().col), g.cell * 0.25f, color.packed(), 20);
 }
-}  // namespace ta::render
-
-namespace ta::render {
 
 void draw_at(ImDrawList* dl, const Style& st, ImVec2 origin, ImVec2 size, const DrawFn& draw) {
   const int first_vtx = dl->VtxBuffer.Size;

@@ -46,9 +46,6 @@ std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max,
 // The per-goal EVF figure in a rectangle.
 void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale);
 
-}  // namespace ta::render
-
-namespace ta::render {
 
 // Each cell split into four wedges (UP RIGHT DOWN LEFT) and a circle for STAY (thesis Fig. 4.3b).
 void draw_action_values(ImDrawList* dl, const Style& st, const GridLayout& g, const ActionValueData& data, const Scale& scale);
@@ -60,9 +57,6 @@ void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const
 // A line plot with axes, ticks, a legend and ± bands; log_y plots log10 of y.
 void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot);
 
-}  // namespace ta::render
-
-namespace ta::render {
 
 // Where draw_boolean_table puts the generated tasks' rows (for clicks).
 struct BooleanTableLayout {
@@ -85,9 +79,6 @@ struct HasseLayout {
 HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data);
 void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const LatticeData& data, const Scale& scale);
 
-}  // namespace ta::render
-
-namespace ta::render {
 
 using DrawFn = std::function<void(ImDrawList*, const Style&, ImVec2 size)>;
 // Runs a figure's draw call (which draws from (0, 0)) at `origin` inside the current window,

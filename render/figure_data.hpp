@@ -75,10 +75,6 @@ PolicyData policy_of(const GridDomain& d, const Evf& evf);
 // A per-state policy as per-cell arrows (-1 on walls).
 std::vector<int> arrows_of(const GridDomain& d, const std::vector<int>& per_state);
 
-}  // namespace ta::render
-
-namespace ta::render {
-
 // Q(s, a) = max_g Q̄(s, g, a) per cell and action, for the wedge figure (thesis Fig. 4.3b).
 struct ActionValueData {
   int rows = 0, cols = 0;
@@ -111,10 +107,6 @@ struct PlotData {
   bool log_y = false;
   std::vector<Series> series;
 };
-
-}  // namespace ta::render
-
-namespace ta::render {
 
 // The Boolean table and Hasse diagram of the generated tasks (thesis Figs. 3.6, 5.10, 5.11).
 struct LatticeNode {

@@ -800,7 +800,7 @@ TEST_CASE("Save map as .map round-trips through parse_map with the edits and the
   CHECK(other.session().world()->map().cells == now.cells);
   CHECK(other.session().bases().names == s.bases().names);
   // and a folder that does not exist yet is no error for Save (it is created)
-  other.ask_save();
+  other.open_dialog(cmd::Dialog::SaveModels);
   other.browser().go_to((tmp / "new-folder").string());
   CHECK(other.browser().error().empty());
   CHECK_FALSE(other.browser().note().empty());

@@ -14,25 +14,38 @@ namespace fs = std::filesystem;
 
 namespace ta::app {
 
-void App::ask_open() {
-  browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, [this](const std::string& p) {
-    open_path(p);
-    return notice_.starts_with("error") ? notice_ : std::string();
-  });
-}
-
-void App::ask_save() {
-  browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, [this](const std::string& p) {
-    save_models(p);
-    return notice_.starts_with("error") ? notice_ : std::string();
-  });
-}
-
-void App::ask_export() {
-  browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, [this](const std::string& p) {
-    export_view(p);
-    return notice_.starts_with("error") ? notice_ : std::string();
-  }, figure().name + ".png");
+void App::open_dialog(cmd::Dialog d) {
+  // each dialog's action reports its error in the dialog, so the user can pick again
+  auto keep_open_on_error = [this](auto action) {
+    return [this, action](const std::string& p) {
+      action(p);
+      return notice_.starts_with("error") ? notice_ : std::string();
+    };
+  };
+  switch (d) {
+    case cmd::Dialog::Open:
+      browser_.open("Open a map or models", FileBrowser::Mode::OpenFile, {".map", ".npz"}, keep_open_on_error([this](const std::string& p) { open_path(p); }));
+      break;
+    case cmd::Dialog::SaveModels:
+      browser_.open("Save the base EVFs to a folder", FileBrowser::Mode::ChooseFolder, {}, keep_open_on_error([this](const std::string& p) { save_models(p); }));
+      break;
+    case cmd::Dialog::LoadModels:
+      browser_.open("Load saved EVFs (.npz)", FileBrowser::Mode::OpenFile, {".npz"}, keep_open_on_error([this](const std::string& p) { load_models(p); }));
+      break;
+    case cmd::Dialog::Export:
+      browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, keep_open_on_error([this](const std::string& p) { export_view(p); }),
+                    current_figure().name + ".png");
+      break;
+    case cmd::Dialog::SaveMap:
+      browser_.open("Save the map as .map", FileBrowser::Mode::SaveFile, {".map"},
+                    keep_open_on_error([this](const std::string& p) { save_map(fs::path(p).extension() == ".map" ? p : p + ".map"); }),
+                    session_.world()->map().name + ".map");
+      break;
+    case cmd::Dialog::ExportEvf:
+      browser_.open("Export the composed EVF", FileBrowser::Mode::SaveFile, {".npz"}, keep_open_on_error([this](const std::string& p) { export_evf(p); }),
+                    "composed.npz");
+      break;
+  }
 }
 
 void App::open_shipped(const std::string& name) {
@@ -50,8 +63,8 @@ void App::open_shipped(const std::string& name) {
 }
 
 void App::document_changed() {
-  settings_edit_ = session_.world()->settings;
-  expr_text_ = session_.expression().text;
+  domain_.edit = session_.world()->settings;
+  compose_.text = session_.expression().text;
 }
 
 void App::undo() {
@@ -78,14 +91,6 @@ void App::save_map(const std::string& path) {
   } catch (const std::exception& e) {
     notice_ = std::string("error: ") + e.what();
   }
-}
-
-void App::ask_save_map() {
-  const std::string origin = session_.map_origin();
-  browser_.open("Save the map as .map", FileBrowser::Mode::SaveFile, {".map"}, [this](const std::string& p) {
-    save_map(fs::path(p).extension() == ".map" ? p : p + ".map");
-    return notice_.starts_with("error") ? notice_ : std::string();
-  }, session_.world()->map().name + ".map");
 }
 
 void App::open_path(const std::string& path) {
@@ -118,7 +123,7 @@ void App::save_models(const std::string& folder) {
       m.task = t->names[i];
       m.spec = t->world->family.spec();
       m.learner = learner_name(t->learner);
-      m.seed = static_cast<std::uint64_t>(seed_);
+      m.seed = static_cast<std::uint64_t>(tasks_.training.seed);
       m.samples = t->samples;
       m.q = t->bases[i];
       m.sup = t->sup;
@@ -205,7 +210,7 @@ void App::load_models(const std::string& path) {
 void App::export_view(const std::string& path) {
   std::string error;
   if (!export_png) notice_ = "error: this build cannot export PNG";
-  else if (export_png(figure(), path, &error)) notice_ = "exported " + path;
+  else if (export_png(current_figure(), path, &error)) notice_ = "exported " + path;
   else notice_ = "error: " + error;
 }
 
@@ -223,7 +228,7 @@ void App::export_evf(const std::string& path) {
     m.task = print_expr(*session_.expression().expr, session_.bases().names);
     m.spec = t->world->family.spec();
     m.learner = learner_name(t->learner);
-    m.seed = static_cast<std::uint64_t>(seed_);
+    m.seed = static_cast<std::uint64_t>(tasks_.training.seed);
     m.samples = t->samples;
     m.q = *e;
     m.sup = t->sup;

@@ -1,0 +1,103 @@
+// The app's frame around the panels: keyboard shortcuts, the menu bar, the status bar and help.
+#include "app.hpp"
+
+namespace ta::app {
+
+void App::shortcuts(Commands& out) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (browser_.is_open()) return;  // the dialog takes its own keys (Esc closes it)
+  if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) out.push(cmd::OpenDialog{cmd::Dialog::Open});
+  if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
+  if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) out.push(cmd::OpenDialog{cmd::Dialog::Export});
+  // undo and redo of the document; a text field keeps Ctrl+Z for its own text
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Z', false)) io.KeyShift ? out.push(cmd::Redo{}) : out.push(cmd::Undo{});
+  if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Y', false)) out.push(cmd::Redo{});
+  // Space plays whatever has focus, except a text field (GLFW_KEY_SPACE; not a navigation key)
+  if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput && view_.view == View::Trajectories) view_.player.toggle();
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) && show_help_) out.push(cmd::ShowHelp{false});
+  // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
+  if (ImGui::IsKeyPressed(290, false)) out.push(cmd::ShowHelp{!show_help_});
+}
+
+void App::menu_bar(Commands& out) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open map or models...", "Ctrl+O")) out.push(cmd::OpenDialog{cmd::Dialog::Open});
+    if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, session_.has_evfs())) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
+    if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E")) out.push(cmd::OpenDialog{cmd::Dialog::Export});
+    if (ImGui::MenuItem("Save map as .map...")) out.push(cmd::OpenDialog{cmd::Dialog::SaveMap});
+    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, session_.composed() != nullptr)) out.push(cmd::OpenDialog{cmd::Dialog::ExportEvf});
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit")) out.push(cmd::Quit{});
+    ImGui::EndMenu();
+  }
+  const bool edit_open = ImGui::BeginMenu("Edit");
+  rects_["menu-edit"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  if (edit_open) {
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.can_undo())) out.push(cmd::Undo{});
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.can_redo())) out.push(cmd::Redo{});
+    ImGui::EndMenu();
+  }
+  const bool view_open = ImGui::BeginMenu("View");
+  rects_["menu-view"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
+  if (view_open) {
+    if (ImGui::MenuItem("Reset layout")) out.push(cmd::ResetLayout{});
+    ImGui::Separator();
+    for (View v : kViews)
+      if (ImGui::MenuItem(view_label(v), nullptr, view_.view == v)) out.push(cmd::SelectView{v});
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    if (ImGui::MenuItem("Shortcuts and syntax", "F1")) out.push(cmd::ShowHelp{true});
+    if (ImGui::MenuItem("Tour")) out.push(cmd::SelectView{View::Tour});
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void App::status_bar() {
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  const float h = ImGui::GetFrameHeight() * 1.4f;
+  ImGui::SetNextWindowPos({0, vp->Size.y - h});
+  ImGui::SetNextWindowSize({vp->Size.x, h});
+  ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
+  const JobStatus st = trainer_.status();
+  const auto t = session_.trained();
+  std::string evfs = !t ? "no EVFs" : "EVFs: " + t->source + (t->finished ? "" : st.active() ? " (learning)" : " (partly learned)");
+  if (st.active()) evfs += "  |  " + st.title + ": " + job_state_name(st.state) + ", " + std::to_string(static_cast<int>(100 * std::max(0.0, st.fraction))) + "% converged";
+  else if (st.state == JobState::Failed) evfs += "  |  " + st.title + " failed: " + st.detail;
+  ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
+  if (!notice_.empty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(notice_.starts_with("error") ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.45f, 0.1f, 1}, "  |  %s", notice_.c_str());
+  }
+  ImGui::End();
+}
+
+void App::help_window() {
+  if (!show_help_) return;
+  ImGui::SetNextWindowSize({560 * ui_scale_, 460 * ui_scale_}, ImGuiCond_FirstUseEver);
+  if (ImGui::Begin("Help", &show_help_)) {
+    rects_["help-window"] = {ImGui::GetWindowPos(), {ImGui::GetWindowPos().x + ImGui::GetWindowSize().x, ImGui::GetWindowPos().y + ImGui::GetWindowSize().y}};
+    ImGui::TextWrapped(
+        "Shortcuts\n"
+        "  Ctrl+O  open a map (.map) or saved models (.npz)\n"
+        "  Ctrl+S  save the base EVFs (one .npz per task) to a folder\n"
+        "  Ctrl+E  export the current view as PNG\n"
+        "  Ctrl+Z  undo a map, base-task or settings edit (Ctrl+Shift+Z or Ctrl+Y: redo)\n"
+        "  Esc     close a dialog or this help\n"
+        "  Space   play / pause trajectories\n"
+        "  F1      this help\n"
+        "Drop a .map or .npz file on the window to open it.\n\n"
+        "Expressions over the base task names\n"
+        "  or:  |  ||  or  ∨      and: &  &&  and  ∧\n"
+        "  not: !  ~  not  ¬      xor: ^  xor  ⊻\n"
+        "  1 (⊤, every goal)  0 (⊥, no goal)\n"
+        "  precedence ! > & > ^ > |, left to right; parentheses group.\n\n"
+        "The map view: pick a tool in Domain (walls, goals) or in Base tasks (assign goals), then click or drag on the grid. "
+        "With no tool, clicking goals picks a goal set; Compose shows its minimal expression.");
+  }
+  ImGui::End();
+}
+
+}  // namespace ta::app

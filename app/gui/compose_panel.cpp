@@ -1,0 +1,97 @@
+#include "compose_panel.hpp"
+
+#include <imgui_stdlib.h>
+
+#include "panel_widgets.hpp"
+
+namespace ta::app {
+namespace {
+
+// The error under the field, with a caret under its column (columns count characters, not bytes).
+void expression_error(const ExpressionState& e, ImVec2 input_min, const UiContext& ui) {
+  const float pad = ImGui::GetStyle().FramePadding.x;
+  std::size_t bytes = 0;
+  for (int col = 1; col < e.error.column && bytes < e.text.size(); ++col) {
+    ++bytes;
+    while (bytes < e.text.size() && (static_cast<unsigned char>(e.text[bytes]) & 0xC0) == 0x80) ++bytes;
+  }
+  const float x = input_min.x + pad + ImGui::CalcTextSize(e.text.substr(0, bytes).c_str()).x;
+  ImGui::SetCursorScreenPos({x - ImGui::CalcTextSize("^").x / 2, ImGui::GetCursorScreenPos().y});
+  ImGui::TextColored(kErrorColour, "^");
+  wrapped(kErrorColour, e.error.message);
+  ui.remember("expr-error");
+}
+
+// Goals picked on a view: their minimal expression, or why there is none.
+void picked_goals(const Session& s, Commands& out) {
+  if (s.picked().empty()) {
+    wrapped_disabled("Click goals on the Map view (no tool) to pick a goal set: Compose then shows its minimal expression.");
+    return;
+  }
+  bool ok = false;
+  const std::string ex = s.picked_expression(&ok);
+  const GoalSet none(s.world()->domain.goal_count());
+  ImGui::TextWrapped("picked %s", goal_list(s.world()->map(), s.picked()).c_str());
+  if (ok) {
+    ImGui::TextWrapped("minimal expression: %s", ex.c_str());
+    if (ImGui::Button("Compose it")) {
+      out.push(cmd::Compose{ex.substr(0, ex.find("   ("))});
+      out.push(cmd::SetPicked{none});
+    }
+    ImGui::SameLine();
+  } else {
+    wrapped(kErrorColour, ex);
+  }
+  if (ImGui::Button("Clear picks")) out.push(cmd::SetPicked{none});
+}
+
+}  // namespace
+
+void ComposePanel::draw(const Session& s, const UiContext& ui, Commands& out) {
+  if (!ImGui::Begin("Compose")) {
+    ImGui::End();
+    return;
+  }
+  bool go = false;
+  // the field takes what the Compose button leaves
+  ImGui::SetNextItemWidth(-(ImGui::CalcTextSize("Compose").x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x));
+  if (ImGui::InputText("##expr", &text, ImGuiInputTextFlags_EnterReturnsTrue)) go = true;
+  ui.remember("expr-input");
+  const ImVec2 input_min = ImGui::GetItemRectMin();
+  ImGui::SameLine();
+  if (ImGui::Button("Compose")) go = true;
+  ui.remember("compose-button");
+  if (go) out.push(cmd::Compose{text});
+  const ExpressionState& e = s.expression();
+  if (!e.error.empty() && e.text == text) expression_error(e, input_min, ui);
+  else ImGui::TextDisabled("= %s", s.composed_title().c_str());
+  // operator and name buttons insert at the end
+  auto insert = [&](const std::string& piece) { text += (text.empty() || text.back() == '(' || piece == ")" ? "" : " ") + piece; };
+  for (const char* op : {"|", "&", "!", "^", "(", ")", "1", "0"}) {
+    if (ImGui::SmallButton(op)) insert(op);
+    ImGui::SameLine();
+  }
+  if (ImGui::SmallButton("clear")) text.clear();
+  const auto& names = s.bases().names;
+  for (std::size_t i = 0; i < names.size() && i < 24; ++i) {
+    if (i % 8 != 0) ImGui::SameLine();
+    if (ImGui::SmallButton(names[i].c_str())) insert(names[i]);
+  }
+  wrapped_disabled("| or   & and   ! not   ^ xor   1 all goals   0 none   (F1: syntax)");
+  ImGui::Separator();
+  picked_goals(s, out);
+  ImGui::Separator();
+  ImGui::TextUnformatted("History");
+  ImGui::BeginChild("history", {0, 0}, false);
+  for (const auto& h : s.history()) {
+    if (ImGui::Selectable(h.c_str(), h == s.expression().text)) {
+      text = h;
+      out.push(cmd::Compose{h, false});
+    }
+    ui.remember("history-" + h);
+  }
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+}  // namespace ta::app

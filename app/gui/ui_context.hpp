@@ -1,0 +1,37 @@
+#pragma once
+// What a panel may read while it draws besides the session: the workers' states and results,
+// the sizes the UI is drawn at, and a registry of where items were drawn (for tests).
+#include <imgui.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "jobs.hpp"
+#include "worker.hpp"
+
+namespace ta::app {
+
+struct Rect {
+  ImVec2 min, max;
+  ImVec2 centre() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
+};
+
+struct UiContext {
+  float ui_scale = 1.0f;
+  ImFont* figure_font = nullptr;
+  JobStatus training, analysis;
+  bool training_parked = false;
+  std::shared_ptr<const LawSnapshot> laws;
+  std::uint64_t laws_version = 0;
+  std::shared_ptr<const ExperimentSnapshot> experiment;
+  std::uint64_t experiment_version = 0;
+  std::string notice;
+  std::map<std::string, Rect>* rects = nullptr;
+
+  // The last item's rectangle, under a name the tests look up.
+  void remember(const std::string& id) const { (*rects)[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+  bool analysis_running(const char* title) const { return analysis.active() && analysis.title == title; }
+};
+
+}  // namespace ta::app

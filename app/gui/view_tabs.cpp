@@ -1,0 +1,210 @@
+#include "view_tabs.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+
+#include "canonical.hpp"
+
+namespace ta::app {
+
+void TrajectoryPlayer::follow(const Session& s) {
+  if (world == s.world().get()) return;
+  world = s.world().get();
+  play = {};
+  play.starts = s.world()->domain.corner_starts();
+}
+
+void TrajectoryPlayer::toggle() {
+  playing = !playing;
+  // played to the end (or never animated): start again from the first step
+  if (playing && play.shown >= longest) play.shown = 1;
+}
+
+void TrajectoryPlayer::add_start(std::size_t state) {
+  if (play.shown > (1u << 29)) play.starts.clear();  // the first click replaces the corner starts
+  if (play.starts.size() >= 4) play.starts.erase(play.starts.begin());
+  play.starts.push_back(state);
+  play.shown = 1;
+  playing = true;
+}
+
+void TrajectoryPlayer::draw_controls(const UiContext& ui) {
+  if (ImGui::Button(playing ? "Pause" : "Play")) toggle();
+  ui.remember("play-button");
+  ImGui::SameLine();
+  if (ImGui::Button("Step")) {
+    playing = false;
+    play.shown = play.shown >= longest ? 1 : play.shown + 1;  // past the end: from the first step again
+  }
+  ui.remember("step-button");
+  ImGui::SameLine();
+  if (ImGui::Button("Clear starts")) play = {};
+  ImGui::SameLine();
+  ImGui::TextDisabled("click cells to add start states (up to 4); Space plays / pauses");
+  // the animation: one step every 0.15 s
+  clock += ImGui::GetIO().DeltaTime;
+  if (playing && clock > 0.15) {
+    clock = 0;
+    if (play.shown < longest) ++play.shown;
+    else playing = false;
+  }
+}
+
+void LawsTab::draw(const Session& s, const UiContext& ui, Commands& out, const ViewFigure& map, FigureArea& area) {
+  const auto t = s.trained();
+  const auto& l = ui.laws;
+  const bool current = l && t && l->world == s.world() && l->generation == t->generation;
+  // checked again whenever finished EVFs are new
+  if (t && t->finished && !ui.analysis.active() && checked != s.result_version() && !current) {
+    checked = s.result_version();
+    out.push(cmd::CheckLaws{});
+  } else if (t && t->finished && current) {
+    checked = s.result_version();
+  }
+  ImGui::TextWrapped("Each law evaluated on the current EVFs (%s, slip %.2f%s): the largest |left - right| over every entry of Q̄, and the homomorphism against the exact solver.",
+                     t ? t->source.c_str() : "none", s.world()->settings.slip, s.world()->settings.dense_internal ? ", dense internal reward" : "");
+  if (!l || !current) {
+    ImGui::TextDisabled(ui.analysis.active() ? "checking..." : "waiting for finished EVFs");
+    return;
+  }
+  if (shown != ui.laws_version) {
+    // new results: show the worst law first
+    shown = ui.laws_version;
+    row = 0;
+    for (std::size_t i = 0; i < l->report.laws.size(); ++i)
+      if (l->report.laws[i].max_error > l->report.laws[row].max_error) row = i;
+  }
+  ImGui::BeginChild("lawtable", {ImGui::GetContentRegionAvail().x * 0.52f, 0});
+  // columns keep a readable width on every map; the table scrolls sideways instead
+  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit)) {
+    float law_w = ImGui::CalcTextSize("largest error").x, where_w = ImGui::CalcTextSize("where").x;
+    for (const LawResult& r : l->report.laws) {
+      law_w = std::max(law_w, ImGui::CalcTextSize(r.name.c_str()).x);
+      where_w = std::max(where_w, ImGui::CalcTextSize(r.worst.c_str()).x);
+    }
+    ImGui::TableSetupScrollFreeze(0, 1);  // the header stays; every column can scroll into view
+    ImGui::TableSetupColumn("law", ImGuiTableColumnFlags_WidthFixed, law_w);
+    ImGui::TableSetupColumn("largest error", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("largest error").x);
+    ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthFixed, where_w);
+    ImGui::TableHeadersRow();
+    for (std::size_t i = 0; i < l->report.laws.size(); ++i) {
+      const LawResult& r = l->report.laws[i];
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      if (ImGui::Selectable(r.name.c_str(), row == i, ImGuiSelectableFlags_SpanAllColumns)) row = i;
+      ImGui::TableNextColumn();
+      const bool broken = r.max_error > 1e-9;
+      ImGui::TextColored(broken ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.5f, 0.1f, 1}, "%.3g", r.max_error);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.worst.c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::EndChild();
+  ImGui::SameLine();
+  ImGui::BeginChild("lawmap");
+  area.draw(map, ImGui::GetContentRegionAvail(), false, s, ui);
+  ImGui::EndChild();
+}
+
+void ExperimentsTab::draw(const Session& s, const UiContext& ui, Commands& out, const ViewFigure& plot, FigureArea& area) {
+  const char* names[] = {"samples (thesis Fig. 4.5: steps per Four Rooms task)", "forty-goals (thesis Fig. 5.18: steps until all 2^40 tasks)"};
+  ImGui::SetNextItemWidth(380 * ui.ui_scale);
+  ImGui::Combo("experiment", &choice, names, 2);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(100 * ui.ui_scale);
+  ImGui::InputInt("runs", &runs);
+  runs = std::clamp(runs, 1, 100);
+  const JobStatus& st = ui.analysis;
+  const bool running = st.active() && st.title != "laws";
+  ImGui::BeginDisabled(running);
+  if (ImGui::Button("Run")) out.push(cmd::RunExperiment{chosen(), runs});
+  ui.remember("experiment-run");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!running);
+  if (ImGui::Button("Cancel")) out.push(cmd::CancelAnalysis{});
+  ImGui::EndDisabled();
+  if (running || st.state == JobState::Cancelled) {
+    ImGui::SameLine();
+    ImGui::ProgressBar(static_cast<float>(std::max(0.0, st.fraction)), {-1, 0}, (std::string(job_state_name(st.state)) + "  " + st.detail).c_str());
+  }
+  ImGui::TextWrapped("%s", experiment_caption(running ? st.title : ui.experiment ? ui.experiment->name : chosen()).c_str());
+  area.draw(plot, ImGui::GetContentRegionAvail(), false, s, ui);
+}
+
+void TourTab::draw(const Session& s, const UiContext& ui, FigureArea& area) {
+  struct Step {
+    const char* title;
+    const char* text;
+    const char* figure;  // a canonical figure, "" for standard vs EVFs, "live" for the session's policy
+  };
+  static const Step steps[] = {
+      {"1. Tasks are rewards at goals",
+       "In Four Rooms every task shares the walls, the moves and the goals a-d; tasks differ only in what each goal pays. T rewards the top goals, "
+       "L the left ones: a task is its vector of goal rewards.",
+       "rewards-boolean"},
+      {"2. Tasks form a Boolean algebra",
+       "OR is the max of the rewards, AND the min, NOT flips desired and undesired (r_SUP + r_INF - r). With two base tasks the 16 tasks of Four Rooms "
+       "form the lattice below, each with its expression.",
+       "hasse-tasks"},
+      {"3. Standard value functions do not compose",
+       "Take the optimal Q functions of T and L and their min for T AND L: the policy is wrong from many starts, because Q(s, a) forgets which goal "
+       "the value comes from. Counted below against V*.",
+       ""},
+      {"4. Extended value functions",
+       "An EVF Q̄(s, g, a) is the value of reaching goal g specifically, for every goal: one value map per goal. Stopping at another goal costs "
+       "r̄_MIN, which keeps the goals apart.",
+       "evf-dsp"},
+      {"5. Zero-shot composition",
+       "The same operators on EVFs - max, min, Q̄_SUP + Q̄_INF - Q̄ - give the EVF of any Boolean expression with no further learning; acting "
+       "greedily on it is optimal (thesis Theorem 5.2.3; Theorem 4.2.1 for acting).",
+       "compose-dsp"},
+      {"6. The explosion",
+       "n base tasks generate 2^(2^n) tasks; ceil(log2 |G|) base tasks reach all 2^|G| of them. Forty goals: 6 generators and Q̄_SUP, then "
+       "2^40 tasks for free.",
+       "solvable"},
+      {"7. Your turn",
+       "Type an expression in Compose - (T | L) & !(T & L) - or click a node of the Hasse diagram; train the base tasks with a learner and "
+       "watch the EVFs converge; add slip in Domain and open Laws to see what breaks.",
+       "live"},
+  };
+  const int n = static_cast<int>(sizeof steps / sizeof steps[0]);
+  step = std::clamp(step, 0, n - 1);
+  ImGui::BeginDisabled(step == 0);
+  if (ImGui::Button("< Back")) --step;
+  ui.remember("tour-back");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(step == n - 1);
+  if (ImGui::Button("Next >")) ++step;
+  ui.remember("tour-next");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("step %d of %d", step + 1, n);
+  const Step& here = steps[step];
+  ImGui::TextUnformatted(here.title);
+  ImGui::TextWrapped("%s", here.text);
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  if (std::strcmp(here.figure, "live") == 0) {
+    area.draw(policy_view(s), avail, false, s, ui);
+    return;
+  }
+  if (!*here.figure) {
+    if (!standard) standard = standard_vs_evf_view();
+    area.draw(*standard, avail, false, s, ui);
+    return;
+  }
+  auto built = figures.find(here.figure);
+  if (built == figures.end()) {
+    const figures::CanonicalFigure* c = figures::find_canonical(here.figure);
+    if (!c) return;
+    built = figures.emplace(here.figure, c->build()).first;
+    built->second.keep_aspect = true;  // the thesis figures are composed for their proportions
+  }
+  area.draw(built->second, avail, false, s, ui);
+}
+
+}  // namespace ta::app
