@@ -24,6 +24,9 @@ target_link_libraries(figure_tests PRIVATE taskalgebra_headless taskalgebra_figu
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
+# the code's shape: includes one way (render/ never learns), no file over 400 lines, no function over 80
+add_test(NAME structure COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure.py ${CMAKE_SOURCE_DIR})
+
 add_test(NAME cli_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:taskalgebra-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
@@ -34,7 +37,7 @@ add_test(NAME worker_tests COMMAND worker_tests)
 set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
 # the desktop app in a real window: needs a display, so ctest runs it under xvfb-run
-add_executable(app_tests test_app.cpp)
+add_executable(app_tests test_app.cpp test_app_files.cpp test_app_training.cpp test_app_ui.cpp)
 target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
 target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}"
                            TASKALGEBRA_CLI="$<TARGET_FILE:taskalgebra-cli>")
@@ -55,7 +58,7 @@ endif()
 set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
 # every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract)
-set_tests_properties(core_tests figure_tests worker_tests PROPERTIES LABELS unit TIMEOUT 600)
+set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
 set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 600)
 set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 900)
 if(XVFB_RUN)

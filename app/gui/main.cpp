@@ -8,6 +8,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "app.hpp"
@@ -16,16 +17,24 @@
 #include "platform.hpp"
 
 namespace {
-volatile std::sig_atomic_t g_stop = 0;  // SIGINT or SIGTERM: close as the window's button would
-}
 
-int main(int argc, char** argv) {
-  using namespace ta;
-  using namespace ta::app;
-  CLI::App cli{"taskalgebra: train base tasks, compose Boolean expressions of them zero-shot, and explore every view"};
-  AppOptions opt;
+using namespace ta;
+using namespace ta::app;
+
+volatile std::sig_atomic_t g_stop = 0;  // SIGINT or SIGTERM: close as the window's button would
+
+struct Launch {
+  AppOptions app;
   int frames = 0, width = 1600, height = 1000;
   std::string screenshot, exported;
+  bool no_wait = false;
+  bool capturing() const { return !screenshot.empty() || !exported.empty(); }
+};
+
+// The command line; an exit code when the program should stop here (help, a usage error).
+std::optional<int> parse(int argc, char** argv, Launch& l) {
+  CLI::App cli{"taskalgebra: train base tasks, compose Boolean expressions of them zero-shot, and explore every view"};
+  AppOptions& opt = l.app;
   auto* map = cli.add_option("--map", opt.map, "a shipped map: " + [] {
     std::string s;
     for (const auto& n : shipped_map_names()) s += (s.empty() ? "" : ", ") + n;
@@ -39,16 +48,15 @@ int main(int argc, char** argv) {
   cli.add_option("--learner", opt.learner, "train the base tasks at start with exact, eql, stream or model")
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}));
   cli.add_option("--speed", opt.speed, "with --learner: at most this many steps a second (0: full speed)")->check(CLI::Range(0.0, 1e12))->capture_default_str();
-  bool no_wait = false;
-  cli.add_flag("--no-wait", no_wait, "with --screenshot or --export: capture after --frames frames even while training runs");
-  cli.add_option("--frames", frames, "frames to draw before capturing (--screenshot) or before closing (the last one given counts)")
+  cli.add_flag("--no-wait", l.no_wait, "with --screenshot or --export: capture after --frames frames even while training runs");
+  cli.add_option("--frames", l.frames, "frames to draw before capturing (--screenshot) or before closing (the last one given counts)")
       ->check(CLI::Range(1, 100000))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  cli.add_option("--screenshot", screenshot, "write the window to FILE.png after --frames frames and exit");
-  cli.add_option("--export", exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
+  cli.add_option("--screenshot", l.screenshot, "write the window to FILE.png after --frames frames and exit");
+  cli.add_option("--export", l.exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
-  cli.add_option("--width", width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
-  cli.add_option("--height", height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
+  cli.add_option("--width", l.width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
+  cli.add_option("--height", l.height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -71,74 +79,88 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  for (std::string* path : {&screenshot, &exported})
+  for (std::string* path : {&l.screenshot, &l.exported})
     if (!path->empty() && std::filesystem::path(*path).extension() != ".png") *path += ".png";
-  const bool shooting = !screenshot.empty() || !exported.empty();
-  try {
-    PlatformOptions po;
-    po.width = width;
-    po.height = height;
-    po.ui_scale = opt.ui_scale;
-    po.ini_path = shooting ? "" : default_ini_path();  // screenshots do not depend on a saved layout
-    Platform platform(po);
-    opt.ui_scale = platform.ui_scale();
-    opt.first_launch = !shooting && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
-    App app(opt, platform.font());
-    app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
-    // screenshots show the app, not wherever the X server's pointer happens to be
-    const auto no_pointer = [](ImGuiIO& io) { io.MousePos = {-FLT_MAX, -FLT_MAX}; };
-    const std::function<void(ImGuiIO&)> inject = shooting ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
-    int drawn = 0;
-    const auto started = std::chrono::steady_clock::now();
-    std::signal(SIGINT, [](int) { g_stop = 1; });
-    std::signal(SIGTERM, [](int) { g_stop = 1; });
-    // interactive: draw only while something moves, and for a few frames after each input event
-    // (ImGui settles hover and focus over two or three frames); otherwise sleep until an event
-    const bool interactive = !shooting && frames == 0;
-    int settle = 3;
-    auto last_frame = std::chrono::steady_clock::now();
-    while (!platform.should_close() && !app.quit_requested() && !g_stop) {
-      if (interactive && settle <= 0 && !app.animating()) {
-        platform.wait_events(0.5);
-        if (platform.take_events() == 0 && !app.animating()) continue;
-        settle = 3;
-      }
-      for (const auto& p : platform.take_dropped()) app.open_path(p);
-      if (shooting) {
-        // enough frames, and whatever the options started has finished (at most 120 s)
-        const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
-        if (drawn >= std::max(frames, 1) && (no_wait || app.idle() || waited_out)) {
-          render::Image img;
-          platform.frame([&] { app.frame(); }, inject, screenshot.empty() ? nullptr : &img);
-          if (!screenshot.empty()) {
-            io::write_file_atomically(screenshot, render::encode_png(img));
-            std::cerr << "wrote " << screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
-          }
-          if (!exported.empty()) {
-            const ViewFigure& f = app.current_figure();
-            std::string error;
-            if (!platform.export_png(f, exported, &error)) throw std::runtime_error("cannot export " + exported + ": " + error);
-            std::cerr << "wrote " << exported << " (the " << f.name << " view, " << f.width << "x" << f.height << ")\n";
-          }
-          return 0;
-        }
-      }
-      // while animating: 60 frames a second for playing trajectories, 20 for training (its live
-      // EVFs arrive 20 times a second); swap intervals are not honoured everywhere
-      if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.playing() || settle > 0 ? 16'600 : 50'000));
-      last_frame = std::chrono::steady_clock::now();
-      platform.frame([&] { app.frame(); }, inject);
-      ++drawn;
-      settle = platform.take_events() > 0 ? 3 : settle - 1;
-      // a layout is saved only when it fits the window (never an off-screen or overlapping one)
-      if (platform.layout_save_due() && app.layout_fits()) platform.save_layout();
-      if (!shooting && frames > 0 && drawn >= frames) break;  // closes as the window's close button would
-      if (shooting && drawn >= frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  return std::nullopt;
+}
+
+// The last frame of a capture: the window and/or the current view's figure as PNG.
+void capture(const Launch& l, Platform& platform, App& app, const std::function<void(ImGuiIO&)>& inject, int drawn) {
+  render::Image img;
+  platform.frame([&] { app.frame(); }, inject, l.screenshot.empty() ? nullptr : &img);
+  if (!l.screenshot.empty()) {
+    io::write_file_atomically(l.screenshot, render::encode_png(img));
+    std::cerr << "wrote " << l.screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
+  }
+  if (!l.exported.empty()) {
+    const ViewFigure& f = app.current_figure();
+    std::string error;
+    if (!platform.export_png(f, l.exported, &error)) throw std::runtime_error("cannot export " + l.exported + ": " + error);
+    std::cerr << "wrote " << l.exported << " (the " << f.name << " view, " << f.width << "x" << f.height << ")\n";
+  }
+}
+
+int run(Launch& l) {
+  PlatformOptions po;
+  po.width = l.width;
+  po.height = l.height;
+  po.ui_scale = l.app.ui_scale;
+  po.ini_path = l.capturing() ? "" : default_ini_path();  // captures do not depend on a saved layout
+  Platform platform(po);
+  l.app.ui_scale = platform.ui_scale();
+  l.app.first_launch = !l.capturing() && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
+  App app(l.app, platform.font());
+  app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
+  // captures show the app, not wherever the X server's pointer happens to be
+  const auto no_pointer = [](ImGuiIO& io) { io.MousePos = {-FLT_MAX, -FLT_MAX}; };
+  const std::function<void(ImGuiIO&)> inject = l.capturing() ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
+  int drawn = 0;
+  const auto started = std::chrono::steady_clock::now();
+  std::signal(SIGINT, [](int) { g_stop = 1; });
+  std::signal(SIGTERM, [](int) { g_stop = 1; });
+  // interactive: draw only while something moves, and for a few frames after each input event
+  // (ImGui settles hover and focus over two or three frames); otherwise sleep until an event
+  const bool interactive = !l.capturing() && l.frames == 0;
+  int settle = 3;
+  auto last_frame = std::chrono::steady_clock::now();
+  while (!platform.should_close() && !app.quit_requested() && !g_stop) {
+    if (interactive && settle <= 0 && !app.animating()) {
+      platform.wait_events(0.5);
+      if (platform.take_events() == 0 && !app.animating()) continue;
+      settle = 3;
     }
-    if (app.layout_fits()) platform.save_layout();
+    for (const auto& p : platform.take_dropped()) app.open_path(p);
+    // a capture: enough frames, and whatever the options started has finished (at most 120 s)
+    const bool waited_out = std::chrono::steady_clock::now() - started > std::chrono::seconds(120);
+    if (l.capturing() && drawn >= std::max(l.frames, 1) && (l.no_wait || app.idle() || waited_out)) {
+      capture(l, platform, app, inject, drawn);
+      return 0;
+    }
+    // while animating: 60 frames a second for playing trajectories, 20 for training (its live
+    // EVFs arrive 20 times a second); swap intervals are not honoured everywhere
+    if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.playing() || settle > 0 ? 16'600 : 50'000));
+    last_frame = std::chrono::steady_clock::now();
+    platform.frame([&] { app.frame(); }, inject);
+    ++drawn;
+    settle = platform.take_events() > 0 ? 3 : settle - 1;
+    // a layout is saved only when it fits the window (never an off-screen or overlapping one)
+    if (platform.layout_save_due() && app.layout_fits()) platform.save_layout();
+    if (!l.capturing() && l.frames > 0 && drawn >= l.frames) break;  // closes as the window's close button would
+    if (l.capturing() && drawn >= l.frames) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (app.layout_fits()) platform.save_layout();
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Launch launch;
+  if (const auto code = parse(argc, argv, launch)) return *code;
+  try {
+    return run(launch);
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }
