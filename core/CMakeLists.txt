@@ -23,8 +23,13 @@ add_library(taskalgebra_core STATIC
   tabular_learner.cpp
   task_family.cpp
   verify.cpp
+  game/board.cpp
+  game/game_env.cpp
+  game/game_oracle.cpp
+  game/objects.cpp
+  game/sprites.cpp
 )
-target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 

@@ -17,7 +17,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo experiment learn compose figures render; do
+for sub in verify table parse bench demo experiment learn compose figures render game; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -192,5 +192,28 @@ expect 2 "$cli" render --map four-rooms --expr "T & Q" --view evf --out "$tmp/ba
 rm -rf "$tmp"
 
 rm -f /tmp/cli_contract_err.$$
+# game observe: the network's picture as numpy's image layout; bad cells, objects and settings exit 2
+tmp=$(mktemp -d)
+expect 0 "$cli" game observe --state 3,4 --out "$tmp/obs.npy"
+expect 0 "$cli" game observe --goal blue-circle --size 42 --out "$tmp/goal.npy"
+expect 0 "$cli" game observe --setting relaxed --seed 4 --state 2,2 --out "$tmp/relaxed.npy"
+"$py" -c "
+import numpy as np
+o, g, r = (np.load('$tmp/%s.npy' % n) for n in ('obs', 'goal', 'relaxed'))
+assert o.shape == (84, 84, 3) and o.dtype == np.uint8 and g.shape == (42, 42, 3)
+assert tuple(o[0, 0]) == (120, 120, 128)         # the outer wall
+assert tuple(o[int(1.5 * 8.4), int(8.5 * 8.4)])[2] > 200  # the blue circle at (1, 8)
+assert tuple(g[21, 21])[2] > 200 and tuple(g[1, 1]) == (24, 24, 28)  # blue fills the goal image
+assert (r != o).any()                             # another layout
+" || fail "game observe pictures"
+expect 2 "$cli" game observe --state 0,0 --out "$tmp/x.npy"
+contains "$err" "not a free cell"
+expect 2 "$cli" game observe --goal red-square --out "$tmp/x.npy"
+contains "$err" "blue-circle"
+expect 2 "$cli" game observe --setting chess --state 3,4 --out "$tmp/x.npy"
+expect 2 "$cli" game observe --out "$tmp/x.npy"
+expect 2 "$cli" game observe --state 3,4 --goal blue-circle --out "$tmp/x.npy"
+rm -rf "$tmp"
+
 [ "$failures" = 0 ] && echo "cli contract: all checks passed"
 exit $((failures > 0))

@@ -7,6 +7,7 @@ add_executable(taskalgebra-cli
   cmd_compose.cpp
   cmd_experiment.cpp
   cmd_figures.cpp
+  cmd_game.cpp
   cmd_render.cpp
   cmd_learn.cpp
   cmd_parse.cpp

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   register_compose(app, run);
   register_figures(app, run);
   register_render(app, run);
+  register_game(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

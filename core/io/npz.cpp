@@ -30,13 +30,16 @@ std::uint32_t get32(const std::vector<std::uint8_t>& b, std::size_t at) { return
 
 std::size_t element_size(const std::string& descr) {
   if (descr == "<f8" || descr == "<i8") return 8;
-  if (descr == "|b1") return 1;
+  if (descr == "|b1" || descr == "|u1") return 1;
+  if (descr == "<f4") return 4;
   if (descr.rfind("<U", 0) == 0) {
     const std::size_t n = std::stoul(descr.substr(2));
     return 4 * n;
   }
   throw NpzError("unsupported dtype '" + descr + "'");
 }
+
+}  // namespace
 
 std::vector<std::uint8_t> encode_npy(const NpyArray& a) {
   std::ostringstream h;
@@ -53,6 +56,8 @@ std::vector<std::uint8_t> encode_npy(const NpyArray& a) {
   out.insert(out.end(), a.data.begin(), a.data.end());
   return out;
 }
+
+namespace {
 
 NpyArray decode_npy(const std::vector<std::uint8_t>& b, const std::string& name) {
   if (b.size() < 10 || std::memcmp(b.data(), "\x93NUMPY", 6) != 0) throw NpzError("entry '" + name + "' is not a .npy array");
@@ -110,6 +115,12 @@ NpyArray NpyArray::f8(std::vector<std::size_t> shape, const std::vector<double>&
 }
 NpyArray NpyArray::i8(std::vector<std::size_t> shape, const std::vector<std::int64_t>& v) {
   NpyArray a{"<i8", std::move(shape), std::vector<std::uint8_t>(v.size() * 8)};
+  std::memcpy(a.data.data(), v.data(), a.data.size());
+  return a;
+}
+NpyArray NpyArray::u1(std::vector<std::size_t> shape, std::vector<std::uint8_t> values) { return {"|u1", std::move(shape), std::move(values)}; }
+NpyArray NpyArray::f4(std::vector<std::size_t> shape, const std::vector<float>& v) {
+  NpyArray a{"<f4", std::move(shape), std::vector<std::uint8_t>(v.size() * 4)};
   std::memcpy(a.data.data(), v.data(), a.data.size());
   return a;
 }

@@ -24,6 +24,8 @@ struct NpyArray {
   static NpyArray f8(std::vector<std::size_t> shape, const std::vector<double>& values);
   static NpyArray i8(std::vector<std::size_t> shape, const std::vector<std::int64_t>& values);
   static NpyArray b1(std::vector<std::size_t> shape, const std::vector<bool>& values);
+  static NpyArray u1(std::vector<std::size_t> shape, std::vector<std::uint8_t> values);  // bytes, e.g. an image
+  static NpyArray f4(std::vector<std::size_t> shape, const std::vector<float>& values);
   static NpyArray unicode(const std::string& utf8);  // a 0-d string array
   std::vector<double> as_f8() const;
   std::vector<std::int64_t> as_i8() const;
@@ -32,6 +34,8 @@ struct NpyArray {
 
 using NpzArchive = std::map<std::string, NpyArray>;  // entry name without ".npy"
 
+// One array as a .npy file's bytes (format 1.0, C order).
+std::vector<std::uint8_t> encode_npy(const NpyArray& array);
 std::vector<std::uint8_t> encode_npz(const NpzArchive& arrays);
 NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes);
 

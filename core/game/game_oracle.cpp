@@ -1,0 +1,80 @@
+#include "game_oracle.hpp"
+
+#include <queue>
+#include <stdexcept>
+
+#include "exact_solver.hpp"
+
+namespace ta::game {
+namespace {
+
+RewardSpec spec_of(Setting s, int diameter) {
+  const GameRewards r = rewards_of(s);
+  if (s == Setting::Discounted) return RewardSpec::discounted(r.gamma, r.r_full);
+  return RewardSpec::dsp(diameter, r.step, r.r_empty, r.r_full);
+}
+
+}  // namespace
+
+GameOracle::GameOracle(Setting setting) : domain_(board_map(fixed_layout())) {
+  if (setting == Setting::Relaxed) throw std::invalid_argument("the relaxed game is solved per layout (relaxed_optimal_return)");
+  family_ = std::make_unique<TaskFamily>(domain_, spec_of(setting, domain_.diameter()));
+  for (std::size_t o = 0; o < kObjects; ++o) goal_of_object_.push_back(static_cast<std::size_t>(domain_.map().goal_by_letter(static_cast<char>('a' + o))));
+}
+
+std::size_t GameOracle::state_of(Cell player) const {
+  const int s = domain_.state_at(player);
+  if (s < 0) throw std::out_of_range("the player stands on a free cell");
+  return static_cast<std::size_t>(s);
+}
+
+Task GameOracle::grid_task(const GoalSet& desired) const {
+  GoalSet grid(kObjects);
+  for (std::size_t o : desired.members()) grid.insert(goal_of_object_[o]);
+  return boolean_task(grid, family_->spec());
+}
+
+Evf GameOracle::evf(const GoalSet& desired) const {
+  const Evf grid = solve_evf(*family_, grid_task(desired));
+  Evf out(grid.states, grid.goals);
+  for (std::size_t s = 0; s < grid.states; ++s)
+    for (std::size_t o = 0; o < kObjects; ++o)
+      for (std::size_t a = 0; a < kActions; ++a) out.q[(s * kObjects + o) * kActions + a] = grid.q[(s * kObjects + goal_of_object_[o]) * kActions + a];
+  return out;
+}
+
+std::vector<double> GameOracle::optimal_values(const GoalSet& desired) const { return values_of_q(solve_q(*family_, grid_task(desired))); }
+
+std::vector<int> board_distances(Cell from) {
+  std::vector<int> d(static_cast<std::size_t>(kBoardSize * kBoardSize), -1);
+  if (is_wall(from)) return d;
+  std::queue<Cell> q;
+  q.push(from);
+  d[static_cast<std::size_t>(from.row * kBoardSize + from.col)] = 0;
+  while (!q.empty()) {
+    const Cell c = q.front();
+    q.pop();
+    for (int a = 0; a < 4; ++a) {
+      const Cell n = move_on_board(c, a);
+      auto& dn = d[static_cast<std::size_t>(n.row * kBoardSize + n.col)];
+      if (dn >= 0) continue;
+      dn = d[static_cast<std::size_t>(c.row * kBoardSize + c.col)] + 1;
+      q.push(n);
+    }
+  }
+  return d;
+}
+
+std::optional<double> relaxed_optimal_return(const Layout& layout, const GoalSet& desired, int step_limit) {
+  const GameRewards r = rewards_of(Setting::Relaxed);
+  const std::vector<int> d = board_distances(layout.player);
+  int best = -1;
+  for (std::size_t o : desired.members()) {
+    const int k = d[static_cast<std::size_t>(layout.objects[o].row * kBoardSize + layout.objects[o].col)];
+    if (k > 0 && (best < 0 || k < best)) best = k;
+  }
+  if (best < 0 || best > step_limit) return std::nullopt;
+  return r.step * (best - 1) + r.r_full;  // entering the object's cell pays r_U instead of a step
+}
+
+}  // namespace ta::game

@@ -1,0 +1,48 @@
+#pragma once
+// Ground truth for the game. dsp and discounted on the fixed layout are a grid map whose six
+// goals are the objects, PICKUP playing STAY (PICKUP on an object ends the episode; elsewhere it
+// is a step in place): the exact solver gives every task's EVF and optimal values. relaxed is
+// solved per layout by shortest paths (other objects are collected on the way at no cost).
+#include <memory>
+#include <vector>
+
+#include "domain.hpp"
+#include "evf.hpp"
+#include "game_env.hpp"
+#include "task_family.hpp"
+
+namespace ta::game {
+
+class GameOracle {
+ public:
+  explicit GameOracle(Setting setting);  // dsp or discounted
+  GameOracle(const GameOracle&) = delete;
+  GameOracle& operator=(const GameOracle&) = delete;
+
+  const GridDomain& domain() const { return domain_; }
+  const TaskFamily& family() const { return *family_; }
+  std::size_t state_of(Cell player) const;  // the grid state of a player cell
+  // The grid's goal index of an object (the grid orders goals row-major).
+  std::size_t goal_of_object(std::size_t object) const { return goal_of_object_[object]; }
+
+  // The exact EVF of a task with its goals in object order: Q̄(s, o, a), a in the game's actions.
+  Evf evf(const GoalSet& desired) const;
+  // V*(s) of the task from every grid state (the optimal return from that start).
+  std::vector<double> optimal_values(const GoalSet& desired) const;
+  // The task in the grid's goal order.
+  Task grid_task(const GoalSet& desired) const;
+
+ private:
+  GridDomain domain_;
+  std::unique_ptr<TaskFamily> family_;
+  std::vector<std::size_t> goal_of_object_;
+};
+
+// The relaxed game's optimal return for a layout: the shortest path to the nearest desired
+// object (r_U on arrival, the step reward before), or nullopt when none is reachable within
+// the step limit.
+std::optional<double> relaxed_optimal_return(const Layout& layout, const GoalSet& desired, int step_limit = 50);
+// Moves from a cell to every cell of the board (BFS; -1 for walls and unreachable cells).
+std::vector<int> board_distances(Cell from);
+
+}  // namespace ta::game

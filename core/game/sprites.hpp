@@ -1,0 +1,41 @@
+#pragma once
+// The game's pictures, drawn by the project (flat sprites of its own): the board with walls,
+// floor, the objects left and the player, and each object's goal image (the object filling the
+// screen, which is also the terminal observation after collecting it). RGB bytes, row-major.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "board.hpp"
+
+namespace ta::game {
+
+struct Frame {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // height * width * 3
+  std::uint8_t at(int x, int y, int channel) const { return rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3 + static_cast<std::size_t>(channel)]; }
+  bool operator==(const Frame&) const = default;
+};
+
+using ObjectMask = std::array<bool, kObjects>;  // which objects are still on the board
+
+// size x size pixels (84 in the thesis); each pixel is the mean of 3 x 3 samples.
+Frame render_board(const Layout& layout, const ObjectMask& present, int size);
+Frame render_goal(std::size_t object, int size);
+
+// The fixed layout's observations, one per free cell of the player, and the six goal images,
+// each drawn once.
+class FrameCache {
+ public:
+  explicit FrameCache(int size);
+  int size() const { return size_; }
+  const Frame& board(Cell player) const;
+  const Frame& goal(std::size_t object) const { return goals_[object]; }
+
+ private:
+  int size_;
+  std::vector<Frame> boards_;  // by the player's cell, row-major over the whole board
+  std::array<Frame, kObjects> goals_;
+};
+
+}  // namespace ta::game
