@@ -28,8 +28,11 @@ add_library(taskalgebra_core STATIC
   game/game_oracle.cpp
   game/objects.cpp
   game/sprites.cpp
+  nn/layers.cpp
+  nn/network.cpp
+  nn/optim.cpp
 )
-target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game)
+target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 

@@ -10,6 +10,7 @@ add_executable(core_tests
   test_learners.cpp
   test_map.cpp
   test_model_file.cpp
+  test_nn.cpp
   test_solver.cpp
   test_task_algebra.cpp
 )

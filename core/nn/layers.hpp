@@ -1,0 +1,95 @@
+#pragma once
+// The layers of the game's networks (thesis 4.4.2): Conv2d (no padding by default), Linear, ReLU
+// and Flatten, each with a batched forward pass that keeps what its backward pass needs, and a
+// backward pass that returns the input's gradient and adds to the parameters' gradients.
+// Parameters use PyTorch's layouts: conv weight [out, in, kh, kw], linear weight [out, in].
+// Templated on the scalar: float for training, double for the gradient checks' reference.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tensor.hpp"
+
+namespace ta::nn {
+
+// A trainable tensor and its gradient.
+template <class T>
+struct Parameter {
+  std::string name;  // the state_dict key, e.g. "conv1.weight"
+  Tensor<T> value, grad;
+};
+
+template <class T>
+class Layer {
+ public:
+  virtual ~Layer() = default;
+  virtual std::string type() const = 0;  // "conv2d", "linear", "relu", "flatten"
+  // The output's shape for an input shape (the batch dimension first); throws for a mismatch.
+  virtual std::vector<int> output_shape(const std::vector<int>& input) const = 0;
+  virtual void forward(const Tensor<T>& in, Tensor<T>& out) = 0;
+  // grad_out: dLoss/d(out) of the last forward; returns dLoss/d(in) in grad_in.
+  virtual void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) = 0;
+  virtual std::vector<Parameter<T>*> parameters() { return {}; }
+};
+
+template <class T>
+class Conv2d : public Layer<T> {
+ public:
+  Conv2d(std::string name, int in, int out, int kernel, int stride, int padding = 0);
+  std::string type() const override { return "conv2d"; }
+  std::vector<int> output_shape(const std::vector<int>& input) const override;
+  void forward(const Tensor<T>& in, Tensor<T>& out) override;
+  void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
+  std::vector<Parameter<T>*> parameters() override { return {&weight, &bias}; }
+
+  int in, out, kernel, stride, padding;
+  Parameter<T> weight, bias;
+
+ private:
+  std::vector<int> in_shape_;
+  Matrix<T> columns_;  // im2col of the last input: [in * k * k, N * Ho * Wo]
+};
+
+template <class T>
+class Linear : public Layer<T> {
+ public:
+  Linear(std::string name, int in, int out);
+  std::string type() const override { return "linear"; }
+  std::vector<int> output_shape(const std::vector<int>& input) const override;
+  void forward(const Tensor<T>& in, Tensor<T>& out) override;
+  void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
+  std::vector<Parameter<T>*> parameters() override { return {&weight, &bias}; }
+
+  int in, out;
+  Parameter<T> weight, bias;
+
+ private:
+  Tensor<T> input_;
+};
+
+template <class T>
+class Relu : public Layer<T> {
+ public:
+  std::string type() const override { return "relu"; }
+  std::vector<int> output_shape(const std::vector<int>& input) const override { return input; }
+  void forward(const Tensor<T>& in, Tensor<T>& out) override;
+  void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
+
+ private:
+  std::vector<bool> positive_;
+};
+
+// (N, C, H, W) -> (N, C * H * W), in C, H, W order (as torch.flatten).
+template <class T>
+class Flatten : public Layer<T> {
+ public:
+  std::string type() const override { return "flatten"; }
+  std::vector<int> output_shape(const std::vector<int>& input) const override;
+  void forward(const Tensor<T>& in, Tensor<T>& out) override;
+  void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
+
+ private:
+  std::vector<int> in_shape_;
+};
+
+}  // namespace ta::nn

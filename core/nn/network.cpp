@@ -1,0 +1,133 @@
+#include "network.hpp"
+
+#include <cmath>
+
+namespace ta::nn {
+
+namespace {
+
+LayerSpec conv(const char* name, int in, int out, int kernel, int stride) { return {"conv2d", name, in, out, kernel, stride, 0}; }
+LayerSpec linear(const char* name, int in, int out) { return {"linear", name, in, out, 0, 1, 0}; }
+LayerSpec relu() { return {"relu", "", 0, 0, 0, 1, 0}; }
+LayerSpec flatten() { return {"flatten", "", 0, 0, 0, 1, 0}; }
+
+}  // namespace
+
+Architecture thesis_architecture(int actions) {
+  return {"thesis", {6, 84, 84},
+          {conv("conv1", 6, 32, 8, 4), relu(), conv("conv2", 32, 64, 4, 2), relu(), conv("conv3", 64, 64, 3, 1), relu(), flatten(),
+           linear("linear1", 3136, 512), relu(), linear("linear2", 512, actions)}};
+}
+
+Architecture compact_architecture(int actions) {
+  return {"compact", {6, 42, 42},
+          {conv("conv1", 6, 16, 4, 2), relu(), conv("conv2", 16, 32, 4, 2), relu(), conv("conv3", 32, 32, 3, 1), relu(), flatten(),
+           linear("linear1", 1568, 128), relu(), linear("linear2", 128, actions)}};
+}
+
+template <class T>
+Network<T>::Network(Architecture arch) : arch_(std::move(arch)) {
+  build();
+}
+
+template <class T>
+Network<T>::Network(const Network& other) : arch_(other.arch_) {
+  build();
+  copy_weights(other);
+}
+
+template <class T>
+Network<T>& Network<T>::operator=(const Network& other) {
+  if (this != &other) {
+    arch_ = other.arch_;
+    build();
+    copy_weights(other);
+  }
+  return *this;
+}
+
+template <class T>
+void Network<T>::build() {
+  layers_.clear();
+  if (arch_.input.size() != 3) throw std::invalid_argument("an architecture's input is C, H, W");
+  std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
+  for (const LayerSpec& s : arch_.layers) {
+    if (s.type == "conv2d") layers_.push_back(std::make_unique<Conv2d<T>>(s.name, s.in, s.out, s.kernel, s.stride, s.padding));
+    else if (s.type == "linear") layers_.push_back(std::make_unique<Linear<T>>(s.name, s.in, s.out));
+    else if (s.type == "relu") layers_.push_back(std::make_unique<Relu<T>>());
+    else if (s.type == "flatten") layers_.push_back(std::make_unique<Flatten<T>>());
+    else throw std::invalid_argument("unknown layer type '" + s.type + "' (conv2d, linear, relu, flatten)");
+    shape = layers_.back()->output_shape(shape);  // throws when the layers do not chain
+  }
+  if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));
+  activations_.assign(layers_.size(), {});
+}
+
+template <class T>
+int Network<T>::outputs() const {
+  std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
+  for (const auto& l : layers_) shape = l->output_shape(shape);
+  return shape[1];
+}
+
+template <class T>
+const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
+  if (x.shape.size() != 4 || x.shape[1] != arch_.input[0] || x.shape[2] != arch_.input[1] || x.shape[3] != arch_.input[2])
+    throw std::invalid_argument("the network takes (N, " + std::to_string(arch_.input[0]) + ", " + std::to_string(arch_.input[1]) + ", " +
+                                std::to_string(arch_.input[2]) + "), got " + shape_text(x.shape));
+  const Tensor<T>* in = &x;
+  for (std::size_t i = 0; i < layers_.size(); ++i) {
+    layers_[i]->forward(*in, activations_[i]);
+    in = &activations_[i];
+  }
+  return *in;
+}
+
+template <class T>
+void Network<T>::backward(const Tensor<T>& grad_out) {
+  const Tensor<T>* g = &grad_out;
+  for (std::size_t i = layers_.size(); i-- > 0;) {
+    Tensor<T>& next = (layers_.size() - i) % 2 ? grad_a_ : grad_b_;
+    layers_[i]->backward(*g, next);
+    g = &next;
+  }
+}
+
+template <class T>
+std::vector<Parameter<T>*> Network<T>::parameters() {
+  std::vector<Parameter<T>*> out;
+  for (auto& l : layers_)
+    for (auto* p : l->parameters()) out.push_back(p);
+  return out;
+}
+
+template <class T>
+std::vector<const Parameter<T>*> Network<T>::parameters() const {
+  std::vector<const Parameter<T>*> out;
+  for (const auto& l : layers_)
+    for (auto* p : l->parameters()) out.push_back(p);
+  return out;
+}
+
+template <class T>
+void Network<T>::zero_grad() {
+  for (auto* p : parameters()) std::fill(p->grad.data.begin(), p->grad.data.end(), T(0));
+}
+
+template <class T>
+void Network<T>::init(Rng& rng) {
+  // parameters come in (weight, bias) pairs; fan_in is the weight's elements per output unit
+  auto params = parameters();
+  for (std::size_t i = 0; i + 1 < params.size(); i += 2) {
+    Parameter<T>& w = *params[i];
+    Parameter<T>& b = *params[i + 1];
+    const double bound = 1.0 / std::sqrt(static_cast<double>(w.value.per_sample()));
+    for (T& v : w.value.data) v = static_cast<T>((2 * rng.uniform() - 1) * bound);
+    for (T& v : b.value.data) v = static_cast<T>((2 * rng.uniform() - 1) * bound);
+  }
+}
+
+template class Network<float>;
+template class Network<double>;
+
+}  // namespace ta::nn

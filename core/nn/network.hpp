@@ -1,0 +1,74 @@
+#pragma once
+// A network as a sequence of layers built from its architecture (the list of layers that the
+// weights file stores, so a PyTorch user can build the same nn.Sequential), and the two
+// architectures of the game: `thesis` (4.4.2) and `compact` (for two CPU cores).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "layers.hpp"
+#include "rng.hpp"
+
+namespace ta::nn {
+
+struct LayerSpec {
+  std::string type;  // conv2d, linear, relu, flatten
+  std::string name;  // conv2d and linear: the state_dict prefix ("conv1")
+  int in = 0, out = 0, kernel = 0, stride = 1, padding = 0;
+  bool operator==(const LayerSpec&) const = default;
+};
+
+struct Architecture {
+  std::string name;            // "thesis", "compact", or "custom"
+  std::vector<int> input;      // C, H, W of one sample
+  std::vector<LayerSpec> layers;
+  bool operator==(const Architecture&) const = default;
+};
+
+// conv 32@8x8/4, 64@4x4/2, 64@3x3/1, FC 3136->512, 512->actions on 6 x 84 x 84 (thesis 4.4.2).
+Architecture thesis_architecture(int actions);
+// conv 16@4x4/2, 32@4x4/2, 32@3x3/1, FC 1568->128, 128->actions on 6 x 42 x 42: about a twentieth
+// of the thesis network's multiply-adds per sample.
+Architecture compact_architecture(int actions);
+
+template <class T>
+class Network {
+ public:
+  explicit Network(Architecture arch);  // throws std::invalid_argument if the layers do not chain
+  Network(const Network& other);        // the same architecture and weights
+  Network& operator=(const Network& other);
+
+  const Architecture& architecture() const { return arch_; }
+  int outputs() const;
+  // A batch (N, C, H, W) through every layer; the activations stay for backward().
+  const Tensor<T>& forward(const Tensor<T>& x);
+  // dLoss/d(output) of the last forward: adds every parameter's gradient.
+  void backward(const Tensor<T>& grad_out);
+  std::vector<Parameter<T>*> parameters();
+  std::vector<const Parameter<T>*> parameters() const;
+  void zero_grad();
+  // PyTorch's default initialisation: U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases.
+  void init(Rng& rng);
+  // The weights of a network of the same architecture (another scalar type allowed).
+  template <class U>
+  void copy_weights(const Network<U>& other);
+
+ private:
+  void build();
+  Architecture arch_;
+  std::vector<std::unique_ptr<Layer<T>>> layers_;
+  std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
+  Tensor<T> grad_a_, grad_b_;
+};
+
+template <class T>
+template <class U>
+void Network<T>::copy_weights(const Network<U>& other) {
+  if (!(other.architecture() == arch_)) throw std::invalid_argument("copy_weights: the architectures differ");
+  auto mine = parameters();
+  const auto theirs = other.parameters();
+  for (std::size_t i = 0; i < mine.size(); ++i)
+    for (std::size_t j = 0; j < mine[i]->value.size(); ++j) mine[i]->value.data[j] = static_cast<T>(theirs[i]->value.data[j]);
+}
+
+}  // namespace ta::nn

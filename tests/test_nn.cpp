@@ -1,0 +1,197 @@
+// The networks' layers against central finite differences in float64, the float32 layers against
+// the float64 ones, the architectures' shapes, the losses and Adam.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "network.hpp"
+#include "optim.hpp"
+
+using namespace ta;
+using namespace ta::nn;
+
+namespace {
+
+template <class T>
+Tensor<T> random_tensor(std::vector<int> shape, Rng& rng, double scale = 1.0) {
+  Tensor<T> t(std::move(shape));
+  for (T& v : t.data) v = static_cast<T>((2 * rng.uniform() - 1) * scale);
+  return t;
+}
+
+double dot(const Tensor<double>& a, const Tensor<double>& b) {
+  double s = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a.data[i] * b.data[i];
+  return s;
+}
+
+// The largest |analytic - numeric| / max(1, |numeric|) over every input and parameter entry of a
+// layer, for the loss <layer(x), r> (so dLoss/d(out) = r).
+double layer_gradient_error(Layer<double>& layer, Tensor<double> x, Rng& rng) {
+  Tensor<double> y, gx;
+  layer.forward(x, y);
+  const Tensor<double> r = random_tensor<double>(y.shape, rng);
+  for (auto* p : layer.parameters()) std::fill(p->grad.data.begin(), p->grad.data.end(), 0.0);
+  layer.backward(r, gx);
+  const double eps = 1e-6;
+  auto loss = [&] {
+    Tensor<double> out;
+    layer.forward(x, out);
+    return dot(out, r);
+  };
+  double worst = 0;
+  auto check = [&](std::vector<double>& values, const std::vector<double>& analytic) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double keep = values[i];
+      values[i] = keep + eps;
+      const double up = loss();
+      values[i] = keep - eps;
+      const double down = loss();
+      values[i] = keep;
+      const double numeric = (up - down) / (2 * eps);
+      worst = std::max(worst, std::abs(analytic[i] - numeric) / std::max(1.0, std::abs(numeric)));
+    }
+  };
+  check(x.data, gx.data);
+  for (auto* p : layer.parameters()) {
+    const std::vector<double> analytic = p->grad.data;
+    check(p->value.data, analytic);
+  }
+  return worst;
+}
+
+// A small network with every layer kind, in both scalar types.
+Architecture small_architecture() {
+  return {"custom", {2, 9, 9},
+          {{"conv2d", "conv1", 2, 3, 3, 2, 1}, {"relu", "", 0, 0, 0, 1, 0}, {"conv2d", "conv2", 3, 4, 2, 1, 0}, {"relu", "", 0, 0, 0, 1, 0},
+           {"flatten", "", 0, 0, 0, 1, 0}, {"linear", "linear1", 64, 6, 0, 1, 0}, {"relu", "", 0, 0, 0, 1, 0}, {"linear", "linear2", 6, 3, 0, 1, 0}}};
+}
+
+}  // namespace
+
+TEST_CASE("every layer's gradients equal central finite differences (float64)") {
+  Rng rng(1);
+  Conv2d<double> conv("c", 2, 3, 3, 2, 0), padded("p", 3, 2, 3, 1, 1);
+  Linear<double> linear("l", 7, 4);
+  for (auto* layer : std::vector<Layer<double>*>{&conv, &padded, &linear})
+    for (auto* p : layer->parameters()) p->value = random_tensor<double>(p->value.shape, rng);
+  CHECK(layer_gradient_error(conv, random_tensor<double>({2, 2, 7, 8}, rng), rng) < 1e-7);
+  CHECK(layer_gradient_error(padded, random_tensor<double>({3, 3, 5, 5}, rng), rng) < 1e-7);
+  CHECK(layer_gradient_error(linear, random_tensor<double>({5, 7}, rng), rng) < 1e-7);
+  Relu<double> relu;
+  Tensor<double> x = random_tensor<double>({4, 9}, rng);
+  for (double& v : x.data) v += v > 0 ? 0.1 : -0.1;  // away from the kink
+  CHECK(layer_gradient_error(relu, x, rng) < 1e-7);
+  Flatten<double> flatten;
+  CHECK(layer_gradient_error(flatten, random_tensor<double>({2, 3, 2, 2}, rng), rng) < 1e-7);
+}
+
+TEST_CASE("the whole network's gradients equal finite differences, with MSE and Huber losses") {
+  Rng rng(2);
+  Network<double> net(small_architecture());
+  net.init(rng);
+  const Tensor<double> x = random_tensor<double>({3, 2, 9, 9}, rng);
+  for (bool huber : {false, true}) {
+    CAPTURE(huber);
+    Tensor<double> target = random_tensor<double>({3, 3}, rng, huber ? 3.0 : 1.0), grad;
+    auto loss_of = [&](Network<double>& n) {
+      Tensor<double> g;
+      const Tensor<double>& y = n.forward(x);
+      return huber ? huber_loss(y, target, g) : mse_loss(y, target, g);
+    };
+    net.zero_grad();
+    const Tensor<double>& y = net.forward(x);
+    if (huber) huber_loss(y, target, grad);
+    else mse_loss(y, target, grad);
+    net.backward(grad);
+    double worst = 0;
+    std::size_t checked = 0;
+    for (auto* p : net.parameters())
+      for (std::size_t i = 0; i < p->value.size(); ++i) {
+        const double keep = p->value.data[i], eps = 1e-6;
+        p->value.data[i] = keep + eps;
+        const double up = loss_of(net);
+        p->value.data[i] = keep - eps;
+        const double down = loss_of(net);
+        p->value.data[i] = keep;
+        const double numeric = (up - down) / (2 * eps);
+        worst = std::max(worst, std::abs(p->grad.data[i] - numeric) / std::max(1e-3, std::abs(numeric)));
+        ++checked;
+      }
+    CHECK(checked == 3 * 2 * 9 + 3 + 4 * 3 * 4 + 4 + 6 * 64 + 6 + 3 * 6 + 3);
+    CHECK(worst < 1e-5);
+  }
+}
+
+TEST_CASE("float32 layers agree with the float64 reference") {
+  Rng rng(3);
+  Network<double> ref(small_architecture());
+  ref.init(rng);
+  Network<float> net(small_architecture());
+  net.copy_weights(ref);
+  const Tensor<double> x = random_tensor<double>({4, 2, 9, 9}, rng);
+  Tensor<float> xf(x.shape);
+  for (std::size_t i = 0; i < x.size(); ++i) xf.data[i] = static_cast<float>(x.data[i]);
+  const Tensor<double> target = random_tensor<double>({4, 3}, rng);
+  Tensor<float> tf(target.shape);
+  for (std::size_t i = 0; i < target.size(); ++i) tf.data[i] = static_cast<float>(target.data[i]);
+  Tensor<double> gd;
+  Tensor<float> gf;
+  ref.zero_grad();
+  net.zero_grad();
+  const double ld = huber_loss(ref.forward(x), target, gd);
+  const float lf = huber_loss(net.forward(xf), tf, gf);
+  CHECK(lf == doctest::Approx(ld).epsilon(1e-5));
+  ref.backward(gd);
+  net.backward(gf);
+  const auto pd = ref.parameters();
+  const auto pf = net.parameters();
+  double worst = 0;
+  for (std::size_t k = 0; k < pd.size(); ++k)
+    for (std::size_t i = 0; i < pd[k]->grad.size(); ++i) worst = std::max(worst, std::abs(pd[k]->grad.data[i] - pf[k]->grad.data[i]) / std::max(1e-2, std::abs(pd[k]->grad.data[i])));
+  CHECK(worst < 1e-4);
+}
+
+TEST_CASE("the thesis and compact architectures chain and give one value per action") {
+  const Network<float> thesis(thesis_architecture(5)), compact(compact_architecture(4));
+  CHECK(thesis.outputs() == 5);
+  CHECK(compact.outputs() == 4);
+  std::size_t weights = 0;
+  for (const auto* p : thesis.parameters()) weights += p->value.size();
+  // 6*32*64+32 + 32*64*16+64 + 64*64*9+64 + 3136*512+512 + 512*5+5
+  CHECK(weights == 12320 + 32832 + 36928 + 1606144 + 2565);
+  Architecture broken = compact_architecture(4);
+  broken.layers[7].in = 1000;  // linear1 no longer fits conv3's output
+  CHECK_THROWS_AS(Network<float>{broken}, std::invalid_argument);
+  Network<float> net(compact_architecture(4));
+  CHECK_THROWS_AS(net.forward(Tensor<float>({1, 6, 84, 84})), std::invalid_argument);
+}
+
+TEST_CASE("Huber is quadratic inside 1 and linear outside; Adam's first step is lr against the gradient's sign") {
+  Tensor<double> pred({1, 3}), target({1, 3}), g;
+  pred.data = {0.5, 3.0, -2.0};
+  target.data = {0.0, 0.0, 0.0};
+  CHECK(huber_loss(pred, target, g) == doctest::Approx((0.125 + 2.5 + 1.5) / 3));
+  CHECK(g.data[0] == doctest::Approx(0.5 / 3));
+  CHECK(g.data[1] == doctest::Approx(1.0 / 3));
+  CHECK(g.data[2] == doctest::Approx(-1.0 / 3));
+  Parameter<double> p{"w", Tensor<double>({3}), Tensor<double>({3})};
+  p.value.data = {1.0, -1.0, 0.5};
+  p.grad.data = {0.2, -3.0, 1e-3};
+  Adam<double> adam({&p}, 0.01);
+  adam.step();
+  CHECK(p.value.data[0] == doctest::Approx(0.99).epsilon(1e-6));
+  CHECK(p.value.data[1] == doctest::Approx(-0.99).epsilon(1e-6));
+  CHECK(p.value.data[2] == doctest::Approx(0.49).epsilon(1e-4));
+  // and it minimises a quadratic
+  Parameter<double> q{"x", Tensor<double>({2}), Tensor<double>({2})};
+  q.value.data = {3.0, -2.0};
+  Adam<double> opt({&q}, 0.05);
+  for (int i = 0; i < 2000; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) q.grad.data[j] = 2 * (q.value.data[j] - 1.0);
+    opt.step();
+  }
+  CHECK(q.value.data[0] == doctest::Approx(1.0).epsilon(1e-3));
+  CHECK(q.value.data[1] == doctest::Approx(1.0).epsilon(1e-3));
+  CHECK_THROWS_AS(Adam<double>({&q}, -1.0), std::invalid_argument);
+}
