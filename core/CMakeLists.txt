@@ -23,6 +23,9 @@ add_library(taskalgebra_core STATIC
   tabular_learner.cpp
   task_family.cpp
   verify.cpp
+  dqn/dqn_eval.cpp
+  dqn/extended_dqn.cpp
+  dqn/game_inputs.cpp
   game/board.cpp
   game/game_env.cpp
   game/game_oracle.cpp
@@ -32,12 +35,18 @@ add_library(taskalgebra_core STATIC
   nn/network.cpp
   nn/optim.cpp
 )
-target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn)
+# The networks' matrix products for the host's vector units. Only these files see Eigen (its
+# types change their alignment with the vector width, so none may cross into a file built for
+# the generic CPU); GCC 12 warns of "maybe uninitialized" registers in its own AVX-512 headers.
+if(TASKALGEBRA_NATIVE)
+  set_source_files_properties(nn/layers.cpp nn/network.cpp nn/optim.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized")
+endif()
+target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn ${CMAKE_CURRENT_SOURCE_DIR}/dqn)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 
 # File formats that need more than the standard library: saved models (.npz with JSON metadata).
 find_package(ZLIB REQUIRED)
-add_library(taskalgebra_io STATIC io/npz.cpp io/evf_file.cpp io/model_set.cpp)
+add_library(taskalgebra_io STATIC io/npz.cpp io/evf_file.cpp io/model_set.cpp io/network_file.cpp)
 target_include_directories(taskalgebra_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(taskalgebra_io PUBLIC taskalgebra_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

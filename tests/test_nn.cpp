@@ -40,7 +40,7 @@ double layer_gradient_error(Layer<double>& layer, Tensor<double> x, Rng& rng) {
     return dot(out, r);
   };
   double worst = 0;
-  auto check = [&](std::vector<double>& values, const std::vector<double>& analytic) {
+  auto check = [&](AlignedVector<double>& values, const AlignedVector<double>& analytic) {
     for (std::size_t i = 0; i < values.size(); ++i) {
       const double keep = values[i];
       values[i] = keep + eps;
@@ -54,7 +54,7 @@ double layer_gradient_error(Layer<double>& layer, Tensor<double> x, Rng& rng) {
   };
   check(x.data, gx.data);
   for (auto* p : layer.parameters()) {
-    const std::vector<double> analytic = p->grad.data;
+    const AlignedVector<double> analytic = p->grad.data;
     check(p->value.data, analytic);
   }
   return worst;

@@ -4,6 +4,7 @@ add_executable(taskalgebra-cli
   cli_common.cpp
   cmd_bench.cpp
   cmd_demo.cpp
+  cmd_dqn.cpp
   cmd_compose.cpp
   cmd_experiment.cpp
   cmd_figures.cpp

@@ -47,5 +47,6 @@ void register_compose(CLI::App& app, std::function<int()>& run);
 void register_figures(CLI::App& app, std::function<int()>& run);
 void register_render(CLI::App& app, std::function<int()>& run);
 void register_game(CLI::App& app, std::function<int()>& run);
+void register_dqn(CLI::App& app, std::function<int()>& run);
 
 }  // namespace ta::cli

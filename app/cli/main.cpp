@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   register_figures(app, run);
   register_render(app, run);
   register_game(app, run);
+  register_dqn(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -153,6 +153,12 @@ std::vector<double> NpyArray::as_f8() const {
   std::memcpy(v.data(), data.data(), v.size() * 8);
   return v;
 }
+std::vector<float> NpyArray::as_f4() const {
+  if (descr != "<f4") throw NpzError("expected float32 data, found dtype '" + descr + "'");
+  std::vector<float> v(count());
+  std::memcpy(v.data(), data.data(), v.size() * 4);
+  return v;
+}
 std::vector<std::int64_t> NpyArray::as_i8() const {
   if (descr != "<i8") throw NpzError("expected int64 data, found dtype '" + descr + "'");
   std::vector<std::int64_t> v(count());

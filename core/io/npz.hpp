@@ -28,6 +28,7 @@ struct NpyArray {
   static NpyArray f4(std::vector<std::size_t> shape, const std::vector<float>& values);
   static NpyArray unicode(const std::string& utf8);  // a 0-d string array
   std::vector<double> as_f8() const;
+  std::vector<float> as_f4() const;
   std::vector<std::int64_t> as_i8() const;
   std::string as_unicode() const;
 };

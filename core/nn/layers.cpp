@@ -1,5 +1,7 @@
 #include "layers.hpp"
 
+#include "eigen_maps.hpp"
+
 namespace ta::nn {
 
 std::string shape_text(const std::vector<int>& shape) {
@@ -38,12 +40,14 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   in_shape_ = x.shape;
   const int n = x.shape[0], h = x.shape[2], w = x.shape[3], ho = os[2], wo = os[3], k = kernel;
   const int plane = ho * wo;
-  // im2col: row (c, ki, kj), column (sample, oy, ox)
-  columns_.setZero(in * k * k, n * plane);
+  // im2col: row (c, ki, kj), column (sample, oy, ox); without padding every entry is written
+  const std::size_t cols = static_cast<std::size_t>(n) * static_cast<std::size_t>(plane);
+  columns_.resize(static_cast<std::size_t>(in * k * k) * cols);
+  if (padding > 0) std::fill(columns_.begin(), columns_.end(), T(0));
   for (int c = 0; c < in; ++c)
     for (int ki = 0; ki < k; ++ki)
       for (int kj = 0; kj < k; ++kj) {
-        T* row = columns_.row((c * k + ki) * k + kj).data();
+        T* row = columns_.data() + static_cast<std::size_t>((c * k + ki) * k + kj) * cols;
         for (int s = 0; s < n; ++s) {
           const T* src = x.data.data() + (static_cast<std::size_t>(s) * in + c) * h * w;
           for (int oy = 0; oy < ho; ++oy) {
@@ -57,8 +61,8 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
         }
       }
   const ConstMatrixMap<T> wm(weight.value.data.data(), out, in * k * k);
-  const Matrix<T> prod = wm * columns_;  // [out, N * plane]
-  y = Tensor<T>(os);
+  const Matrix<T> prod = wm * ConstMatrixMap<T>(columns_.data(), in * k * k, n * plane);  // [out, N * plane]
+  y.reshape(os);
   for (int s = 0; s < n; ++s)
     for (int o = 0; o < out; ++o) {
       T* dst = y.data.data() + (static_cast<std::size_t>(s) * out + o) * plane;
@@ -79,10 +83,11 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
       const T* src = gy.data.data() + (static_cast<std::size_t>(s) * out + o) * plane;
       for (int p = 0; p < plane; ++p) dy(o, s * plane + p) = src[p];
     }
-  MatrixMap<T>(weight.grad.data.data(), out, in * k * k).noalias() += dy * columns_.transpose();
+  MatrixMap<T>(weight.grad.data.data(), out, in * k * k).noalias() += dy * ConstMatrixMap<T>(columns_.data(), in * k * k, n * plane).transpose();
   Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dy.rowwise().sum();
   const Matrix<T> dcol = ConstMatrixMap<T>(weight.value.data.data(), out, in * k * k).transpose() * dy;  // [in k k, N plane]
-  gx = Tensor<T>(in_shape_);
+  gx.reshape(in_shape_);
+  std::fill(gx.data.begin(), gx.data.end(), T(0));
   // col2im: every column entry adds back to the input pixel it was read from
   for (int c = 0; c < in; ++c)
     for (int ki = 0; ki < k; ++ki)
@@ -116,8 +121,8 @@ std::vector<int> Linear<T>::output_shape(const std::vector<int>& s) const {
 
 template <class T>
 void Linear<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
-  y = Tensor<T>(output_shape(x.shape));
-  input_ = x;
+  y.reshape(output_shape(x.shape));
+  input_ = &x;
   const int n = x.shape[0];
   MatrixMap<T> ym(y.data.data(), n, out);
   ym.noalias() = ConstMatrixMap<T>(x.data.data(), n, in) * ConstMatrixMap<T>(weight.value.data.data(), out, in).transpose();
@@ -126,31 +131,27 @@ void Linear<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
 
 template <class T>
 void Linear<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
-  const int n = input_.shape[0];
+  const int n = input_->shape[0];
   if (gy.shape != std::vector<int>{n, out}) throw std::invalid_argument("linear " + weight.name + ": gradient of shape " + shape_text(gy.shape));
   const ConstMatrixMap<T> dy(gy.data.data(), n, out);
-  MatrixMap<T>(weight.grad.data.data(), out, in).noalias() += dy.transpose() * ConstMatrixMap<T>(input_.data.data(), n, in);
+  MatrixMap<T>(weight.grad.data.data(), out, in).noalias() += dy.transpose() * ConstMatrixMap<T>(input_->data.data(), n, in);
   Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dy.colwise().sum().transpose();
-  gx = Tensor<T>(input_.shape);
+  gx.reshape(input_->shape);
   MatrixMap<T>(gx.data.data(), n, in).noalias() = dy * ConstMatrixMap<T>(weight.value.data.data(), out, in);
 }
 
 template <class T>
 void Relu<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
-  y = x;
-  positive_.assign(x.size(), false);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    positive_[i] = x.data[i] > T(0);
-    if (!positive_[i]) y.data[i] = T(0);
-  }
+  y.reshape(x.shape);
+  for (std::size_t i = 0; i < x.size(); ++i) y.data[i] = x.data[i] > T(0) ? x.data[i] : T(0);
+  output_ = &y;
 }
 
 template <class T>
 void Relu<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
-  if (gy.size() != positive_.size()) throw std::invalid_argument("relu: gradient of shape " + shape_text(gy.shape));
-  gx = gy;
-  for (std::size_t i = 0; i < gx.size(); ++i)
-    if (!positive_[i]) gx.data[i] = T(0);
+  if (!output_ || gy.size() != output_->size()) throw std::invalid_argument("relu: gradient of shape " + shape_text(gy.shape));
+  gx.reshape(gy.shape);
+  for (std::size_t i = 0; i < gx.size(); ++i) gx.data[i] = output_->data[i] > T(0) ? gy.data[i] : T(0);
 }
 
 template <class T>

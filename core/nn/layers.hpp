@@ -47,7 +47,7 @@ class Conv2d : public Layer<T> {
 
  private:
   std::vector<int> in_shape_;
-  Matrix<T> columns_;  // im2col of the last input: [in * k * k, N * Ho * Wo]
+  AlignedVector<T> columns_;  // im2col of the last input: [in * k * k, N * Ho * Wo], row-major
 };
 
 template <class T>
@@ -64,7 +64,7 @@ class Linear : public Layer<T> {
   Parameter<T> weight, bias;
 
  private:
-  Tensor<T> input_;
+  const Tensor<T>* input_ = nullptr;  // the last forward's input, alive until backward (the caller's)
 };
 
 template <class T>
@@ -76,7 +76,7 @@ class Relu : public Layer<T> {
   void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
 
  private:
-  std::vector<bool> positive_;
+  const Tensor<T>* output_ = nullptr;  // the last forward's output: where it is positive, gradients pass
 };
 
 // (N, C, H, W) -> (N, C * H * W), in C, H, W order (as torch.flatten).

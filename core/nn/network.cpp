@@ -21,8 +21,8 @@ Architecture thesis_architecture(int actions) {
 
 Architecture compact_architecture(int actions) {
   return {"compact", {6, 42, 42},
-          {conv("conv1", 6, 16, 4, 2), relu(), conv("conv2", 16, 32, 4, 2), relu(), conv("conv3", 32, 32, 3, 1), relu(), flatten(),
-           linear("linear1", 1568, 128), relu(), linear("linear2", 128, actions)}};
+          {conv("conv1", 6, 8, 4, 2), relu(), conv("conv2", 8, 16, 4, 2), relu(), conv("conv3", 16, 16, 3, 1), relu(), flatten(),
+           linear("linear1", 784, 64), relu(), linear("linear2", 64, actions)}};
 }
 
 template <class T>

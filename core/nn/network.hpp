@@ -27,8 +27,9 @@ struct Architecture {
 
 // conv 32@8x8/4, 64@4x4/2, 64@3x3/1, FC 3136->512, 512->actions on 6 x 84 x 84 (thesis 4.4.2).
 Architecture thesis_architecture(int actions);
-// conv 16@4x4/2, 32@4x4/2, 32@3x3/1, FC 1568->128, 128->actions on 6 x 42 x 42: about a twentieth
-// of the thesis network's multiply-adds per sample.
+// conv 8@4x4/2, 16@4x4/2, 16@3x3/1, FC 784->64, 64->actions on 6 x 42 x 42 (a board cell is 4.2
+// pixels, enough to tell the shapes apart): about 0.65 M multiply-adds per sample, a sixtieth of
+// the thesis network's 39 M.
 Architecture compact_architecture(int actions);
 
 template <class T>

@@ -23,7 +23,7 @@ class Adam {
  private:
   std::vector<Parameter<T>*> params_;
   double lr_, beta1_, beta2_, eps_;
-  std::vector<std::vector<T>> m_, v_;
+  std::vector<AlignedVector<T>> m_, v_;
   long t_ = 0;
 };
 

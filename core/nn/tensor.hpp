@@ -1,20 +1,38 @@
 #pragma once
 // A dense tensor of T in row-major (C) order: (N, C, H, W) for images, (N, F) for features.
-// The network layers read and write these; Eigen maps them for the matrix products.
+// The network layers read and write these; inside core/nn's sources Eigen maps them for the
+// matrix products (eigen_maps.hpp; no Eigen type appears in a header other files include).
 #include <cstddef>
+#include <new>
 #include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
 namespace ta::nn {
+
+// Storage on 64-byte boundaries: the matrix kernels treat a row's first elements by their
+// address's alignment, so equal alignment is what makes two runs round alike (bit-for-bit
+// determinism), besides being what AVX-512 loads like.
+template <class T>
+struct AlignedAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t kAlign{64};
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), kAlign)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, kAlign); }
+  template <class U>
+  bool operator==(const AlignedAllocator<U>&) const { return true; }
+};
+template <class T>
+using AlignedVector = std::vector<T, AlignedAllocator<T>>;
 
 template <class T>
 struct Tensor {
   std::vector<int> shape;
-  std::vector<T> data;
+  AlignedVector<T> data;
 
   Tensor() = default;
   explicit Tensor(std::vector<int> s, T fill = T(0)) : shape(std::move(s)), data(count_of(shape), fill) {}
@@ -27,19 +45,16 @@ struct Tensor {
     return n;
   }
   std::size_t size() const { return data.size(); }
+  // Takes a shape, reusing the storage: the values are left as they are (for outputs that are
+  // written whole), so no pass over the memory is spent on zeros.
+  void reshape(const std::vector<int>& s) {
+    shape = s;
+    data.resize(count_of(shape));
+  }
   int dim(std::size_t i) const { return shape.at(i); }
   // Elements per leading index (per sample of a batch).
   std::size_t per_sample() const { return shape.empty() || shape[0] == 0 ? 0 : data.size() / static_cast<std::size_t>(shape[0]); }
 };
-
-template <class T>
-using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-template <class T>
-using MatrixMap = Eigen::Map<Matrix<T>>;
-template <class T>
-using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
-template <class T>
-using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 std::string shape_text(const std::vector<int>& shape);  // "(32, 6, 84, 84)"
 

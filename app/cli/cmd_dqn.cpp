@@ -1,0 +1,96 @@
+// dqn: extended DQN on the object game (thesis Algorithm 2), judged against the game's oracle.
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "dqn_eval.hpp"
+#include "extended_dqn.hpp"
+#include "network_file.hpp"
+#include "objects.hpp"
+
+namespace ta::cli {
+namespace {
+
+struct TrainArgs {
+  std::string setting = "dsp", task, net = "compact", out, preset = "cpu";
+  long steps = 30'000, report = 2'000;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  bool json = false;
+};
+
+game::Setting setting_from(const std::string& s) {
+  const auto v = game::parse_setting(s);
+  if (!v) throw UsageError("unknown setting '" + s + "'; settings: dsp, discounted, relaxed");
+  return *v;
+}
+
+// The task's desired objects; "SUP" is every object.
+GoalSet task_goals(const std::string& task) { return task == "SUP" ? GoalSet(game::kObjects, true) : game::desired_objects(game::parse_game_task(task)); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+int train(const TrainArgs& a) {
+  const game::Setting setting = setting_from(a.setting);
+  if (setting == game::Setting::Relaxed) throw UsageError("dqn train --setting relaxed is not built yet (dsp and discounted are)");
+  const GoalSet task = task_goals(a.task);
+  const int actions = static_cast<int>(game::action_count(setting));
+  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
+  dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions{};
+  opt.seed = a.seed;
+  dqn::ExtendedDqn learner(setting, task, arch, opt);
+  const Evf exact = learner.oracle().evf(task);
+  io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}};
+  const auto start = std::chrono::steady_clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto score = [&] {
+    const Evf learned = dqn::network_evf(learner.network(), learner.inputs());
+    return std::pair{dqn::score_policy(learner.oracle(), task, learned.greedy_policy()).optimal_fraction(), learned};
+  };
+  for (long done = 0; done < a.steps;) {
+    const long chunk = std::min(a.report, a.steps - done);
+    const dqn::DqnProgress p = learner.step(chunk);
+    done += chunk;
+    if (p.diverged) throw std::runtime_error("training diverged (a NaN or infinity in the loss) after " + std::to_string(p.steps) + " steps");
+    const double fraction = score().first;
+    meta.log.push_back({p.steps, fraction});
+    if (a.json) std::cout << nlohmann::ordered_json{{"steps", p.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
+    else std::cerr << p.steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << p.last_loss << "\n";
+  }
+  const auto [fraction, learned] = score();
+  std::vector<double> errors;
+  for (std::size_t i = 0; i < exact.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact.q[i]));
+  meta.steps = learner.progress().steps;
+  io::save_network(a.out, learner.network(), meta);
+  nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", median(errors)}};
+  if (a.json) std::cout << nlohmann::ordered_json{{"summary", summary}}.dump() << "\n";
+  else std::cout << summary.dump(2) << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void register_dqn(CLI::App& app, std::function<int()>& run) {
+  auto* dqn = app.add_subcommand("dqn", "extended DQN on the object game (thesis Algorithm 2): train networks, judged against the exact oracle");
+  dqn->require_subcommand(1);
+  auto args = std::make_shared<TrainArgs>();
+  auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
+  t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
+  t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
+  t->add_option("--net", args->net, "compact or thesis")->check(CLI::IsMember({"compact", "thesis"}))->capture_default_str();
+  t->add_option("--preset", args->preset, "cpu (the default schedule) or thesis (4.4.2's hyper-parameters)")->check(CLI::IsMember({"cpu", "thesis"}))->capture_default_str();
+  t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
+  t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
+  t->add_option("--seed", args->seed, "seed")->capture_default_str();
+  t->add_option("--threads", args->threads, "threads for the matrix products")->check(CLI::Range(1, 64))->capture_default_str();
+  t->add_option("--out", args->out, "the .npz to write")->required();
+  t->add_flag("--json", args->json, "progress and summary as JSON lines");
+  t->callback([&run, args] { run = [args] { return train(*args); }; });
+}
+
+}  // namespace ta::cli

@@ -1,0 +1,136 @@
+#include "extended_dqn.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ta::dqn {
+
+DqnOptions DqnOptions::thesis() {
+  DqnOptions o;
+  o.lr = 1e-4;
+  o.batch = 32;
+  o.train_every = 4;
+  o.target_every = 1000;
+  o.epsilon_end = 0.01;
+  o.epsilon_steps = 100'000;
+  o.replay = 1'000'000;
+  o.learning_starts = 1000;
+  return o;
+}
+
+ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt)
+    : setting_(setting), task_(std::move(task)), opt_(opt), oracle_(setting), inputs_(arch.input.at(1)),
+      env_(setting, task_, arch.input.at(1), opt.step_limit), online_(arch), target_(arch), seen_(game::kObjects, false), rng_(opt.seed) {
+  if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
+  if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
+  if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0) throw std::invalid_argument("DQN sizes must be positive");
+  Rng init(opt.seed * 7919 + 1);
+  online_.init(init);
+  target_.copy_weights(online_);
+  adam_ = std::make_unique<nn::Adam<float>>(online_.parameters(), opt.lr);
+  rbar_min_ = std::isnan(opt.wrong_goal_reward) ? oracle_.family().spec().rbar_min : opt.wrong_goal_reward;
+  gamma_ = std::isnan(opt.gamma) ? oracle_.family().spec().gamma : opt.gamma;
+  env_.rng().reseed(opt.seed);
+}
+
+double ExtendedDqn::epsilon() const {
+  const double f = std::min(1.0, static_cast<double>(progress_.steps) / static_cast<double>(std::max(1L, opt_.epsilon_steps)));
+  return opt_.epsilon_start + f * (opt_.epsilon_end - opt_.epsilon_start);
+}
+
+int ExtendedDqn::act(std::size_t board) {
+  const int actions = online_.outputs();
+  std::vector<std::size_t> goals;
+  for (std::size_t g = 0; g < game::kObjects; ++g)
+    if (seen_[g]) goals.push_back(g);
+  if (goals.empty() || rng_.uniform() < epsilon()) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(actions)));
+  // GPI: the goals in one batch, then argmax_a max_g Q(s, g, a)
+  nn::Tensor<float> batch = inputs_.batch(static_cast<int>(goals.size()));
+  for (std::size_t i = 0; i < goals.size(); ++i) inputs_.write(batch, static_cast<int>(i), board, goals[i]);
+  const nn::Tensor<float>& q = online_.forward(batch);
+  int best = 0;
+  float v = -1e30f;
+  for (std::size_t i = 0; i < goals.size(); ++i)
+    for (int a = 0; a < actions; ++a)
+      if (q.data[i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a)] > v) {
+        v = q.data[i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a)];
+        best = a;
+      }
+  return best;
+}
+
+DqnProgress ExtendedDqn::step(long n) {
+  for (long i = 0; i < n && !progress_.diverged; ++i) {
+    if (!episode_open_) {
+      env_.reset();
+      episode_open_ = true;
+    }
+    const std::size_t board = oracle_.state_of(env_.state().layout.player);
+    const int a = act(board);
+    const game::GameStep st = env_.step(a);
+    Transition t{static_cast<std::uint8_t>(board), static_cast<std::uint8_t>(a), 0, st.terminated, static_cast<std::int8_t>(env_.state().collected),
+                 static_cast<float>(st.reward)};
+    if (st.terminated) seen_[static_cast<std::size_t>(env_.state().collected)] = true;  // the goal buffer gains the object
+    else t.next_board = static_cast<std::uint8_t>(oracle_.state_of(env_.state().layout.player));
+    if (replay_.size() < static_cast<std::size_t>(opt_.replay)) replay_.push_back(t);
+    else replay_[replay_next_] = t;
+    replay_next_ = (replay_next_ + 1) % static_cast<std::size_t>(opt_.replay);
+    ++progress_.steps;
+    if (st.terminated || st.truncated) {
+      episode_open_ = false;
+      ++progress_.episodes;
+    }
+    if (progress_.steps >= opt_.learning_starts && progress_.steps % opt_.train_every == 0) update();
+    if (progress_.steps % opt_.target_every == 0) target_.copy_weights(online_);
+  }
+  return progress_;
+}
+
+void ExtendedDqn::update() {
+  std::vector<std::size_t> goals;
+  for (std::size_t g = 0; g < game::kObjects; ++g)
+    if (seen_[g]) goals.push_back(g);
+  if (goals.empty() || replay_.empty()) return;
+  const int b = opt_.batch, actions = online_.outputs();
+  std::vector<const Transition*> picked;
+  std::vector<std::size_t> goal;
+  nn::Tensor<float> now = inputs_.batch(b), next = inputs_.batch(b);
+  for (int i = 0; i < b; ++i) {
+    picked.push_back(&replay_[static_cast<std::size_t>(rng_.below(replay_.size()))]);
+    goal.push_back(goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
+    inputs_.write(now, i, picked.back()->board, goal.back());
+    inputs_.write(next, i, picked.back()->done ? 0 : picked.back()->next_board, goal.back());
+  }
+  // the usual DQN target r̄ + γ max_b Q'(s', g, b) with the target network Q' (Algorithm 2 as
+  // printed swaps the two networks); r̄ is r̄_MIN when the episode ended at another object
+  const nn::Tensor<float> q_next = target_.forward(next);
+  nn::Tensor<float> target({b, actions});
+  const nn::Tensor<float>& q = online_.forward(now);
+  target.data = q.data;  // no gradient for the actions not taken
+  for (int i = 0; i < b; ++i) {
+    const Transition& t = *picked[static_cast<std::size_t>(i)];
+    double y = t.reward;
+    if (t.done) {
+      if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = rbar_min_;
+    } else {
+      float best = -1e30f;
+      for (int a = 0; a < actions; ++a) best = std::max(best, q_next.data[static_cast<std::size_t>(i * actions + a)]);
+      y += gamma_ * best;
+    }
+    target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);
+  }
+  nn::Tensor<float> grad;
+  const float loss = nn::huber_loss(q, target, grad);
+  for (float& g : grad.data) g *= static_cast<float>(actions);  // the mean over the batch's taken actions, not over every output
+  progress_.last_loss = loss * static_cast<float>(actions);
+  if (!std::isfinite(loss)) {
+    progress_.diverged = true;
+    return;
+  }
+  online_.zero_grad();
+  online_.backward(grad);
+  adam_->step();
+  ++progress_.updates;
+}
+
+}  // namespace ta::dqn

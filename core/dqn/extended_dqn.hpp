@@ -1,0 +1,86 @@
+#pragma once
+// Extended DQN (thesis Algorithm 2) on the object game: a replay buffer, a goal buffer that gains
+// every terminal object reached, a target network, ε-greedy GPI action selection
+// (argmax_a max_{g in buffer} Q(s, g, a), the goals in one batch), the extended reward r̄_MIN for
+// ending at an object other than g, and minibatches of (transition, goal) pairs. step(n) runs n
+// environment steps, so a caller can pause, resume or cancel between calls. Deterministic: the
+// same seed and thread count give the same weights bit for bit.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "game_env.hpp"
+#include "game_inputs.hpp"
+#include "game_oracle.hpp"
+#include "network.hpp"
+#include "optim.hpp"
+
+namespace ta::dqn {
+
+struct DqnOptions {
+  std::uint64_t seed = 1;
+  double lr = 1e-3;
+  int batch = 32;
+  int train_every = 1;        // environment steps per update
+  int target_every = 500;     // environment steps per copy into the target network
+  long replay = 50'000;
+  long learning_starts = 500;
+  double epsilon_start = 1.0, epsilon_end = 0.05;
+  long epsilon_steps = 10'000;  // linear annealing
+  int step_limit = 50;          // per episode
+  // The bootstrap's discount and the reward for ending at an object other than g: NaN takes the
+  // setting's γ and the oracle's r̄_MIN (the exact EVF's); the authors' DQN used 0.99 and -2.
+  double gamma = std::numeric_limits<double>::quiet_NaN();
+  double wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
+  // The thesis's values (4.4.2): Adam 1e-4, batch 32, train every 4 steps, target copy every
+  // 1000, ε to 0.01 over 1e5 steps.
+  static DqnOptions thesis();
+};
+
+struct DqnProgress {
+  long steps = 0, episodes = 0, updates = 0;
+  double last_loss = 0;
+  bool diverged = false;  // a NaN or infinity in a loss
+};
+
+class ExtendedDqn {
+ public:
+  // The task's desired objects; the architecture's input size sets the pictures' size.
+  ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt = {});
+  DqnProgress step(long n);
+  const DqnProgress& progress() const { return progress_; }
+  nn::Network<float>& network() { return online_; }
+  const GameInputs& inputs() const { return inputs_; }
+  const game::GameOracle& oracle() const { return oracle_; }
+  const std::vector<bool>& goals_seen() const { return seen_; }
+  double epsilon() const;
+
+ private:
+  struct Transition {
+    std::uint8_t board, action, next_board;
+    bool done;
+    std::int8_t collected;  // the object that ended the episode, or -1
+    float reward;
+  };
+  int act(std::size_t board);
+  void update();
+
+  game::Setting setting_;
+  GoalSet task_;
+  DqnOptions opt_;
+  game::GameOracle oracle_;
+  GameInputs inputs_;
+  game::GameEnv env_;
+  nn::Network<float> online_, target_;
+  std::unique_ptr<nn::Adam<float>> adam_;
+  std::vector<Transition> replay_;
+  std::size_t replay_next_ = 0;
+  std::vector<bool> seen_;
+  Rng rng_;
+  DqnProgress progress_;
+  bool episode_open_ = false;
+  double rbar_min_, gamma_;
+};
+
+}  // namespace ta::dqn

@@ -1,0 +1,126 @@
+#include "network_file.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "npz.hpp"
+
+namespace ta::io {
+namespace {
+
+nlohmann::ordered_json layer_json(const nn::LayerSpec& l) {
+  nlohmann::ordered_json j;
+  if (!l.name.empty()) j["name"] = l.name;
+  j["type"] = l.type;
+  if (l.type == "conv2d") {
+    j["in"] = l.in;
+    j["out"] = l.out;
+    j["kernel"] = l.kernel;
+    j["stride"] = l.stride;
+    j["padding"] = l.padding;
+  } else if (l.type == "linear") {
+    j["in"] = l.in;
+    j["out"] = l.out;
+  }
+  return j;
+}
+
+// A size field of a layer: an integer in [lo, hi].
+int size_field(const nlohmann::json& j, const char* key, int lo, int hi, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_number_integer()) throw std::runtime_error(where + ": '" + key + "' must be an integer");
+  const auto v = j[key].get<long long>();
+  if (v < lo || v > hi) throw std::runtime_error(where + ": '" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
+
+nn::LayerSpec layer_from(const nlohmann::json& j, std::size_t index) {
+  const std::string where = "architecture layer " + std::to_string(index);
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string()) throw std::runtime_error(where + " needs a 'type'");
+  nn::LayerSpec l{j["type"].get<std::string>(), "", 0, 0, 0, 1, 0};
+  if (l.type == "relu" || l.type == "flatten") return l;
+  if (l.type != "conv2d" && l.type != "linear") throw std::runtime_error(where + ": unknown type '" + l.type + "' (conv2d, linear, relu, flatten)");
+  if (!j.contains("name") || !j["name"].is_string() || j["name"].get<std::string>().empty()) throw std::runtime_error(where + " needs a 'name'");
+  l.name = j["name"].get<std::string>();
+  l.in = size_field(j, "in", 1, 1 << 20, where);
+  l.out = size_field(j, "out", 1, 1 << 16, where);
+  if (l.type == "conv2d") {
+    l.kernel = size_field(j, "kernel", 1, 64, where);
+    l.stride = size_field(j, "stride", 1, 64, where);
+    l.padding = size_field(j, "padding", 0, 64, where);
+  }
+  return l;
+}
+
+}  // namespace
+
+void save_network(const std::string& path, const nn::Network<float>& net, const NetworkMeta& m) {
+  NpzArchive a;
+  for (const auto* p : net.parameters()) {
+    std::vector<std::size_t> shape;
+    for (int d : p->value.shape) shape.push_back(static_cast<std::size_t>(d));
+    a[p->name] = NpyArray::f4(shape, std::vector<float>(p->value.data.begin(), p->value.data.end()));
+  }
+  const nn::Architecture& arch = net.architecture();
+  nlohmann::ordered_json meta;
+  meta["format_version"] = kNetworkFormatVersion;
+  meta["setting"] = m.setting;
+  meta["task"] = m.task;
+  meta["learner"] = m.learner;
+  meta["seed"] = m.seed;
+  meta["steps"] = m.steps;
+  meta["input"] = {{"channels", arch.input[0]}, {"height", arch.input[1]}, {"width", arch.input[2]}, {"scale", 1.0 / 255.0}};
+  meta["architecture_name"] = arch.name;
+  meta["architecture"] = nlohmann::json::array();
+  for (const auto& l : arch.layers) meta["architecture"].push_back(layer_json(l));
+  meta["log"] = nlohmann::json::array();
+  for (const auto& [steps, fraction] : m.log) meta["log"].push_back({steps, fraction});
+  a["meta"] = NpyArray::unicode(meta.dump());
+  write_file_atomically(path, encode_npz(a));
+}
+
+SavedNetwork load_network(const std::string& path) {
+  try {
+    const NpzArchive a = decode_npz(read_file(path));
+    if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
+    const nlohmann::json meta = nlohmann::json::parse(a.at("meta").as_unicode());
+    if (!meta.is_object() || meta.value("format_version", 0) != kNetworkFormatVersion)
+      throw std::runtime_error("format_version must be " + std::to_string(kNetworkFormatVersion));
+    for (const char* key : {"setting", "task", "learner"})
+      if (!meta.contains(key) || !meta[key].is_string()) throw std::runtime_error(std::string("meta needs the string '") + key + "'");
+    const auto& input = meta.at("input");
+    nn::Architecture arch{meta.value("architecture_name", std::string("custom")),
+                          {size_field(input, "channels", 1, 64, "input"), size_field(input, "height", 1, 1024, "input"), size_field(input, "width", 1, 1024, "input")},
+                          {}};
+    if (!meta.contains("architecture") || !meta["architecture"].is_array() || meta["architecture"].size() > 64) throw std::runtime_error("'architecture' must be a list of at most 64 layers");
+    for (std::size_t i = 0; i < meta["architecture"].size(); ++i) arch.layers.push_back(layer_from(meta["architecture"][i], i));
+    SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
+                      meta.value("seed", std::uint64_t{0}), meta.value("steps", 0L), {}},
+                     nn::Network<float>(arch)};
+    if (meta.contains("log") && meta["log"].is_array())
+      for (const auto& e : meta["log"])
+        if (e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number()) out.meta.log.push_back({e[0].get<long>(), e[1].get<double>()});
+    std::set<std::string> expected{"meta"};
+    for (auto* p : out.network.parameters()) {
+      expected.insert(p->name);
+      if (!a.count(p->name)) throw std::runtime_error("no tensor '" + p->name + "'");
+      const NpyArray& t = a.at(p->name);
+      std::vector<std::size_t> want;
+      for (int d : p->value.shape) want.push_back(static_cast<std::size_t>(d));
+      if (t.shape != want) throw std::runtime_error("'" + p->name + "' has the wrong shape for the architecture (expected " + nn::shape_text(p->value.shape) + ")");
+      const std::vector<float> values = t.as_f4();
+      p->value.data.assign(values.begin(), values.end());
+      for (float v : p->value.data)
+        if (!std::isfinite(v)) throw std::runtime_error("'" + p->name + "' holds a NaN or infinity");
+    }
+    for (const auto& [name, _] : a)
+      if (!expected.count(name)) throw std::runtime_error("unexpected entry '" + name + "'");
+    return out;
+  } catch (const NetworkFileError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw NetworkFileError(path, e.what());
+  }
+}
+
+}  // namespace ta::io

@@ -1,0 +1,49 @@
+#pragma once
+// Saved game networks (.npz), readable by numpy.load(..., allow_pickle=False) and by PyTorch:
+//   one float32 entry per tensor under its state_dict name and layout ("conv1.weight"
+//   [out, in, kh, kw], "linear1.weight" [out, in], "conv1.bias" [out], ...), and
+//   meta  a JSON string: format_version, setting, task (its expression), learner "dqn", seed,
+//         steps, input {"channels", "height", "width", "scale": 1/255}, architecture (the layers
+//         in order: {"name", "type": "conv2d", "in", "out", "kernel", "stride", "padding"},
+//         {"type": "relu"}, {"type": "flatten"}, {"name", "type": "linear", "in", "out"}), and
+//         log (optional: the training's [steps, optimal_fraction] pairs).
+// nn.Sequential built from `architecture` and loaded with these tensors gives the same outputs
+// (inputs NCHW, channels 0-2 the observation and 3-5 the goal, flattening in C, H, W order).
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "network.hpp"
+
+namespace ta::io {
+
+inline constexpr int kNetworkFormatVersion = 1;
+
+class NetworkFileError : public std::runtime_error {
+ public:
+  NetworkFileError(const std::string& path, const std::string& what) : std::runtime_error(path + ": " + what) {}
+};
+
+struct NetworkMeta {
+  std::string setting;  // dsp, discounted or relaxed
+  std::string task;     // the expression over Blue, Purple, Beige, Square, Circle (SUP: "1")
+  std::string learner = "dqn";
+  std::uint64_t seed = 0;
+  long steps = 0;
+  std::vector<std::pair<long, double>> log;  // (steps, optimal_fraction) during training
+};
+
+struct SavedNetwork {
+  NetworkMeta meta;
+  nn::Network<float> network;
+};
+
+// Atomic: a temporary file, then a rename.
+void save_network(const std::string& path, const nn::Network<float>& net, const NetworkMeta& meta);
+// Checks the meta, the architecture (layer types and sizes, that they chain), every tensor's
+// dtype, shape and finiteness, and that nothing else is in the file; throws NetworkFileError
+// naming the problem.
+SavedNetwork load_network(const std::string& path);
+
+}  // namespace ta::io

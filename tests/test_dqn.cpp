@@ -1,0 +1,131 @@
+// Saved game networks, networks read as EVF tables, policies scored against the oracle, and the
+// extended DQN learner's determinism and goal buffer.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include "dqn_eval.hpp"
+#include "extended_dqn.hpp"
+#include "network_file.hpp"
+#include "npz.hpp"
+
+using namespace ta;
+
+namespace {
+
+nn::Network<float> random_network(std::uint64_t seed) {
+  nn::Network<float> net(nn::compact_architecture(5));
+  Rng rng(seed);
+  net.init(rng);
+  return net;
+}
+
+std::string temp_path(const std::string& name) { return (std::filesystem::temp_directory_path() / ("taskalgebra-test-" + name)).string(); }
+
+// Rewrites one entry of a saved network.
+void rewrite(const std::string& path, const std::function<void(io::NpzArchive&)>& edit) {
+  io::NpzArchive a = io::decode_npz(io::read_file(path));
+  edit(a);
+  io::write_file_atomically(path, io::encode_npz(a));
+}
+
+}  // namespace
+
+TEST_CASE("a saved network loads back with the same architecture, weights, meta and outputs") {
+  nn::Network<float> net = random_network(4);
+  const std::string path = temp_path("net.npz");
+  io::save_network(path, net, {"dsp", "Blue", "dqn", 4, 1234, {{1000, 0.5}, {2000, 1.0}}});
+  io::SavedNetwork back = io::load_network(path);
+  CHECK(back.network.architecture() == net.architecture());
+  CHECK(back.meta.task == "Blue");
+  CHECK(back.meta.steps == 1234);
+  CHECK(back.meta.log.size() == 2);
+  const auto a = net.parameters();
+  const auto b = back.network.parameters();
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
+  const dqn::GameInputs inputs(42);
+  const Evf x = dqn::network_evf(net, inputs), y = dqn::network_evf(back.network, inputs);
+  CHECK(x.q == y.q);
+  CHECK(x.states == 58);
+  CHECK(x.goals == 6);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a broken network file is refused with the problem named") {
+  const std::string path = temp_path("broken.npz");
+  auto expect_refused = [&](const std::function<void(io::NpzArchive&)>& edit, const std::string& words) {
+    io::save_network(path, random_network(5), {"dsp", "Blue", "dqn", 5, 0, {}});
+    rewrite(path, edit);
+    try {
+      (void)io::load_network(path);
+      FAIL("loaded a broken file: " << words);
+    } catch (const io::NetworkFileError& e) {
+      CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, e.what());
+    }
+  };
+  expect_refused([](io::NpzArchive& a) { a.erase("conv2.weight"); }, "no tensor 'conv2.weight'");
+  expect_refused([](io::NpzArchive& a) { a["conv1.bias"] = io::NpyArray::f4({3}, {0, 0, 0}); }, "wrong shape");
+  expect_refused([](io::NpzArchive& a) {
+    std::vector<float> v = a["linear2.bias"].as_f4();
+    v[0] = std::nanf("");
+    a["linear2.bias"] = io::NpyArray::f4({v.size()}, v);
+  }, "NaN");
+  expect_refused([](io::NpzArchive& a) { a["extra"] = io::NpyArray::f4({1}, {1}); }, "unexpected entry 'extra'");
+  expect_refused([](io::NpzArchive& a) { a["conv1.weight"] = io::NpyArray::f8({8, 6, 4, 4}, std::vector<double>(8 * 6 * 16)); }, "float32");
+  expect_refused([](io::NpzArchive& a) {
+    std::string m = a["meta"].as_unicode();
+    m.replace(m.find("\"relu\""), 6, "\"tanh\"");
+    a["meta"] = io::NpyArray::unicode(m);
+  }, "unknown type 'tanh'");
+  expect_refused([](io::NpzArchive& a) { a["meta"] = io::NpyArray::unicode("{\"format_version\": 9}"); }, "format_version");
+  expect_refused([](io::NpzArchive& a) { a.erase("meta"); }, "no 'meta'");
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("the oracle's greedy policy scores optimal from every start; a fixed action does not") {
+  const game::GameOracle oracle(game::Setting::Dsp);
+  const GoalSet blue = game::desired_objects(game::parse_game_task("Blue"));
+  const dqn::PolicyScore best = dqn::score_policy(oracle, blue, oracle.evf(blue).greedy_policy());
+  CHECK(best.starts == 58);
+  CHECK(best.optimal_fraction() == 1.0);
+  CHECK(std::abs(best.mean_return_gap) < 1e-12);
+  const dqn::PolicyScore up = dqn::score_policy(oracle, blue, std::vector<int>(58, 0));
+  CHECK(up.optimal_starts == 0);
+  CHECK(up.mean_return_gap > 1.0);
+  const auto errors = dqn::evf_errors(oracle.evf(blue), oracle.evf(blue));
+  CHECK(*std::max_element(errors.begin(), errors.end()) == 0.0);
+}
+
+TEST_CASE("extended DQN: the same seed gives the same weights bit for bit; the goal buffer holds the objects reached") {
+  const GoalSet blue = game::desired_objects(game::parse_game_task("Blue"));
+  dqn::DqnOptions opt;
+  opt.learning_starts = 100;
+  opt.target_every = 100;
+  auto run = [&](std::uint64_t seed) {
+    opt.seed = seed;
+    auto l = std::make_unique<dqn::ExtendedDqn>(game::Setting::Dsp, blue, nn::compact_architecture(5), opt);
+    l->step(400);
+    return l;
+  };
+  const auto a = run(3), b = run(3), c = run(4);
+  CHECK(a->progress().steps == 400);
+  CHECK(a->progress().updates == 301);
+  CHECK(a->progress().episodes > 0);
+  const auto pa = a->network().parameters(), pb = b->network().parameters(), pc = c->network().parameters();
+  bool same = true, differs = false;
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    same = same && pa[i]->value.data == pb[i]->value.data;
+    differs = differs || pa[i]->value.data != pc[i]->value.data;
+  }
+  CHECK(same);
+  CHECK(differs);
+  // a random walk of 400 steps picks up objects; the buffer has those and no others
+  std::size_t seen = 0;
+  for (bool s : a->goals_seen()) seen += s;
+  CHECK(seen >= 1);
+  CHECK(a->epsilon() < 1.0);
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Dsp, blue, nn::compact_architecture(4)), std::invalid_argument);  // 4 outputs, 5 actions
+}
