@@ -1,6 +1,8 @@
 // dqn: extended DQN on the object game (thesis Algorithm 2), judged against the game's oracle.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -15,10 +17,11 @@ namespace {
 
 struct TrainArgs {
   std::string setting = "dsp", task, net = "compact", out, preset = "cpu";
-  long steps = 30'000, report = 2'000;
+  long steps = 30'000, report = 3'000;
   std::uint64_t seed = 1;
   int threads = 1;
   bool json = false;
+  double gamma = std::numeric_limits<double>::quiet_NaN(), wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
 };
 
 game::Setting setting_from(const std::string& s) {
@@ -43,6 +46,8 @@ int train(const TrainArgs& a) {
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
   dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions{};
   opt.seed = a.seed;
+  if (!std::isnan(a.gamma)) opt.gamma = a.gamma;
+  if (!std::isnan(a.wrong_goal_reward)) opt.wrong_goal_reward = a.wrong_goal_reward;
   dqn::ExtendedDqn learner(setting, task, arch, opt);
   const Evf exact = learner.oracle().evf(task);
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}};
@@ -88,6 +93,8 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();
   t->add_option("--threads", args->threads, "threads for the matrix products")->check(CLI::Range(1, 64))->capture_default_str();
+  t->add_option("--gamma", args->gamma, "the bootstrap's discount (default 0.95; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
+  t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });

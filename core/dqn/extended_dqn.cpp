@@ -15,6 +15,8 @@ DqnOptions DqnOptions::thesis() {
   o.epsilon_steps = 100'000;
   o.replay = 1'000'000;
   o.learning_starts = 1000;
+  o.gamma = std::numeric_limits<double>::quiet_NaN();
+  o.wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
   return o;
 }
 

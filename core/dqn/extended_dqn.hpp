@@ -26,15 +26,18 @@ struct DqnOptions {
   int target_every = 500;     // environment steps per copy into the target network
   long replay = 50'000;
   long learning_starts = 500;
-  double epsilon_start = 1.0, epsilon_end = 0.05;
-  long epsilon_steps = 10'000;  // linear annealing
+  double epsilon_start = 1.0, epsilon_end = 0.1;
+  long epsilon_steps = 20'000;  // linear annealing
   int step_limit = 50;          // per episode
-  // The bootstrap's discount and the reward for ending at an object other than g: NaN takes the
-  // setting's γ and the oracle's r̄_MIN (the exact EVF's); the authors' DQN used 0.99 and -2.
-  double gamma = std::numeric_limits<double>::quiet_NaN();
-  double wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
+  // The bootstrap's discount and the reward for ending at an object other than g (NaN: the
+  // setting's γ and the oracle's r̄_MIN, the exact EVF's). Measured on dsp Blue, compact, seed 1:
+  // with γ = 1 and r̄_MIN = -29.4 optimal from 43% of starts after 18,000 steps; with 0.95 and -2
+  // (near the authors' 0.99 and -2) 98%, and all 58 from 21,000 steps on. The greedy policies of
+  // the two agree: a shorter path to a desired object is worth more under both.
+  double gamma = 0.95;
+  double wrong_goal_reward = -2.0;
   // The thesis's values (4.4.2): Adam 1e-4, batch 32, train every 4 steps, target copy every
-  // 1000, ε to 0.01 over 1e5 steps.
+  // 1000, ε to 0.01 over 1e5 steps; the setting's γ and r̄_MIN.
   static DqnOptions thesis();
 };
 

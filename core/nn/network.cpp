@@ -121,9 +121,12 @@ void Network<T>::init(Rng& rng) {
   for (std::size_t i = 0; i + 1 < params.size(); i += 2) {
     Parameter<T>& w = *params[i];
     Parameter<T>& b = *params[i + 1];
-    const double bound = 1.0 / std::sqrt(static_cast<double>(w.value.per_sample()));
+    // He initialisation: variance 2 / fan_in keeps the signal's scale through the ReLUs (PyTorch's
+    // default, variance 1 / (3 fan_in), shrinks it sixfold a layer: five layers leave outputs that
+    // hardly depend on the picture)
+    const double bound = std::sqrt(6.0 / static_cast<double>(w.value.per_sample()));
     for (T& v : w.value.data) v = static_cast<T>((2 * rng.uniform() - 1) * bound);
-    for (T& v : b.value.data) v = static_cast<T>((2 * rng.uniform() - 1) * bound);
+    std::fill(b.value.data.begin(), b.value.data.end(), T(0));
   }
 }
 

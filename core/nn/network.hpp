@@ -48,7 +48,7 @@ class Network {
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
   void zero_grad();
-  // PyTorch's default initialisation: U(-1/sqrt(fan_in), 1/sqrt(fan_in)) for weights and biases.
+  // He initialisation: weights U(-sqrt(6/fan_in), sqrt(6/fan_in)), biases 0.
   void init(Rng& rng);
   // The weights of a network of the same architecture (another scalar type allowed).
   template <class U>
