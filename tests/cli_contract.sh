@@ -17,7 +17,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo experiment learn compose figures render game; do
+for sub in verify table parse bench demo experiment learn compose figures render game dqn; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -213,6 +213,23 @@ contains "$err" "blue-circle"
 expect 2 "$cli" game observe --setting chess --state 3,4 --out "$tmp/x.npy"
 expect 2 "$cli" game observe --out "$tmp/x.npy"
 expect 2 "$cli" game observe --state 3,4 --goal blue-circle --out "$tmp/x.npy"
+# dqn train: JSON progress and summary keys, the saved network's layout; bad tasks and options exit 2
+expect 0 "$cli" dqn train --task Blue --steps 400 --report 200 --json --out "$tmp/blue.npz"
+json_check "$(echo "$out" | head -1)" "assert list(d) == ['steps', 'seconds', 'optimal_fraction'] and d['steps'] == 200"
+json_check "$(echo "$out" | tail -1)" "s = d['summary']; assert list(s) == ['steps', 'seconds', 'optimal_fraction', 'evf_error_median'] and s['steps'] == 400"
+"$py" -c "
+import numpy as np, json
+d = np.load('$tmp/blue.npz', allow_pickle=False)
+m = json.loads(str(d['meta']))
+assert m['learner'] == 'dqn' and m['task'] == 'Blue' and m['setting'] == 'dsp' and m['steps'] == 400
+assert m['input'] == {'channels': 6, 'height': 42, 'width': 42, 'scale': 1 / 255}
+assert [l['type'] for l in m['architecture']][:2] == ['conv2d', 'relu']
+assert d['conv1.weight'].shape == (8, 6, 4, 4) and d['conv1.weight'].dtype == np.float32 and d['linear2.bias'].shape == (5,)
+" || fail "dqn network file"
+expect 2 "$cli" dqn train --task Red --out "$tmp/x.npz"
+contains "$err" "known tasks: Blue, Purple, Beige, Square, Circle"
+expect 2 "$cli" dqn train --task Blue --threads 2 --out "$tmp/x.npz"
+expect 2 "$cli" dqn train --task Blue --setting relaxed --out "$tmp/x.npz"
 rm -rf "$tmp"
 
 [ "$failures" = 0 ] && echo "cli contract: all checks passed"

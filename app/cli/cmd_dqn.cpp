@@ -41,6 +41,7 @@ double median(std::vector<double> v) {
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (setting == game::Setting::Relaxed) throw UsageError("dqn train --setting relaxed is not built yet (dsp and discounted are)");
+  if (a.threads != 1) throw UsageError("--threads: training runs on one thread so far (--threads 1)");
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
@@ -92,7 +93,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();
-  t->add_option("--threads", args->threads, "threads for the matrix products")->check(CLI::Range(1, 64))->capture_default_str();
+  t->add_option("--threads", args->threads, "threads for the matrix products (1 so far)")->check(CLI::Range(1, 64))->capture_default_str();
   t->add_option("--gamma", args->gamma, "the bootstrap's discount (default 0.95; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--out", args->out, "the .npz to write")->required();
