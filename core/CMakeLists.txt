@@ -37,9 +37,9 @@ add_library(taskalgebra_core STATIC
 )
 # The networks' matrix products for the host's vector units. Only these files see Eigen (its
 # types change their alignment with the vector width, so none may cross into a file built for
-# the generic CPU); GCC 12 warns of "maybe uninitialized" registers in its own AVX-512 headers.
+# the generic CPU); GCC 12 warns of (maybe) uninitialized registers in its own AVX-512 headers.
 if(TASKALGEBRA_NATIVE)
-  set_source_files_properties(nn/layers.cpp nn/network.cpp nn/optim.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized")
+  set_source_files_properties(nn/layers.cpp nn/network.cpp nn/optim.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
 endif()
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn ${CMAKE_CURRENT_SOURCE_DIR}/dqn)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
