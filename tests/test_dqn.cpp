@@ -82,6 +82,12 @@ TEST_CASE("a broken network file is refused with the problem named") {
   }, "unknown type 'tanh'");
   expect_refused([](io::NpzArchive& a) { a["meta"] = io::NpyArray::unicode("{\"format_version\": 9}"); }, "format_version");
   expect_refused([](io::NpzArchive& a) { a.erase("meta"); }, "no 'meta'");
+  expect_refused([](io::NpzArchive& a) {  // a hostile architecture: refused before 4 G weights are allocated
+    std::string m = a["meta"].as_unicode();
+    const std::string small = "\"in\":784,\"out\":64";
+    m.replace(m.find(small), small.size(), "\"in\":65536,\"out\":65536");
+    a["meta"] = io::NpyArray::unicode(m);
+  }, "more than the limit of 50000000");
   std::filesystem::remove(path);
 }
 

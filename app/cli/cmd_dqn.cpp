@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
+#include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -21,7 +21,7 @@ struct TrainArgs {
   std::uint64_t seed = 1;
   int threads = 1;
   bool json = false;
-  double gamma = std::numeric_limits<double>::quiet_NaN(), wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
+  std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
 };
 
 game::Setting setting_from(const std::string& s) {
@@ -41,14 +41,17 @@ double median(std::vector<double> v) {
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (setting == game::Setting::Relaxed) throw UsageError("dqn train --setting relaxed is not built yet (dsp and discounted are)");
+  // CLI11's range check lets NaN through
+  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}})
+    if (v && !std::isfinite(*v)) throw UsageError(std::string(name) + " must be a finite number");
   if (a.threads != 1) throw UsageError("--threads: training runs on one thread so far (--threads 1)");
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
   dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions{};
   opt.seed = a.seed;
-  if (!std::isnan(a.gamma)) opt.gamma = a.gamma;
-  if (!std::isnan(a.wrong_goal_reward)) opt.wrong_goal_reward = a.wrong_goal_reward;
+  if (a.gamma) opt.gamma = *a.gamma;
+  if (a.wrong_goal_reward) opt.wrong_goal_reward = *a.wrong_goal_reward;
   dqn::ExtendedDqn learner(setting, task, arch, opt);
   const Evf exact = learner.oracle().evf(task);
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}};

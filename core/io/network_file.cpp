@@ -94,6 +94,11 @@ SavedNetwork load_network(const std::string& path) {
                           {}};
     if (!meta.contains("architecture") || !meta["architecture"].is_array() || meta["architecture"].size() > 64) throw std::runtime_error("'architecture' must be a list of at most 64 layers");
     for (std::size_t i = 0; i < meta["architecture"].size(); ++i) arch.layers.push_back(layer_from(meta["architecture"][i], i));
+    // the weights are allocated from the architecture before the tensors are read: bound them
+    double weights = 0;
+    for (const auto& l : arch.layers) weights += (static_cast<double>(l.in) * l.kernel * l.kernel * (l.type == "conv2d") + l.in * (l.type == "linear") + 1) * l.out;
+    if (weights > kMaxNetworkWeights)
+      throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
     SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
                       meta.value("seed", std::uint64_t{0}), meta.value("steps", 0L), {}},
                      nn::Network<float>(arch)};

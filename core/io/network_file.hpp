@@ -19,6 +19,7 @@
 namespace ta::io {
 
 inline constexpr int kNetworkFormatVersion = 1;
+inline constexpr long kMaxNetworkWeights = 50'000'000;  // 200 MB of float32; the thesis network has 1.7 M
 
 class NetworkFileError : public std::runtime_error {
  public:

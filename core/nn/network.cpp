@@ -60,14 +60,8 @@ void Network<T>::build() {
     shape = layers_.back()->output_shape(shape);  // throws when the layers do not chain
   }
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));
+  outputs_ = shape[1];
   activations_.assign(layers_.size(), {});
-}
-
-template <class T>
-int Network<T>::outputs() const {
-  std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
-  for (const auto& l : layers_) shape = l->output_shape(shape);
-  return shape[1];
 }
 
 template <class T>

@@ -40,7 +40,7 @@ class Network {
   Network& operator=(const Network& other);
 
   const Architecture& architecture() const { return arch_; }
-  int outputs() const;
+  int outputs() const { return outputs_; }
   // A batch (N, C, H, W) through every layer; the activations stay for backward().
   const Tensor<T>& forward(const Tensor<T>& x);
   // dLoss/d(output) of the last forward: adds every parameter's gradient.
@@ -57,6 +57,7 @@ class Network {
  private:
   void build();
   Architecture arch_;
+  int outputs_ = 0;  // the last layer's width, found when the layers are chained
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
   Tensor<T> grad_a_, grad_b_;
