@@ -34,15 +34,21 @@ add_library(taskalgebra_core STATIC
   nn/layers.cpp
   nn/network.cpp
   nn/optim.cpp
+  nn/threads.cpp
 )
-# The networks' matrix products for the host's vector units. Only these files see Eigen (its
-# types change their alignment with the vector width, so none may cross into a file built for
-# the generic CPU); GCC 12 warns of (maybe) uninitialized registers in its own AVX-512 headers.
+# The networks' matrix products, on OpenMP threads (nn/threads.hpp) and, by default, for the
+# host's vector units. Only these files see Eigen (its types change their alignment with the
+# vector width, so none may cross into a file built for the generic CPU); GCC 12 warns of (maybe)
+# uninitialized registers in its own AVX-512 headers.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set(nn_sources nn/layers.cpp nn/network.cpp nn/optim.cpp nn/threads.cpp)
+set(nn_options ${OpenMP_CXX_FLAGS})
 if(TASKALGEBRA_NATIVE)
-  set_source_files_properties(nn/layers.cpp nn/network.cpp nn/optim.cpp PROPERTIES COMPILE_OPTIONS "-march=native;-Wno-maybe-uninitialized;-Wno-uninitialized")
+  list(APPEND nn_options -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
 endif()
+set_source_files_properties(${nn_sources} PROPERTIES COMPILE_OPTIONS "${nn_options}")
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn ${CMAKE_CURRENT_SOURCE_DIR}/dqn)
-target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen)
+target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 
 # File formats that need more than the standard library: saved models (.npz with JSON metadata).

@@ -228,7 +228,7 @@ assert d['conv1.weight'].shape == (8, 6, 4, 4) and d['conv1.weight'].dtype == np
 " || fail "dqn network file"
 expect 2 "$cli" dqn train --task Red --out "$tmp/x.npz"
 contains "$err" "known tasks: Blue, Purple, Beige, Square, Circle"
-expect 2 "$cli" dqn train --task Blue --threads 2 --out "$tmp/x.npz"
+expect 2 "$cli" dqn train --task Blue --threads 0 --out "$tmp/x.npz"
 expect 2 "$cli" dqn train --task Blue --gamma nan --out "$tmp/x.npz"
 contains "$err" "finite"
 expect 2 "$cli" dqn train --task Blue --setting relaxed --out "$tmp/x.npz"

@@ -10,6 +10,7 @@
 #include "extended_dqn.hpp"
 #include "network_file.hpp"
 #include "npz.hpp"
+#include "threads.hpp"
 
 using namespace ta;
 
@@ -110,13 +111,15 @@ TEST_CASE("extended DQN: the same seed gives the same weights bit for bit; the g
   dqn::DqnOptions opt;
   opt.learning_starts = 100;
   opt.target_every = 100;
-  auto run = [&](std::uint64_t seed) {
+  auto run = [&](std::uint64_t seed, int threads = 1) {
     opt.seed = seed;
+    nn::set_threads(threads);
     auto l = std::make_unique<dqn::ExtendedDqn>(game::Setting::Dsp, blue, nn::compact_architecture(5), opt);
     l->step(400);
+    nn::set_threads(1);
     return l;
   };
-  const auto a = run(3), b = run(3), c = run(4);
+  const auto a = run(3), b = run(3), c = run(4), two = run(3, 2), two_again = run(3, 2);
   CHECK(a->progress().steps == 400);
   CHECK(a->progress().updates == 301);
   CHECK(a->progress().episodes > 0);
@@ -128,6 +131,9 @@ TEST_CASE("extended DQN: the same seed gives the same weights bit for bit; the g
   }
   CHECK(same);
   CHECK(differs);
+  // two threads: deterministic too (the same weights from two runs)
+  const auto p2 = two->network().parameters(), p2b = two_again->network().parameters();
+  for (std::size_t i = 0; i < p2.size(); ++i) CHECK(p2[i]->value.data == p2b[i]->value.data);
   // a random walk of 400 steps picks up objects; the buffer has those and no others
   std::size_t seen = 0;
   for (bool s : a->goals_seen()) seen += s;

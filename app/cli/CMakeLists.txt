@@ -3,6 +3,7 @@ add_executable(taskalgebra-cli
   main.cpp
   cli_common.cpp
   cmd_bench.cpp
+  cmd_bench_dqn.cpp
   cmd_demo.cpp
   cmd_dqn.cpp
   cmd_compose.cpp

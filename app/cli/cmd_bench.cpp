@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,8 @@ namespace ta::cli {
 
 // In cmd_figures.cpp: renders every canonical figure to memory, returns how many.
 std::size_t render_all_figures_for_bench();
+// In cmd_bench_dqn.cpp.
+nlohmann::ordered_json bench_dqn(int runs, int threads);
 // The desktop app's frame and training costs come from taskalgebra-bench-app (it links the UI,
 // this program does not): its JSON lines are passed on as they are.
 int bench_app(const std::string& name, int runs) {
@@ -149,14 +152,16 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     std::vector<std::string> only;
     bool json = false;
     int runs = 0;
+    int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training");
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training, dqn");
   cmd->add_option("--only", args->only, "run only these benchmarks")
-      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures", "frame", "app-training"}));
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures", "frame", "app-training", "dqn"}));
   cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
+  cmd->add_option("--threads", args->threads, "threads for the networks (dqn; default: every core)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->callback([&run, args] {
     run = [args] {
       auto wanted = [&](const std::string& n) { return args->only.empty() || std::find(args->only.begin(), args->only.end(), n) != args->only.end(); };
@@ -165,6 +170,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
       if (wanted("figures")) std::cout << bench_figures(args->runs ? args->runs : 3).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
+      if (wanted("dqn")) std::cout << bench_dqn(args->runs ? args->runs : 21, args->threads).dump() << std::endl;
       if (wanted("frame")) bench_app("frame", args->runs);
       if (wanted("app-training")) bench_app("app-training", args->runs);
       return kOk;

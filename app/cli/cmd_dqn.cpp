@@ -11,6 +11,7 @@
 #include "extended_dqn.hpp"
 #include "network_file.hpp"
 #include "objects.hpp"
+#include "threads.hpp"
 
 namespace ta::cli {
 namespace {
@@ -44,7 +45,7 @@ int train(const TrainArgs& a) {
   // CLI11's range check lets NaN through
   for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}})
     if (v && !std::isfinite(*v)) throw UsageError(std::string(name) + " must be a finite number");
-  if (a.threads != 1) throw UsageError("--threads: training runs on one thread so far (--threads 1)");
+  nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
@@ -96,7 +97,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();
-  t->add_option("--threads", args->threads, "threads for the matrix products (1 so far)")->check(CLI::Range(1, 64))->capture_default_str();
+  t->add_option("--threads", args->threads, "threads for the networks (the weights are the same for the same seed and thread count)")->check(CLI::Range(1, 64))->capture_default_str();
   t->add_option("--gamma", args->gamma, "the bootstrap's discount (default 0.95; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--out", args->out, "the .npz to write")->required();

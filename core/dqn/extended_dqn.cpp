@@ -40,16 +40,28 @@ double ExtendedDqn::epsilon() const {
   return opt_.epsilon_start + f * (opt_.epsilon_end - opt_.epsilon_start);
 }
 
-int ExtendedDqn::act(std::size_t board) {
-  const int actions = online_.outputs();
+std::vector<std::size_t> ExtendedDqn::buffered_goals() const {
   std::vector<std::size_t> goals;
   for (std::size_t g = 0; g < game::kObjects; ++g)
     if (seen_[g]) goals.push_back(g);
-  if (goals.empty() || rng_.uniform() < epsilon()) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(actions)));
-  // GPI: the goals in one batch, then argmax_a max_g Q(s, g, a)
-  nn::Tensor<float> batch = inputs_.batch(static_cast<int>(goals.size()));
-  for (std::size_t i = 0; i < goals.size(); ++i) inputs_.write(batch, static_cast<int>(i), board, goals[i]);
-  const nn::Tensor<float>& q = online_.forward(batch);
+  return goals;
+}
+
+int ExtendedDqn::act(std::size_t board) {
+  // ε-greedy; a random action too while no goal is known
+  if (std::none_of(seen_.begin(), seen_.end(), [](bool b) { return b; }) || rng_.uniform() < epsilon())
+    return static_cast<int>(rng_.below(static_cast<std::uint64_t>(online_.outputs())));
+  return greedy_action(board);
+}
+
+int ExtendedDqn::greedy_action(std::size_t board) {
+  const int actions = online_.outputs();
+  const std::vector<std::size_t> goals = buffered_goals();
+  if (goals.empty()) return -1;
+  // the goals in one batch, then argmax_a max_g Q(s, g, a)
+  select_.reshape({static_cast<int>(goals.size()), 6, inputs_.size(), inputs_.size()});
+  for (std::size_t i = 0; i < goals.size(); ++i) inputs_.write(select_, static_cast<int>(i), board, goals[i]);
+  const nn::Tensor<float>& q = online_.forward(select_);
   int best = 0;
   float v = -1e30f;
   for (std::size_t i = 0; i < goals.size(); ++i)
@@ -82,32 +94,31 @@ DqnProgress ExtendedDqn::step(long n) {
       episode_open_ = false;
       ++progress_.episodes;
     }
-    if (progress_.steps >= opt_.learning_starts && progress_.steps % opt_.train_every == 0) update();
+    if (progress_.steps >= opt_.learning_starts && progress_.steps % opt_.train_every == 0) train_batch();
     if (progress_.steps % opt_.target_every == 0) target_.copy_weights(online_);
   }
   return progress_;
 }
 
-void ExtendedDqn::update() {
-  std::vector<std::size_t> goals;
-  for (std::size_t g = 0; g < game::kObjects; ++g)
-    if (seen_[g]) goals.push_back(g);
+void ExtendedDqn::train_batch() {
+  const std::vector<std::size_t> goals = buffered_goals();
   if (goals.empty() || replay_.empty()) return;
   const int b = opt_.batch, actions = online_.outputs();
   std::vector<const Transition*> picked;
   std::vector<std::size_t> goal;
-  nn::Tensor<float> now = inputs_.batch(b), next = inputs_.batch(b);
+  now_.reshape({b, 6, inputs_.size(), inputs_.size()});
+  next_.reshape(now_.shape);
   for (int i = 0; i < b; ++i) {
     picked.push_back(&replay_[static_cast<std::size_t>(rng_.below(replay_.size()))]);
     goal.push_back(goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
-    inputs_.write(now, i, picked.back()->board, goal.back());
-    inputs_.write(next, i, picked.back()->done ? 0 : picked.back()->next_board, goal.back());
+    inputs_.write(now_, i, picked.back()->board, goal.back());
+    inputs_.write(next_, i, picked.back()->done ? 0 : picked.back()->next_board, goal.back());
   }
   // the usual DQN target r̄ + γ max_b Q'(s', g, b) with the target network Q' (Algorithm 2 as
   // printed swaps the two networks); r̄ is r̄_MIN when the episode ended at another object
-  const nn::Tensor<float> q_next = target_.forward(next);
+  const nn::Tensor<float> q_next = target_.forward(next_);
   nn::Tensor<float> target({b, actions});
-  const nn::Tensor<float>& q = online_.forward(now);
+  const nn::Tensor<float>& q = online_.forward(now_);
   target.data = q.data;  // no gradient for the actions not taken
   for (int i = 0; i < b; ++i) {
     const Transition& t = *picked[static_cast<std::size_t>(i)];

@@ -58,6 +58,10 @@ class ExtendedDqn {
   const game::GameOracle& oracle() const { return oracle_; }
   const std::vector<bool>& goals_seen() const { return seen_; }
   double epsilon() const;
+  // One minibatch update (Algorithm 2's inner loop); step() calls it every train_every steps.
+  void train_batch();
+  // The GPI action argmax_a max_{g in the goal buffer} Q(s, g, a) (-1 while the buffer is empty).
+  int greedy_action(std::size_t board);
 
  private:
   struct Transition {
@@ -67,7 +71,7 @@ class ExtendedDqn {
     float reward;
   };
   int act(std::size_t board);
-  void update();
+  std::vector<std::size_t> buffered_goals() const;
 
   game::Setting setting_;
   GoalSet task_;
@@ -77,6 +81,7 @@ class ExtendedDqn {
   game::GameEnv env_;
   nn::Network<float> online_, target_;
   std::unique_ptr<nn::Adam<float>> adam_;
+  nn::Tensor<float> now_, next_, select_;  // the batches' inputs, kept to spare an allocation per update
   std::vector<Transition> replay_;
   std::size_t replay_next_ = 0;
   std::vector<bool> seen_;

@@ -1,5 +1,7 @@
 #include "layers.hpp"
 
+#include <algorithm>
+
 #include "eigen_maps.hpp"
 
 namespace ta::nn {
@@ -34,77 +36,104 @@ std::vector<int> Conv2d<T>::output_shape(const std::vector<int>& s) const {
   return {s[0], out, ho, wo};
 }
 
+namespace {
+
+// One patch row of a picture without padding: `in` channels x K kernel rows of K contiguous
+// pixels (K known at compile time for the shipped networks' 3, 4 and 8, so each run is a move
+// of a few vector registers, not a loop).
+template <int K, class T>
+void patch_row(const T* src, int in, int plane_in, int w, int k_runtime, T* dst) {
+  const int k = K ? K : k_runtime;
+  for (int c = 0; c < in; ++c, src += plane_in)
+    for (int ki = 0; ki < k; ++ki, dst += k) {
+      const T* run = src + ki * w;
+      for (int kj = 0; kj < k; ++kj) dst[kj] = run[kj];
+    }
+}
+
+}  // namespace
+
+// The patch matrix: row (sample, oy, ox), column (c, ki, kj), so each kernel row is one run of
+// `kernel` contiguous pixels, and the products' long side is the batch's pixels (the micro-kernel
+// stays full for the few output channels of the compact network).
+template <class T>
+void Conv2d<T>::im2row(const Tensor<T>& x, int ho, int wo) {
+  const int n = x.shape[0], h = x.shape[2], w = x.shape[3], k = kernel, ckk = in * k * k;
+  patches_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(ho * wo) * static_cast<std::size_t>(ckk));
+  auto row_without_padding = k == 3 ? patch_row<3, T> : k == 4 ? patch_row<4, T> : k == 8 ? patch_row<8, T> : patch_row<0, T>;
+#pragma omp parallel for schedule(static)
+  for (int row = 0; row < n * ho * wo; ++row) {
+    const int s = row / (ho * wo), oy = row / wo % ho, ox = row % wo;
+    T* dst = patches_.data() + static_cast<std::size_t>(row) * static_cast<std::size_t>(ckk);
+    const T* picture = x.data.data() + static_cast<std::size_t>(s) * in * h * w;
+    if (padding == 0) {
+      row_without_padding(picture + (oy * stride) * w + ox * stride, in, h * w, w, k, dst);
+      continue;
+    }
+    for (int c = 0; c < in; ++c) {
+      const T* src = picture + static_cast<std::size_t>(c) * h * w;
+      for (int ki = 0; ki < k; ++ki, dst += k) {
+        const int iy = oy * stride - padding + ki, ix0 = ox * stride - padding;
+        for (int kj = 0; kj < k; ++kj) {
+          const int ix = ix0 + kj;
+          dst[kj] = iy >= 0 && iy < h && ix >= 0 && ix < w ? src[iy * w + ix] : T(0);
+        }
+      }
+    }
+  }
+}
+
 template <class T>
 void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   const std::vector<int> os = output_shape(x.shape);
   in_shape_ = x.shape;
-  const int n = x.shape[0], h = x.shape[2], w = x.shape[3], ho = os[2], wo = os[3], k = kernel;
-  const int plane = ho * wo;
-  // im2col: row (c, ki, kj), column (sample, oy, ox); without padding every entry is written
-  const std::size_t cols = static_cast<std::size_t>(n) * static_cast<std::size_t>(plane);
-  columns_.resize(static_cast<std::size_t>(in * k * k) * cols);
-  if (padding > 0) std::fill(columns_.begin(), columns_.end(), T(0));
-  for (int c = 0; c < in; ++c)
-    for (int ki = 0; ki < k; ++ki)
-      for (int kj = 0; kj < k; ++kj) {
-        T* row = columns_.data() + static_cast<std::size_t>((c * k + ki) * k + kj) * cols;
-        for (int s = 0; s < n; ++s) {
-          const T* src = x.data.data() + (static_cast<std::size_t>(s) * in + c) * h * w;
-          for (int oy = 0; oy < ho; ++oy) {
-            const int iy = oy * stride - padding + ki;
-            if (iy < 0 || iy >= h) continue;
-            for (int ox = 0; ox < wo; ++ox) {
-              const int ix = ox * stride - padding + kj;
-              if (ix >= 0 && ix < w) row[s * plane + oy * wo + ox] = src[iy * w + ix];
-            }
-          }
-        }
-      }
-  const ConstMatrixMap<T> wm(weight.value.data.data(), out, in * k * k);
-  const Matrix<T> prod = wm * ConstMatrixMap<T>(columns_.data(), in * k * k, n * plane);  // [out, N * plane]
+  const int n = x.shape[0], ho = os[2], wo = os[3], plane = ho * wo, ckk = in * kernel * kernel;
+  im2row(x, ho, wo);
+  rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
+  MatrixMap<T> yt(rows_.data(), n * plane, out);  // [N * plane, out]
+  yt.noalias() = ConstMatrixMap<T>(patches_.data(), n * plane, ckk) * ConstMatrixMap<T>(weight.value.data.data(), out, ckk).transpose();
   y.reshape(os);
-  for (int s = 0; s < n; ++s)
-    for (int o = 0; o < out; ++o) {
-      T* dst = y.data.data() + (static_cast<std::size_t>(s) * out + o) * plane;
-      const T b = bias.value.data[static_cast<std::size_t>(o)];
-      for (int p = 0; p < plane; ++p) dst[p] = prod(o, s * plane + p) + b;
-    }
+  const Eigen::Map<const Vector<T>> b(bias.value.data.data(), out);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s)  // (pixel, channel) to (channel, pixel) per sample, plus the bias
+    MatrixMap<T>(y.data.data() + static_cast<std::size_t>(s) * out * plane, out, plane) =
+        (yt.middleRows(s * plane, plane).transpose()).colwise() + b;
 }
 
 template <class T>
 void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
-  const int n = in_shape_[0], h = in_shape_[2], w = in_shape_[3], k = kernel;
+  const int n = in_shape_[0], h = in_shape_[2], w = in_shape_[3], k = kernel, ckk = in * k * k;
   const std::vector<int> os = output_shape(in_shape_);
   const int ho = os[2], wo = os[3], plane = ho * wo;
   if (gy.shape != os) throw std::invalid_argument("conv2d " + weight.name + ": gradient of shape " + shape_text(gy.shape) + ", expected " + shape_text(os));
-  Matrix<T> dy(out, n * plane);
-  for (int s = 0; s < n; ++s)
-    for (int o = 0; o < out; ++o) {
-      const T* src = gy.data.data() + (static_cast<std::size_t>(s) * out + o) * plane;
-      for (int p = 0; p < plane; ++p) dy(o, s * plane + p) = src[p];
-    }
-  MatrixMap<T>(weight.grad.data.data(), out, in * k * k).noalias() += dy * ConstMatrixMap<T>(columns_.data(), in * k * k, n * plane).transpose();
-  Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dy.rowwise().sum();
-  const Matrix<T> dcol = ConstMatrixMap<T>(weight.value.data.data(), out, in * k * k).transpose() * dy;  // [in k k, N plane]
+  rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
+  MatrixMap<T> dyt(rows_.data(), n * plane, out);  // dLoss/dY as [N * plane, out]
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) dyt.middleRows(s * plane, plane) = ConstMatrixMap<T>(gy.data.data() + static_cast<std::size_t>(s) * out * plane, out, plane).transpose();
+  const ConstMatrixMap<T> pm(patches_.data(), n * plane, ckk);
+  MatrixMap<T>(weight.grad.data.data(), out, ckk).noalias() += dyt.transpose() * pm;
+  Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dyt.colwise().sum().transpose();
   gx.reshape(in_shape_);
+  if (!this->needs_input_grad) return;  // the network's input: nobody reads its gradient
+  // dLoss/d(patches), then every patch entry adds back to the pixel it was read from
+  AlignedVector<T>& dp = patches_;  // the patches are no longer needed
+  MatrixMap<T>(dp.data(), n * plane, ckk).noalias() = dyt * ConstMatrixMap<T>(weight.value.data.data(), out, ckk);
   std::fill(gx.data.begin(), gx.data.end(), T(0));
-  // col2im: every column entry adds back to the input pixel it was read from
-  for (int c = 0; c < in; ++c)
-    for (int ki = 0; ki < k; ++ki)
-      for (int kj = 0; kj < k; ++kj) {
-        const T* row = dcol.row((c * k + ki) * k + kj).data();
-        for (int s = 0; s < n; ++s) {
-          T* dst = gx.data.data() + (static_cast<std::size_t>(s) * in + c) * h * w;
-          for (int oy = 0; oy < ho; ++oy) {
-            const int iy = oy * stride - padding + ki;
-            if (iy < 0 || iy >= h) continue;
-            for (int ox = 0; ox < wo; ++ox) {
-              const int ix = ox * stride - padding + kj;
-              if (ix >= 0 && ix < w) dst[iy * w + ix] += row[s * plane + oy * wo + ox];
-            }
-          }
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s)  // a sample's pixels are its own: no two threads add to one
+    for (int p = 0; p < plane; ++p) {
+      const int oy = p / wo, ox = p % wo;
+      const T* src = dp.data() + (static_cast<std::size_t>(s) * plane + p) * static_cast<std::size_t>(ckk);
+      for (int c = 0; c < in; ++c) {
+        T* dst = gx.data.data() + (static_cast<std::size_t>(s) * in + c) * h * w;
+        for (int ki = 0; ki < k; ++ki, src += k) {
+          const int iy = oy * stride - padding + ki, ix0 = ox * stride - padding;
+          if (iy < 0 || iy >= h) continue;
+          for (int kj = 0; kj < k; ++kj)
+            if (ix0 + kj >= 0 && ix0 + kj < w) dst[iy * w + ix0 + kj] += src[kj];
         }
       }
+    }
 }
 
 template <class T>

@@ -30,6 +30,9 @@ class Layer {
   // grad_out: dLoss/d(out) of the last forward; returns dLoss/d(in) in grad_in.
   virtual void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) = 0;
   virtual std::vector<Parameter<T>*> parameters() { return {}; }
+  // False for a network's first layer: its input is the picture, whose gradient nobody reads
+  // (backward then leaves grad_in's values unspecified).
+  bool needs_input_grad = true;
 };
 
 template <class T>
@@ -46,8 +49,10 @@ class Conv2d : public Layer<T> {
   Parameter<T> weight, bias;
 
  private:
+  void im2row(const Tensor<T>& x, int ho, int wo);
   std::vector<int> in_shape_;
-  AlignedVector<T> columns_;  // im2col of the last input: [in * k * k, N * Ho * Wo], row-major
+  AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
+  AlignedVector<T> rows_;     // the output or its gradient as [N * Ho * Wo, out]
 };
 
 template <class T>

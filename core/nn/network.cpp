@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "threads.hpp"
+
 namespace ta::nn {
 
 namespace {
@@ -61,6 +63,7 @@ void Network<T>::build() {
   }
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));
   outputs_ = shape[1];
+  if (!layers_.empty()) layers_.front()->needs_input_grad = false;
   activations_.assign(layers_.size(), {});
 }
 
@@ -69,6 +72,7 @@ const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
   if (x.shape.size() != 4 || x.shape[1] != arch_.input[0] || x.shape[2] != arch_.input[1] || x.shape[3] != arch_.input[2])
     throw std::invalid_argument("the network takes (N, " + std::to_string(arch_.input[0]) + ", " + std::to_string(arch_.input[1]) + ", " +
                                 std::to_string(arch_.input[2]) + "), got " + shape_text(x.shape));
+  apply_threads();
   const Tensor<T>* in = &x;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
     layers_[i]->forward(*in, activations_[i]);
@@ -79,6 +83,7 @@ const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
 
 template <class T>
 void Network<T>::backward(const Tensor<T>& grad_out) {
+  apply_threads();
   const Tensor<T>* g = &grad_out;
   for (std::size_t i = layers_.size(); i-- > 0;) {
     Tensor<T>& next = (layers_.size() - i) % 2 ? grad_a_ : grad_b_;
