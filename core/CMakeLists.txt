@@ -24,6 +24,8 @@ add_library(taskalgebra_core STATIC
   task_family.cpp
   verify.cpp
   dqn/dqn_eval.cpp
+  dqn/network_algebra.cpp
+  dqn/network_set.cpp
   dqn/extended_dqn.cpp
   dqn/game_inputs.cpp
   game/board.cpp
@@ -53,6 +55,6 @@ target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TAS
 
 # File formats that need more than the standard library: saved models (.npz with JSON metadata).
 find_package(ZLIB REQUIRED)
-add_library(taskalgebra_io STATIC io/npz.cpp io/evf_file.cpp io/model_set.cpp io/network_file.cpp)
+add_library(taskalgebra_io STATIC io/npz.cpp io/evf_file.cpp io/model_set.cpp io/network_file.cpp io/network_set_file.cpp)
 target_include_directories(taskalgebra_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/io)
 target_link_libraries(taskalgebra_io PUBLIC taskalgebra_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)

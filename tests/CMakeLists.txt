@@ -3,6 +3,7 @@ add_executable(core_tests
   main.cpp
   test_task_lattice.cpp
   test_dqn.cpp
+  test_network_algebra.cpp
   test_env.cpp
   test_evf_algebra.cpp
   test_expr.cpp

@@ -232,6 +232,28 @@ expect 2 "$cli" dqn train --task Blue --threads 0 --out "$tmp/x.npz"
 expect 2 "$cli" dqn train --task Blue --gamma nan --out "$tmp/x.npz"
 contains "$err" "finite"
 expect 2 "$cli" dqn train --task Blue --setting relaxed --out "$tmp/x.npz"
+# dqn eval and dqn q: composed networks' JSON lines and totals; what the networks cannot make exits 2
+expect 0 "$cli" dqn train --task SUP --steps 300 --report 300 --json --out "$tmp/sup.npz"
+"$py" -c "
+import numpy as np, json
+m = json.loads(str(np.load('$tmp/sup.npz')['meta']))
+assert m['task'] == '1' and m['values'] == {'gamma': 0.95, 'wrong_goal_reward': -2.0}, m
+assert m['command'].startswith('taskalgebra-cli dqn train --setting dsp --task SUP') and m['command'].endswith('--out sup.npz'), m['command']
+" || fail "dqn network meta: values and command"
+expect 0 "$cli" dqn eval --load "$tmp/blue.npz" "$tmp/sup.npz" --expr '!Blue' --json
+json_check "$(echo "$out" | head -1)" "assert list(d) == ['task', 'objects', 'optimal_fraction', 'mean_return_gap', 'success_rate', 'evf_error_max'] and d['task'] == '!Blue' and len(d['objects']) == 4"
+json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert list(t) == ['tasks', 'optimal_fraction', 'mean_return_gap', 'success_rate'] and t['tasks'] == 1"
+expect 2 "$cli" dqn eval --load "$tmp/blue.npz" "$tmp/sup.npz" --all
+contains "$err" "Purple cannot be composed from the networks of Blue"
+expect 2 "$cli" dqn eval --load "$tmp/blue.npz" --expr Blue
+contains "$err" "no SUP network"
+expect 2 "$cli" dqn eval --load "$tmp/blue.npz" "$tmp/sup.npz"
+expect 2 "$cli" dqn eval --load "$tmp/missing.npz" "$tmp/sup.npz" --expr Blue
+contains "$err" "no such file"
+expect 0 "$cli" dqn q --load "$tmp/blue.npz" --state 3,4 --goal blue-circle --json
+json_check "$out" "assert list(d) == ['q'] and len(d['q']) == 5"
+expect 2 "$cli" dqn q --load "$tmp/blue.npz" --state 0,0 --goal blue-circle
+expect 2 "$cli" dqn q --load "$tmp/blue.npz" --state 3,4 --goal red-circle
 rm -rf "$tmp"
 
 [ "$failures" = 0 ] && echo "cli contract: all checks passed"

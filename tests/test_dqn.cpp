@@ -37,10 +37,13 @@ void rewrite(const std::string& path, const std::function<void(io::NpzArchive&)>
 TEST_CASE("a saved network loads back with the same architecture, weights, meta and outputs") {
   nn::Network<float> net = random_network(4);
   const std::string path = temp_path("net.npz");
-  io::save_network(path, net, {"dsp", "Blue", "dqn", 4, 1234, {{1000, 0.5}, {2000, 1.0}}});
+  io::save_network(path, net, {"dsp", "Blue", "dqn", 4, 1234, {{1000, 0.5}, {2000, 1.0}}, 0.95, -2.0, "taskalgebra-cli dqn train --task Blue"});
   io::SavedNetwork back = io::load_network(path);
   CHECK(back.network.architecture() == net.architecture());
   CHECK(back.meta.task == "Blue");
+  CHECK(back.meta.gamma == 0.95);
+  CHECK(back.meta.wrong_goal_reward == -2.0);
+  CHECK(back.meta.command == "taskalgebra-cli dqn train --task Blue");
   CHECK(back.meta.steps == 1234);
   CHECK(back.meta.log.size() == 2);
   const auto a = net.parameters();
@@ -89,6 +92,16 @@ TEST_CASE("a broken network file is refused with the problem named") {
     m.replace(m.find(small), small.size(), "\"in\":65536,\"out\":65536");
     a["meta"] = io::NpyArray::unicode(m);
   }, "more than the limit of 50000000");
+  auto meta_edit = [](std::string from, std::string to) {
+    return [=](io::NpzArchive& a) {
+      std::string m = a["meta"].as_unicode();
+      m.replace(m.find(from), from.size(), to);
+      a["meta"] = io::NpyArray::unicode(m);
+    };
+  };
+  expect_refused(meta_edit("\"task\":\"Blue\"", "\"task\":\"Blue & Red\""), "the meta's task does not parse");
+  expect_refused(meta_edit("\"setting\":\"dsp\"", "\"setting\":\"chess\""), "unknown setting 'chess'");
+  expect_refused(meta_edit("\"learner\":\"dqn\"", "\"learner\":\"dqn\",\"values\":{\"gamma\":2,\"wrong_goal_reward\":-2}"), "gamma in (0, 1]");
   std::filesystem::remove(path);
 }
 

@@ -4,6 +4,8 @@ add_executable(taskalgebra-cli
   cli_common.cpp
   cmd_bench.cpp
   cmd_bench_dqn.cpp
+  cmd_dqn_eval.cpp
+  game_args.cpp
   cmd_demo.cpp
   cmd_dqn.cpp
   cmd_compose.cpp

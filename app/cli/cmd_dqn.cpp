@@ -2,11 +2,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "game_args.hpp"
 #include "dqn_eval.hpp"
 #include "extended_dqn.hpp"
 #include "network_file.hpp"
@@ -25,18 +27,18 @@ struct TrainArgs {
   std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
 };
 
-game::Setting setting_from(const std::string& s) {
-  const auto v = game::parse_setting(s);
-  if (!v) throw UsageError("unknown setting '" + s + "'; settings: dsp, discounted, relaxed");
-  return *v;
-}
-
-// The task's desired objects; "SUP" is every object.
-GoalSet task_goals(const std::string& task) { return task == "SUP" ? GoalSet(game::kObjects, true) : game::desired_objects(game::parse_game_task(task)); }
-
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The command that trains the same network again (kept in its meta).
+std::string command_of(const TrainArgs& a) {
+  std::string c = "taskalgebra-cli dqn train --setting " + a.setting + " --task " + a.task + " --net " + a.net + " --preset " + a.preset + " --steps " +
+                  std::to_string(a.steps) + " --seed " + std::to_string(a.seed) + " --threads " + std::to_string(a.threads);
+  if (a.gamma) c += " --gamma " + nlohmann::json(*a.gamma).dump();
+  if (a.wrong_goal_reward) c += " --wrong-goal-reward " + nlohmann::json(*a.wrong_goal_reward).dump();
+  return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
 
 int train(const TrainArgs& a) {
@@ -49,13 +51,13 @@ int train(const TrainArgs& a) {
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
-  dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions{};
+  dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions::cpu(setting);
   opt.seed = a.seed;
   if (a.gamma) opt.gamma = *a.gamma;
   if (a.wrong_goal_reward) opt.wrong_goal_reward = *a.wrong_goal_reward;
   dqn::ExtendedDqn learner(setting, task, arch, opt);
   const Evf exact = learner.oracle().evf(task);
-  io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}};
+  io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   auto score = [&] {
@@ -85,6 +87,9 @@ int train(const TrainArgs& a) {
 
 }  // namespace
 
+// In cmd_dqn_eval.cpp: dqn eval and dqn q.
+void register_dqn_eval(CLI::App& dqn, std::function<int()>& run);
+
 void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* dqn = app.add_subcommand("dqn", "extended DQN on the object game (thesis Algorithm 2): train networks, judged against the exact oracle");
   dqn->require_subcommand(1);
@@ -98,11 +103,12 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();
   t->add_option("--threads", args->threads, "threads for the networks (the weights are the same for the same seed and thread count)")->check(CLI::Range(1, 64))->capture_default_str();
-  t->add_option("--gamma", args->gamma, "the bootstrap's discount (default 0.95; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
+  t->add_option("--gamma", args->gamma, "the bootstrap's discount (default: 0.95 for dsp and relaxed, 0.9 for discounted; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });
+  register_dqn_eval(*dqn, run);
 }
 
 }  // namespace ta::cli

@@ -1,9 +1,9 @@
 // game: the object-collection game's pictures, as the networks see them.
 #include <iostream>
-#include <sstream>
 
 #include "board.hpp"
 #include "cli_common.hpp"
+#include "game_args.hpp"
 #include "game_env.hpp"
 #include "npz.hpp"
 #include "sprites.hpp"
@@ -17,27 +17,17 @@ struct ObserveArgs {
   int size = 84;
 };
 
-Cell parse_cell(const std::string& text) {
-  int r = -1, c = -1;
-  char comma = 0;
-  std::istringstream in(text);
-  if (!(in >> r >> comma >> c) || comma != ',' || !in.eof() || game::is_wall({r, c}))
-    throw UsageError("--state '" + text + "' is not a free cell 'row,col' of the 10 x 10 board (rows and columns 1-8, not a wall)");
-  return {r, c};
-}
-
 // The picture: the board with the player at --state (the fixed layout, or relaxed's seeded
 // random one), or --goal's goal image.
 game::Frame observation(const ObserveArgs& a) {
-  const auto setting = game::parse_setting(a.setting);
-  if (!setting) throw UsageError("unknown setting '" + a.setting + "'; settings: dsp, discounted, relaxed");
+  const auto setting = setting_from(a.setting);
   if (!a.goal.empty()) {
     const auto object = game::parse_object(a.goal);
     if (!object) throw UsageError("unknown object '" + a.goal + "'; objects: " + game::object_names());
     return game::render_goal(*object, a.size);
   }
   Rng rng(a.seed);
-  game::Layout layout = *setting == game::Setting::Relaxed ? game::random_layout(rng) : game::fixed_layout();
+  game::Layout layout = setting == game::Setting::Relaxed ? game::random_layout(rng) : game::fixed_layout();
   layout.player = parse_cell(a.state);
   game::ObjectMask all;
   all.fill(true);

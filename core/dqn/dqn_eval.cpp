@@ -1,5 +1,6 @@
 #include "dqn_eval.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rollouts.hpp"
@@ -7,18 +8,19 @@
 namespace ta::dqn {
 
 Evf network_evf(nn::Network<float>& net, const GameInputs& inputs) {
-  const std::size_t states = inputs.boards(), goals = game::kObjects;
-  const int actions = net.outputs();
+  nn::Tensor<float> batch = inputs.batch(static_cast<int>(inputs.boards() * game::kObjects));
+  for (std::size_t s = 0; s < inputs.boards(); ++s)
+    for (std::size_t g = 0; g < game::kObjects; ++g) inputs.write(batch, static_cast<int>(s * game::kObjects + g), s, g);
+  const nn::Tensor<float>& q = net.forward(batch);
+  return evf_of_fixed_layout(std::vector<float>(q.data.begin(), q.data.end()), net.outputs());
+}
+
+Evf evf_of_fixed_layout(const std::vector<float>& q, int actions) {
+  const std::size_t goals = game::kObjects, states = q.size() / goals / static_cast<std::size_t>(actions);
   Evf out(states, goals, 0.0);
-  // one batch per goal: every board against that goal's image
-  nn::Tensor<float> batch = inputs.batch(static_cast<int>(states));
-  for (std::size_t g = 0; g < goals; ++g) {
-    for (std::size_t s = 0; s < states; ++s) inputs.write(batch, static_cast<int>(s), s, g);
-    const nn::Tensor<float>& q = net.forward(batch);
-    for (std::size_t s = 0; s < states; ++s)
-      for (std::size_t a = 0; a < kActions; ++a)
-        out.q[(s * goals + g) * kActions + a] = a < static_cast<std::size_t>(actions) ? q.data[s * static_cast<std::size_t>(actions) + a] : -1e9;
-  }
+  for (std::size_t i = 0; i < states * goals; ++i)
+    for (std::size_t a = 0; a < kActions; ++a)
+      out.q[i * kActions + a] = a < static_cast<std::size_t>(actions) ? q[i * static_cast<std::size_t>(actions) + a] : -1e9;
   return out;
 }
 
@@ -44,6 +46,35 @@ std::vector<double> evf_errors(const Evf& learned, const Evf& exact) {
         worst[g] = std::max(worst[g], std::abs(learned.q[i] - exact.q[i]));
       }
   return worst;
+}
+
+}  // namespace ta::dqn
+
+namespace ta::dqn {
+
+double TableScore::evf_error_max() const { return evf_errors.empty() ? 0.0 : *std::max_element(evf_errors.begin(), evf_errors.end()); }
+
+double success_fraction(const GoalSet& task, const std::vector<int>& policy, game::Setting setting) {
+  if (task.empty()) return NAN;
+  game::GameEnv env(setting, task, 10);  // the pictures are not looked at
+  std::size_t successes = 0;
+  const auto& cells = game::free_cells();
+  for (const Cell start : cells) {
+    game::Layout layout = game::fixed_layout();
+    layout.player = start;
+    env.reset_to(layout);
+    while (!env.state().done) {
+      const auto s = static_cast<std::size_t>(std::find(cells.begin(), cells.end(), env.state().layout.player) - cells.begin());
+      env.step(policy.at(s));
+    }
+    successes += env.state().collected >= 0 && task.contains(static_cast<std::size_t>(env.state().collected));
+  }
+  return static_cast<double>(successes) / static_cast<double>(cells.size());
+}
+
+TableScore score_table(const Evf& table, const GoalSet& task, const game::GameOracle& setting, const game::GameOracle& values) {
+  const std::vector<int> policy = table.greedy_policy();
+  return {score_policy(setting, task, policy), evf_errors(table, values.evf(task)), success_fraction(task, policy, setting.setting())};
 }
 
 }  // namespace ta::dqn

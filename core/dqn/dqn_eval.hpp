@@ -12,6 +12,9 @@ namespace ta::dqn {
 
 // Q̄(s, o, a) of the network for every board s and goal object o (states in the oracle's order).
 Evf network_evf(nn::Network<float>& net, const GameInputs& inputs);
+// The table of values over fixed_layout_queries (sample s * 6 + o); actions the setting lacks
+// are -1e9.
+Evf evf_of_fixed_layout(const std::vector<float>& q, int actions);
 
 struct PolicyScore {
   std::size_t starts = 0, optimal_starts = 0;  // optimal: the return equals V* within 1e-6
@@ -23,5 +26,20 @@ PolicyScore score_policy(const game::GameOracle& oracle, const GoalSet& task, co
 
 // Per goal object: the largest |Q̄_net - Q̄*| over states and actions (the EVF error).
 std::vector<double> evf_errors(const Evf& learned, const Evf& exact);
+
+// The share of starts from which the greedy policy, played in the game itself (GameEnv, at most
+// 50 steps), collects an object the task desires; NaN for a task that desires none.
+double success_fraction(const GoalSet& task, const std::vector<int>& policy, game::Setting setting);
+
+// A task's table (learned or composed) on the fixed layout, judged: its GPI policy's returns from
+// every start against the setting's optimum, and its values against the exact EVF under the
+// rewards the values are in (`values`: the training's γ and wrong-goal reward).
+struct TableScore {
+  PolicyScore policy;
+  std::vector<double> evf_errors;  // per goal object
+  double success = 0;              // success_fraction
+  double evf_error_max() const;
+};
+TableScore score_table(const Evf& table, const GoalSet& task, const game::GameOracle& setting, const game::GameOracle& values);
 
 }  // namespace ta::dqn

@@ -5,6 +5,12 @@
 
 namespace ta::dqn {
 
+DqnOptions DqnOptions::cpu(game::Setting setting) {
+  DqnOptions o;
+  if (setting == game::Setting::Discounted) o.gamma = game::rewards_of(setting).gamma;
+  return o;
+}
+
 DqnOptions DqnOptions::thesis() {
   DqnOptions o;
   o.lr = 1e-4;
@@ -30,8 +36,9 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
   online_.init(init);
   target_.copy_weights(online_);
   adam_ = std::make_unique<nn::Adam<float>>(online_.parameters(), opt.lr);
-  rbar_min_ = std::isnan(opt.wrong_goal_reward) ? oracle_.family().spec().rbar_min : opt.wrong_goal_reward;
-  gamma_ = std::isnan(opt.gamma) ? oracle_.family().spec().gamma : opt.gamma;
+  value_spec_ = oracle_.family().spec();
+  if (!std::isnan(opt.wrong_goal_reward)) value_spec_.rbar_min = opt.wrong_goal_reward;
+  if (!std::isnan(opt.gamma)) value_spec_.gamma = opt.gamma;
   env_.rng().reseed(opt.seed);
 }
 
@@ -124,11 +131,11 @@ void ExtendedDqn::train_batch() {
     const Transition& t = *picked[static_cast<std::size_t>(i)];
     double y = t.reward;
     if (t.done) {
-      if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = rbar_min_;
+      if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = value_spec_.rbar_min;
     } else {
       float best = -1e30f;
       for (int a = 0; a < actions; ++a) best = std::max(best, q_next.data[static_cast<std::size_t>(i * actions + a)]);
-      y += gamma_ * best;
+      y += value_spec_.gamma * best;
     }
     target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);
   }

@@ -33,11 +33,12 @@ struct DqnOptions {
   // setting's γ and the oracle's r̄_MIN, the exact EVF's). Measured on dsp Blue, compact, seed 1:
   // with γ = 1 and r̄_MIN = -29.4 optimal from 43% of starts after 18,000 steps; with 0.95 and -2
   // (near the authors' 0.99 and -2) 98%, and all 58 from 21,000 steps on. The greedy policies of
-  // the two agree: a shorter path to a desired object is worth more under both.
+  // the two agree: a shorter path to a desired object is worth more under both. Discounted Blue
+  // with γ = 0.9: -2 gave 93% at 15,000 steps, the oracle's r̄_MIN = 0 57%.
   double gamma = 0.95;
   double wrong_goal_reward = -2.0;
-  // The thesis's values (4.4.2): Adam 1e-4, batch 32, train every 4 steps, target copy every
-  // 1000, ε to 0.01 over 1e5 steps; the setting's γ and r̄_MIN.
+  // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9.
+  static DqnOptions cpu(game::Setting setting);
   static DqnOptions thesis();
 };
 
@@ -58,6 +59,9 @@ class ExtendedDqn {
   const game::GameOracle& oracle() const { return oracle_; }
   const std::vector<bool>& goals_seen() const { return seen_; }
   double epsilon() const;
+  // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
+  // wrong-goal reward as r̄_MIN (what Q̄_INF and the values' exact oracle use).
+  const RewardSpec& value_spec() const { return value_spec_; }
   // One minibatch update (Algorithm 2's inner loop); step() calls it every train_every steps.
   void train_batch();
   // The GPI action argmax_a max_{g in the goal buffer} Q(s, g, a) (-1 while the buffer is empty).
@@ -88,7 +92,7 @@ class ExtendedDqn {
   Rng rng_;
   DqnProgress progress_;
   bool episode_open_ = false;
-  double rbar_min_, gamma_;
+  RewardSpec value_spec_;
 };
 
 }  // namespace ta::dqn

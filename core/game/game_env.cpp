@@ -57,6 +57,11 @@ const Frame& GameEnv::reset_to(const Layout& layout) {
   return observe();
 }
 
+const char* game_action_name(int action) {
+  static const char* const names[] = {"UP", "RIGHT", "DOWN", "LEFT", "PICKUP"};
+  return action >= 0 && action < 5 ? names[action] : "?";
+}
+
 int GameEnv::object_at(Cell c) const {
   for (std::size_t o = 0; o < kObjects; ++o)
     if (state_.present[o] && state_.layout.objects[o] == c) return static_cast<int>(o);

@@ -27,6 +27,7 @@ struct GameRewards {
 GameRewards rewards_of(Setting s);
 inline std::size_t action_count(Setting s) { return s == Setting::Relaxed ? 4 : 5; }
 inline constexpr int kPickup = 4;
+const char* game_action_name(int action);  // UP, RIGHT, DOWN, LEFT, PICKUP
 
 struct GameState {
   Layout layout;

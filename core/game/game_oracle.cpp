@@ -16,9 +16,16 @@ RewardSpec spec_of(Setting s, int diameter) {
 
 }  // namespace
 
-GameOracle::GameOracle(Setting setting) : domain_(board_map(fixed_layout())) {
+RewardSpec reward_spec_of(Setting s) {
+  static const int diameter = GridDomain(board_map(fixed_layout())).diameter();
+  return spec_of(s, diameter);
+}
+
+GameOracle::GameOracle(Setting setting) : GameOracle(setting, reward_spec_of(setting)) {}
+
+GameOracle::GameOracle(Setting setting, const RewardSpec& rewards) : setting_(setting), domain_(board_map(fixed_layout())) {
   if (setting == Setting::Relaxed) throw std::invalid_argument("the relaxed game is solved per layout (relaxed_optimal_return)");
-  family_ = std::make_unique<TaskFamily>(domain_, spec_of(setting, domain_.diameter()));
+  family_ = std::make_unique<TaskFamily>(domain_, rewards);
   for (std::size_t o = 0; o < kObjects; ++o) goal_of_object_.push_back(static_cast<std::size_t>(domain_.map().goal_by_letter(static_cast<char>('a' + o))));
 }
 

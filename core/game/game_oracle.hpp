@@ -13,12 +13,20 @@
 
 namespace ta::game {
 
+// A setting's rewards as the grid solver's spec (dsp and relaxed: r̄_MIN from the board's
+// diameter; discounted: γ = 0.9, goal rewards 2 / 0).
+RewardSpec reward_spec_of(Setting s);
+
 class GameOracle {
  public:
   explicit GameOracle(Setting setting);  // dsp or discounted
+  // The same board under other rewards (a learner's γ and wrong-goal reward): the exact values
+  // a network trained with them should reach.
+  GameOracle(Setting setting, const RewardSpec& rewards);
   GameOracle(const GameOracle&) = delete;
   GameOracle& operator=(const GameOracle&) = delete;
 
+  Setting setting() const { return setting_; }
   const GridDomain& domain() const { return domain_; }
   const TaskFamily& family() const { return *family_; }
   std::size_t state_of(Cell player) const;  // the grid state of a player cell
@@ -33,6 +41,7 @@ class GameOracle {
   Task grid_task(const GoalSet& desired) const;
 
  private:
+  Setting setting_;
   GridDomain domain_;
   std::unique_ptr<TaskFamily> family_;
   std::vector<std::size_t> goal_of_object_;

@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "game_env.hpp"
 #include "npz.hpp"
+#include "objects.hpp"
 
 namespace ta::io {
 namespace {
@@ -75,6 +77,8 @@ void save_network(const std::string& path, const nn::Network<float>& net, const 
   for (const auto& l : arch.layers) meta["architecture"].push_back(layer_json(l));
   meta["log"] = nlohmann::json::array();
   for (const auto& [steps, fraction] : m.log) meta["log"].push_back({steps, fraction});
+  if (m.gamma && m.wrong_goal_reward) meta["values"] = {{"gamma", *m.gamma}, {"wrong_goal_reward", *m.wrong_goal_reward}};
+  if (!m.command.empty()) meta["command"] = m.command;
   a["meta"] = NpyArray::unicode(meta.dump());
   write_file_atomically(path, encode_npz(a));
 }
@@ -88,6 +92,13 @@ SavedNetwork load_network(const std::string& path) {
       throw std::runtime_error("format_version must be " + std::to_string(kNetworkFormatVersion));
     for (const char* key : {"setting", "task", "learner"})
       if (!meta.contains(key) || !meta[key].is_string()) throw std::runtime_error(std::string("meta needs the string '") + key + "'");
+    if (!game::parse_setting(meta["setting"].get<std::string>())) throw std::runtime_error("unknown setting '" + meta["setting"].get<std::string>() + "' (dsp, discounted, relaxed)");
+    try {
+      game::parse_game_task(meta["task"].get<std::string>());
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("the meta's task does not parse: ") + e.what());
+    }
+    if (!meta.contains("input") || !meta["input"].is_object()) throw std::runtime_error("meta needs the object 'input'");
     const auto& input = meta.at("input");
     nn::Architecture arch{meta.value("architecture_name", std::string("custom")),
                           {size_field(input, "channels", 1, 64, "input"), size_field(input, "height", 1, 1024, "input"), size_field(input, "width", 1, 1024, "input")},
@@ -100,11 +111,20 @@ SavedNetwork load_network(const std::string& path) {
     if (weights > kMaxNetworkWeights)
       throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
     SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
-                      meta.value("seed", std::uint64_t{0}), meta.value("steps", 0L), {}},
+                      meta.value("seed", std::uint64_t{0}), meta.value("steps", 0L), {}, {}, {}, {}},
                      nn::Network<float>(arch)};
     if (meta.contains("log") && meta["log"].is_array())
       for (const auto& e : meta["log"])
         if (e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number()) out.meta.log.push_back({e[0].get<long>(), e[1].get<double>()});
+    if (meta.contains("values")) {
+      const auto& v = meta["values"];
+      const bool ok = v.is_object() && v.contains("gamma") && v["gamma"].is_number() && v.contains("wrong_goal_reward") && v["wrong_goal_reward"].is_number();
+      const double g = ok ? v["gamma"].get<double>() : NAN, w = ok ? v["wrong_goal_reward"].get<double>() : NAN;
+      if (!(g > 0 && g <= 1) || !(w <= 0 && w > -1e6)) throw std::runtime_error("'values' needs gamma in (0, 1] and wrong_goal_reward in (-1e6, 0]");
+      out.meta.gamma = g;
+      out.meta.wrong_goal_reward = w;
+    }
+    if (meta.contains("command") && meta["command"].is_string()) out.meta.command = meta["command"].get<std::string>();
     std::set<std::string> expected{"meta"};
     for (auto* p : out.network.parameters()) {
       expected.insert(p->name);

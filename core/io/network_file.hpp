@@ -6,9 +6,13 @@
 //         steps, input {"channels", "height", "width", "scale": 1/255}, architecture (the layers
 //         in order: {"name", "type": "conv2d", "in", "out", "kernel", "stride", "padding"},
 //         {"type": "relu"}, {"type": "flatten"}, {"name", "type": "linear", "in", "out"}), and
-//         log (optional: the training's [steps, optimal_fraction] pairs).
+//         log (optional: the training's [steps, optimal_fraction] pairs), values (optional: the
+//         rewards the outputs are in, {"gamma", "wrong_goal_reward"}: the training's bootstrap
+//         discount and its reward for ending at another object), command (optional: how it was
+//         made, to train it again).
 // nn.Sequential built from `architecture` and loaded with these tensors gives the same outputs
 // (inputs NCHW, channels 0-2 the observation and 3-5 the goal, flattening in C, H, W order).
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -33,6 +37,8 @@ struct NetworkMeta {
   std::uint64_t seed = 0;
   long steps = 0;
   std::vector<std::pair<long, double>> log;  // (steps, optimal_fraction) during training
+  std::optional<double> gamma, wrong_goal_reward;  // the values' rewards, when known
+  std::string command;
 };
 
 struct SavedNetwork {
@@ -42,7 +48,8 @@ struct SavedNetwork {
 
 // Atomic: a temporary file, then a rename.
 void save_network(const std::string& path, const nn::Network<float>& net, const NetworkMeta& meta);
-// Checks the meta, the architecture (layer types and sizes, that they chain), every tensor's
+// Checks the meta (setting, a task that parses over the game's names, finite values' rewards),
+// the architecture (layer types and sizes, that they chain), every tensor's
 // dtype, shape and finiteness, and that nothing else is in the file; throws NetworkFileError
 // naming the problem.
 SavedNetwork load_network(const std::string& path);

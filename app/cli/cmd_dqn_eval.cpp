@@ -1,0 +1,132 @@
+// dqn eval and dqn q: composed networks judged against the oracle, and one network's values.
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "cli_common.hpp"
+#include "dqn_eval.hpp"
+#include "game_args.hpp"
+#include "network_set_file.hpp"
+#include "objects.hpp"
+#include "task_lattice.hpp"
+
+namespace ta::cli {
+namespace {
+
+struct EvalArgs {
+  std::string setting = "dsp", expr;
+  std::vector<std::string> load;
+  bool all = false, json = false;
+  long layouts = 1000;
+  std::uint64_t seed = 1;
+};
+
+// --all: the 64 tasks Blue, Purple and Square generate, as minimal expressions over them.
+std::vector<std::string> all_task_texts() {
+  BaseTasks gens;
+  for (const std::string& name : game::generator_names()) {
+    gens.names.push_back(name);
+    gens.sets.push_back(game::desired_objects(game::parse_game_task(name)));
+  }
+  std::vector<std::string> out;
+  for (const GeneratedTask& t : TaskLattice(game::kObjects, gens).enumerate()) out.push_back(print_expr(t.expression.expr, gens.names));
+  return out;
+}
+
+nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
+
+template <class F>
+auto file_errors_are_usage(F&& f) {
+  try {
+    return f();
+  } catch (const io::NetworkFileError& e) {
+    throw UsageError(e.what());
+  }
+}
+
+int eval(const EvalArgs& a) {
+  const game::Setting setting = setting_from(a.setting);
+  if (setting == game::Setting::Relaxed) throw UsageError("dqn eval --setting relaxed is not built yet (dsp and discounted are)");
+  if (a.all == !a.expr.empty()) throw UsageError("dqn eval needs --expr EXPR or --all");
+  const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
+  dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
+  const std::vector<std::string> texts = a.all ? all_task_texts() : std::vector<std::string>{a.expr};
+  std::vector<TaskExpr> exprs;
+  for (const std::string& t : texts) exprs.push_back(set.parse(t));  // refuses names the networks cannot make
+  const dqn::NetworkValues values = set.predicate_values(dqn::fixed_layout_queries(dqn::GameInputs(set.image_size()), setting));
+  const game::GameOracle oracle(setting), value_oracle(setting, set.value_spec());
+  std::size_t starts = 0, optimal = 0, successes_tasks = 0;
+  double gap = 0, success = 0;
+  for (std::size_t i = 0; i < exprs.size(); ++i) {
+    const GoalSet goals = set.goals_of(exprs[i]);
+    const Evf table = dqn::evf_of_fixed_layout(dqn::compose_values(exprs[i], values), values.actions);
+    const dqn::TableScore s = dqn::score_table(table, goals, oracle, value_oracle);
+    starts += s.policy.starts;
+    optimal += s.policy.optimal_starts;
+    gap += s.policy.mean_return_gap / static_cast<double>(exprs.size());
+    if (std::isfinite(s.success)) {
+      success += s.success;
+      ++successes_tasks;
+    }
+    nlohmann::json objects = nlohmann::json::array();
+    for (std::size_t o : goals.members()) objects.push_back(game::object_name(o));
+    nlohmann::ordered_json line{{"task", texts[i]}, {"objects", objects}, {"optimal_fraction", s.policy.optimal_fraction()},
+                                {"mean_return_gap", s.policy.mean_return_gap}, {"success_rate", number_or_null(s.success)}, {"evf_error_max", s.evf_error_max()}};
+    if (a.json) std::cout << line.dump() << "\n";
+    else std::cout << texts[i] << ": optimal from " << s.policy.optimal_starts << " of " << s.policy.starts << " starts, mean return gap " << s.policy.mean_return_gap
+                   << ", EVF error " << s.evf_error_max() << "\n";
+  }
+  const double total_success = successes_tasks ? success / static_cast<double>(successes_tasks) : NAN;
+  nlohmann::ordered_json totals{{"tasks", exprs.size()}, {"optimal_fraction", starts ? static_cast<double>(optimal) / static_cast<double>(starts) : 0.0},
+                                {"mean_return_gap", gap}, {"success_rate", number_or_null(total_success)}};
+  if (a.json) std::cout << nlohmann::ordered_json{{"totals", totals}}.dump() << "\n";
+  else std::cout << "totals: " << totals.dump() << "\n";
+  return kOk;
+}
+
+struct QArgs {
+  std::string load, state, goal;
+  bool json = false;
+};
+
+int q_values(const QArgs& a) {
+  io::SavedNetwork saved = file_errors_are_usage([&] { return io::load_network(a.load); });
+  const auto object = game::parse_object(a.goal);
+  if (!object) throw UsageError("unknown object '" + a.goal + "'; objects: " + game::object_names());
+  const Cell cell = parse_cell(a.state);
+  const dqn::GameInputs inputs(saved.network.architecture().input.at(1));
+  nn::Tensor<float> x = inputs.batch(1);
+  const auto& cells = game::free_cells();
+  inputs.write(x, 0, static_cast<std::size_t>(std::find(cells.begin(), cells.end(), cell) - cells.begin()), *object);
+  const nn::Tensor<float>& q = saved.network.forward(x);
+  const std::vector<double> values(q.data.begin(), q.data.end());
+  if (a.json) std::cout << nlohmann::json{{"q", values}}.dump() << "\n";
+  else
+    for (std::size_t i = 0; i < values.size(); ++i) std::cout << game::game_action_name(static_cast<int>(i)) << " " << values[i] << "\n";
+  return kOk;
+}
+
+}  // namespace
+
+void register_dqn_eval(CLI::App& dqn, std::function<int()>& run) {
+  auto args = std::make_shared<EvalArgs>();
+  auto* e = dqn.add_subcommand("eval", "compose the base networks zero-shot and judge every task against the exact oracle (returns from every start, EVF error)");
+  e->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
+  e->add_option("--load", args->load, "network files (default: the shipped Blue, Purple, Square and SUP of the setting)");
+  e->add_option("--expr", args->expr, "a task: an expression over Blue, Purple, Beige, Square, Circle");
+  e->add_flag("--all", args->all, "all 64 tasks that Blue, Purple and Square generate");
+  e->add_option("--layouts", args->layouts, "relaxed: random layouts to play")->check(CLI::Range(1L, 1'000'000L))->capture_default_str();
+  e->add_option("--seed", args->seed, "relaxed: the layouts' seed")->capture_default_str();
+  e->add_flag("--json", args->json, "one JSON line per task, then the totals");
+  e->callback([&run, args] { run = [args] { return eval(*args); }; });
+
+  auto qa = std::make_shared<QArgs>();
+  auto* q = dqn.add_subcommand("q", "one network's values for the fixed layout's picture with the player at --state and --goal's goal image");
+  q->add_option("--load", qa->load, "the network (.npz)")->required();
+  q->add_option("--state", qa->state, "the player's cell 'row,col'")->required();
+  q->add_option("--goal", qa->goal, "the goal object: " + game::object_names())->required();
+  q->add_flag("--json", qa->json, "{\"q\": [...]}");
+  q->callback([&run, qa] { run = [qa] { return q_values(*qa); }; });
+}
+
+}  // namespace ta::cli

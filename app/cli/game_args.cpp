@@ -1,0 +1,27 @@
+#include "game_args.hpp"
+
+#include <sstream>
+
+#include "board.hpp"
+#include "objects.hpp"
+
+namespace ta::cli {
+
+game::Setting setting_from(const std::string& name) {
+  const auto v = game::parse_setting(name);
+  if (!v) throw UsageError("unknown setting '" + name + "'; settings: dsp, discounted, relaxed");
+  return *v;
+}
+
+Cell parse_cell(const std::string& text) {
+  int r = -1, c = -1;
+  char comma = 0;
+  std::istringstream in(text);
+  if (!(in >> r >> comma >> c) || comma != ',' || !in.eof() || game::is_wall({r, c}))
+    throw UsageError("--state '" + text + "' is not a free cell 'row,col' of the 10 x 10 board (rows and columns 1-8, not a wall)");
+  return {r, c};
+}
+
+GoalSet task_goals(const std::string& task) { return task == "SUP" ? GoalSet(game::kObjects, true) : game::desired_objects(game::parse_game_task(task)); }
+
+}  // namespace ta::cli

@@ -1,0 +1,112 @@
+#include "network_algebra.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ta::dqn {
+namespace {
+
+// The object on a cell, or -1.
+int object_on(const game::Layout& layout, const game::ObjectMask& present, Cell c) {
+  for (std::size_t o = 0; o < game::kObjects; ++o)
+    if (present[o] && layout.objects[o] == c) return static_cast<int>(o);
+  return -1;
+}
+
+// The object an action collects from the board: PICKUP on it (dsp, discounted) or a move onto it
+// (relaxed), or -1.
+int collected_by(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int action) {
+  if (setting == game::Setting::Relaxed) return object_on(layout, present, game::move_on_board(layout.player, action));
+  return action == game::kPickup ? object_on(layout, present, layout.player) : -1;
+}
+
+void mark_ends(QueryBatch& q, int sample, game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, std::size_t goal) {
+  for (int a = 0; a < q.actions; ++a) {
+    const int o = collected_by(setting, layout, present, a);
+    q.ends_elsewhere[static_cast<std::size_t>(sample * q.actions + a)] = o >= 0 && static_cast<std::size_t>(o) != goal;
+  }
+}
+
+}  // namespace
+
+QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting) {
+  QueryBatch q;
+  q.actions = static_cast<int>(game::action_count(setting));
+  const int n = static_cast<int>(inputs.boards() * game::kObjects);
+  q.input = inputs.batch(n);
+  q.ends_elsewhere.assign(static_cast<std::size_t>(n * q.actions), 0);
+  game::ObjectMask all;
+  all.fill(true);
+  for (std::size_t s = 0; s < inputs.boards(); ++s) {
+    game::Layout layout = game::fixed_layout();
+    layout.player = game::free_cells()[s];
+    for (std::size_t g = 0; g < game::kObjects; ++g) {
+      const int i = static_cast<int>(s * game::kObjects + g);
+      inputs.write(q.input, i, s, g);
+      mark_ends(q, i, setting, layout, all, g);
+    }
+  }
+  return q;
+}
+
+QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int image_size) {
+  QueryBatch q;
+  q.actions = static_cast<int>(game::action_count(setting));
+  const int goals = static_cast<int>(game::kObjects);
+  q.input = nn::Tensor<float>({goals, 6, image_size, image_size});
+  q.ends_elsewhere.assign(static_cast<std::size_t>(goals * q.actions), 0);
+  const std::vector<float> board = chw_of(game::render_board(layout, present, image_size));
+  const std::size_t per = board.size();
+  for (int g = 0; g < goals; ++g) {
+    float* dst = q.input.data.data() + static_cast<std::size_t>(g) * 2 * per;
+    std::copy(board.begin(), board.end(), dst);
+    const std::vector<float> goal = chw_of(game::render_goal(static_cast<std::size_t>(g), image_size));
+    std::copy(goal.begin(), goal.end(), dst + per);
+    mark_ends(q, g, setting, layout, present, static_cast<std::size_t>(g));
+  }
+  return q;
+}
+
+std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std::vector<std::uint8_t>& ends_elsewhere, const RewardSpec& r) {
+  std::vector<float> inf(sup.size());
+  const double spread = r.r_full - r.r_empty;
+  const bool undiscounted = r.gamma >= 1.0;
+  const double c = undiscounted ? 0.0 : -r.step_reward / (1.0 - r.gamma);
+  for (std::size_t i = 0; i < sup.size(); ++i) {
+    if (ends_elsewhere[i]) {
+      inf[i] = static_cast<float>(r.rbar_min);
+      continue;
+    }
+    const double x = sup[i];
+    inf[i] = static_cast<float>(undiscounted ? x - spread : x - spread * (x + c) / (r.r_full + c));
+  }
+  return inf;
+}
+
+NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch) {
+  auto values_of = [&](nn::Network<float>& net) {
+    if (net.outputs() != batch.actions) throw std::invalid_argument("a network's outputs are not the setting's actions");
+    const nn::Tensor<float>& q = net.forward(batch.input);
+    return std::vector<float>(q.data.begin(), q.data.end());
+  };
+  NetworkValues v;
+  v.actions = batch.actions;
+  for (nn::Network<float>* n : nets.bases) v.bases.push_back(values_of(*n));
+  v.sup = values_of(*nets.sup);
+  v.inf = inf_values_from_sup(v.sup, batch.ends_elsewhere, nets.rewards);
+  return v;
+}
+
+int gpi_action(const std::vector<float>& q, int actions, int first, int goals) {
+  int best = 0;
+  float value = -INFINITY;
+  for (int g = first; g < first + goals; ++g)
+    for (int a = 0; a < actions; ++a)
+      if (q[static_cast<std::size_t>(g * actions + a)] > value) {
+        value = q[static_cast<std::size_t>(g * actions + a)];
+        best = a;
+      }
+  return best;
+}
+
+}  // namespace ta::dqn

@@ -1,0 +1,81 @@
+#pragma once
+// Zero-shot composition of networks (thesis 5.4): the EVF algebra of chapter 5 over the values the
+// base networks give a batch of (board, goal) questions. Each base network answers the batch once;
+// the expression is then evaluated by the one `evaluate` over QBatchAlgebra, the same max, min and
+// Q̄_SUP + Q̄_INF - Q̄ as for tables. Q̄_INF comes from Q̄_SUP (no network learns NOT).
+#include <cstdint>
+#include <vector>
+
+#include "algebra.hpp"
+#include "game_env.hpp"
+#include "game_inputs.hpp"
+#include "network.hpp"
+
+namespace ta::dqn {
+
+// Questions to the networks: per sample a picture of the player's board stacked with a goal
+// image, and which actions end the episode at an object other than that goal (where Q̄_INF is
+// the wrong-goal reward, as Q̄_SUP is).
+struct QueryBatch {
+  nn::Tensor<float> input;               // (N, 6, S, S)
+  std::vector<std::uint8_t> ends_elsewhere;  // N x actions
+  int actions = 0;
+  int size() const { return input.shape.empty() ? 0 : input.shape[0]; }
+};
+// The fixed layout: every board (the oracle's state order) against every goal, sample s * 6 + g.
+QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting);
+// One board (any layout, the objects left) against every goal, sample g.
+QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int image_size);
+
+struct BaseNetworks {
+  std::vector<nn::Network<float>*> bases;  // in the expression's base order
+  nn::Network<float>* sup = nullptr;       // Q̄_SUP, learned once (task SUP)
+  RewardSpec rewards;  // the rewards the values are in (the training's γ, r̄_MIN = its wrong-goal reward)
+};
+
+// Every base network's and Q̄_SUP's values on the batch (N x actions each), and Q̄_INF.
+struct NetworkValues {
+  std::vector<std::vector<float>> bases;
+  std::vector<float> sup, inf;
+  int actions = 0;
+};
+NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch);
+
+// Q̄_INF from Q̄_SUP: the two tasks share every path and differ only in the goal's reward at its
+// end, r_U against r_∅. With a step reward r and discount γ < 1 a path of T steps is worth
+// Q̄_SUP = -c + γ^T (r_U + c), c = -r / (1 - γ), so Q̄_INF = Q̄_SUP - (r_U - r_∅) (Q̄_SUP + c) / (r_U + c);
+// γ = 1 gives Q̄_SUP - (r_U - r_∅) (the authors' q_max - 2.1). Where an action ends at another
+// object both are the wrong-goal reward r̄_MIN.
+std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std::vector<std::uint8_t>& ends_elsewhere, const RewardSpec& r);
+
+// The EVF algebra on a batch's values.
+struct QBatchAlgebra {
+  using Value = std::vector<float>;
+  const NetworkValues* v;
+  Value top() const { return v->sup; }
+  Value bottom() const { return v->inf; }
+  Value base(int i) const { return v->bases.at(static_cast<std::size_t>(i)); }
+  Value join(const Value& a, const Value& b) const { return zip(a, b, [](float x, float y) { return std::max(x, y); }); }
+  Value meet(const Value& a, const Value& b) const { return zip(a, b, [](float x, float y) { return std::min(x, y); }); }
+  Value complement(const Value& a) const {
+    Value r(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) r[i] = (v->sup[i] + v->inf[i]) - a[i];
+    return r;
+  }
+
+ private:
+  template <class F>
+  static Value zip(const Value& a, const Value& b, F f) {
+    Value r(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) r[i] = f(a[i], b[i]);
+    return r;
+  }
+};
+
+inline std::vector<float> compose_values(const TaskExpr& expr, const NetworkValues& v) { return evaluate(expr, QBatchAlgebra{&v}); }
+
+// The GPI action of sample block [first, first + goals): argmax_a max_g Q(s, g, a), the lowest
+// action on ties.
+int gpi_action(const std::vector<float>& q, int actions, int first, int goals);
+
+}  // namespace ta::dqn

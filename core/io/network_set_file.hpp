@@ -1,0 +1,18 @@
+#pragma once
+// A setting's base networks from .npz files (by default the shipped ones under
+// assets/networks/SETTING/: Blue, Purple, Square and SUP) as one composable NetworkSet.
+#include <string>
+#include <vector>
+
+#include "network_file.hpp"
+#include "network_set.hpp"
+
+namespace ta::io {
+
+// The shipped networks' files of a setting (they need not exist).
+std::vector<std::string> shipped_network_paths(game::Setting setting);
+// Loads every file; each must be of the setting, and their values' rewards must agree (a file
+// without them has the CPU defaults'). Throws NetworkFileError naming the file.
+dqn::NetworkSet load_network_set(game::Setting setting, const std::vector<std::string>& paths);
+
+}  // namespace ta::io
