@@ -7,6 +7,7 @@
 
 #include "board.hpp"
 #include "game_env.hpp"
+#include "game_inputs.hpp"
 #include "game_oracle.hpp"
 #include "objects.hpp"
 #include "sprites.hpp"
@@ -250,4 +251,20 @@ TEST_CASE("the relaxed game: objects are collected on entering; only a desired o
   CHECK_FALSE(st.terminated);
   CHECK_FALSE(env.state().present[2]);
   CHECK(st.reward == doctest::Approx(-0.1));
+}
+
+TEST_CASE("the board painter draws every layout as render_board does, bit for bit") {
+  Rng rng(11);
+  for (int size : {10, 42, 84}) {
+    const game::BoardPainter painter(size);
+    std::vector<float> painted(static_cast<std::size_t>(3 * size * size));
+    for (int i = 0; i < 60; ++i) {
+      game::Layout layout = game::random_layout(rng);
+      game::ObjectMask present;
+      for (bool& p : present) p = rng.uniform() < 0.7;
+      if (i % 3 == 0) layout.player = layout.objects[static_cast<std::size_t>(i / 3 % 6)];  // the player on an object
+      painter.paint(layout, present, painted.data());
+      CHECK(painted == dqn::chw_of(game::render_board(layout, present, size)));
+    }
+  }
 }

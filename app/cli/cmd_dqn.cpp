@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -25,7 +26,35 @@ struct TrainArgs {
   int threads = 1;
   bool json = false;
   std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
+  // the other hyper-parameters; given ones replace the preset's
+  std::optional<double> lr, epsilon_start, epsilon_end;
+  std::optional<int> batch, train_every, target_every, step_limit;
+  std::optional<long> replay, learning_starts, epsilon_steps;
+  bool double_dqn = false;
 };
+
+// The preset's options with the given ones in their place.
+dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
+  dqn::DqnOptions o = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions::cpu(setting);
+  o.seed = a.seed;
+  auto set = [](auto& field, const auto& given) {
+    if (given) field = *given;
+  };
+  set(o.gamma, a.gamma);
+  set(o.wrong_goal_reward, a.wrong_goal_reward);
+  set(o.lr, a.lr);
+  set(o.epsilon_start, a.epsilon_start);
+  set(o.epsilon_end, a.epsilon_end);
+  set(o.batch, a.batch);
+  set(o.train_every, a.train_every);
+  set(o.target_every, a.target_every);
+  set(o.step_limit, a.step_limit);
+  set(o.replay, a.replay);
+  set(o.learning_starts, a.learning_starts);
+  set(o.epsilon_steps, a.epsilon_steps);
+  if (a.double_dqn) o.double_dqn = true;
+  return o;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -36,33 +65,55 @@ double median(std::vector<double> v) {
 std::string command_of(const TrainArgs& a) {
   std::string c = "taskalgebra-cli dqn train --setting " + a.setting + " --task " + a.task + " --net " + a.net + " --preset " + a.preset + " --steps " +
                   std::to_string(a.steps) + " --seed " + std::to_string(a.seed) + " --threads " + std::to_string(a.threads);
-  if (a.gamma) c += " --gamma " + nlohmann::json(*a.gamma).dump();
-  if (a.wrong_goal_reward) c += " --wrong-goal-reward " + nlohmann::json(*a.wrong_goal_reward).dump();
+  auto add = [&c](const char* flag, const auto& v) {
+    if (v) c += std::string(" ") + flag + " " + nlohmann::json(*v).dump();
+  };
+  add("--gamma", a.gamma);
+  add("--wrong-goal-reward", a.wrong_goal_reward);
+  add("--lr", a.lr);
+  add("--batch", a.batch);
+  add("--train-every", a.train_every);
+  add("--target-every", a.target_every);
+  add("--replay", a.replay);
+  add("--learning-starts", a.learning_starts);
+  add("--epsilon-start", a.epsilon_start);
+  add("--epsilon-end", a.epsilon_end);
+  add("--epsilon-steps", a.epsilon_steps);
+  add("--step-limit", a.step_limit);
+  if (a.double_dqn) c += " --double";
   return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
 
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
-  if (setting == game::Setting::Relaxed) throw UsageError("dqn train --setting relaxed is not built yet (dsp and discounted are)");
   // CLI11's range check lets NaN through
-  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}})
+  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}, std::pair{"--lr", a.lr},
+                                std::pair{"--epsilon-start", a.epsilon_start}, std::pair{"--epsilon-end", a.epsilon_end}})
     if (v && !std::isfinite(*v)) throw UsageError(std::string(name) + " must be a finite number");
   nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
-  dqn::DqnOptions opt = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions::cpu(setting);
-  opt.seed = a.seed;
-  if (a.gamma) opt.gamma = *a.gamma;
-  if (a.wrong_goal_reward) opt.wrong_goal_reward = *a.wrong_goal_reward;
+  const dqn::DqnOptions opt = options_of(a, setting);
   dqn::ExtendedDqn learner(setting, task, arch, opt);
-  const Evf exact = learner.oracle().evf(task);
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  auto score = [&] {
+  // the judges: the setting's optimal returns, and the exact EVF under the rewards the values are
+  // in (the training's γ and wrong-goal reward); relaxed: 200 seeded layouts' success rate
+  std::unique_ptr<game::GameOracle> oracle, value_oracle;
+  Evf exact;
+  if (setting != game::Setting::Relaxed) {
+    oracle = std::make_unique<game::GameOracle>(setting);
+    value_oracle = std::make_unique<game::GameOracle>(setting, learner.value_spec());
+    exact = value_oracle->evf(task);
+  }
+  auto score = [&]() -> std::pair<double, double> {  // optimal_fraction (relaxed: success rate), EVF error median
+    if (!oracle) return {dqn::play_relaxed(task, dqn::network_policy(learner.network(), learner.inputs(), setting), 200, 12345).success_rate(), NAN};
     const Evf learned = dqn::network_evf(learner.network(), learner.inputs());
-    return std::pair{dqn::score_policy(learner.oracle(), task, learned.greedy_policy()).optimal_fraction(), learned};
+    std::vector<double> errors;
+    for (std::size_t i = 0; i < exact.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact.q[i]));
+    return {dqn::score_policy(*oracle, task, learned.greedy_policy()).optimal_fraction(), median(errors)};
   };
   for (long done = 0; done < a.steps;) {
     const long chunk = std::min(a.report, a.steps - done);
@@ -74,12 +125,10 @@ int train(const TrainArgs& a) {
     if (a.json) std::cout << nlohmann::ordered_json{{"steps", p.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
     else std::cerr << p.steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << p.last_loss << "\n";
   }
-  const auto [fraction, learned] = score();
-  std::vector<double> errors;
-  for (std::size_t i = 0; i < exact.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact.q[i]));
+  const auto [fraction, error] = score();
   meta.steps = learner.progress().steps;
   io::save_network(a.out, learner.network(), meta);
-  nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", median(errors)}};
+  nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)}};
   if (a.json) std::cout << nlohmann::ordered_json{{"summary", summary}}.dump() << "\n";
   else std::cout << summary.dump(2) << "\n";
   return kOk;
@@ -105,6 +154,17 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--threads", args->threads, "threads for the networks (the weights are the same for the same seed and thread count)")->check(CLI::Range(1, 64))->capture_default_str();
   t->add_option("--gamma", args->gamma, "the bootstrap's discount (default: 0.95 for dsp and relaxed, 0.9 for discounted; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
+  t->add_option("--lr", args->lr, "Adam's learning rate (default 1e-3; thesis 1e-4)")->check(CLI::Range(1e-8, 1.0));
+  t->add_option("--batch", args->batch, "(transition, goal) pairs per update (default 32)")->check(CLI::Range(1, 4096));
+  t->add_option("--train-every", args->train_every, "environment steps per update (default 1; thesis 4)")->check(CLI::Range(1, 1000));
+  t->add_option("--target-every", args->target_every, "steps per copy into the target network (default 500; thesis 1000)")->check(CLI::Range(1, 10'000'000));
+  t->add_option("--replay", args->replay, "replay buffer size (default 50000)")->check(CLI::Range(1L, 10'000'000L));
+  t->add_option("--learning-starts", args->learning_starts, "steps before the first update (default 500)")->check(CLI::Range(0L, 100'000'000L));
+  t->add_option("--epsilon-start", args->epsilon_start, "exploration at the start (default 1)")->check(CLI::Range(0.0, 1.0));
+  t->add_option("--epsilon-end", args->epsilon_end, "exploration after annealing (default 0.1; thesis 0.01)")->check(CLI::Range(0.0, 1.0));
+  t->add_option("--epsilon-steps", args->epsilon_steps, "steps of linear annealing (default 20000; thesis 100000)")->check(CLI::Range(1L, 100'000'000L));
+  t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
+  t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });

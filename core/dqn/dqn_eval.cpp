@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "network_algebra.hpp"
 #include "rollouts.hpp"
 
 namespace ta::dqn {
@@ -75,6 +76,38 @@ double success_fraction(const GoalSet& task, const std::vector<int>& policy, gam
 TableScore score_table(const Evf& table, const GoalSet& task, const game::GameOracle& setting, const game::GameOracle& values) {
   const std::vector<int> policy = table.greedy_policy();
   return {score_policy(setting, task, policy), evf_errors(table, values.evf(task)), success_fraction(task, policy, setting.setting())};
+}
+
+}  // namespace ta::dqn
+
+namespace ta::dqn {
+
+RelaxedScore play_relaxed(const GoalSet& task, const GamePolicy& policy, std::size_t layouts, std::uint64_t seed) {
+  RelaxedScore out;
+  if (task.empty()) return out;  // nothing to collect: no success to count
+  game::GameEnv env(game::Setting::Relaxed, task, 10);  // the pictures are not looked at
+  env.rng().reseed(seed);
+  const game::GameRewards r = game::rewards_of(game::Setting::Relaxed);
+  for (std::size_t i = 0; i < layouts; ++i) {
+    env.reset();
+    const game::Layout start = env.state().layout;
+    double ret = 0;
+    while (!env.state().done) ret += env.step(policy(env.state())).reward;
+    const bool success = env.state().collected >= 0;
+    out.successes += success;
+    const double best = game::relaxed_optimal_return(start, task).value_or(r.step * 50);
+    out.mean_return_gap += (best - ret) / static_cast<double>(layouts);
+  }
+  out.layouts = layouts;
+  return out;
+}
+
+GamePolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting) {
+  return [&net, &inputs, setting](const game::GameState& s) {
+    const QueryBatch q = board_queries(setting, s.layout, s.present, inputs);
+    const nn::Tensor<float>& v = net.forward(q.input);
+    return gpi_action(std::vector<float>(v.data.begin(), v.data.end()), q.actions, 0, static_cast<int>(game::kObjects));
+  };
 }
 
 }  // namespace ta::dqn

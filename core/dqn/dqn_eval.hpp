@@ -2,6 +2,8 @@
 // Networks judged against the game's oracle: a network's Q̄ over the fixed layout as an EVF table
 // (so the one EVF algebra composes networks like tables), and a policy's returns from every start
 // against the optimal ones.
+#include <cmath>
+#include <functional>
 #include <vector>
 
 #include "evf.hpp"
@@ -30,6 +32,18 @@ std::vector<double> evf_errors(const Evf& learned, const Evf& exact);
 // The share of starts from which the greedy policy, played in the game itself (GameEnv, at most
 // 50 steps), collects an object the task desires; NaN for a task that desires none.
 double success_fraction(const GoalSet& task, const std::vector<int>& policy, game::Setting setting);
+
+// A policy of the relaxed game played on seeded random layouts (thesis 5.5.2): a success is a
+// desired object collected within the 50 steps; the gap is to each layout's optimal return.
+struct RelaxedScore {
+  std::size_t layouts = 0, successes = 0;
+  double mean_return_gap = 0;
+  double success_rate() const { return layouts ? static_cast<double>(successes) / static_cast<double>(layouts) : NAN; }
+};
+using GamePolicy = std::function<int(const game::GameState&)>;
+RelaxedScore play_relaxed(const GoalSet& task, const GamePolicy& policy, std::size_t layouts, std::uint64_t seed);
+// A network's own GPI policy on any board: argmax_a max over all six goals of Q(s, g, a).
+GamePolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting);
 
 // A task's table (learned or composed) on the fixed layout, judged: its GPI policy's returns from
 // every start against the setting's optimum, and its values against the exact EVF under the

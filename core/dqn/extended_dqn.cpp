@@ -27,7 +27,8 @@ DqnOptions DqnOptions::thesis() {
 }
 
 ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt)
-    : setting_(setting), task_(std::move(task)), opt_(opt), oracle_(setting), inputs_(arch.input.at(1)),
+    : setting_(setting), task_(std::move(task)), opt_(opt),
+      oracle_(setting == game::Setting::Relaxed ? nullptr : std::make_unique<game::GameOracle>(setting)), inputs_(arch.input.at(1)),
       env_(setting, task_, arch.input.at(1), opt.step_limit), online_(arch), target_(arch), seen_(game::kObjects, false), rng_(opt.seed) {
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
@@ -36,7 +37,7 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
   online_.init(init);
   target_.copy_weights(online_);
   adam_ = std::make_unique<nn::Adam<float>>(online_.parameters(), opt.lr);
-  value_spec_ = oracle_.family().spec();
+  value_spec_ = game::reward_spec_of(setting);
   if (!std::isnan(opt.wrong_goal_reward)) value_spec_.rbar_min = opt.wrong_goal_reward;
   if (!std::isnan(opt.gamma)) value_spec_.gamma = opt.gamma;
   env_.rng().reseed(opt.seed);
@@ -54,20 +55,38 @@ std::vector<std::size_t> ExtendedDqn::buffered_goals() const {
   return goals;
 }
 
-int ExtendedDqn::act(std::size_t board) {
+BoardState ExtendedDqn::board_state() const {
+  const game::GameState& g = env_.state();
+  return {g.layout, g.present, oracle_ ? static_cast<int>(oracle_->state_of(g.layout.player)) : -1};
+}
+
+void ExtendedDqn::write(nn::Tensor<float>& batch, int n, const BoardState& s, std::size_t goal) const {
+  if (s.board >= 0) inputs_.write(batch, n, static_cast<std::size_t>(s.board), goal);
+  else inputs_.write(batch, n, s.layout, s.present, goal);
+}
+
+int ExtendedDqn::act(const BoardState& s) {
   // ε-greedy; a random action too while no goal is known
   if (std::none_of(seen_.begin(), seen_.end(), [](bool b) { return b; }) || rng_.uniform() < epsilon())
     return static_cast<int>(rng_.below(static_cast<std::uint64_t>(online_.outputs())));
-  return greedy_action(board);
+  return greedy_action(s);
 }
 
 int ExtendedDqn::greedy_action(std::size_t board) {
+  if (!oracle_) throw std::logic_error("greedy_action(board): no fixed layout in the relaxed game");
+  BoardState s{game::fixed_layout(), {}, static_cast<int>(board)};
+  s.present.fill(true);
+  s.layout.player = game::free_cells().at(board);
+  return greedy_action(s);
+}
+
+int ExtendedDqn::greedy_action(const BoardState& s) {
   const int actions = online_.outputs();
   const std::vector<std::size_t> goals = buffered_goals();
   if (goals.empty()) return -1;
   // the goals in one batch, then argmax_a max_g Q(s, g, a)
   select_.reshape({static_cast<int>(goals.size()), 6, inputs_.size(), inputs_.size()});
-  for (std::size_t i = 0; i < goals.size(); ++i) inputs_.write(select_, static_cast<int>(i), board, goals[i]);
+  for (std::size_t i = 0; i < goals.size(); ++i) write(select_, static_cast<int>(i), s, goals[i]);
   const nn::Tensor<float>& q = online_.forward(select_);
   int best = 0;
   float v = -1e30f;
@@ -86,13 +105,12 @@ DqnProgress ExtendedDqn::step(long n) {
       env_.reset();
       episode_open_ = true;
     }
-    const std::size_t board = oracle_.state_of(env_.state().layout.player);
-    const int a = act(board);
+    const BoardState now = board_state();
+    const int a = act(now);
     const game::GameStep st = env_.step(a);
-    Transition t{static_cast<std::uint8_t>(board), static_cast<std::uint8_t>(a), 0, st.terminated, static_cast<std::int8_t>(env_.state().collected),
-                 static_cast<float>(st.reward)};
+    Transition t{now, now, static_cast<std::uint8_t>(a), st.terminated, static_cast<std::int8_t>(env_.state().collected), static_cast<float>(st.reward)};
     if (st.terminated) seen_[static_cast<std::size_t>(env_.state().collected)] = true;  // the goal buffer gains the object
-    else t.next_board = static_cast<std::uint8_t>(oracle_.state_of(env_.state().layout.player));
+    else t.next = board_state();
     if (replay_.size() < static_cast<std::size_t>(opt_.replay)) replay_.push_back(t);
     else replay_[replay_next_] = t;
     replay_next_ = (replay_next_ + 1) % static_cast<std::size_t>(opt_.replay);
@@ -118,12 +136,18 @@ void ExtendedDqn::train_batch() {
   for (int i = 0; i < b; ++i) {
     picked.push_back(&replay_[static_cast<std::size_t>(rng_.below(replay_.size()))]);
     goal.push_back(goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
-    inputs_.write(now_, i, picked.back()->board, goal.back());
-    inputs_.write(next_, i, picked.back()->done ? 0 : picked.back()->next_board, goal.back());
+    write(now_, i, picked.back()->now, goal.back());
+    write(next_, i, picked.back()->next, goal.back());  // after a terminal step any board (unused)
   }
   // the usual DQN target r̄ + γ max_b Q'(s', g, b) with the target network Q' (Algorithm 2 as
   // printed swaps the two networks); r̄ is r̄_MIN when the episode ended at another object
   const nn::Tensor<float> q_next = target_.forward(next_);
+  std::vector<int> pick(static_cast<std::size_t>(b), -1);  // double DQN: the online network's choice at s'
+  if (opt_.double_dqn) {
+    const nn::Tensor<float>& q_online = online_.forward(next_);
+    for (int i = 0; i < b; ++i)
+      pick[static_cast<std::size_t>(i)] = static_cast<int>(std::max_element(q_online.data.begin() + i * actions, q_online.data.begin() + (i + 1) * actions) - (q_online.data.begin() + i * actions));
+  }
   nn::Tensor<float> target({b, actions});
   const nn::Tensor<float>& q = online_.forward(now_);
   target.data = q.data;  // no gradient for the actions not taken
@@ -135,6 +159,7 @@ void ExtendedDqn::train_batch() {
     } else {
       float best = -1e30f;
       for (int a = 0; a < actions; ++a) best = std::max(best, q_next.data[static_cast<std::size_t>(i * actions + a)]);
+      if (opt_.double_dqn) best = q_next.data[static_cast<std::size_t>(i * actions + pick[static_cast<std::size_t>(i)])];
       y += value_spec_.gamma * best;
     }
     target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);

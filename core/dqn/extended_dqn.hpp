@@ -37,6 +37,7 @@ struct DqnOptions {
   // with γ = 0.9: -2 gave 93% at 15,000 steps, the oracle's r̄_MIN = 0 57%.
   double gamma = 0.95;
   double wrong_goal_reward = -2.0;
+  bool double_dqn = false;  // targets r + γ Q'(s', g, argmax_b Q(s', g, b)) (van Hasselt et al. 2016)
   // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9.
   static DqnOptions cpu(game::Setting setting);
   static DqnOptions thesis();
@@ -48,15 +49,22 @@ struct DqnProgress {
   bool diverged = false;  // a NaN or infinity in a loss
 };
 
+// Where the player stands and what is left: enough to draw the observation again.
+struct BoardState {
+  game::Layout layout;
+  game::ObjectMask present{};
+  int board = -1;  // the fixed layout's board index (the oracle's state), else -1
+};
+
 class ExtendedDqn {
  public:
   // The task's desired objects; the architecture's input size sets the pictures' size.
   ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt = {});
+  game::Setting setting() const { return setting_; }
   DqnProgress step(long n);
   const DqnProgress& progress() const { return progress_; }
   nn::Network<float>& network() { return online_; }
   const GameInputs& inputs() const { return inputs_; }
-  const game::GameOracle& oracle() const { return oracle_; }
   const std::vector<bool>& goals_seen() const { return seen_; }
   double epsilon() const;
   // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
@@ -65,22 +73,26 @@ class ExtendedDqn {
   // One minibatch update (Algorithm 2's inner loop); step() calls it every train_every steps.
   void train_batch();
   // The GPI action argmax_a max_{g in the goal buffer} Q(s, g, a) (-1 while the buffer is empty).
-  int greedy_action(std::size_t board);
+  int greedy_action(const BoardState& s);
+  int greedy_action(std::size_t board);  // a fixed-layout board
 
  private:
   struct Transition {
-    std::uint8_t board, action, next_board;
+    BoardState now, next;
+    std::uint8_t action;
     bool done;
     std::int8_t collected;  // the object that ended the episode, or -1
     float reward;
   };
-  int act(std::size_t board);
+  BoardState board_state() const;  // the environment's, now
+  void write(nn::Tensor<float>& batch, int n, const BoardState& s, std::size_t goal) const;
+  int act(const BoardState& s);
   std::vector<std::size_t> buffered_goals() const;
 
   game::Setting setting_;
   GoalSet task_;
   DqnOptions opt_;
-  game::GameOracle oracle_;
+  std::unique_ptr<game::GameOracle> oracle_;  // the fixed layout's board indices (dsp, discounted)
   GameInputs inputs_;
   game::GameEnv env_;
   nn::Network<float> online_, target_;

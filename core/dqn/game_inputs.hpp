@@ -1,7 +1,7 @@
 #pragma once
-// The networks' inputs for the game on the fixed layout: NCHW float32, value = byte / 255,
-// channels 0-2 the observation and 3-5 the goal image. Every observation there is one of the 58
-// boards (the player's cell), so all inputs are assembled from 58 + 6 pictures converted once.
+// The networks' inputs for the game: NCHW float32, value = byte / 255, channels 0-2 the
+// observation and 3-5 the goal image. On the fixed layout every observation is one of the 58
+// boards (the player's cell), converted once; other layouts are painted when asked.
 #include <vector>
 
 #include "game_oracle.hpp"
@@ -16,11 +16,14 @@ class GameInputs {
   std::size_t boards() const { return boards_.size(); }  // in the oracle's state order
   // The input of (board, goal object) at batch index n of a (N, 6, size, size) tensor.
   void write(nn::Tensor<float>& batch, int n, std::size_t board, std::size_t goal) const;
+  // The same for any layout and objects left (the relaxed game's boards), drawn on the fly.
+  void write(nn::Tensor<float>& batch, int n, const game::Layout& layout, const game::ObjectMask& present, std::size_t goal) const;
   nn::Tensor<float> batch(int n) const { return nn::Tensor<float>({n, 6, size_, size_}); }
 
  private:
   int size_;
   std::vector<std::vector<float>> boards_, goals_;  // CHW, 3 channels each
+  game::BoardPainter painter_;
 };
 
 // A picture as CHW floats in [0, 1].

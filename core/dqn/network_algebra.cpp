@@ -49,19 +49,14 @@ QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting)
   return q;
 }
 
-QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int image_size) {
+QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, const GameInputs& inputs) {
   QueryBatch q;
   q.actions = static_cast<int>(game::action_count(setting));
   const int goals = static_cast<int>(game::kObjects);
-  q.input = nn::Tensor<float>({goals, 6, image_size, image_size});
+  q.input = inputs.batch(goals);
   q.ends_elsewhere.assign(static_cast<std::size_t>(goals * q.actions), 0);
-  const std::vector<float> board = chw_of(game::render_board(layout, present, image_size));
-  const std::size_t per = board.size();
   for (int g = 0; g < goals; ++g) {
-    float* dst = q.input.data.data() + static_cast<std::size_t>(g) * 2 * per;
-    std::copy(board.begin(), board.end(), dst);
-    const std::vector<float> goal = chw_of(game::render_goal(static_cast<std::size_t>(g), image_size));
-    std::copy(goal.begin(), goal.end(), dst + per);
+    inputs.write(q.input, g, layout, present, static_cast<std::size_t>(g));
     mark_ends(q, g, setting, layout, present, static_cast<std::size_t>(g));
   }
   return q;

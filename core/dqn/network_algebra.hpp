@@ -25,7 +25,7 @@ struct QueryBatch {
 // The fixed layout: every board (the oracle's state order) against every goal, sample s * 6 + g.
 QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting);
 // One board (any layout, the objects left) against every goal, sample g.
-QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int image_size);
+QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, const GameInputs& inputs);
 
 struct BaseNetworks {
   std::vector<nn::Network<float>*> bases;  // in the expression's base order

@@ -1,6 +1,8 @@
 #include "sprites.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <stdexcept>
 
 namespace ta::game {
@@ -25,42 +27,64 @@ bool on_shape(Shape s, float u, float v) {
 // The player: a diamond, drawn over whatever is under it.
 bool on_player(float u, float v) { return std::abs(u - 0.5f) + std::abs(v - 0.5f) < 0.3f; }
 
+// Where sample (sx, sy) of pixel (x, y) falls, in [0, 1)^2 of the whole image.
+constexpr int kSamples = 3;
+
+std::pair<float, float> sample_position(int size, int x, int y, int sx, int sy) {
+  return {(static_cast<float>(x) + (static_cast<float>(sx) + 0.5f) / kSamples) / static_cast<float>(size),
+          (static_cast<float>(y) + (static_cast<float>(sy) + 0.5f) / kSamples) / static_cast<float>(size)};
+}
+
+std::uint8_t byte_of(float sum) { return static_cast<std::uint8_t>(std::lround(sum / static_cast<float>(kSamples * kSamples))); }
+
 template <class Colour>
 Frame draw(int size, Colour colour_at) {
   if (size < 10 || size > 1024) throw std::invalid_argument("game images are 10 to 1024 pixels wide");
   Frame f{size, size, std::vector<std::uint8_t>(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) * 3)};
-  constexpr int kSamples = 3;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
       Rgb sum{0, 0, 0};
       for (int sy = 0; sy < kSamples; ++sy)
         for (int sx = 0; sx < kSamples; ++sx) {
-          // the sample's position in [0, 1)^2 of the whole image
-          const float px = (static_cast<float>(x) + (static_cast<float>(sx) + 0.5f) / kSamples) / static_cast<float>(size);
-          const float py = (static_cast<float>(y) + (static_cast<float>(sy) + 0.5f) / kSamples) / static_cast<float>(size);
+          const auto [px, py] = sample_position(size, x, y, sx, sy);
           const Rgb c = colour_at(px, py);
           sum = {sum.r + c.r, sum.g + c.g, sum.b + c.b};
         }
       std::uint8_t* out = &f.rgb[(static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x)) * 3];
-      const float n = kSamples * kSamples;
-      out[0] = static_cast<std::uint8_t>(std::lround(sum.r / n));
-      out[1] = static_cast<std::uint8_t>(std::lround(sum.g / n));
-      out[2] = static_cast<std::uint8_t>(std::lround(sum.b / n));
+      out[0] = byte_of(sum.r);
+      out[1] = byte_of(sum.g);
+      out[2] = byte_of(sum.b);
     }
   return f;
+}
+
+// A board sample's cell and its position (u, v) in the cell.
+struct CellSample {
+  Cell cell;
+  float u, v;
+};
+CellSample cell_sample(float px, float py) {
+  const Cell c{static_cast<int>(py * kBoardSize), static_cast<int>(px * kBoardSize)};
+  return {c, px * kBoardSize - static_cast<float>(c.col), py * kBoardSize - static_cast<float>(c.row)};
+}
+
+// The colour of a free cell's sample: the player (drawn over anything), else the object, else floor.
+Rgb content_colour(bool player, int object, float u, float v) {
+  if (player && on_player(u, v)) return kPlayer;
+  if (object >= 0 && on_shape(shape_of(static_cast<std::size_t>(object)), u, v)) return colour_rgb(static_cast<std::size_t>(object));
+  return kFloor;
 }
 
 }  // namespace
 
 Frame render_board(const Layout& layout, const ObjectMask& present, int size) {
   return draw(size, [&](float px, float py) {
-    const Cell c{static_cast<int>(py * kBoardSize), static_cast<int>(px * kBoardSize)};
-    const float u = px * kBoardSize - static_cast<float>(c.col), v = py * kBoardSize - static_cast<float>(c.row);
-    if (is_wall(c)) return kWall;
-    if (c == layout.player && on_player(u, v)) return kPlayer;
+    const CellSample s = cell_sample(px, py);
+    if (is_wall(s.cell)) return kWall;
+    int object = -1;
     for (std::size_t o = 0; o < kObjects; ++o)
-      if (present[o] && layout.objects[o] == c && on_shape(shape_of(o), u, v)) return colour_rgb(o);
-    return kFloor;
+      if (present[o] && layout.objects[o] == s.cell) object = static_cast<int>(o);
+    return content_colour(s.cell == layout.player, object, s.u, s.v);
   });
 }
 
@@ -82,6 +106,75 @@ FrameCache::FrameCache(int size) : size_(size), boards_(static_cast<std::size_t>
 const Frame& FrameCache::board(Cell player) const {
   if (is_wall(player)) throw std::out_of_range("the player stands on a free cell");
   return boards_[static_cast<std::size_t>(player.row * kBoardSize + player.col)];
+}
+
+}  // namespace ta::game
+
+namespace ta::game {
+
+namespace {
+
+// The contents of a free cell: 0 floor, 1-6 object k - 1, 7 the player, 8-13 the player on object k - 8.
+constexpr int kContents = 14;
+int kind_object(int k) { return k >= 1 && k <= 6 ? k - 1 : k >= 8 ? k - 8 : -1; }
+std::array<float, 3> add(std::array<float, 3> a, const Rgb& c) { return {a[0] + c.r, a[1] + c.g, a[2] + c.b}; }
+std::array<float, 3> add(std::array<float, 3> a, const std::array<float, 3>& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+std::array<float, 3> minus(std::array<float, 3> a, const std::array<float, 3>& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+
+}  // namespace
+
+BoardPainter::BoardPainter(int size) : size_(size), empty_(static_cast<std::size_t>(size) * static_cast<std::size_t>(size)),
+                                       patches_(static_cast<std::size_t>(kBoardSize * kBoardSize)) {
+  if (size < 10 || size > 1024) throw std::invalid_argument("game images are 10 to 1024 pixels wide");
+  for (auto& kinds : patches_) kinds.resize(static_cast<std::size_t>(kContents));
+  for (int y = 0; y < size; ++y)
+    for (int x = 0; x < size; ++x) {
+      const int pixel = y * size + x;
+      // per cell this pixel's samples fall in: the sums of every content's colours
+      std::vector<std::pair<int, std::array<std::array<float, 3>, kContents>>> touched;
+      for (int sy = 0; sy < kSamples; ++sy)
+        for (int sx = 0; sx < kSamples; ++sx) {
+          const auto [px, py] = sample_position(size, x, y, sx, sy);
+          const CellSample s = cell_sample(px, py);
+          if (is_wall(s.cell)) {
+            empty_[static_cast<std::size_t>(pixel)] = add(empty_[static_cast<std::size_t>(pixel)], kWall);
+            continue;
+          }
+          const int cell = s.cell.row * kBoardSize + s.cell.col;
+          auto it = std::find_if(touched.begin(), touched.end(), [&](const auto& t) { return t.first == cell; });
+          if (it == touched.end()) {
+            touched.push_back({cell, {}});
+            it = touched.end() - 1;
+          }
+          for (int k = 0; k < kContents; ++k) {
+            const Rgb c = content_colour(k >= 7, kind_object(k), s.u, s.v);
+            it->second[static_cast<std::size_t>(k)] = add(it->second[static_cast<std::size_t>(k)], c);
+          }
+        }
+      for (auto& [cell, sums] : touched) {
+        empty_[static_cast<std::size_t>(pixel)] = add(empty_[static_cast<std::size_t>(pixel)], sums[0]);
+        for (int k = 1; k < kContents; ++k)
+          patches_[static_cast<std::size_t>(cell)][static_cast<std::size_t>(k)].push_back({pixel, minus(sums[static_cast<std::size_t>(k)], sums[0])});
+      }
+    }
+}
+
+void BoardPainter::paint(const Layout& layout, const ObjectMask& present, float* chw) const {
+  std::vector<std::array<float, 3>> sums = empty_;
+  auto place = [&](Cell c, int kind) {
+    for (const Patch& p : patches_[static_cast<std::size_t>(c.row * kBoardSize + c.col)][static_cast<std::size_t>(kind)])
+      sums[static_cast<std::size_t>(p.pixel)] = add(sums[static_cast<std::size_t>(p.pixel)], p.sum);
+  };
+  int under_player = -1;
+  for (std::size_t o = 0; o < kObjects; ++o) {
+    if (!present[o]) continue;
+    if (layout.objects[o] == layout.player) under_player = static_cast<int>(o);
+    else place(layout.objects[o], 1 + static_cast<int>(o));
+  }
+  place(layout.player, under_player < 0 ? 7 : 8 + under_player);
+  const std::size_t plane = sums.size();
+  for (std::size_t i = 0; i < plane; ++i)
+    for (std::size_t ch = 0; ch < 3; ++ch) chw[ch * plane + i] = static_cast<float>(byte_of(sums[i][ch])) / 255.0f;
 }
 
 }  // namespace ta::game

@@ -23,6 +23,27 @@ using ObjectMask = std::array<bool, kObjects>;  // which objects are still on th
 Frame render_board(const Layout& layout, const ObjectMask& present, int size);
 Frame render_goal(std::size_t object, int size);
 
+// Draws any layout's board as render_board does, bit for bit, in a few microseconds: a pixel is
+// the mean of 3 x 3 samples and a sample's colour depends only on its cell's content, so a board
+// is the empty board's sample sums plus, for each occupied cell, its content's sums less the
+// floor's on the pixels the cell touches (exact: the sums are whole numbers).
+class BoardPainter {
+ public:
+  explicit BoardPainter(int size);
+  int size() const { return size_; }
+  // The board as CHW floats in [0, 1] (byte / 255, as chw_of(render_board(...))).
+  void paint(const Layout& layout, const ObjectMask& present, float* chw) const;
+
+ private:
+  struct Patch {
+    int pixel;
+    std::array<float, 3> sum;
+  };
+  int size_;
+  std::vector<std::array<float, 3>> empty_;       // per pixel: walls and floor
+  std::vector<std::vector<std::vector<Patch>>> patches_;  // per cell, per content
+};
+
 // The fixed layout's observations, one per free cell of the player, and the six goal images,
 // each drawn once.
 class FrameCache {
