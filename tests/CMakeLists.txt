@@ -4,6 +4,7 @@ add_executable(core_tests
   test_task_lattice.cpp
   test_dqn.cpp
   test_network_algebra.cpp
+  test_shipped_networks.cpp
   test_env.cpp
   test_evf_algebra.cpp
   test_expr.cpp
@@ -16,7 +17,7 @@ add_executable(core_tests
   test_solver.cpp
   test_task_algebra.cpp
 )
-target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest)
+target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(core_tests PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
 
 include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE doctest_cmake)

@@ -27,9 +27,9 @@ struct TrainArgs {
   bool json = false;
   std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
   // the other hyper-parameters; given ones replace the preset's
-  std::optional<double> lr, epsilon_start, epsilon_end;
+  std::optional<double> lr, lr_end, epsilon_start, epsilon_end, terminal_share;
   std::optional<int> batch, train_every, target_every, step_limit;
-  std::optional<long> replay, learning_starts, epsilon_steps;
+  std::optional<long> replay, learning_starts, epsilon_steps, lr_decay_steps;
   bool double_dqn = false;
 };
 
@@ -43,6 +43,9 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.gamma, a.gamma);
   set(o.wrong_goal_reward, a.wrong_goal_reward);
   set(o.lr, a.lr);
+  set(o.lr_end, a.lr_end);
+  set(o.terminal_share, a.terminal_share);
+  set(o.lr_decay_steps, a.lr_decay_steps);
   set(o.epsilon_start, a.epsilon_start);
   set(o.epsilon_end, a.epsilon_end);
   set(o.batch, a.batch);
@@ -71,6 +74,9 @@ std::string command_of(const TrainArgs& a) {
   add("--gamma", a.gamma);
   add("--wrong-goal-reward", a.wrong_goal_reward);
   add("--lr", a.lr);
+  add("--lr-end", a.lr_end);
+  add("--terminal-share", a.terminal_share);
+  add("--lr-decay-steps", a.lr_decay_steps);
   add("--batch", a.batch);
   add("--train-every", a.train_every);
   add("--target-every", a.target_every);
@@ -87,7 +93,7 @@ std::string command_of(const TrainArgs& a) {
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   // CLI11's range check lets NaN through
-  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}, std::pair{"--lr", a.lr},
+  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}, std::pair{"--lr", a.lr}, std::pair{"--lr-end", a.lr_end}, std::pair{"--terminal-share", a.terminal_share},
                                 std::pair{"--epsilon-start", a.epsilon_start}, std::pair{"--epsilon-end", a.epsilon_end}})
     if (v && !std::isfinite(*v)) throw UsageError(std::string(name) + " must be a finite number");
   nn::set_threads(a.threads);
@@ -155,6 +161,9 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--gamma", args->gamma, "the bootstrap's discount (default: 0.95 for dsp and relaxed, 0.9 for discounted; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--lr", args->lr, "Adam's learning rate (default 1e-3; thesis 1e-4)")->check(CLI::Range(1e-8, 1.0));
+  t->add_option("--lr-end", args->lr_end, "the learning rate after its linear decay (default 1e-4)")->check(CLI::Range(0.0, 1.0));
+  t->add_option("--lr-decay-steps", args->lr_decay_steps, "steps of the learning rate's linear decay to --lr-end (default 30000; 0: none)")->check(CLI::Range(0L, 100'000'000L));
+  t->add_option("--terminal-share", args->terminal_share, "share of each minibatch drawn from terminal transitions (default 0.25; 0: uniform, as Algorithm 2 is printed)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--batch", args->batch, "(transition, goal) pairs per update (default 32)")->check(CLI::Range(1, 4096));
   t->add_option("--train-every", args->train_every, "environment steps per update (default 1; thesis 4)")->check(CLI::Range(1, 1000));
   t->add_option("--target-every", args->target_every, "steps per copy into the target network (default 500; thesis 1000)")->check(CLI::Range(1, 10'000'000));

@@ -8,7 +8,6 @@
 #include "game_args.hpp"
 #include "network_set_file.hpp"
 #include "objects.hpp"
-#include "task_lattice.hpp"
 
 namespace ta::cli {
 namespace {
@@ -20,18 +19,6 @@ struct EvalArgs {
   long layouts = 1000;
   std::uint64_t seed = 1;
 };
-
-// --all: the 64 tasks Blue, Purple and Square generate, as minimal expressions over them.
-std::vector<std::string> all_task_texts() {
-  BaseTasks gens;
-  for (const std::string& name : game::generator_names()) {
-    gens.names.push_back(name);
-    gens.sets.push_back(game::desired_objects(game::parse_game_task(name)));
-  }
-  std::vector<std::string> out;
-  for (const GeneratedTask& t : TaskLattice(game::kObjects, gens).enumerate()) out.push_back(print_expr(t.expression.expr, gens.names));
-  return out;
-}
 
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
@@ -50,35 +37,19 @@ int eval(const EvalArgs& a) {
   if (a.all == !a.expr.empty()) throw UsageError("dqn eval needs --expr EXPR or --all");
   const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
   dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
-  const std::vector<std::string> texts = a.all ? all_task_texts() : std::vector<std::string>{a.expr};
-  std::vector<TaskExpr> exprs;
-  for (const std::string& t : texts) exprs.push_back(set.parse(t));  // refuses names the networks cannot make
-  const dqn::NetworkValues values = set.predicate_values(dqn::fixed_layout_queries(dqn::GameInputs(set.image_size()), setting));
-  const game::GameOracle oracle(setting), value_oracle(setting, set.value_spec());
-  std::size_t starts = 0, optimal = 0, successes_tasks = 0;
-  double gap = 0, success = 0;
-  for (std::size_t i = 0; i < exprs.size(); ++i) {
-    const GoalSet goals = set.goals_of(exprs[i]);
-    const Evf table = dqn::evf_of_fixed_layout(dqn::compose_values(exprs[i], values), values.actions);
-    const dqn::TableScore s = dqn::score_table(table, goals, oracle, value_oracle);
-    starts += s.policy.starts;
-    optimal += s.policy.optimal_starts;
-    gap += s.policy.mean_return_gap / static_cast<double>(exprs.size());
-    if (std::isfinite(s.success)) {
-      success += s.success;
-      ++successes_tasks;
-    }
+  const dqn::ComposedResult r = dqn::evaluate_composed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr});
+  for (std::size_t i = 0; i < r.tasks.size(); ++i) {
+    const dqn::TableScore& s = r.scores[i];
     nlohmann::json objects = nlohmann::json::array();
-    for (std::size_t o : goals.members()) objects.push_back(game::object_name(o));
-    nlohmann::ordered_json line{{"task", texts[i]}, {"objects", objects}, {"optimal_fraction", s.policy.optimal_fraction()},
+    for (std::size_t o : r.goals[i].members()) objects.push_back(game::object_name(o));
+    nlohmann::ordered_json line{{"task", r.tasks[i]}, {"objects", objects}, {"optimal_fraction", s.policy.optimal_fraction()},
                                 {"mean_return_gap", s.policy.mean_return_gap}, {"success_rate", number_or_null(s.success)}, {"evf_error_max", s.evf_error_max()}};
     if (a.json) std::cout << line.dump() << "\n";
-    else std::cout << texts[i] << ": optimal from " << s.policy.optimal_starts << " of " << s.policy.starts << " starts, mean return gap " << s.policy.mean_return_gap
+    else std::cout << r.tasks[i] << ": optimal from " << s.policy.optimal_starts << " of " << s.policy.starts << " starts, mean return gap " << s.policy.mean_return_gap
                    << ", EVF error " << s.evf_error_max() << "\n";
   }
-  const double total_success = successes_tasks ? success / static_cast<double>(successes_tasks) : NAN;
-  nlohmann::ordered_json totals{{"tasks", exprs.size()}, {"optimal_fraction", starts ? static_cast<double>(optimal) / static_cast<double>(starts) : 0.0},
-                                {"mean_return_gap", gap}, {"success_rate", number_or_null(total_success)}};
+  nlohmann::ordered_json totals{{"tasks", r.tasks.size()}, {"optimal_fraction", r.optimal_fraction}, {"mean_return_gap", r.mean_return_gap},
+                                {"success_rate", number_or_null(r.success_rate)}};
   if (a.json) std::cout << nlohmann::ordered_json{{"totals", totals}}.dump() << "\n";
   else std::cout << "totals: " << totals.dump() << "\n";
   return kOk;

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "network_algebra.hpp"
+#include "objects.hpp"
+#include "task_lattice.hpp"
 #include "rollouts.hpp"
 
 namespace ta::dqn {
@@ -108,6 +110,48 @@ GamePolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, gam
     const nn::Tensor<float>& v = net.forward(q.input);
     return gpi_action(std::vector<float>(v.data.begin(), v.data.end()), q.actions, 0, static_cast<int>(game::kObjects));
   };
+}
+
+}  // namespace ta::dqn
+
+namespace ta::dqn {
+
+std::vector<std::string> all_game_tasks() {
+  BaseTasks gens;
+  for (const std::string& name : game::generator_names()) {
+    gens.names.push_back(name);
+    gens.sets.push_back(game::desired_objects(game::parse_game_task(name)));
+  }
+  std::vector<std::string> out;
+  for (const GeneratedTask& t : TaskLattice(game::kObjects, gens).enumerate()) out.push_back(print_expr(t.expression.expr, gens.names));
+  return out;
+}
+
+ComposedResult evaluate_composed(NetworkSet& set, const std::vector<std::string>& tasks) {
+  ComposedResult out;
+  std::vector<TaskExpr> exprs;
+  for (const std::string& t : tasks) exprs.push_back(set.parse(t));  // refuses names the networks cannot make
+  const NetworkValues values = set.predicate_values(fixed_layout_queries(GameInputs(set.image_size()), set.setting()));
+  const game::GameOracle oracle(set.setting()), value_oracle(set.setting(), set.value_spec());
+  std::size_t starts = 0, optimal = 0, with_goals = 0;
+  double success = 0;
+  for (std::size_t i = 0; i < exprs.size(); ++i) {
+    const GoalSet goals = set.goals_of(exprs[i]);
+    const TableScore s = score_table(evf_of_fixed_layout(compose_values(exprs[i], values), values.actions), goals, oracle, value_oracle);
+    starts += s.policy.starts;
+    optimal += s.policy.optimal_starts;
+    out.mean_return_gap += s.policy.mean_return_gap / static_cast<double>(exprs.size());
+    if (std::isfinite(s.success)) {
+      success += s.success;
+      ++with_goals;
+    }
+    out.tasks.push_back(tasks[i]);
+    out.goals.push_back(goals);
+    out.scores.push_back(s);
+  }
+  out.optimal_fraction = starts ? static_cast<double>(optimal) / static_cast<double>(starts) : 0.0;
+  if (with_goals) out.success_rate = success / static_cast<double>(with_goals);
+  return out;
 }
 
 }  // namespace ta::dqn

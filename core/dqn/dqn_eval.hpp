@@ -9,6 +9,7 @@
 #include "evf.hpp"
 #include "game_inputs.hpp"
 #include "network.hpp"
+#include "network_set.hpp"
 
 namespace ta::dqn {
 
@@ -55,5 +56,19 @@ struct TableScore {
   double evf_error_max() const;
 };
 TableScore score_table(const Evf& table, const GoalSet& task, const game::GameOracle& setting, const game::GameOracle& values);
+
+// The 64 tasks Blue, Purple and Square generate, as minimal expressions over them.
+std::vector<std::string> all_game_tasks();
+
+// Every task composed from a network set and judged on the fixed layout (dsp, discounted), and
+// the totals: optimal (task, start) pairs over all, the mean over tasks of the mean return gap,
+// the mean success rate of the tasks that desire an object.
+struct ComposedResult {
+  std::vector<std::string> tasks;
+  std::vector<GoalSet> goals;
+  std::vector<TableScore> scores;
+  double optimal_fraction = 0, mean_return_gap = 0, success_rate = NAN;
+};
+ComposedResult evaluate_composed(NetworkSet& set, const std::vector<std::string>& tasks);
 
 }  // namespace ta::dqn

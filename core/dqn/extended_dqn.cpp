@@ -23,6 +23,8 @@ DqnOptions DqnOptions::thesis() {
   o.learning_starts = 1000;
   o.gamma = std::numeric_limits<double>::quiet_NaN();
   o.wrong_goal_reward = std::numeric_limits<double>::quiet_NaN();
+  o.terminal_share = 0;
+  o.lr_decay_steps = 0;
   return o;
 }
 
@@ -46,6 +48,18 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
 double ExtendedDqn::epsilon() const {
   const double f = std::min(1.0, static_cast<double>(progress_.steps) / static_cast<double>(std::max(1L, opt_.epsilon_steps)));
   return opt_.epsilon_start + f * (opt_.epsilon_end - opt_.epsilon_start);
+}
+
+void ExtendedDqn::Ring::add(const Transition& t, std::size_t capacity) {
+  if (items.size() < capacity) items.push_back(t);
+  else items[next] = t;
+  next = (next + 1) % capacity;
+}
+
+double ExtendedDqn::learning_rate() const {
+  if (opt_.lr_decay_steps <= 0) return opt_.lr;
+  const double f = std::min(1.0, static_cast<double>(progress_.steps) / static_cast<double>(opt_.lr_decay_steps));
+  return opt_.lr + f * (opt_.lr_end - opt_.lr);
 }
 
 std::vector<std::size_t> ExtendedDqn::buffered_goals() const {
@@ -111,9 +125,8 @@ DqnProgress ExtendedDqn::step(long n) {
     Transition t{now, now, static_cast<std::uint8_t>(a), st.terminated, static_cast<std::int8_t>(env_.state().collected), static_cast<float>(st.reward)};
     if (st.terminated) seen_[static_cast<std::size_t>(env_.state().collected)] = true;  // the goal buffer gains the object
     else t.next = board_state();
-    if (replay_.size() < static_cast<std::size_t>(opt_.replay)) replay_.push_back(t);
-    else replay_[replay_next_] = t;
-    replay_next_ = (replay_next_ + 1) % static_cast<std::size_t>(opt_.replay);
+    replay_.add(t, static_cast<std::size_t>(opt_.replay));
+    if (t.done) terminal_.add(t, static_cast<std::size_t>(opt_.replay));
     ++progress_.steps;
     if (st.terminated || st.truncated) {
       episode_open_ = false;
@@ -127,14 +140,16 @@ DqnProgress ExtendedDqn::step(long n) {
 
 void ExtendedDqn::train_batch() {
   const std::vector<std::size_t> goals = buffered_goals();
-  if (goals.empty() || replay_.empty()) return;
+  if (goals.empty() || replay_.items.empty()) return;
   const int b = opt_.batch, actions = online_.outputs();
   std::vector<const Transition*> picked;
   std::vector<std::size_t> goal;
   now_.reshape({b, 6, inputs_.size(), inputs_.size()});
   next_.reshape(now_.shape);
   for (int i = 0; i < b; ++i) {
-    picked.push_back(&replay_[static_cast<std::size_t>(rng_.below(replay_.size()))]);
+    const bool terminal = !terminal_.items.empty() && i < static_cast<int>(std::lround(opt_.terminal_share * b));
+    const std::vector<Transition>& from = terminal ? terminal_.items : replay_.items;
+    picked.push_back(&from[static_cast<std::size_t>(rng_.below(from.size()))]);
     goal.push_back(goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
     write(now_, i, picked.back()->now, goal.back());
     write(next_, i, picked.back()->next, goal.back());  // after a terminal step any board (unused)
@@ -174,6 +189,7 @@ void ExtendedDqn::train_batch() {
   }
   online_.zero_grad();
   online_.backward(grad);
+  adam_->set_learning_rate(learning_rate());
   adam_->step();
   ++progress_.updates;
 }

@@ -21,6 +21,10 @@ namespace ta::dqn {
 struct DqnOptions {
   std::uint64_t seed = 1;
   double lr = 1e-3;
+  // The learning rate falls linearly to lr_end over lr_decay_steps environment steps (0: constant),
+  // so the last updates stop shaking values that differ by a step's 0.1 between neighbours.
+  double lr_end = 1e-4;
+  long lr_decay_steps = 30'000;
   int batch = 32;
   int train_every = 1;        // environment steps per update
   int target_every = 500;     // environment steps per copy into the target network
@@ -37,8 +41,15 @@ struct DqnOptions {
   // with γ = 0.9: -2 gave 93% at 15,000 steps, the oracle's r̄_MIN = 0 57%.
   double gamma = 0.95;
   double wrong_goal_reward = -2.0;
-  bool double_dqn = false;  // targets r + γ Q'(s', g, argmax_b Q(s', g, b)) (van Hasselt et al. 2016)
-  // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9.
+  bool double_dqn = false;
+  // The share of each minibatch drawn from the terminal transitions alone (they hold every reward
+  // that differs between tasks; uniform draws found one that ended at a given object about once in
+  // 20 updates, and Purple's network then never learned that the purple square pays: 52% of
+  // starts). 0: uniform over the whole replay, as Algorithm 2 is printed.
+  double terminal_share = 0.25;  // targets r + γ Q'(s', g, argmax_b Q(s', g, b)) (van Hasselt et al. 2016)
+  // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9. Measured (dsp,
+  // compact, seed 1, 40,000 steps): with lr 1e-3 throughout Blue's greedy policy was optimal from
+  // 98% of starts at 39,000 steps and 79% at 40,000; decaying to 1e-4 kept it at 100% from 27,000.
   static DqnOptions cpu(game::Setting setting);
   static DqnOptions thesis();
 };
@@ -67,6 +78,7 @@ class ExtendedDqn {
   const GameInputs& inputs() const { return inputs_; }
   const std::vector<bool>& goals_seen() const { return seen_; }
   double epsilon() const;
+  double learning_rate() const;
   // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
   // wrong-goal reward as r̄_MIN (what Q̄_INF and the values' exact oracle use).
   const RewardSpec& value_spec() const { return value_spec_; }
@@ -98,8 +110,13 @@ class ExtendedDqn {
   nn::Network<float> online_, target_;
   std::unique_ptr<nn::Adam<float>> adam_;
   nn::Tensor<float> now_, next_, select_;  // the batches' inputs, kept to spare an allocation per update
-  std::vector<Transition> replay_;
-  std::size_t replay_next_ = 0;
+  // A ring buffer of transitions.
+  struct Ring {
+    std::vector<Transition> items;
+    std::size_t next = 0;
+    void add(const Transition& t, std::size_t capacity);
+  };
+  Ring replay_, terminal_;
   std::vector<bool> seen_;
   Rng rng_;
   DqnProgress progress_;

@@ -84,8 +84,14 @@ void save_network(const std::string& path, const nn::Network<float>& net, const 
 }
 
 SavedNetwork load_network(const std::string& path) {
+  std::vector<std::uint8_t> bytes;
   try {
-    const NpzArchive a = decode_npz(read_file(path));
+    bytes = read_file(path);
+  } catch (const std::exception&) {
+    throw NetworkFileError(path, "cannot open (no such file, or not readable)");
+  }
+  try {
+    const NpzArchive a = decode_npz(bytes);
     if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
     const nlohmann::json meta = nlohmann::json::parse(a.at("meta").as_unicode());
     if (!meta.is_object() || meta.value("format_version", 0) != kNetworkFormatVersion)

@@ -17,6 +17,7 @@ template <class T>
 class Adam {
  public:
   explicit Adam(std::vector<Parameter<T>*> params, double lr = 1e-4, double beta1 = 0.9, double beta2 = 0.999, double eps = 1e-8);
+  void set_learning_rate(double lr) { lr_ = lr; }
   void step();  // one update from the parameters' gradients
   long steps() const { return t_; }
 

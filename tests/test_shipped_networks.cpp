@@ -1,0 +1,55 @@
+// The shipped networks (assets/networks/SETTING/): they load, each solves its own task as its
+// training log's summary says, and their zero-shot compositions of all 64 tasks score exactly
+// what the committed `dqn eval --all --json` output (eval.jsonl, quoted in the README) says.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "dqn_eval.hpp"
+#include "map_catalog.hpp"
+#include "network_set_file.hpp"
+
+using namespace ta;
+
+namespace {
+
+std::vector<nlohmann::json> json_lines(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE_MESSAGE(in.good(), "missing " << path);
+  std::vector<nlohmann::json> out;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the shipped dsp and discounted networks score what their logs and eval.jsonl record") {
+  for (game::Setting setting : {game::Setting::Dsp, game::Setting::Discounted}) {
+    CAPTURE(game::setting_name(setting));
+    const std::string dir = asset_dir() + "/networks/" + game::setting_name(setting) + "/";
+    const game::GameOracle oracle(setting);
+    for (const char* task : {"Blue", "Purple", "Square", "SUP"}) {
+      CAPTURE(task);
+      io::SavedNetwork net = io::load_network(dir + task + ".npz");
+      const GoalSet goals = std::string(task) == "SUP" ? GoalSet(6, true) : game::desired_objects(game::parse_game_task(task));
+      const dqn::GameInputs inputs(net.network.architecture().input.at(1));
+      const double fraction = dqn::score_policy(oracle, goals, dqn::network_evf(net.network, inputs).greedy_policy()).optimal_fraction();
+      CHECK(fraction == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
+      CHECK(net.meta.command.find("dqn train --setting " + std::string(game::setting_name(setting)) + " --task " + task) != std::string::npos);
+    }
+    dqn::NetworkSet set = io::load_network_set(setting, io::shipped_network_paths(setting));
+    const dqn::ComposedResult r = dqn::evaluate_composed(set, dqn::all_game_tasks());
+    const std::vector<nlohmann::json> recorded = json_lines(dir + "eval.jsonl");
+    REQUIRE(recorded.size() == 65);
+    for (std::size_t i = 0; i < 64; ++i) {
+      CHECK(r.tasks[i] == recorded[i]["task"].get<std::string>());
+      CHECK(r.scores[i].policy.optimal_fraction() == doctest::Approx(recorded[i]["optimal_fraction"].get<double>()).epsilon(1e-12));
+    }
+    const nlohmann::json& totals = recorded.back()["totals"];
+    CHECK(r.optimal_fraction == doctest::Approx(totals["optimal_fraction"].get<double>()).epsilon(1e-12));
+    CHECK(r.mean_return_gap == doctest::Approx(totals["mean_return_gap"].get<double>()).epsilon(1e-9));
+    CHECK(r.optimal_fraction > 0.5);  // far above a random policy's, whatever was recorded
+  }
+}
