@@ -31,12 +31,33 @@ auto file_errors_are_usage(F&& f) {
   }
 }
 
+// The relaxed game: each task's composed policy on --layouts random layouts of --seed.
+int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
+  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr},
+                                                                      static_cast<std::size_t>(a.layouts), a.seed);
+  for (std::size_t i = 0; i < r.tasks.size(); ++i) {
+    const dqn::RelaxedScore& s = r.scores[i];
+    nlohmann::json objects = nlohmann::json::array();
+    for (std::size_t o : r.goals[i].members()) objects.push_back(game::object_name(o));
+    nlohmann::ordered_json line{{"task", r.tasks[i]}, {"objects", objects}, {"optimal_fraction", number_or_null(s.optimal_fraction())},
+                                {"mean_return_gap", s.layouts ? nlohmann::json(s.mean_return_gap) : nlohmann::json(nullptr)}, {"success_rate", number_or_null(s.success_rate())},
+                                {"layouts", s.layouts}};
+    if (a.json) std::cout << line.dump() << "\n";
+    else std::cout << r.tasks[i] << ": success on " << s.successes << " of " << s.layouts << " layouts, optimal on " << s.optimal << ", mean return gap " << s.mean_return_gap << "\n";
+  }
+  nlohmann::ordered_json totals{{"tasks", r.tasks.size()}, {"optimal_fraction", number_or_null(r.optimal_fraction)}, {"mean_return_gap", r.mean_return_gap},
+                                {"success_rate", number_or_null(r.success_rate)}};
+  if (a.json) std::cout << nlohmann::ordered_json{{"totals", totals}}.dump() << "\n";
+  else std::cout << "totals: " << totals.dump() << "\n";
+  return kOk;
+}
+
 int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
-  if (setting == game::Setting::Relaxed) throw UsageError("dqn eval --setting relaxed is not built yet (dsp and discounted are)");
   if (a.all == !a.expr.empty()) throw UsageError("dqn eval needs --expr EXPR or --all");
   const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
   dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
+  if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
   const dqn::ComposedResult r = dqn::evaluate_composed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr});
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
     const dqn::TableScore& s = r.scores[i];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "network_algebra.hpp"
 #include "objects.hpp"
@@ -84,32 +85,110 @@ TableScore score_table(const Evf& table, const GoalSet& task, const game::GameOr
 
 namespace ta::dqn {
 
-RelaxedScore play_relaxed(const GoalSet& task, const GamePolicy& policy, std::size_t layouts, std::uint64_t seed) {
+namespace {
+
+constexpr std::size_t kStatesPerPass = 32;  // 192 pictures: the patch matrices stay near 30 MB
+
+// The queries of a slice of states, six goals each (sample 6 i + g).
+QueryBatch queries_of(game::Setting setting, const std::vector<game::GameState>& states, std::size_t first, std::size_t count, const GameInputs& inputs) {
+  QueryBatch q;
+  q.actions = static_cast<int>(game::action_count(setting));
+  q.input = inputs.batch(static_cast<int>(count * game::kObjects));
+  for (std::size_t i = 0; i < count; ++i) {
+    const game::GameState& s = states[first + i];
+    const QueryBatch one = board_queries(setting, s.layout, s.present, inputs);
+    std::copy(one.input.data.begin(), one.input.data.end(), q.input.data.begin() + static_cast<std::ptrdiff_t>(i * one.input.data.size()));
+    q.ends_elsewhere.insert(q.ends_elsewhere.end(), one.ends_elsewhere.begin(), one.ends_elsewhere.end());
+  }
+  return q;
+}
+
+// GPI actions of states by slices: values(queries) gives N x actions values for the slice.
+std::vector<int> gpi_actions(game::Setting setting, const std::vector<game::GameState>& states, const GameInputs& inputs,
+                             const std::function<std::vector<float>(const QueryBatch&)>& values) {
+  std::vector<int> out;
+  for (std::size_t first = 0; first < states.size(); first += kStatesPerPass) {
+    const std::size_t count = std::min(kStatesPerPass, states.size() - first);
+    const QueryBatch q = queries_of(setting, states, first, count, inputs);
+    const std::vector<float> v = values(q);
+    for (std::size_t i = 0; i < count; ++i) out.push_back(gpi_action(v, q.actions, static_cast<int>(i * game::kObjects), static_cast<int>(game::kObjects)));
+  }
+  return out;
+}
+
+}  // namespace
+
+RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed) {
   RelaxedScore out;
   if (task.empty()) return out;  // nothing to collect: no success to count
-  game::GameEnv env(game::Setting::Relaxed, task, 10);  // the pictures are not looked at
-  env.rng().reseed(seed);
   const game::GameRewards r = game::rewards_of(game::Setting::Relaxed);
+  std::vector<std::unique_ptr<game::GameEnv>> envs;
+  std::vector<double> best, ret(layouts, 0.0);
+  Rng rng(seed);
   for (std::size_t i = 0; i < layouts; ++i) {
-    env.reset();
-    const game::Layout start = env.state().layout;
-    double ret = 0;
-    while (!env.state().done) ret += env.step(policy(env.state())).reward;
-    const bool success = env.state().collected >= 0;
-    out.successes += success;
-    const double best = game::relaxed_optimal_return(start, task).value_or(r.step * 50);
-    out.mean_return_gap += (best - ret) / static_cast<double>(layouts);
+    envs.push_back(std::make_unique<game::GameEnv>(game::Setting::Relaxed, task, 10));  // the pictures are not looked at
+    envs.back()->reset_to(game::random_layout(rng));
+    best.push_back(game::relaxed_optimal_return(envs.back()->state().layout, task).value_or(r.step * 50));
+  }
+  for (;;) {
+    std::vector<std::size_t> active;
+    std::vector<game::GameState> states;
+    for (std::size_t i = 0; i < layouts; ++i)
+      if (!envs[i]->state().done) {
+        active.push_back(i);
+        states.push_back(envs[i]->state());
+      }
+    if (active.empty()) break;
+    const std::vector<int> actions = policy(states);
+    for (std::size_t k = 0; k < active.size(); ++k) ret[active[k]] += envs[active[k]]->step(actions[k]).reward;
+  }
+  for (std::size_t i = 0; i < layouts; ++i) {
+    out.successes += envs[i]->state().collected >= 0;
+    out.optimal += std::abs(best[i] - ret[i]) <= 1e-6;
+    out.mean_return_gap += (best[i] - ret[i]) / static_cast<double>(layouts);
   }
   out.layouts = layouts;
   return out;
 }
 
-GamePolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting) {
-  return [&net, &inputs, setting](const game::GameState& s) {
-    const QueryBatch q = board_queries(setting, s.layout, s.present, inputs);
-    const nn::Tensor<float>& v = net.forward(q.input);
-    return gpi_action(std::vector<float>(v.data.begin(), v.data.end()), q.actions, 0, static_cast<int>(game::kObjects));
+BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting) {
+  return [&net, &inputs, setting](const std::vector<game::GameState>& states) {
+    return gpi_actions(setting, states, inputs, [&](const QueryBatch& q) {
+      const nn::Tensor<float>& v = net.forward(q.input);
+      return std::vector<float>(v.data.begin(), v.data.end());
+    });
   };
+}
+
+BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInputs& inputs) {
+  return [&set, expr, &inputs](const std::vector<game::GameState>& states) {
+    return gpi_actions(set.setting(), states, inputs, [&](const QueryBatch& q) { return compose_values(expr, set.predicate_values(q)); });
+  };
+}
+
+ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed) {
+  ComposedRelaxedResult out;
+  const GameInputs inputs(set.image_size());
+  std::size_t with_goals = 0;
+  double success = 0, optimal = 0;
+  for (const std::string& t : tasks) {
+    const TaskExpr e = set.parse(t);
+    out.tasks.push_back(t);
+    out.goals.push_back(set.goals_of(e));
+    out.scores.push_back(play_relaxed(out.goals.back(), composed_policy(set, e, inputs), layouts, seed));
+    if (out.scores.back().layouts) {
+      success += out.scores.back().success_rate();
+      optimal += out.scores.back().optimal_fraction();
+      out.mean_return_gap += out.scores.back().mean_return_gap;
+      ++with_goals;
+    }
+  }
+  if (with_goals) {
+    out.success_rate = success / static_cast<double>(with_goals);
+    out.optimal_fraction = optimal / static_cast<double>(with_goals);
+    out.mean_return_gap /= static_cast<double>(with_goals);
+  }
+  return out;
 }
 
 }  // namespace ta::dqn

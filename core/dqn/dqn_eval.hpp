@@ -37,14 +37,20 @@ double success_fraction(const GoalSet& task, const std::vector<int>& policy, gam
 // A policy of the relaxed game played on seeded random layouts (thesis 5.5.2): a success is a
 // desired object collected within the 50 steps; the gap is to each layout's optimal return.
 struct RelaxedScore {
-  std::size_t layouts = 0, successes = 0;
+  std::size_t layouts = 0, successes = 0, optimal = 0;  // optimal: the layout's best return, within 1e-6
   double mean_return_gap = 0;
+  double optimal_fraction() const { return layouts ? static_cast<double>(optimal) / static_cast<double>(layouts) : NAN; }
   double success_rate() const { return layouts ? static_cast<double>(successes) / static_cast<double>(layouts) : NAN; }
 };
-using GamePolicy = std::function<int(const game::GameState&)>;
-RelaxedScore play_relaxed(const GoalSet& task, const GamePolicy& policy, std::size_t layouts, std::uint64_t seed);
-// A network's own GPI policy on any board: argmax_a max over all six goals of Q(s, g, a).
-GamePolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting);
+// A policy over a batch of game states (one action each), so the networks see many boards at once.
+using BatchPolicy = std::function<std::vector<int>(const std::vector<game::GameState>&)>;
+// Every layout is played at once, step by step (the layouts: random_layout from Rng(seed), the
+// same as GameEnv::reset after reseeding).
+RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed);
+// GPI over all six goals on any board: argmax_a max_g Q(s, g, a), of one network, or of an
+// expression composed from a network set.
+BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting);
+BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInputs& inputs);
 
 // A task's table (learned or composed) on the fixed layout, judged: its GPI policy's returns from
 // every start against the setting's optimum, and its values against the exact EVF under the
@@ -70,5 +76,13 @@ struct ComposedResult {
   double optimal_fraction = 0, mean_return_gap = 0, success_rate = NAN;
 };
 ComposedResult evaluate_composed(NetworkSet& set, const std::vector<std::string>& tasks);
+// The relaxed game: every task's composed policy on the same seeded layouts.
+struct ComposedRelaxedResult {
+  std::vector<std::string> tasks;
+  std::vector<GoalSet> goals;
+  std::vector<RelaxedScore> scores;
+  double success_rate = NAN, optimal_fraction = NAN, mean_return_gap = 0;  // over the tasks that desire an object
+};
+ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed);
 
 }  // namespace ta::dqn
