@@ -233,6 +233,12 @@ expect 2 "$cli" dqn train --task Blue --gamma nan --out "$tmp/x.npz"
 contains "$err" "finite"
 expect 0 "$cli" dqn train --task Blue --setting relaxed --steps 300 --report 300 --json --out "$tmp/relaxed-blue.npz"
 json_check "$(echo "$out" | tail -1)" "s = d['summary']; assert s['steps'] == 300 and 0 <= s['optimal_fraction'] <= 1 and s['evf_error_median'] is None"
+expect 0 "$cli" dqn train --task SUP --setting relaxed --steps 200 --report 200 --out "$tmp/relaxed-sup.npz"
+expect 0 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue.npz" "$tmp/relaxed-sup.npz" --expr 'Blue | !Blue' --layouts 20 --json
+json_check "$(echo "$out" | head -1)" "assert list(d) == ['task', 'objects', 'optimal_fraction', 'mean_return_gap', 'success_rate', 'layouts'] and d['layouts'] == 20 and len(d['objects']) == 6"
+json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and 0 <= t['success_rate'] <= 1"
+expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/blue.npz" "$tmp/relaxed-sup.npz" --expr Blue
+contains "$err" "not relaxed"
 # dqn eval and dqn q: composed networks' JSON lines and totals; what the networks cannot make exits 2
 expect 0 "$cli" dqn train --task SUP --steps 300 --report 300 --json --out "$tmp/sup.npz"
 "$py" -c "
