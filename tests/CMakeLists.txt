@@ -64,7 +64,10 @@ set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASK
 
 # every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract)
 set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
-set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 600)
+# under ASan the networks run about five times slower: core_tests and cli_contract took 339 s and
+# 342 s side by side there
+set_tests_properties(core_tests PROPERTIES TIMEOUT 1200)
+set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 1200)
 set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 900)
 if(XVFB_RUN)
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)

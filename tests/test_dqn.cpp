@@ -61,7 +61,7 @@ TEST_CASE("a saved network loads back with the same architecture, weights, meta 
 TEST_CASE("a broken network file is refused with the problem named") {
   const std::string path = temp_path("broken.npz");
   auto expect_refused = [&](const std::function<void(io::NpzArchive&)>& edit, const std::string& words) {
-    io::save_network(path, random_network(5), {"dsp", "Blue", "dqn", 5, 0, {}});
+    io::save_network(path, random_network(5), {"dsp", "Blue", "dqn", 5, 0, {}, {}, {}, {}});
     rewrite(path, edit);
     try {
       (void)io::load_network(path);

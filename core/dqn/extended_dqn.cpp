@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "network_algebra.hpp"
+
 namespace ta::dqn {
 
 DqnOptions DqnOptions::cpu(game::Setting setting) {
@@ -102,15 +104,7 @@ int ExtendedDqn::greedy_action(const BoardState& s) {
   select_.reshape({static_cast<int>(goals.size()), 6, inputs_.size(), inputs_.size()});
   for (std::size_t i = 0; i < goals.size(); ++i) write(select_, static_cast<int>(i), s, goals[i]);
   const nn::Tensor<float>& q = online_.forward(select_);
-  int best = 0;
-  float v = -1e30f;
-  for (std::size_t i = 0; i < goals.size(); ++i)
-    for (int a = 0; a < actions; ++a)
-      if (q.data[i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a)] > v) {
-        v = q.data[i * static_cast<std::size_t>(actions) + static_cast<std::size_t>(a)];
-        best = a;
-      }
-  return best;
+  return gpi_action(std::vector<float>(q.data.begin(), q.data.end()), actions, 0, static_cast<int>(goals.size()));
 }
 
 DqnProgress ExtendedDqn::step(long n) {
