@@ -239,6 +239,10 @@ json_check "$(echo "$out" | head -1)" "assert list(d) == ['task', 'objects', 'op
 json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and 0 <= t['success_rate'] <= 1"
 expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/blue.npz" "$tmp/relaxed-sup.npz" --expr Blue
 contains "$err" "not relaxed"
+expect 2 "$cli" dqn eval --setting relaxed --expr Blue
+contains "$err" "no relaxed networks are shipped yet"
+expect 0 "$cli" dqn eval --expr 'Blue & Square' --json
+json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and t['optimal_fraction'] > 0.9"
 # dqn eval and dqn q: composed networks' JSON lines and totals; what the networks cannot make exits 2
 expect 0 "$cli" dqn train --task SUP --steps 300 --report 300 --json --out "$tmp/sup.npz"
 "$py" -c "

@@ -55,6 +55,7 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
 int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (a.all == !a.expr.empty()) throw UsageError("dqn eval needs --expr EXPR or --all");
+  if (a.load.empty() && setting == game::Setting::Relaxed) throw UsageError("no relaxed networks are shipped yet: train them with dqn train --setting relaxed and pass --load");
   const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
   dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
   if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
