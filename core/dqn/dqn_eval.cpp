@@ -122,30 +122,35 @@ RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::s
   RelaxedScore out;
   if (task.empty()) return out;  // nothing to collect: no success to count
   const game::GameRewards r = game::rewards_of(game::Setting::Relaxed);
+  // at most kBlock games at a time, their environments reused, so memory does not grow with --layouts
+  constexpr std::size_t kBlock = 1024;
   std::vector<std::unique_ptr<game::GameEnv>> envs;
-  std::vector<double> best, ret(layouts, 0.0);
+  for (std::size_t i = 0; i < std::min(layouts, kBlock); ++i) envs.push_back(std::make_unique<game::GameEnv>(game::Setting::Relaxed, task, 10));  // pictures unused
   Rng rng(seed);
-  for (std::size_t i = 0; i < layouts; ++i) {
-    envs.push_back(std::make_unique<game::GameEnv>(game::Setting::Relaxed, task, 10));  // the pictures are not looked at
-    envs.back()->reset_to(game::random_layout(rng));
-    best.push_back(game::relaxed_optimal_return(envs.back()->state().layout, task).value_or(r.step * 50));
-  }
-  for (;;) {
-    std::vector<std::size_t> active;
-    std::vector<game::GameState> states;
-    for (std::size_t i = 0; i < layouts; ++i)
-      if (!envs[i]->state().done) {
-        active.push_back(i);
-        states.push_back(envs[i]->state());
-      }
-    if (active.empty()) break;
-    const std::vector<int> actions = policy(states);
-    for (std::size_t k = 0; k < active.size(); ++k) ret[active[k]] += envs[active[k]]->step(actions[k]).reward;
-  }
-  for (std::size_t i = 0; i < layouts; ++i) {
-    out.successes += envs[i]->state().collected >= 0;
-    out.optimal += std::abs(best[i] - ret[i]) <= 1e-6;
-    out.mean_return_gap += (best[i] - ret[i]) / static_cast<double>(layouts);
+  for (std::size_t first = 0; first < layouts; first += kBlock) {
+    const std::size_t n = std::min(kBlock, layouts - first);
+    std::vector<double> best, ret(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      envs[i]->reset_to(game::random_layout(rng));
+      best.push_back(game::relaxed_optimal_return(envs[i]->state().layout, task).value_or(r.step * 50));
+    }
+    for (;;) {
+      std::vector<std::size_t> active;
+      std::vector<game::GameState> states;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!envs[i]->state().done) {
+          active.push_back(i);
+          states.push_back(envs[i]->state());
+        }
+      if (active.empty()) break;
+      const std::vector<int> actions = policy(states);
+      for (std::size_t k = 0; k < active.size(); ++k) ret[active[k]] += envs[active[k]]->step(actions[k]).reward;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      out.successes += envs[i]->state().collected >= 0;
+      out.optimal += std::abs(best[i] - ret[i]) <= 1e-6;
+      out.mean_return_gap += (best[i] - ret[i]) / static_cast<double>(layouts);
+    }
   }
   out.layouts = layouts;
   return out;
