@@ -26,21 +26,33 @@ concept BooleanAlgebra = requires(const A& alg, const typename A::Value& x) {
 
 template <BooleanAlgebra A>
 typename A::Value evaluate(const TaskExpr& e, const A& alg) {
-  switch (e.op) {
-    case Op::Top: return alg.top();
-    case Op::Bottom: return alg.bottom();
-    case Op::Base: return alg.base(e.base);
-    case Op::Not: return alg.complement(evaluate(*e.lhs, alg));
-    case Op::And: return alg.meet(evaluate(*e.lhs, alg), evaluate(*e.rhs, alg));
-    case Op::Or: return alg.join(evaluate(*e.lhs, alg), evaluate(*e.rhs, alg));
-    case Op::Xor: {
-      // exclusive disjunction as the thesis defines it: (a ∨ b) ∧ ¬(a ∧ b)
-      auto a = evaluate(*e.lhs, alg);
-      auto b = evaluate(*e.rhs, alg);
-      return alg.meet(alg.join(a, b), alg.complement(alg.meet(a, b)));
+  // a chain a | b | c ... is left-deep: its left spine is walked in a loop, so only nesting
+  // (parentheses, negation; the parser bounds it) recurses
+  std::vector<const TaskExpr*> spine;
+  const TaskExpr* first = &e;
+  while (is_binary(first->op)) {
+    spine.push_back(first);
+    first = first->lhs.get();
+  }
+  typename A::Value v = [&]() -> typename A::Value {
+    switch (first->op) {
+      case Op::Top: return alg.top();
+      case Op::Bottom: return alg.bottom();
+      case Op::Base: return alg.base(first->base);
+      case Op::Not: return alg.complement(evaluate(*first->lhs, alg));
+      default: throw std::logic_error("bad expression node");
+    }
+  }();
+  for (auto it = spine.rbegin(); it != spine.rend(); ++it) {
+    auto b = evaluate(*(*it)->rhs, alg);
+    switch ((*it)->op) {
+      case Op::And: v = alg.meet(v, b); break;
+      case Op::Or: v = alg.join(v, b); break;
+      default:  // exclusive disjunction as the thesis defines it: (a ∨ b) ∧ ¬(a ∧ b)
+        v = alg.meet(alg.join(v, b), alg.complement(alg.meet(v, b)));
     }
   }
-  throw std::logic_error("bad expression node");
+  return v;
 }
 
 // P(G): the power-set algebra on the goals.

@@ -8,27 +8,72 @@ namespace ta {
 TaskExpr TaskExpr::top() { return TaskExpr{Op::Top, -1, nullptr, nullptr}; }
 TaskExpr TaskExpr::bottom() { return TaskExpr{Op::Bottom, -1, nullptr, nullptr}; }
 TaskExpr TaskExpr::var(int base) { return TaskExpr{Op::Base, base, nullptr, nullptr}; }
-TaskExpr TaskExpr::negate(TaskExpr e) {
-  return TaskExpr{Op::Not, -1, std::make_shared<const TaskExpr>(std::move(e)), nullptr};
-}
+// the nodes are built mutable, so the releasing destructor may take their children
+TaskExpr TaskExpr::negate(TaskExpr e) { return TaskExpr{Op::Not, -1, std::make_shared<TaskExpr>(std::move(e)), nullptr}; }
 TaskExpr TaskExpr::binary(Op op, TaskExpr a, TaskExpr b) {
-  return TaskExpr{op, -1, std::make_shared<const TaskExpr>(std::move(a)), std::make_shared<const TaskExpr>(std::move(b))};
+  return TaskExpr{op, -1, std::make_shared<TaskExpr>(std::move(a)), std::make_shared<TaskExpr>(std::move(b))};
+}
+
+TaskExpr::~TaskExpr() {
+  if (!lhs && !rhs) return;
+  // children this node alone owns are emptied before they die, so no destructor recurses
+  std::vector<std::shared_ptr<const TaskExpr>> pending;
+  auto take = [&pending](std::shared_ptr<const TaskExpr>& c) {
+    if (c) pending.push_back(std::move(c));
+  };
+  take(lhs);
+  take(rhs);
+  while (!pending.empty()) {
+    std::shared_ptr<const TaskExpr> n = std::move(pending.back());
+    pending.pop_back();
+    if (n.use_count() == 1) {
+      auto& owned = const_cast<TaskExpr&>(*n);  // made by make_shared<TaskExpr>: not a const object
+      take(owned.lhs);
+      take(owned.rhs);
+    }
+  }
+}
+
+bool TaskExpr::any_node(const std::function<bool(const TaskExpr&)>& pred) const {
+  std::vector<const TaskExpr*> todo{this};
+  while (!todo.empty()) {
+    const TaskExpr* n = todo.back();
+    todo.pop_back();
+    if (pred(*n)) return true;
+    if (n->lhs) todo.push_back(n->lhs.get());
+    if (n->rhs) todo.push_back(n->rhs.get());
+  }
+  return false;
 }
 
 int TaskExpr::leaves() const {
-  if (op == Op::Base) return 1;
-  return (lhs ? lhs->leaves() : 0) + (rhs ? rhs->leaves() : 0);
+  int n = 0;
+  any_node([&n](const TaskExpr& e) {
+    n += e.op == Op::Base;
+    return false;
+  });
+  return n;
 }
 
 int TaskExpr::operators() const {
-  if (!lhs) return 0;
-  return 1 + lhs->operators() + (rhs ? rhs->operators() : 0);
+  int n = 0;
+  any_node([&n](const TaskExpr& e) {
+    n += e.lhs != nullptr;
+    return false;
+  });
+  return n;
 }
 
 bool TaskExpr::operator==(const TaskExpr& o) const {
-  if (op != o.op || base != o.base) return false;
-  if (!!lhs != !!o.lhs || !!rhs != !!o.rhs) return false;
-  return (!lhs || *lhs == *o.lhs) && (!rhs || *rhs == *o.rhs);
+  std::vector<std::pair<const TaskExpr*, const TaskExpr*>> todo{{this, &o}};
+  while (!todo.empty()) {
+    const auto [a, b] = todo.back();
+    todo.pop_back();
+    if (a->op != b->op || a->base != b->base || !!a->lhs != !!b->lhs || !!a->rhs != !!b->rhs) return false;
+    if (a->lhs) todo.emplace_back(a->lhs.get(), b->lhs.get());
+    if (a->rhs) todo.emplace_back(a->rhs.get(), b->rhs.get());
+  }
+  return true;
 }
 
 namespace {
@@ -42,6 +87,8 @@ struct Token {
 };
 
 std::vector<Token> tokenize(const std::string& s) {
+  if (s.size() > kMaxExprLength)
+    throw ExprError(static_cast<int>(kMaxExprLength) + 1, "expression too long: " + std::to_string(s.size()) + " bytes, at most " + std::to_string(kMaxExprLength));
   std::vector<Token> out;
   std::size_t i = 0;
   int column = 1;
@@ -135,8 +182,21 @@ class Parser {
     while (peek().kind == Tok::And) { take(); e = TaskExpr::binary(Op::And, std::move(e), parse_unary()); }
     return e;
   }
+  // Parentheses and negations recurse; kMaxExprNesting bounds the stack they take.
+  struct Nest {
+    Parser& p;
+    explicit Nest(Parser& parser, const Token& at) : p(parser) {
+      if (++p.depth_ > kMaxExprNesting)
+        throw ExprError(at.column, "expression nested too deeply at column " + std::to_string(at.column) + ": at most " + std::to_string(kMaxExprNesting) +
+                                       " parentheses and negations one inside another");
+    }
+    ~Nest() { --p.depth_; }
+  };
   TaskExpr parse_unary() {
-    if (peek().kind == Tok::Not) { take(); return TaskExpr::negate(parse_unary()); }
+    if (peek().kind == Tok::Not) {
+      const Nest nest(*this, take());
+      return TaskExpr::negate(parse_unary());
+    }
     return parse_primary();
   }
   TaskExpr parse_primary() {
@@ -146,6 +206,7 @@ class Parser {
       case Tok::Bottom: return TaskExpr::bottom();
       case Tok::Name: return TaskExpr::var(lookup(t));
       case Tok::LParen: {
+        const Nest nest(*this, t);
         TaskExpr e = parse_or();
         if (peek().kind != Tok::RParen)
           throw ExprError(peek().column, "expected ')' at column " + std::to_string(peek().column) + " to close the '(' at column " +
@@ -172,6 +233,7 @@ class Parser {
 
   std::vector<Token> toks_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
   std::vector<std::string>& names_;
   bool open_;
 };
@@ -186,31 +248,43 @@ int precedence(Op op) {
   }
 }
 
+void print(const TaskExpr& e, const std::vector<std::string>& names, Notation n, std::ostringstream& out);
+
+// A left operand of lower precedence needs parentheses; a right one of equal precedence too (left
+// association).
+void print_child(const TaskExpr& c, bool paren, const std::vector<std::string>& names, Notation n, std::ostringstream& out) {
+  if (paren) out << "(";
+  print(c, names, n, out);
+  if (paren) out << ")";
+}
+
 void print(const TaskExpr& e, const std::vector<std::string>& names, Notation n, std::ostringstream& out) {
   const bool u = n == Notation::Unicode;
-  auto child = [&](const TaskExpr& c, bool paren) {
-    if (paren) out << "(";
-    print(c, names, n, out);
-    if (paren) out << ")";
-  };
-  switch (e.op) {
-    case Op::Top: out << (u ? "⊤" : "1"); return;
-    case Op::Bottom: out << (u ? "⊥" : "0"); return;
+  // the left spine of a chain, down to its first operand that is not printed bare
+  std::vector<const TaskExpr*> spine;
+  const TaskExpr* first = &e;
+  while (is_binary(first->op) && precedence(first->lhs->op) >= precedence(first->op)) {
+    spine.push_back(first);
+    first = first->lhs.get();
+  }
+  switch (first->op) {
+    case Op::Top: out << (u ? "⊤" : "1"); break;
+    case Op::Bottom: out << (u ? "⊥" : "0"); break;
     case Op::Base:
-      out << (e.base >= 0 && static_cast<std::size_t>(e.base) < names.size() ? names[static_cast<std::size_t>(e.base)] : "?");
-      return;
+      out << (first->base >= 0 && static_cast<std::size_t>(first->base) < names.size() ? names[static_cast<std::size_t>(first->base)] : "?");
+      break;
     case Op::Not:
       out << (u ? "¬" : "!");
-      child(*e.lhs, precedence(e.lhs->op) < precedence(Op::Not));
-      return;
-    default: {
-      const int p = precedence(e.op);
-      const char* sym = e.op == Op::Or ? (u ? " ∨ " : " | ") : e.op == Op::And ? (u ? " ∧ " : " & ") : (u ? " ⊻ " : " ^ ");
-      // left-associative: a right operand of equal precedence needs parentheses
-      child(*e.lhs, precedence(e.lhs->op) < p);
-      out << sym;
-      child(*e.rhs, precedence(e.rhs->op) <= p);
-    }
+      print_child(*first->lhs, precedence(first->lhs->op) < precedence(Op::Not), names, n, out);
+      break;
+    default:  // a binary node whose left operand needs parentheses
+      print_child(*first->lhs, true, names, n, out);
+      spine.push_back(first);
+  }
+  for (auto it = spine.rbegin(); it != spine.rend(); ++it) {
+    const TaskExpr& b = **it;
+    out << (b.op == Op::Or ? (u ? " ∨ " : " | ") : b.op == Op::And ? (u ? " ∧ " : " & ") : (u ? " ⊻ " : " ^ "));
+    print_child(*b.rhs, precedence(b.rhs->op) <= precedence(b.op), names, n, out);
   }
 }
 

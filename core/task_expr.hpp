@@ -3,6 +3,10 @@
 //   or:  |  ||  or  ∨      and: &  &&  and  ∧      not: !  ~  not  ¬      xor: ^  xor  ⊻
 //   constants: 1 true top ⊤ (the upper bound M_SUP), 0 false bottom ⊥ (the lower bound M_INF)
 // Precedence ! > & > ^ > |; binary operators associate to the left.
+// Limits: kMaxExprLength characters and kMaxExprNesting levels of parentheses and negations. A
+// chain a | b | c ... is a left-deep tree of any length; every walk over a tree (evaluation,
+// printing, comparison, release) loops along left spines, so only nesting costs stack.
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +16,9 @@
 namespace ta {
 
 enum class Op { Top, Bottom, Base, Not, And, Or, Xor };
+
+inline constexpr std::size_t kMaxExprLength = 65'536;  // characters of a typed expression
+inline constexpr int kMaxExprNesting = 256;            // parentheses and negations, one inside another
 
 struct TaskExpr {
   Op op = Op::Bottom;
@@ -23,12 +30,24 @@ struct TaskExpr {
   static TaskExpr var(int base);
   static TaskExpr negate(TaskExpr e);
   static TaskExpr binary(Op op, TaskExpr a, TaskExpr b);
+  // Releases long chains without recursing once per node.
+  ~TaskExpr();
+  TaskExpr() = default;
+  TaskExpr(Op o, int b, std::shared_ptr<const TaskExpr> l, std::shared_ptr<const TaskExpr> r) : op(o), base(b), lhs(std::move(l)), rhs(std::move(r)) {}
+  TaskExpr(const TaskExpr&) = default;
+  TaskExpr(TaskExpr&&) noexcept = default;
+  TaskExpr& operator=(const TaskExpr&) = default;
+  TaskExpr& operator=(TaskExpr&&) noexcept = default;
 
   // Number of base-task occurrences (the size a minimal expression minimises).
   int leaves() const;
   int operators() const;
   bool operator==(const TaskExpr& o) const;
+  // Whether any node satisfies `pred` (an explicit stack: no recursion).
+  bool any_node(const std::function<bool(const TaskExpr&)>& pred) const;
 };
+
+inline bool is_binary(Op op) { return op == Op::And || op == Op::Or || op == Op::Xor; }
 
 // A parse error: column is 1-based, counted in characters (so ∨ is one column).
 class ExprError : public std::runtime_error {

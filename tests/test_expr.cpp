@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "algebra.hpp"
 #include "rng.hpp"
 #include "task_expr.hpp"
 
@@ -118,4 +119,34 @@ TEST_CASE("size measures") {
   const auto e = parse_expr("(L | T) & !(L & T)", kNames);
   CHECK(e.leaves() == 4);
   CHECK(e.operators() == 4);
+}
+
+TEST_CASE("nesting is bounded with a clear error; chains of any length cost no stack") {
+  auto repeat = [](const std::string& s, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i) out += s;
+    return out;
+  };
+  // 256 levels parse; the 257th is refused at its column (9,000 parentheses once overflowed the stack)
+  CHECK(canon(repeat("(", kMaxExprNesting) + "L" + repeat(")", kMaxExprNesting)) == "L");
+  const ExprError deep = error_of(repeat("(", 9000) + "L" + repeat(")", 9000));
+  CHECK(deep.column() == kMaxExprNesting + 1);
+  CHECK(std::string(deep.what()).find("nested too deeply at column 257") != std::string::npos);
+  CHECK(std::string(error_of(repeat("!", 60'000) + "L").what()).find("nested too deeply") != std::string::npos);
+  CHECK(std::string(error_of(repeat("!", 130'000) + "L").what()).find("expression too long: 130001 bytes, at most 65536") != std::string::npos);
+  // a flat chain of 30,000 terms (once a stack overflow in evaluate and print) parses, prints
+  // back to itself, evaluates and is released
+  const TaskExpr e = parse_expr("L" + repeat("|T", 15'000) + repeat("&L", 14'999), kNames);
+  CHECK(e.leaves() == 30'000);
+  CHECK(print_expr(e, kNames) == "L" + repeat(" | T", 15'000) + repeat(" & L", 14'999));
+  std::vector<GoalSet> bases(2, GoalSet(2));
+  bases[0].insert(0);
+  bases[1].insert(1);
+  CHECK(evaluate(e, GoalSetAlgebra{2, &bases}) == GoalSet(2, true));
+  // built by hand, far longer than the parser would take: evaluation, comparison, release
+  TaskExpr built = TaskExpr::var(0);
+  for (int i = 0; i < 300'000; ++i) built = TaskExpr::binary(i % 2 ? Op::Or : Op::Xor, std::move(built), TaskExpr::var(1));
+  CHECK(built.operators() == 300'000);
+  CHECK(built == built);
+  CHECK(evaluate(built, GoalSetAlgebra{2, &bases}) == GoalSet(2, true));  // ... ^ T | T: both goals
 }

@@ -19,6 +19,6 @@ add_executable(taskalgebra-cli
   cmd_verify.cpp
 )
 # core, io, render and headless only: the app's benchmarks run as taskalgebra-bench-app
-target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless taskalgebra_figures CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless taskalgebra_figures taskalgebra_options nlohmann_json::nlohmann_json)
 target_compile_definitions(taskalgebra-cli PRIVATE TASKALGEBRA_BENCH_APP="$<TARGET_FILE:taskalgebra-bench-app>")
 add_dependencies(taskalgebra-cli taskalgebra-bench-app)

@@ -93,10 +93,8 @@ int compose_loaded(const std::vector<std::string>& files, const std::string& tex
   const GridDomain domain(set.map);
   const TaskFamily family(domain, set.spec);
   const io::EvfModel* with_bounds = set.bounds ? &models[*set.bounds] : nullptr;
-  std::function<bool(const TaskExpr&)> needs_bounds = [&](const TaskExpr& e) {
-    return e.op == Op::Not || e.op == Op::Xor || e.op == Op::Top || e.op == Op::Bottom || (e.lhs && needs_bounds(*e.lhs)) || (e.rhs && needs_bounds(*e.rhs));
-  };
-  if (!with_bounds && needs_bounds(expr)) throw UsageError("this expression needs Q_SUP and Q_INF, and no loaded file carries them");
+  const bool needs_bounds = expr.any_node([](const TaskExpr& e) { return e.op == Op::Not || e.op == Op::Xor || e.op == Op::Top || e.op == Op::Bottom; });
+  if (!with_bounds && needs_bounds) throw UsageError("this expression needs Q_SUP and Q_INF, and no loaded file carries them");
   const Evf& sup = with_bounds ? *with_bounds->sup : first.q;
   const Evf& inf = with_bounds ? *with_bounds->inf : first.q;
   std::vector<const Evf*> bases;

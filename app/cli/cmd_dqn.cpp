@@ -20,7 +20,7 @@ namespace ta::cli {
 namespace {
 
 struct TrainArgs {
-  std::string setting = "dsp", task, net = "compact", out, preset = "cpu";
+  std::string setting = "dsp", task, net = "compact", out, preset = "cpu", goals;  // goals: "" for the preset's
   long steps = 30'000, report = 3'000;
   std::uint64_t seed = 1;
   int threads = 1;
@@ -56,6 +56,7 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.learning_starts, a.learning_starts);
   set(o.epsilon_steps, a.epsilon_steps);
   if (a.double_dqn) o.double_dqn = true;
+  if (!a.goals.empty()) o.all_goals = a.goals == "all";
   return o;
 }
 
@@ -87,19 +88,16 @@ std::string command_of(const TrainArgs& a) {
   add("--epsilon-steps", a.epsilon_steps);
   add("--step-limit", a.step_limit);
   if (a.double_dqn) c += " --double";
+  if (!a.goals.empty()) c += " --goals " + a.goals;
   return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
 
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
-  // CLI11's range check lets NaN through
-  for (const auto& [name, v] : {std::pair{"--gamma", a.gamma}, std::pair{"--wrong-goal-reward", a.wrong_goal_reward}, std::pair{"--lr", a.lr}, std::pair{"--lr-end", a.lr_end}, std::pair{"--terminal-share", a.terminal_share},
-                                std::pair{"--epsilon-start", a.epsilon_start}, std::pair{"--epsilon-end", a.epsilon_end}})
-    if (v && !std::isfinite(*v)) throw UsageError(std::string(name) + " must be a finite number");
   nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
-  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : nn::compact_architecture(actions);
+  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "cells" ? nn::cells_architecture(actions) : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
   dqn::ExtendedDqn learner(setting, task, arch, opt);
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
@@ -152,7 +150,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
   t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
   t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
-  t->add_option("--net", args->net, "compact or thesis")->check(CLI::IsMember({"compact", "thesis"}))->capture_default_str();
+  t->add_option("--net", args->net, "compact or thesis")->check(CLI::IsMember({"compact", "thesis", "cells"}))->capture_default_str();
   t->add_option("--preset", args->preset, "cpu (the default schedule) or thesis (4.4.2's hyper-parameters)")->check(CLI::IsMember({"cpu", "thesis"}))->capture_default_str();
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
@@ -174,6 +172,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--epsilon-steps", args->epsilon_steps, "steps of linear annealing (default 20000; thesis 100000)")->check(CLI::Range(1L, 100'000'000L));
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
+  t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });

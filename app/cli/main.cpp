@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "finite_options.hpp"
 
 int main(int argc, char** argv) {
   using namespace ta::cli;
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   register_render(app, run);
   register_game(app, run);
   register_dqn(app, run);
+  ta::options::require_plain_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -13,8 +13,8 @@ target_include_directories(taskalgebra_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(taskalgebra_platform PUBLIC taskalgebra_gui PkgConfig::GLFW OpenGL::GL ${CMAKE_DL_LIBS})
 
 add_executable(taskalgebra main.cpp)
-target_link_libraries(taskalgebra PRIVATE taskalgebra_platform CLI11::CLI11)
+target_link_libraries(taskalgebra PRIVATE taskalgebra_platform taskalgebra_options)
 
 # the app's frame and training benchmarks, run by `taskalgebra-cli bench` (no window, no GL)
 add_executable(taskalgebra-bench-app bench_app.cpp)
-target_link_libraries(taskalgebra-bench-app PRIVATE taskalgebra_gui CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(taskalgebra-bench-app PRIVATE taskalgebra_gui taskalgebra_options nlohmann_json::nlohmann_json)

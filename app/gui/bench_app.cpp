@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app.hpp"
+#include "finite_options.hpp"
 #include "frame.hpp"
 #include "jobs.hpp"
 #include "learning.hpp"
@@ -169,6 +170,7 @@ int main(int argc, char** argv) {
   cli.add_option("--only", only, "frame, app-training (default: both)")->check(CLI::IsMember({"frame", "app-training"}));
   cli.add_option("--runs", runs, "repetitions (default: 201 frames, 5 trainings)")->check(CLI::Range(1, 1000));
   try {
+    ta::options::require_plain_numbers(cli);
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? 0 : 2;

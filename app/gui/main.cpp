@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app.hpp"
+#include "finite_options.hpp"
 #include "map_catalog.hpp"
 #include "npz.hpp"
 #include "platform.hpp"
@@ -58,6 +59,7 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
   cli.add_option("--width", l.width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
   cli.add_option("--height", l.height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
   try {
+    ta::options::require_plain_numbers(cli);
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // --help prints and exits 0; a usage error exits 2, as taskalgebra-cli does

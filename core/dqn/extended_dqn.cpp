@@ -10,6 +10,7 @@ namespace ta::dqn {
 DqnOptions DqnOptions::cpu(game::Setting setting) {
   DqnOptions o;
   if (setting == game::Setting::Discounted) o.gamma = game::rewards_of(setting).gamma;
+  o.all_goals = setting == game::Setting::Relaxed;
   return o;
 }
 
@@ -45,6 +46,7 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
   if (!std::isnan(opt.wrong_goal_reward)) value_spec_.rbar_min = opt.wrong_goal_reward;
   if (!std::isnan(opt.gamma)) value_spec_.gamma = opt.gamma;
   env_.rng().reseed(opt.seed);
+  if (opt.all_goals) seen_.assign(game::kObjects, true);
 }
 
 double ExtendedDqn::epsilon() const {

@@ -47,7 +47,14 @@ struct DqnOptions {
   // 20 updates, and Purple's network then never learned that the purple square pays: 52% of
   // starts). 0: uniform over the whole replay, as Algorithm 2 is printed.
   double terminal_share = 0.25;  // targets r + γ Q'(s', g, argmax_b Q(s', g, b)) (van Hasselt et al. 2016)
-  // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9. Measured (dsp,
+  // The goals the minibatches and GPI range over: the ones reached so far (Algorithm 2's goal
+  // buffer), or all six objects from the first step. In the relaxed game a task's undesired objects
+  // never end an episode, so its buffer never gains them and its network's values for them stay
+  // untrained; yet composition asks every network about every goal (Blue | Purple takes the max of
+  // Blue's and Purple's values at the purple goals). Knowing the six goals (they are the same images
+  // in every layout) trains those values too: ending at a desired object other than g pays r̄_MIN.
+  bool all_goals = false;
+  // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9; relaxed knows all goals. Measured (dsp,
   // compact, seed 1, 40,000 steps): with lr 1e-3 throughout Blue's greedy policy was optimal from
   // 98% of starts at 39,000 steps and 79% at 40,000; decaying to 1e-4 kept it at 100% from 27,000.
   static DqnOptions cpu(game::Setting setting);

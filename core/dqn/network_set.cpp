@@ -17,8 +17,7 @@ BaseTasks learned_bases(const std::vector<NamedNetwork>& nets) {
 }
 
 bool uses_base(const TaskExpr& e, int base) {
-  if (e.op == Op::Base) return e.base == base;
-  return (e.lhs && uses_base(*e.lhs, base)) || (e.rhs && uses_base(*e.rhs, base));
+  return e.any_node([base](const TaskExpr& n) { return n.op == Op::Base && n.base == base; });
 }
 
 std::vector<NamedNetwork> without_sup(std::vector<NamedNetwork>& all, std::optional<NamedNetwork>& sup) {

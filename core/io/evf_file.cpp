@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "map_tasks.hpp"
 #include "npz.hpp"
 
 namespace ta::io {
@@ -92,6 +93,11 @@ EvfModel load_evf_model(const std::string& path) {
     map = parse_map(m.map_text, path + " (meta.map_text)");
   } catch (const MapError& e) {
     throw ModelFileError(path, std::string("its map does not load: ") + e.what());
+  }
+  try {
+    MapTasks(map, m.spec).parse(m.task);
+  } catch (const ExprError& e) {
+    throw ModelFileError(path, "its meta field 'task' ('" + m.task.substr(0, 80) + (m.task.size() > 80 ? "...'" : "'") + ") does not read over its map's tasks: " + e.what());
   }
   const GridDomain domain(map);
   const std::size_t S = domain.state_count(), G = domain.goal_count();

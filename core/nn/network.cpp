@@ -27,6 +27,12 @@ Architecture compact_architecture(int actions) {
            linear("linear1", 784, 64), relu(), linear("linear2", 64, actions)}};
 }
 
+Architecture cells_architecture(int actions) {
+  return {"cells", {6, 40, 40},
+          {conv("conv1", 6, 16, 4, 4), relu(), conv("conv2", 16, 32, 3, 1), relu(), conv("conv3", 32, 32, 3, 1), relu(), flatten(),
+           linear("linear1", 1152, 256), relu(), linear("linear2", 256, actions)}};
+}
+
 template <class T>
 Network<T>::Network(Architecture arch) : arch_(std::move(arch)) {
   build();

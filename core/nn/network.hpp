@@ -31,6 +31,8 @@ Architecture thesis_architecture(int actions);
 // pixels, enough to tell the shapes apart): about 0.65 M multiply-adds per sample, a sixtieth of
 // the thesis network's 39 M.
 Architecture compact_architecture(int actions);
+// Trial: 4 pixels a cell, the first layer one feature vector per cell.
+Architecture cells_architecture(int actions);
 
 template <class T>
 class Network {
