@@ -7,6 +7,7 @@ add_library(taskalgebra_core STATIC
   solvable.cpp
   evf.cpp
   evf_algebra.cpp
+  file_access.cpp
   exact_solver.cpp
   experiments.cpp
   goal_set.cpp

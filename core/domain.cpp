@@ -1,7 +1,6 @@
 #include "domain.hpp"
 
 #include <algorithm>
-#include <queue>
 #include <stdexcept>
 #include <string>
 
@@ -41,26 +40,29 @@ GridDomain::GridDomain(GridMap map, double slip) : map_(std::move(map)), slip_(s
     }
     next_[s * kActions + kStay] = s;
   }
-  // all-pairs BFS: the maps are small (hundreds of cells), and the diameter sets r̄_MIN for DSP
+  // one breadth-first search per state, in one reused row: the diameter sets r̄_MIN for DSP (the
+  // map loader's kMaxMapStates bounds the |S|^2 time); the rows from goals are kept
   const std::size_t n = cells_.size();
-  dist_.assign(n * n, -1);
+  std::vector<int> row(n);
+  std::vector<std::size_t> queue(n);
+  goal_dist_.assign(goal_states_.size() * n, -1);
   for (std::size_t from = 0; from < n; ++from) {
-    int* row = &dist_[from * n];
-    std::queue<std::size_t> q;
+    std::fill(row.begin(), row.end(), -1);
+    std::size_t head = 0, tail = 0;
     row[from] = 0;
-    q.push(from);
-    while (!q.empty()) {
-      std::size_t s = q.front();
-      q.pop();
+    queue[tail++] = from;
+    while (head < tail) {
+      const std::size_t s = queue[head++];
       for (int a = 0; a < 4; ++a) {
-        std::size_t t = move(s, a);
+        const std::size_t t = move(s, a);
         if (row[t] < 0) {
           row[t] = row[s] + 1;
-          q.push(t);
-          diameter_ = std::max(diameter_, row[t]);
+          queue[tail++] = t;
         }
       }
     }
+    diameter_ = std::max(diameter_, row[queue[tail - 1]]);  // the last state reached is the farthest
+    if (const int g = goal_of_state_[from]; g >= 0) std::copy(row.begin(), row.end(), goal_dist_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(g) * n));
   }
 }
 

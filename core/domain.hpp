@@ -44,8 +44,8 @@ class GridDomain {
   // Where the intended action leads, ignoring slip (STAY and blocked moves stay in place).
   std::size_t move(std::size_t state, int action) const { return next_[state * kActions + static_cast<std::size_t>(action)]; }
 
-  // Shortest number of moves between two states (BFS), or -1 when one cannot reach the other.
-  int distance(std::size_t from, std::size_t to) const { return dist_[from * cells_.size() + to]; }
+  // Shortest number of moves from a state to a goal (moves are symmetric), or -1 when out of reach.
+  int distance_to_goal(std::size_t from, std::size_t goal) const { return goal_dist_[goal * cells_.size() + from]; }
   // The true diameter: the longest shortest path between two mutually reachable states.
   int diameter() const { return diameter_; }
 
@@ -57,7 +57,7 @@ class GridDomain {
   std::vector<std::size_t> goal_states_;
   std::vector<int> goal_of_state_;
   std::vector<std::size_t> next_;
-  std::vector<int> dist_;
+  std::vector<int> goal_dist_;  // |G| x |S|: no all-pairs table (a 198 x 198 room's needed 6 GB)
   int diameter_ = 0;
 };
 

@@ -32,9 +32,10 @@ void solve_one(const TaskFamily& f, const Task& task, const std::vector<double>&
 
   int sweep = 0;
   for (;; ++sweep) {
-    if (sweep >= opt.max_sweeps) {
+    if (sweep >= opt.max_sweeps) {  // an answer that has not converged is not an answer
       if (stats) stats->converged = false;
-      break;
+      throw std::runtime_error("the exact solver did not converge in " + std::to_string(opt.max_sweeps) +
+                               " sweeps (rewards that make some return unbounded, or a map too large)");
     }
     double delta = 0.0;
     bool changed = false;

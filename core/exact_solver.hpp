@@ -17,7 +17,7 @@ struct SolveOptions {
 
 struct SolveStats {
   int sweeps = 0;  // the most sweeps any goal needed
-  bool converged = true;
+  bool converged = true;  // false only on the way to the error that max_sweeps raises
 };
 
 Evf solve_evf(const TaskFamily& family, const Task& task, const SolveOptions& opt = {}, SolveStats* stats = nullptr);

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <queue>
 #include <sstream>
+
+#include "file_access.hpp"
 
 namespace ta {
 
@@ -172,6 +173,7 @@ ScannedLines scan_lines(const std::string& text, const std::string& source, Grid
       map.goals_all = true;
       goals_all_line = line_no;
     } else if (head == "task" || head == "dense") {
+      if (out.pending.size() == kMaxMapTasks) throw MapError(source, line_no, 1, "more than " + std::to_string(kMaxMapTasks) + " task lines");
       out.pending.push_back({head == "dense", line_no, words});
     } else {
       throw MapError(source, line_no, 1, "unknown directive '" + head + "'; expected name, goals, task, dense, a comment (;) or a grid row");
@@ -202,6 +204,12 @@ void place_cells_and_goals(GridMap& map, const ScannedLines& scan, const std::st
       }
     }
   if (map.goals.empty()) throw MapError(source, scan.grid_first_line, 0, "the map has no goal: put a letter on a free cell, or add 'goals all'");
+  const auto states = static_cast<std::size_t>(std::count_if(map.cells.begin(), map.cells.end(), [](char ch) { return ch != '#'; }));
+  if (states > kMaxMapStates)
+    throw MapError(source, scan.grid_first_line, 0, "the map has " + std::to_string(states) + " free cells, more than the limit of " + std::to_string(kMaxMapStates));
+  if (states * map.goals.size() * 5 > kMaxEvfEntries)
+    throw MapError(source, scan.grid_first_line, 0, "the map has " + std::to_string(states) + " free cells and " + std::to_string(map.goals.size()) + " goals: an EVF table would hold " +
+                                                        std::to_string(states * map.goals.size() * 5) + " values, more than the limit of " + std::to_string(kMaxEvfEntries) + " (fewer goals, or a smaller grid)");
 }
 
 // Pass 3: every free cell must be able to finish an episode, so its region needs a goal
@@ -343,12 +351,12 @@ GridMap parse_map(const std::string& text, const std::string& source) {
 }
 
 GridMap load_map_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MapError(path, 0, 0, "cannot open the map file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw MapError(path, 0, 0, "cannot read the map file");
-  const std::string s = text.str();
+  std::string s;
+  try {
+    s = read_input_file(path, kMaxMapFileBytes, "map file");
+  } catch (const FileError& e) {
+    throw MapError(path, 0, 0, e.reason());
+  }
   if (s.find('\0') != std::string::npos) throw MapError(path, 0, 0, "this is not a text map file (it contains NUL bytes)");
   return parse_map(s, path);
 }

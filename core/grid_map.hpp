@@ -47,6 +47,13 @@ struct NamedTask {
   int line = 0;
 };
 
+// What every map loader takes (a file, the app's editor, a model's stored map), refused up front
+// with the limit named: the exact solver, the diameter's |S| breadth-first searches and the EVF
+// tables stay within seconds and hundreds of MB.
+inline constexpr std::size_t kMaxMapStates = 20'000;       // free cells (a 141 x 141 room)
+inline constexpr std::size_t kMaxEvfEntries = 10'000'000;  // |S| x |G| x 5 of one EVF table (80 MB)
+inline constexpr std::size_t kMaxMapTasks = 1'024;         // task and dense lines
+
 struct GridMap {
   std::string name;
   int rows = 0;

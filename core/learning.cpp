@@ -63,7 +63,7 @@ Evf inf_from_sup(const TaskFamily& f, const Evf& sup) {
       for (int a = 0; a < static_cast<int>(kActions); ++a) {
         double& x = inf.at(s, g, a);
         // a goal out of reach ends every path at another goal: r̄_MIN in both bounds
-        if (d.distance(s, d.goal_state(g)) < 0) continue;
+        if (d.distance_to_goal(s, g) < 0) continue;
         if (d.is_terminal(s, a) && static_cast<std::size_t>(d.goal_of(s)) != g) x = spec.rbar_min;
         else if (spec.task_class == TaskClass::Dsp) x -= spec.r_full - spec.r_empty;
         else x *= spec.r_empty / spec.r_full;

@@ -38,7 +38,8 @@ BaseTasks named_boolean_tasks(const GridMap& map) {
 
 TaskLattice::TaskLattice(std::size_t goal_count, BaseTasks bases)
     : goal_count_(goal_count), bases_(std::move(bases)), codes_(goal_count, 0) {
-  if (bases_.sets.size() > 31) throw std::invalid_argument("at most 31 base tasks are supported");
+  if (bases_.sets.size() > kMaxBaseTasks)
+    throw std::invalid_argument(std::to_string(bases_.sets.size()) + " base tasks: at most " + std::to_string(kMaxBaseTasks) + " are supported (the goals' codes are 32-bit)");
   if (bases_.names.size() != bases_.sets.size()) throw std::invalid_argument("base task names and sets differ in number");
   for (std::size_t j = 0; j < bases_.sets.size(); ++j) {
     if (bases_.sets[j].universe() != goal_count) throw std::invalid_argument("base task '" + bases_.names[j] + "' has the wrong goal count");
@@ -115,9 +116,11 @@ std::vector<std::pair<std::size_t, std::size_t>> TaskLattice::covers(const std::
 MapGenerators map_generators(const GridMap& map) {
   const std::size_t n = map.goals.size();
   BaseTasks named = named_boolean_tasks(map);
-  const bool usable = !named.sets.empty();
+  // more than 31 named tasks: the Boolean-table generators (ceil(log2 |G|) of them) instead
+  const bool usable = !named.sets.empty() && named.sets.size() <= kMaxBaseTasks;
+  if (!usable) return {TaskLattice(n, generators_from_well_order(n)), false};
   TaskLattice lattice(n, std::move(named));
-  if (usable && lattice.separates_all_goals()) return {std::move(lattice), true};
+  if (lattice.separates_all_goals()) return {std::move(lattice), true};
   return {TaskLattice(n, generators_from_well_order(n)), false};
 }
 
@@ -125,7 +128,9 @@ std::vector<GoalSet> goal_sets_to_check(const TaskLattice& lattice, std::uint64_
                                         std::size_t exhaustive_goals) {
   const std::size_t n = lattice.goal_count();
   std::vector<GoalSet> out;
-  if (n <= exhaustive_goals) {
+  // a sample as large as the 2^|G| goal sets (less the ones listed first) is all of them
+  const bool all = n <= exhaustive_goals || (n < 20 && sample + 2 + lattice.bases().sets.size() >= (std::size_t{1} << n));
+  if (all) {
     for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << n); ++mask) {
       GoalSet s(n);
       for (std::size_t g = 0; g < n; ++g)
@@ -134,10 +139,11 @@ std::vector<GoalSet> goal_sets_to_check(const TaskLattice& lattice, std::uint64_
     }
     return out;
   }
-  out.push_back(GoalSet(n, false));
-  out.push_back(GoalSet(n, true));
-  for (const auto& s : lattice.bases().sets) out.push_back(s);
-  std::set<GoalSet> chosen(out.begin(), out.end());
+  std::set<GoalSet> chosen;
+  for (GoalSet s : {GoalSet(n, false), GoalSet(n, true)})
+    if (chosen.insert(s).second) out.push_back(std::move(s));
+  for (const auto& s : lattice.bases().sets)
+    if (chosen.insert(s).second) out.push_back(s);
   Rng rng(seed);
   const std::size_t wanted = out.size() + sample;
   while (out.size() < wanted) {

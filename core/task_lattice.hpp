@@ -14,6 +14,8 @@
 
 namespace ta {
 
+inline constexpr std::size_t kMaxBaseTasks = 31;  // a goal's code is one bit per base task in 32 bits
+
 struct BaseTasks {
   std::vector<std::string> names;
   std::vector<GoalSet> sets;
@@ -77,8 +79,9 @@ struct MapGenerators {
 };
 MapGenerators map_generators(const GridMap& map);
 
-// The goal sets a check covers: every one when |G| <= exhaustive_goals, else a seeded sample of
-// `sample` distinct sets plus the bounds and the generators (which come first).
+// The goal sets a check covers: every one when |G| <= exhaustive_goals or when `sample` reaches
+// 2^|G|, else a seeded sample of `sample` distinct sets plus the bounds and the generators (which
+// come first).
 std::vector<GoalSet> goal_sets_to_check(const TaskLattice& lattice, std::uint64_t seed, std::size_t sample = 256,
                                         std::size_t exhaustive_goals = 10);
 

@@ -38,7 +38,7 @@ VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
 
   // the tasks to check: all 2^|G|, or a seeded sample plus the bounds and generators
   const std::vector<GoalSet> tasks = goal_sets_to_check(lattice, opt.seed, opt.sample, opt.exhaustive_goals);
-  r.sampled = n > opt.exhaustive_goals;
+  r.sampled = n >= 64 || tasks.size() < (std::uint64_t{1} << n);  // a sample reaching 2^|G| is all of them
 
   Evf composed;
   for (std::size_t i = 0; i < tasks.size(); ++i) {

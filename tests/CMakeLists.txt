@@ -8,6 +8,7 @@ add_executable(core_tests
   test_env.cpp
   test_evf_algebra.cpp
   test_expr.cpp
+  test_file_access.cpp
   test_game.cpp
   test_law_check.cpp
   test_learners.cpp

@@ -168,7 +168,7 @@ TEST_CASE("domain dynamics: walls block, STAY terminates only on goals") {
   const auto g = d.goal_state(0);
   CHECK(d.is_terminal(g, kStay));
   CHECK_FALSE(d.is_terminal(g, kUp));
-  CHECK(d.distance(s, s) == 0);
-  CHECK(d.distance(static_cast<std::size_t>(d.state_at({1, 1})), static_cast<std::size_t>(d.state_at({1, 5}))) == 4);
+  CHECK(d.distance_to_goal(g, 0) == 0);
+  CHECK(d.distance_to_goal(s, 0) == std::abs(d.cell_of(g).row - 1) + std::abs(d.cell_of(g).col - 1));  // the goal's room: no wall between
   CHECK_THROWS_AS(GridDomain(load_shipped_map("four-rooms"), 1.5), std::invalid_argument);
 }

@@ -20,7 +20,7 @@ TEST_CASE("DSP EVF equals the closed form of Corollary 4.2.2.1 on Four Rooms") {
     for (std::size_t s = 0; s < d.state_count(); ++s)
       for (std::size_t g = 0; g < 4; ++g) {
         // shortest path to g, one reward per move, then the goal reward for STAY
-        const double expected = spec.step_reward * d.distance(s, d.goal_state(g)) + task.goal_reward[g];
+        const double expected = spec.step_reward * d.distance_to_goal(s, g) + task.goal_reward[g];
         CHECK(v[s * 4 + g] == doctest::Approx(expected).epsilon(1e-12));
       }
   }
@@ -33,7 +33,7 @@ TEST_CASE("discounted EVF equals gamma^T r_g (Corollary 4.2.3.1)") {
   const auto v = evf.goal_values();
   for (std::size_t s = 0; s < sc.domain.state_count(); ++s)
     for (std::size_t g = 0; g < 4; ++g) {
-      const double expected = std::pow(0.95, sc.domain.distance(s, sc.domain.goal_state(g))) * task.goal_reward[g];
+      const double expected = std::pow(0.95, sc.domain.distance_to_goal(s, g)) * task.goal_reward[g];
       CHECK(v[s * 4 + g] == doctest::Approx(expected).epsilon(1e-12));
     }
 }

@@ -54,10 +54,42 @@ void save_evf_model(const std::string& path, const EvfModel& m) {
   write_file_atomically(path, encode_npz(a));
 }
 
+namespace {
+
+// The constants a map and class allow (the learners' and the solver's assumptions): DSP steps cost,
+// a desired goal pays at least an undesired one, and the diameter is the map's own (it sets r̄_MIN);
+// discounted tasks pay only at goals, with γ < 1. Empty when they fit.
+std::string constants_problem(const RewardSpec& k, const GridMap& map) {
+  for (double v : {k.step_reward, k.r_empty, k.r_full, k.gamma, k.rbar_min})
+    if (!std::isfinite(v) || std::abs(v) > 1e6) return "a constant is not a finite number of at most 1e6 in size";
+  if (!(k.r_empty <= k.r_full)) return "r_empty " + std::to_string(k.r_empty) + " exceeds r_full " + std::to_string(k.r_full);
+  if (k.task_class == TaskClass::Dsp) {
+    if (!(k.step_reward < 0)) return "a DSP step reward must be negative, got " + std::to_string(k.step_reward);
+    if (k.gamma != 1) return "DSP tasks are undiscounted (gamma 1), got " + std::to_string(k.gamma);
+    if (k.diameter < 0 || k.diameter > static_cast<int>(kMaxMapStates)) return "diameter " + std::to_string(k.diameter) + " is impossible";
+    const int diameter = GridDomain(map).diameter();
+    if (k.diameter != diameter) return "diameter " + std::to_string(k.diameter) + ", the map's is " + std::to_string(diameter);
+    if (k.rbar_min != RewardSpec::dsp(diameter, k.step_reward, k.r_empty, k.r_full).rbar_min) return "rbar_min does not follow from the others";
+  } else {
+    if (k.step_reward != 0 || k.r_empty != 0) return "discounted tasks reward goals only (step 0, r_empty 0)";
+    if (!(k.gamma > 0 && k.gamma < 1)) return "a discounted task needs 0 < gamma < 1, got " + std::to_string(k.gamma);
+    if (!(k.r_full > 0)) return "a discounted task's r_full must be positive";
+    if (k.rbar_min != RewardSpec::discounted(k.gamma, k.r_full).rbar_min) return "rbar_min does not follow from the others";
+  }
+  return "";
+}
+
+}  // namespace
+
 EvfModel load_evf_model(const std::string& path) {
+  // the meta first (its map sets every other entry's size), then only what the map needs
+  std::vector<std::uint8_t> bytes;
   NpzArchive a;
   try {
-    a = decode_npz(read_file(path));
+    bytes = read_file(path);
+    a = decode_npz(bytes, {{"meta", npy_bytes(kMaxMapFileBytes + (1u << 20), 4)}});
+  } catch (const FileError& e) {
+    throw ModelFileError(path, e.reason());
   } catch (const NpzError& e) {
     throw ModelFileError(path, e.what());
   }
@@ -99,8 +131,20 @@ EvfModel load_evf_model(const std::string& path) {
   } catch (const ExprError& e) {
     throw ModelFileError(path, "its meta field 'task' ('" + m.task.substr(0, 80) + (m.task.size() > 80 ? "...'" : "'") + ") does not read over its map's tasks: " + e.what());
   }
-  const GridDomain domain(map);
-  const std::size_t S = domain.state_count(), G = domain.goal_count();
+  // the free cells in row-major order, as GridDomain numbers its states (no domain is built: its
+  // breadth-first searches would run before the shapes are checked)
+  std::vector<Cell> free_cells;
+  for (int r = 0; r < map.rows; ++r)
+    for (int c = 0; c < map.cols; ++c)
+      if (!map.is_wall(r, c)) free_cells.push_back({r, c});
+  const std::size_t S = free_cells.size(), G = map.goals.size();
+  try {
+    const std::size_t evf = npy_bytes(S * G * kActions, 8);
+    for (auto& [name, x] : decode_npz(bytes, {{"Q", evf}, {"Q_sup", evf}, {"Q_inf", evf}, {"cells", npy_bytes(2 * S, 8)}, {"goals", npy_bytes(2 * G, 8)}}))
+      a.emplace(name, std::move(x));
+  } catch (const NpzError& e) {
+    throw ModelFileError(path, e.what());
+  }
   auto load_evf = [&](const NpyArray& x, const char* name) {
     if (x.descr != "<f8") throw ModelFileError(path, std::string(name) + " must be float64, found '" + x.descr + "'");
     if (x.shape != std::vector<std::size_t>{S, G, kActions})
@@ -119,17 +163,13 @@ EvfModel load_evf_model(const std::string& path) {
     const auto goals = entry("goals").as_i8();
     if (cells.size() != 2 * S || goals.size() != 2 * G) throw ModelFileError(path, "cells or goals do not match the map");
     for (std::size_t s = 0; s < S; ++s)
-      if (cells[2 * s] != domain.cell_of(s).row || cells[2 * s + 1] != domain.cell_of(s).col) throw ModelFileError(path, "cells do not match the map");
+      if (cells[2 * s] != free_cells[s].row || cells[2 * s + 1] != free_cells[s].col) throw ModelFileError(path, "cells do not match the map");
     for (std::size_t g = 0; g < G; ++g)
       if (goals[2 * g] != map.goals[g].row || goals[2 * g + 1] != map.goals[g].col) throw ModelFileError(path, "goals do not match the map");
   } catch (const NpzError& e) {
     throw ModelFileError(path, e.what());
   }
-  const RewardSpec expected = m.spec.task_class == TaskClass::Dsp
-                                  ? RewardSpec::dsp(m.spec.diameter, m.spec.step_reward, m.spec.r_empty, m.spec.r_full)
-                                  : RewardSpec::discounted(m.spec.gamma, m.spec.r_full);
-  if (m.spec.rbar_min != expected.rbar_min || !(m.spec.gamma > 0 && m.spec.gamma <= 1))
-    throw ModelFileError(path, "its reward constants are inconsistent");
+  if (const std::string why = constants_problem(m.spec, map); !why.empty()) throw ModelFileError(path, "its reward constants do not fit its map and class: " + why);
   return m;
 }
 

@@ -87,8 +87,8 @@ SavedNetwork load_network(const std::string& path) {
   std::vector<std::uint8_t> bytes;
   try {
     bytes = read_file(path);
-  } catch (const std::exception&) {
-    throw NetworkFileError(path, "cannot open (no such file, or not readable)");
+  } catch (const FileError& e) {
+    throw NetworkFileError(path, e.reason());
   }
   try {
     const NpzArchive a = decode_npz(bytes);

@@ -3,10 +3,11 @@
 #include <zlib.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <set>
 #include <sstream>
 #include <unistd.h>
 
@@ -33,10 +34,12 @@ std::size_t element_size(const std::string& descr) {
   if (descr == "|b1" || descr == "|u1") return 1;
   if (descr == "<f4") return 4;
   if (descr.rfind("<U", 0) == 0) {
-    const std::size_t n = std::stoul(descr.substr(2));
-    return 4 * n;
+    std::size_t n = 0;
+    const char* end = descr.data() + descr.size();
+    const auto r = std::from_chars(descr.data() + 2, end, n);
+    if (r.ec == std::errc() && r.ptr == end && n > 0 && n <= (std::size_t{1} << 28)) return 4 * n;
   }
-  throw NpzError("unsupported dtype '" + descr + "'");
+  throw NpzError("unsupported dtype '" + printable(descr) + "' (float64, float32, int64, bool, uint8 or a unicode string)");
 }
 
 }  // namespace
@@ -85,15 +88,17 @@ NpyArray decode_npy(const std::vector<std::uint8_t>& b, const std::string& name)
   std::stringstream dims(h.substr(p + 1, q - p - 1));
   std::string dim;
   while (std::getline(dims, dim, ',')) {
-    const auto first = dim.find_first_not_of(' ');
+    const auto first = dim.find_first_not_of(' '), last = dim.find_last_not_of(' ');
     if (first == std::string::npos) continue;
-    try {
-      a.shape.push_back(std::stoul(dim.substr(first)));
-    } catch (const std::exception&) {
-      throw NpzError("entry '" + name + "': bad shape");
-    }
+    std::size_t d = 0;
+    const auto r = std::from_chars(dim.data() + first, dim.data() + last + 1, d);
+    if (r.ec != std::errc() || r.ptr != dim.data() + last + 1) throw NpzError("entry '" + name + "': bad shape");
+    a.shape.push_back(d);
   }
-  const std::size_t bytes = a.count() * element_size(a.descr);
+  // the shape's bytes, refused before they could overflow (the data's size bounds them)
+  std::size_t bytes = element_size(a.descr);
+  for (std::size_t d : a.shape)
+    if (__builtin_mul_overflow(bytes, d, &bytes)) throw NpzError("entry '" + name + "': its shape is too large");
   if (b.size() - at - header_len != bytes)
     throw NpzError("entry '" + name + "' holds " + std::to_string(b.size() - at - header_len) + " data bytes, its shape needs " + std::to_string(bytes));
   a.data.assign(b.begin() + static_cast<std::ptrdiff_t>(at + header_len), b.end());
@@ -143,7 +148,7 @@ NpyArray NpyArray::unicode(const std::string& s) {
   std::string descr = "<U";
   descr += std::to_string(std::max<std::size_t>(1, cps.size()));
   NpyArray a{descr, {}, std::vector<std::uint8_t>(4 * std::max<std::size_t>(1, cps.size()), 0)};
-  std::memcpy(a.data.data(), cps.data(), cps.size() * 4);
+  if (!cps.empty()) std::memcpy(a.data.data(), cps.data(), cps.size() * 4);  // "" has no code points (and no data())
   return a;
 }
 
@@ -209,7 +214,15 @@ std::vector<std::uint8_t> encode_npz(const NpzArchive& arrays) {
   return out;
 }
 
-NpzArchive decode_npz(const std::vector<std::uint8_t>& b) {
+namespace {
+
+struct Member {
+  std::string name;  // without ".npy"
+  std::uint32_t method, crc, packed, size, local;
+};
+
+// The ZIP directory: every member once (a repeated name is refused, not "the last one wins").
+std::vector<Member> directory(const std::vector<std::uint8_t>& b) {
   if (b.size() < 22) throw NpzError("not an .npz file (too short to be a ZIP archive)");
   // the end-of-central-directory record, searched from the end (it may carry a comment)
   std::size_t eocd = std::string::npos;
@@ -218,76 +231,84 @@ NpzArchive decode_npz(const std::vector<std::uint8_t>& b) {
   if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
   const std::uint32_t entries = get16(b, eocd + 10);
   std::size_t at = get32(b, eocd + 16);
-  NpzArchive out;
+  std::vector<Member> out;
+  std::set<std::string> names;
   for (std::uint32_t e = 0; e < entries; ++e) {
     if (get32(b, at) != 0x02014b50) throw NpzError("corrupt ZIP directory");
-    const std::uint32_t method = get16(b, at + 10), crc = get32(b, at + 16);
-    const std::uint32_t packed = get32(b, at + 20), size = get32(b, at + 24);
+    Member m{"", get16(b, at + 10), get32(b, at + 16), get32(b, at + 20), get32(b, at + 24), get32(b, at + 42)};
     const std::uint32_t name_len = get16(b, at + 28), extra = get16(b, at + 30), comment = get16(b, at + 32);
-    const std::uint32_t local = get32(b, at + 42);
     if (at + 46 + name_len > b.size()) throw NpzError("truncated file");
-    std::string name(b.begin() + static_cast<std::ptrdiff_t>(at + 46), b.begin() + static_cast<std::ptrdiff_t>(at + 46 + name_len));
+    m.name.assign(b.begin() + static_cast<std::ptrdiff_t>(at + 46), b.begin() + static_cast<std::ptrdiff_t>(at + 46 + name_len));
     at += 46 + name_len + extra + comment;
-    if (get32(b, local) != 0x04034b50) throw NpzError("corrupt ZIP entry '" + name + "'");
-    const std::size_t start = local + 30 + get16(b, local + 26) + get16(b, local + 28);
-    if (start + packed > b.size()) throw NpzError("entry '" + name + "' is truncated");
-    std::vector<std::uint8_t> body;
-    if (method == 0) {
-      body.assign(b.begin() + static_cast<std::ptrdiff_t>(start), b.begin() + static_cast<std::ptrdiff_t>(start + packed));
-    } else if (method == 8) {
-      body.resize(size);
-      z_stream z{};
-      if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw NpzError("zlib failed to start");
-      z.next_in = const_cast<Bytef*>(b.data() + start);
-      z.avail_in = packed;
-      z.next_out = body.data();
-      z.avail_out = size;
-      const int rc = inflate(&z, Z_FINISH);
-      inflateEnd(&z);
-      if (rc != Z_STREAM_END || z.total_out != size) throw NpzError("entry '" + name + "' does not inflate");
-    } else {
-      throw NpzError("entry '" + name + "' uses an unsupported ZIP compression method");
-    }
-    if (static_cast<std::uint32_t>(crc32(0L, body.data(), static_cast<uInt>(body.size()))) != crc)
-      throw NpzError("entry '" + name + "' fails its CRC check (the file is damaged)");
-    if (name.size() > 4 && name.compare(name.size() - 4, 4, ".npy") == 0) name.resize(name.size() - 4);
-    out[name] = decode_npy(body, name);
+    if (m.name.size() > 4 && m.name.compare(m.name.size() - 4, 4, ".npy") == 0) m.name.resize(m.name.size() - 4);
+    if (!names.insert(m.name).second) throw NpzError("entry '" + printable(m.name) + "' appears twice");
+    out.push_back(std::move(m));
   }
   return out;
 }
 
-void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string tmp_name = ".";
-  tmp_name += target.filename().string();
-  tmp_name += ".tmp";
-  tmp_name += std::to_string(::getpid());
-  const fs::path tmp = dir / tmp_name;
-  {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-    const bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size() && std::fflush(f) == 0 && ::fsync(fileno(f)) == 0;
-    const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-    }
+NpyArray inflate_member(const std::vector<std::uint8_t>& b, const Member& m) {
+  const std::string shown = printable(m.name);
+  if (get32(b, m.local) != 0x04034b50) throw NpzError("corrupt ZIP entry '" + shown + "'");
+  const std::size_t start = std::size_t{m.local} + 30 + get16(b, m.local + 26) + get16(b, m.local + 28);
+  if (start + m.packed > b.size()) throw NpzError("entry '" + shown + "' is truncated");
+  std::vector<std::uint8_t> body;
+  if (m.method == 0) {
+    if (m.packed != m.size) throw NpzError("entry '" + shown + "' is stored with two different sizes");
+    body.assign(b.begin() + static_cast<std::ptrdiff_t>(start), b.begin() + static_cast<std::ptrdiff_t>(start + m.packed));
+  } else if (m.method == 8) {
+    body.resize(m.size);
+    z_stream z{};
+    if (inflateInit2(&z, -MAX_WBITS) != Z_OK) throw NpzError("zlib failed to start");
+    z.next_in = const_cast<Bytef*>(b.data() + start);
+    z.avail_in = m.packed;
+    z.next_out = body.data();
+    z.avail_out = m.size;
+    const int rc = inflate(&z, Z_FINISH);
+    inflateEnd(&z);
+    if (rc != Z_STREAM_END || z.total_out != m.size) throw NpzError("entry '" + shown + "' does not inflate to its declared size");
+  } else {
+    throw NpzError("entry '" + shown + "' uses an unsupported ZIP compression method");
   }
-  std::error_code ec;
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    throw std::runtime_error("cannot replace " + path + ": " + ec.message());
+  if (static_cast<std::uint32_t>(crc32(0L, body.data(), static_cast<uInt>(body.size()))) != m.crc)
+    throw NpzError("entry '" + shown + "' fails its CRC check (the file is damaged)");
+  return decode_npy(body, shown);
+}
+
+}  // namespace
+
+std::vector<std::string> npz_members(const std::vector<std::uint8_t>& bytes) {
+  std::vector<std::string> out;
+  for (const Member& m : directory(bytes)) out.push_back(m.name);
+  return out;
+}
+
+NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes, const NpzLimits& limits) {
+  NpzArchive out;
+  for (const Member& m : directory(bytes)) {
+    const auto it = limits.find(m.name);
+    if (it == limits.end()) continue;  // not used: not inflated
+    if (m.size > it->second)
+      throw NpzError("entry '" + m.name + "' declares " + std::to_string(m.size) + " bytes, more than the " + std::to_string(it->second) + " it can need");
+    out.emplace(m.name, inflate_member(bytes, m));
   }
+  return out;
+}
+
+NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes) {
+  NpzArchive out;
+  std::size_t total = 0;
+  for (const Member& m : directory(bytes)) {
+    total += m.size;
+    if (total > kMaxModelFileBytes) throw NpzError("the entries declare more than " + std::to_string(kMaxModelFileBytes) + " bytes in all");
+    out.emplace(m.name, inflate_member(bytes, m));
+  }
+  return out;
 }
 
 std::vector<std::uint8_t> read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw NpzError(path + ": cannot open");
-  return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {});
+  const std::string bytes = read_input_file(path, kMaxModelFileBytes, "file");
+  return {bytes.begin(), bytes.end()};
 }
 
 }  // namespace ta::io

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "file_access.hpp"
+
 namespace ta::io {
 
 class NpzError : public std::runtime_error {
@@ -38,10 +40,20 @@ using NpzArchive = std::map<std::string, NpyArray>;  // entry name without ".npy
 // One array as a .npy file's bytes (format 1.0, C order).
 std::vector<std::uint8_t> encode_npy(const NpyArray& array);
 std::vector<std::uint8_t> encode_npz(const NpzArchive& arrays);
+// Every member, at most kMaxModelFileBytes once inflated in all; a repeated name is refused.
 NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes);
+// Only the members named in `limits`, each refused when it declares more bytes than its limit;
+// the others are skipped without being inflated.
+using NpzLimits = std::map<std::string, std::size_t>;
+NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes, const NpzLimits& limits);
+// The members' names (without ".npy"), in the archive's order.
+std::vector<std::string> npz_members(const std::vector<std::uint8_t>& bytes);
+// The bytes of a .npy member holding `count` values of `element` bytes: the data and at most a
+// 64 KiB header.
+inline std::size_t npy_bytes(std::size_t count, std::size_t element) { return count * element + 65'536 + 12; }
 
-// Writes to a temporary file next to `path`, then renames it: never a partial file.
-void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+using ta::write_file_atomically;
+// A model or network file's bytes (a regular file of at most kMaxModelFileBytes; FileError otherwise).
 std::vector<std::uint8_t> read_file(const std::string& path);
 
 }  // namespace ta::io
