@@ -166,14 +166,14 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
   guard.renamed();
 }
 
-std::string printable(const std::string& text, std::size_t max_chars) {
+std::string printable(const std::string& text, std::size_t max_chars, bool keep_newlines) {
   std::string out;
   std::size_t shown = 0;
   for (std::size_t i = 0; i < text.size(); ++shown) {
     if (shown == max_chars) return out + "...";
     const auto c = static_cast<unsigned char>(text[i]);
     char buf[16];
-    if (c < 0x20 || c == 0x7F) {
+    if ((c < 0x20 && !(keep_newlines && c == '\n')) || c == 0x7F) {
       std::snprintf(buf, sizeof buf, "\\x%02X", c);
       out += buf;
       ++i;

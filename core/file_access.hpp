@@ -8,6 +8,8 @@
 // can leave one `.NAME.XXXXXX` file behind, never a damaged target.
 #include <cstddef>
 #include <cstdint>
+#include <exception>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -38,6 +40,13 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
 
 // What a message may show of a user's text: control characters, escapes and invisible
 // formatting characters become \xNN or \u{...}, and long text is cut at `max_chars` with "...".
-std::string printable(const std::string& text, std::size_t max_chars = 80);
+// Every error message the CLI and the app show passes through it (newlines kept).
+std::string printable(const std::string& text, std::size_t max_chars = 80, bool keep_newlines = false);
+// The message of an error as shown to the user (an allocation failure says what it means).
+inline std::string shown_error(const std::exception& e) {
+  if (dynamic_cast<const std::bad_alloc*>(&e))
+    return "out of memory: this work needs more memory than the machine has free (the README's \"Limits and bad input\" lists what is refused up front)";
+  return printable(e.what(), 4000, true);
+}
 
 }  // namespace ta

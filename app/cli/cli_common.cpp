@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "file_access.hpp"
 #include "map_catalog.hpp"
 #include "task_expr.hpp"
 
@@ -42,23 +43,22 @@ TaskClass class_from(const std::string& value) {
 }
 
 int guarded(const std::function<int()>& body) {
+  auto report = [](const std::exception& e, int code) {
+    std::cerr << "error: " << shown_error(e) << "\n";
+    return code;
+  };
   try {
     return body();
   } catch (const MapError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kUsage;
+    return report(e, kUsage);
   } catch (const ExprError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kUsage;
+    return report(e, kUsage);
   } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kUsage;
+    return report(e, kUsage);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kUsage;
+    return report(e, kUsage);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kRuntimeFailure;
+    return report(e, kRuntimeFailure);
   }
 }
 

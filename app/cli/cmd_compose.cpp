@@ -158,6 +158,8 @@ void register_compose(CLI::App& app, std::function<int()>& run) {
           return compose_all(args->map.load(), class_from(args->task_class), learner_from(args->learner), args->seed, args->steps, args->json);
         }
         if (args->expr.empty()) throw UsageError("--load needs --expr");
+        // the loaded files carry their own learner, map and class: options that would be ignored are refused
+        if (!args->learner.empty() || args->map.given()) throw UsageError("--learner and --map apply to --all; the models given to --load carry their own");
         return compose_loaded(args->load, args->expr, args->out, args->json);
       };
     });

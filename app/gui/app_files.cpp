@@ -4,6 +4,7 @@
 
 #include "app.hpp"
 #include "evf_file.hpp"
+#include "file_access.hpp"
 #include "learning.hpp"
 #include "map_catalog.hpp"
 #include "map_tasks.hpp"
@@ -89,7 +90,7 @@ void App::save_map(const std::string& path) {
     }());
     notice_ = "saved the map to " + path;
   } catch (const std::exception& e) {
-    notice_ = std::string("error: ") + e.what();
+    notice_ = "error: " + shown_error(e);
   }
 }
 
@@ -132,7 +133,7 @@ void App::save_models(const std::string& folder) {
     }
     notice_ = "saved " + std::to_string(t->bases.size()) + " EVFs to " + folder;
   } catch (const std::exception& e) {
-    notice_ = std::string("error: ") + e.what();
+    notice_ = "error: " + shown_error(e);
   }
 }
 
@@ -203,7 +204,7 @@ void App::load_models(const std::string& path) {
     document_changed();
     notice_ = "loaded " + std::to_string(set.models.size()) + " EVFs from " + folder.string() + (skipped ? " (" + std::to_string(skipped) + " other files skipped: another map or rewards)" : "");
   } catch (const std::exception& e) {
-    notice_ = std::string("error: ") + e.what();
+    notice_ = "error: " + shown_error(e);
   }
 }
 
@@ -236,7 +237,7 @@ void App::export_evf(const std::string& path) {
     io::save_evf_model(path, m);
     notice_ = "exported " + path;
   } catch (const std::exception& ex) {
-    notice_ = std::string("error: ") + ex.what();
+    notice_ = "error: " + shown_error(ex);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "algebra.hpp"
 #include "evf_algebra.hpp"
+#include "file_access.hpp"
 #include "map_catalog.hpp"
 
 namespace ta::app {
@@ -66,7 +67,7 @@ bool Session::open_map_text(const std::string& text, const std::string& source) 
   try {
     m = parse_map(text, source);
   } catch (const MapError& e) {
-    map_problem_ = {e.what(), e.line(), e.column()};
+    map_problem_ = {shown_error(e), e.line(), e.column()};
     return false;
   }
   BaseTasks b = named_boolean_tasks(m);
@@ -92,7 +93,7 @@ bool Session::open_map_file(const std::string& path) {
     const GridMap m = load_map_file(path);
     return open_map_text(write_map(m), path);
   } catch (const MapError& e) {
-    map_problem_ = {e.what(), e.line(), e.column()};
+    map_problem_ = {shown_error(e), e.line(), e.column()};
     return false;
   }
 }
@@ -101,7 +102,7 @@ bool Session::open_shipped_map(const std::string& name) {
   try {
     return open_map_text(write_map(load_shipped_map(name)), name);
   } catch (const MapError& e) {
-    map_problem_ = {e.what(), e.line(), e.column()};
+    map_problem_ = {shown_error(e), e.line(), e.column()};
     return false;
   }
 }
@@ -112,7 +113,7 @@ bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& 
   try {
     w = make_world(std::move(map), s);
   } catch (const std::exception& e) {
-    map_problem_ = {e.what(), 0, 0};
+    map_problem_ = {shown_error(e), 0, 0};
     return false;
   }
   world_ = w;
@@ -333,7 +334,7 @@ bool Session::compose(const std::string& text, bool to_history) {
     expr_.expr = parse_expr(text, bases_.names);
     expr_.error = {};
   } catch (const ExprError& e) {
-    expr_.error = {e.what(), 0, e.column()};
+    expr_.error = {shown_error(e), 0, e.column()};
     return false;
   }
   const std::string canonical = print_expr(*expr_.expr, bases_.names);

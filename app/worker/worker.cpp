@@ -1,5 +1,7 @@
 #include "worker.hpp"
 
+#include "file_access.hpp"
+
 namespace ta::app {
 
 const char* job_state_name(JobState s) {
@@ -73,7 +75,7 @@ void Worker::run(Job job, std::uint64_t serial) {
     end = JobState::Cancelled;
   } catch (const std::exception& e) {
     end = JobState::Failed;
-    error = e.what();
+    error = shown_error(e);
   }
   std::lock_guard lock(mutex_);
   if (status_.serial != serial) return;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "json_fields.hpp"
 #include "map_tasks.hpp"
 #include "npz.hpp"
 
@@ -102,21 +103,26 @@ EvfModel load_evf_model(const std::string& path) {
   nlohmann::json meta;
   try {
     meta = nlohmann::json::parse(entry("meta").as_unicode());
-    if (meta.at("format_version").get<int>() != kModelFormatVersion)
+    if (json_integer(meta, "format_version", 0, 1'000'000, "meta") != kModelFormatVersion)
       throw ModelFileError(path, "format version " + meta.at("format_version").dump() + ", this build reads version " + std::to_string(kModelFormatVersion));
     m.map_text = meta.at("map_text").get<std::string>();
     m.task_name = meta.at("task_name").get<std::string>();
     m.task = meta.at("task").get<std::string>();
     m.learner = meta.at("learner").get<std::string>();
-    m.seed = meta.at("seed").get<std::uint64_t>();
-    m.samples = meta.at("samples").get<long>();
+    m.seed = json_seed(meta, "seed", "meta");
+    m.samples = json_integer(meta, "samples", 0, std::numeric_limits<long>::max(), "meta");
     const auto cls = parse_class(meta.at("class").get<std::string>());
     if (!cls) throw ModelFileError(path, "unknown task class " + meta.at("class").dump());
     const auto& k = meta.at("constants");
-    m.spec = RewardSpec{*cls, k.at("step_reward"), k.at("r_empty"), k.at("r_full"), k.at("gamma"), k.at("rbar_min"), k.at("diameter")};
+    const double big = 1e6;
+    m.spec = RewardSpec{*cls, json_number(k, "step_reward", -big, big, "constants"), json_number(k, "r_empty", -big, big, "constants"), json_number(k, "r_full", -big, big, "constants"),
+                        json_number(k, "gamma", 0, 1, "constants"), json_number(k, "rbar_min", -1e12, big, "constants"),
+                        static_cast<int>(json_integer(k, "diameter", 0, static_cast<std::int64_t>(kMaxMapStates), "constants"))};
   } catch (const nlohmann::json::exception& e) {
     throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
-  } catch (const NpzError& e) {
+  } catch (const ModelFileError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // NpzError and the field readers'
     throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
   }
   if (!is_valid_task_name(m.task_name)) throw ModelFileError(path, "task name '" + m.task_name + "' is not a valid name");

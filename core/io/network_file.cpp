@@ -5,6 +5,7 @@
 #include <set>
 
 #include "game_env.hpp"
+#include "json_fields.hpp"
 #include "npz.hpp"
 #include "objects.hpp"
 
@@ -29,12 +30,7 @@ nlohmann::ordered_json layer_json(const nn::LayerSpec& l) {
 }
 
 // A size field of a layer: an integer in [lo, hi].
-int size_field(const nlohmann::json& j, const char* key, int lo, int hi, const std::string& where) {
-  if (!j.contains(key) || !j[key].is_number_integer()) throw std::runtime_error(where + ": '" + key + "' must be an integer");
-  const auto v = j[key].get<long long>();
-  if (v < lo || v > hi) throw std::runtime_error(where + ": '" + key + "' = " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return static_cast<int>(v);
-}
+int size_field(const nlohmann::json& j, const char* key, int lo, int hi, const std::string& where) { return static_cast<int>(json_integer(j, key, lo, hi, where)); }
 
 nn::LayerSpec layer_from(const nlohmann::json& j, std::size_t index) {
   const std::string where = "architecture layer " + std::to_string(index);
@@ -94,7 +90,7 @@ SavedNetwork load_network(const std::string& path) {
     const NpzArchive a = decode_npz(bytes);
     if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
     const nlohmann::json meta = nlohmann::json::parse(a.at("meta").as_unicode());
-    if (!meta.is_object() || meta.value("format_version", 0) != kNetworkFormatVersion)
+    if (!meta.is_object() || json_integer(meta, "format_version", 0, 1'000'000, "meta") != kNetworkFormatVersion)
       throw std::runtime_error("format_version must be " + std::to_string(kNetworkFormatVersion));
     for (const char* key : {"setting", "task", "learner"})
       if (!meta.contains(key) || !meta[key].is_string()) throw std::runtime_error(std::string("meta needs the string '") + key + "'");
@@ -117,11 +113,15 @@ SavedNetwork load_network(const std::string& path) {
     if (weights > kMaxNetworkWeights)
       throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
     SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
-                      meta.value("seed", std::uint64_t{0}), meta.value("steps", 0L), {}, {}, {}, {}},
+                      meta.contains("seed") ? json_seed(meta, "seed", "meta") : 0, meta.contains("steps") ? json_integer(meta, "steps", 0, 1'000'000'000'000, "meta") : 0L,
+                      {}, {}, {}, {}},
                      nn::Network<float>(arch)};
     if (meta.contains("log") && meta["log"].is_array())
       for (const auto& e : meta["log"])
-        if (e.is_array() && e.size() == 2 && e[0].is_number() && e[1].is_number()) out.meta.log.push_back({e[0].get<long>(), e[1].get<double>()});
+        if (e.is_array() && e.size() == 2) {
+          const nlohmann::json entry{{"steps", e[0]}, {"fraction", e[1]}};
+          out.meta.log.push_back({json_integer(entry, "steps", 0, 1'000'000'000'000, "a log entry"), json_number(entry, "fraction", 0, 1, "a log entry")});
+        }
     if (meta.contains("values")) {
       const auto& v = meta["values"];
       const bool ok = v.is_object() && v.contains("gamma") && v["gamma"].is_number() && v.contains("wrong_goal_reward") && v["wrong_goal_reward"].is_number();
