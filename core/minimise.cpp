@@ -122,12 +122,14 @@ std::vector<Cube> prime_implicants(int k, const std::vector<std::uint32_t>& on, 
 
 using Cover = std::vector<std::size_t>;
 
+constexpr std::size_t kMaxCoverCodes = 1024;  // the width of the solver's bitsets
+
 struct CoverSolver {
   int k = 0;
   std::vector<Cube> primes;
   std::vector<std::uint32_t> on;
   std::vector<std::vector<std::size_t>> covering;  // on-minterm -> primes
-  std::vector<std::bitset<1024>> covers;            // prime -> on-minterms
+  std::vector<std::bitset<kMaxCoverCodes>> covers;            // prime -> on-minterms
   long budget = 50000;  // search nodes before settling for the greedy cover
   bool exhausted = false;
   long best_cost = 0;
@@ -141,7 +143,7 @@ struct CoverSolver {
   long prime_cost(std::size_t i) const { return primes[i].literals(k) * 1024L + 1; }
 
   void greedy() {
-    std::bitset<1024> done;
+    std::bitset<kMaxCoverCodes> done;
     Cover chosen;
     while (done.count() < on.size()) {
       std::size_t pick = 0;
@@ -174,7 +176,7 @@ struct CoverSolver {
     }
   }
 
-  void search(const std::bitset<1024>& done, std::size_t covered, Cover& chosen, long so_far) {
+  void search(const std::bitset<kMaxCoverCodes>& done, std::size_t covered, Cover& chosen, long so_far) {
     if (--budget < 0) { exhausted = true; return; }
     if (covered == on.size()) {
       if (so_far < best_cost) { best_cost = so_far; best = chosen; }
@@ -192,7 +194,7 @@ struct CoverSolver {
     });
     for (auto i : options) {
       if (so_far + prime_cost(i) >= best_cost) continue;
-      const std::bitset<1024> next = done | covers[i];
+      const std::bitset<kMaxCoverCodes> next = done | covers[i];
       chosen.push_back(i);
       search(next, next.count(), chosen, so_far + prime_cost(i));
       chosen.pop_back();
@@ -230,12 +232,11 @@ TwoLevel two_level(int k, const std::vector<std::uint32_t>& on, const std::vecto
       if (seen.insert({c.value, c.mask}).second) primes.push_back(c);
     }
   }
-  if (on.size() > 1024) throw std::invalid_argument("too many on-codes for the cover solver");
   CoverSolver solver;
   solver.k = k;
   solver.on = on;
   for (const auto& p : primes) {
-    std::bitset<1024> bits;
+    std::bitset<kMaxCoverCodes> bits;
     for (std::size_t m = 0; m < on.size(); ++m)
       if (p.covers(on[m])) bits.set(m);
     if (bits.any()) {
@@ -282,6 +283,10 @@ TaskExpr sop_expr(int k, const std::vector<Cube>& terms) {
 
 MinimalExpr minimal_expression(int k, const std::vector<std::uint32_t>& on, const std::vector<std::uint32_t>& off) {
   if (k < 0 || k > 31) throw std::invalid_argument("minimal_expression supports 0 to 31 base tasks");
+  // the cover solver holds at most kMaxCoverCodes codes a side; refused before any work
+  if (on.size() > kMaxCoverCodes || off.size() > kMaxCoverCodes)
+    throw std::invalid_argument("a minimal expression covers at most " + std::to_string(kMaxCoverCodes) + " goal classes on each side; this task has " +
+                                std::to_string(on.size()) + " inside and " + std::to_string(off.size()) + " outside");
   if (on.empty()) return {TaskExpr::bottom(), "formula", true};
   if (off.empty()) return {TaskExpr::top(), "formula", true};
   if (k <= 3) {

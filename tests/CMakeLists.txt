@@ -35,6 +35,9 @@ add_test(NAME structure COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure.py
 
 add_test(NAME cli_contract
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh $<TARGET_FILE:taskalgebra-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# bad input through the CLI and the app's command line: clear refusals, no crash, hang or blow-up
+add_test(NAME hostile_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hostile_input.sh $<TARGET_FILE:taskalgebra-cli> $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
 # the worker thread and its snapshot handoff (CI also runs it under ThreadSanitizer)
 add_executable(worker_tests test_worker.cpp)

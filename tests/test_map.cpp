@@ -172,3 +172,32 @@ TEST_CASE("domain dynamics: walls block, STAY terminates only on goals") {
   CHECK(d.distance_to_goal(s, 0) == std::abs(d.cell_of(g).row - 1) + std::abs(d.cell_of(g).col - 1));  // the goal's room: no wall between
   CHECK_THROWS_AS(GridDomain(load_shipped_map("four-rooms"), 1.5), std::invalid_argument);
 }
+
+TEST_CASE("maps beyond the stated sizes, and what editors and binary files do, are refused by name") {
+  auto refusal = [](const std::string& text) {
+    try {
+      parse_map(text, "m.map");
+    } catch (const MapError& e) {
+      return std::string(e.what());
+    }
+    FAIL("loaded: " << text.substr(0, 40));
+    return std::string();
+  };
+  auto room = [](int side, bool all) {
+    std::string t = all ? "goals all\n" : "";
+    t += std::string(static_cast<std::size_t>(side) + 2, '#') + "\n";
+    for (int r = 0; r < side; ++r) t += "#" + std::string(static_cast<std::size_t>(side), r == 0 ? 'a' : '.').replace(1, static_cast<std::size_t>(side) - 1, static_cast<std::size_t>(side) - 1, '.') + "#\n";
+    return t + std::string(static_cast<std::size_t>(side) + 2, '#') + "\n";
+  };
+  CHECK(parse_map(room(141, false), "m.map").goals.size() == 1);  // 19,881 free cells
+  CHECK(refusal(room(142, false)).find("the map has 20164 free cells, more than the limit of 20000") != std::string::npos);
+  CHECK(refusal(room(60, true)).find("an EVF table would hold") != std::string::npos);
+  CHECK(refusal("#####\n#a.\t#\n#####\n").find("m.map:2:4: a grid row holds a tab") != std::string::npos);
+  CHECK(refusal("#####\r#a..#\r#####\r").find("CR alone") != std::string::npos);
+  CHECK(parse_map("\xEF\xBB\xBF#####\n#a..#\n#####\n", "m.map").goals.size() == 1);  // a BOM is skipped
+  CHECK(refusal("#####\n#a\x01.#\n#####\n").find("m.map:2:3: byte 0x01 is not text") != std::string::npos);
+  CHECK(refusal("name \x1b[31mred\n#####\n#a..#\n#####\n").find("byte 0x1B") != std::string::npos);
+  std::string tasks = "#####\n#a..#\n#####\n";
+  for (int i = 0; i <= 1024; ++i) tasks += "task T" + std::to_string(i) + " = a\n";
+  CHECK(refusal(tasks).find("more than 1024 task lines") != std::string::npos);
+}

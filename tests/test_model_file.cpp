@@ -135,3 +135,37 @@ TEST_CASE("saving never clobbers: a failed save leaves the old file whole") {
   for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()))
     CHECK(entry.path().filename().string().find(".tmp") == std::string::npos);
 }
+
+TEST_CASE(".npz members are bounded, skipped when unused, and never repeated") {
+  io::NpzArchive a;
+  a["small"] = io::NpyArray::f8({2}, {1.0, 2.0});
+  a["big"] = io::NpyArray::f8({1000}, std::vector<double>(1000, 0.5));
+  a["empty"] = io::NpyArray::unicode("");  // once a memcpy from a null pointer
+  const auto bytes = io::encode_npz(a);
+  CHECK(io::decode_npz(bytes).at("empty").as_unicode().empty());
+  // only the members asked for are decoded, each within its limit
+  const io::NpzArchive some = io::decode_npz(bytes, {{"small", io::npy_bytes(2, 8)}});
+  CHECK(some.size() == 1);
+  CHECK(some.at("small").as_f8() == std::vector<double>{1.0, 2.0});
+  CHECK_THROWS_WITH_AS(io::decode_npz(bytes, {{"big", 100}}), doctest::Contains("entry 'big' declares"), io::NpzError);
+  CHECK(io::npz_members(bytes) == std::vector<std::string>{"big", "empty", "small"});
+  // the same member twice: refused, not "the last one wins"
+  auto twice = io::encode_npz({{"Q", io::NpyArray::f8({1}, {1.0})}});
+  const auto second = io::encode_npz({{"Q", io::NpyArray::f8({1}, {2.0})}});
+  std::vector<std::uint8_t> joined;  // two local entries, then a directory listing both
+  const std::size_t entry_bytes = 30 + 5 + io::encode_npy(io::NpyArray::f8({1}, {1.0})).size(), dir_bytes = 46 + 5;
+  joined.insert(joined.end(), twice.begin(), twice.begin() + static_cast<std::ptrdiff_t>(entry_bytes));
+  joined.insert(joined.end(), second.begin(), second.begin() + static_cast<std::ptrdiff_t>(entry_bytes));
+  std::vector<std::uint8_t> dir(twice.begin() + static_cast<std::ptrdiff_t>(entry_bytes), twice.begin() + static_cast<std::ptrdiff_t>(entry_bytes + dir_bytes));
+  joined.insert(joined.end(), dir.begin(), dir.end());
+  auto put32 = [](std::vector<std::uint8_t>& b, std::size_t at, std::size_t v) {
+    for (int k = 0; k < 4; ++k) b[at + static_cast<std::size_t>(k)] = static_cast<std::uint8_t>(v >> (8 * k));
+  };
+  put32(dir, 42, entry_bytes);  // the second directory entry points at the second local entry
+  joined.insert(joined.end(), dir.begin(), dir.end());
+  std::vector<std::uint8_t> end{0x50, 0x4b, 0x05, 0x06, 0, 0, 0, 0, 2, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  put32(end, 12, 2 * dir_bytes);
+  put32(end, 16, 2 * entry_bytes);
+  joined.insert(joined.end(), end.begin(), end.end());
+  CHECK_THROWS_WITH_AS(io::decode_npz(joined), doctest::Contains("entry 'Q' appears twice"), io::NpzError);
+}

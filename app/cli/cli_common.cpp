@@ -42,6 +42,15 @@ TaskClass class_from(const std::string& value) {
   return *c;
 }
 
+StderrProgress::StderrProgress(std::string what) : what_(std::move(what)), start_(std::chrono::steady_clock::now()), last_(start_) {}
+
+void StderrProgress::operator()(std::size_t done, std::size_t total) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - start_ < std::chrono::seconds(2) || (last_ != start_ && now - last_ < std::chrono::seconds(5))) return;
+  last_ = now;
+  std::cerr << what_ << ": " << done << " of " << total << ", " << static_cast<long>(std::chrono::duration<double>(now - start_).count()) << " s\n";
+}
+
 int guarded(const std::function<int()>& body) {
   auto report = [](const std::exception& e, int code) {
     std::cerr << "error: " << shown_error(e) << "\n";

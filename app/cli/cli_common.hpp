@@ -1,6 +1,7 @@
 #pragma once
 // What every subcommand shares: the map options, exit codes and error reporting.
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <stdexcept>
@@ -17,6 +18,18 @@ enum Exit : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2 };
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// Progress of long work on stderr: silent for its first 2 seconds, then a line at most every
+// 5 seconds, "WHAT: DONE of TOTAL, S s".
+class StderrProgress {
+ public:
+  explicit StderrProgress(std::string what);
+  void operator()(std::size_t done, std::size_t total);
+
+ private:
+  std::string what_;
+  std::chrono::steady_clock::time_point start_, last_;
 };
 
 // --map NAME | --map-file PATH, exactly one when required.

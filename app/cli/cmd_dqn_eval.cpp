@@ -33,8 +33,10 @@ auto file_errors_are_usage(F&& f) {
 
 // The relaxed game: each task's composed policy on --layouts random layouts of --seed.
 int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
+  StderrProgress progress("dqn eval: tasks played");
   const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr},
-                                                                      static_cast<std::size_t>(a.layouts), a.seed);
+                                                                      static_cast<std::size_t>(a.layouts), a.seed,
+                                                                      [&progress](std::size_t done, std::size_t total) { progress(done, total); });
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
     const dqn::RelaxedScore& s = r.scores[i];
     nlohmann::json objects = nlohmann::json::array();

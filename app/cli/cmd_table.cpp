@@ -94,7 +94,7 @@ void print_text(const Table& t) {
   }
   std::cout << "\n" << "they generate 2^" << lattice.log2_task_count() << " tasks";
   if (!t.listed) {
-    std::cout << ", too many to list (raise --max-log2 up to 20)\n";
+    std::cout << ", too many to list (raise --max-log2 up to 16)\n";
     return;
   }
   std::cout << ":\n\n" << std::setw(static_cast<int>(std::max<std::size_t>(6, n + 2))) << "goals" << "expression\n";
@@ -115,8 +115,9 @@ void register_table(CLI::App& app, std::function<int()>& run) {
   args->map.add_to(*cmd, true);
   cmd->add_flag("--json", args->json, "JSON output");
   cmd->add_flag("--unicode", args->unicode, "expressions with ∨ ∧ ¬ ⊻");
-  cmd->add_option("--max-log2", args->max_log2, "list the tasks only when there are at most 2^N of them")
-      ->check(CLI::Range(std::size_t{0}, std::size_t{20}))->capture_default_str();
+  // 2^16 tasks print about 27 MB of text and hold about 300 MB while listed; 2^20 needed 5 GB
+  cmd->add_option("--max-log2", args->max_log2, "list the tasks only when there are at most 2^N of them (N at most 16)")
+      ->check(CLI::Range(std::size_t{0}, std::size_t{16}))->capture_default_str();
   cmd->callback([&run, args] {
     run = [args] {
       GridMap map = args->map.load();

@@ -33,6 +33,8 @@ void register_verify(CLI::App& app, std::function<int()>& run) {
       opt.task_class = class_from(args->task_class);
       opt.seed = args->seed;
       opt.sample = args->sample;
+      StderrProgress progress("verify: tasks checked");
+      opt.progress = [&progress](std::size_t done, std::size_t total) { progress(done, total); };
       const VerifyReport r = verify_composition(map, opt);
       if (args->json) {
         nlohmann::ordered_json j;

@@ -171,7 +171,8 @@ BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInp
   };
 }
 
-ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed) {
+ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed,
+                                                const std::function<void(std::size_t done, std::size_t total)>& progress) {
   ComposedRelaxedResult out;
   const GameInputs inputs(set.image_size());
   std::size_t with_goals = 0;
@@ -187,6 +188,7 @@ ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vect
       out.mean_return_gap += out.scores.back().mean_return_gap;
       ++with_goals;
     }
+    if (progress) progress(out.tasks.size(), tasks.size());
   }
   if (with_goals) {
     out.success_rate = success / static_cast<double>(with_goals);

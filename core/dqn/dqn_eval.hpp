@@ -83,6 +83,7 @@ struct ComposedRelaxedResult {
   std::vector<RelaxedScore> scores;
   double success_rate = NAN, optimal_fraction = NAN, mean_return_gap = 0;  // over the tasks that desire an object
 };
-ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed);
+ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed,
+                                                const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 }  // namespace ta::dqn

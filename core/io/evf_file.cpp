@@ -83,14 +83,20 @@ std::string constants_problem(const RewardSpec& k, const GridMap& map) {
 }  // namespace
 
 EvfModel load_evf_model(const std::string& path) {
-  // the meta first (its map sets every other entry's size), then only what the map needs
   std::vector<std::uint8_t> bytes;
-  NpzArchive a;
   try {
     bytes = read_file(path);
-    a = decode_npz(bytes, {{"meta", npy_bytes(kMaxMapFileBytes + (1u << 20), 4)}});
   } catch (const FileError& e) {
     throw ModelFileError(path, e.reason());
+  }
+  return parse_evf_model(bytes, path);
+}
+
+EvfModel parse_evf_model(const std::vector<std::uint8_t>& bytes, const std::string& path) {
+  // the meta first (its map sets every other entry's size), then only what the map needs
+  NpzArchive a;
+  try {
+    a = decode_npz(bytes, {{"meta", npy_bytes(kMaxMapFileBytes + (1u << 20), 4)}});
   } catch (const NpzError& e) {
     throw ModelFileError(path, e.what());
   }

@@ -40,5 +40,7 @@ struct EvfModel {
 void save_evf_model(const std::string& path, const EvfModel& model);
 // Validates everything (entries, dtypes, shapes, the map, the constants, finite values).
 EvfModel load_evf_model(const std::string& path);
+// The same from a file's bytes (`path` names it in messages).
+EvfModel parse_evf_model(const std::vector<std::uint8_t>& bytes, const std::string& path);
 
 }  // namespace ta::io

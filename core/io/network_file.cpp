@@ -86,8 +86,13 @@ SavedNetwork load_network(const std::string& path) {
   } catch (const FileError& e) {
     throw NetworkFileError(path, e.reason());
   }
+  return parse_network(bytes, path);
+}
+
+SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path) {
   try {
-    const NpzArchive a = decode_npz(bytes);
+    // the meta first (its architecture sets every tensor's size), then only those tensors
+    NpzArchive a = decode_npz(bytes, {{"meta", npy_bytes(4u << 20, 4)}});
     if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
     const nlohmann::json meta = nlohmann::json::parse(a.at("meta").as_unicode());
     if (!meta.is_object() || json_integer(meta, "format_version", 0, 1'000'000, "meta") != kNetworkFormatVersion)
@@ -132,6 +137,9 @@ SavedNetwork load_network(const std::string& path) {
     }
     if (meta.contains("command") && meta["command"].is_string()) out.meta.command = meta["command"].get<std::string>();
     std::set<std::string> expected{"meta"};
+    NpzLimits tensors;
+    for (auto* p : out.network.parameters()) tensors[p->name] = npy_bytes(p->value.data.size(), 4);
+    for (auto& [name, t] : decode_npz(bytes, tensors)) a.emplace(name, std::move(t));
     for (auto* p : out.network.parameters()) {
       expected.insert(p->name);
       if (!a.count(p->name)) throw std::runtime_error("no tensor '" + p->name + "'");
@@ -144,8 +152,8 @@ SavedNetwork load_network(const std::string& path) {
       for (float v : p->value.data)
         if (!std::isfinite(v)) throw std::runtime_error("'" + p->name + "' holds a NaN or infinity");
     }
-    for (const auto& [name, _] : a)
-      if (!expected.count(name)) throw std::runtime_error("unexpected entry '" + name + "'");
+    for (const std::string& name : npz_members(bytes))
+      if (!expected.count(name)) throw std::runtime_error("unexpected entry '" + printable(name) + "'");
     return out;
   } catch (const NetworkFileError&) {
     throw;

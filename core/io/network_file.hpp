@@ -53,5 +53,7 @@ void save_network(const std::string& path, const nn::Network<float>& net, const 
 // dtype, shape and finiteness, and that nothing else is in the file; throws NetworkFileError
 // naming the problem.
 SavedNetwork load_network(const std::string& path);
+// The same from a file's bytes (`path` names it in messages).
+SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path);
 
 }  // namespace ta::io

@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# Bad input from a careless or malicious user (issue "Hardening against hostile input"): each case
+# must end quickly with exit 2 (or a normal result) and a message naming the problem, never a
+# crash, a hang or a memory blow-up. Every command runs under a 4 GB address-space limit and a
+# time limit. Usage: hostile_input.sh CLI APP DATA_DIR
+set -u
+cli=$1
+app=$2
+data=$3/hostile
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# expect CODE SECONDS CMD...: exit code CODE within SECONDS; stdout in $out, stderr in $err
+expect() {
+  local want=$1 limit=$2; shift 2
+  out=$( (ulimit -v 4000000; timeout "$limit" "$@") 2>"$tmp/err"); local got=$?
+  err=$(cat "$tmp/err")
+  [ "$got" = "$want" ] || fail "exit $got, expected $want: $*  (stderr: ${err:0:300})"
+  case "$err" in *"std::"*|*"basic_filebuf"*|*"stoul"*|*"max_size()"*|*"Success"*) fail "internal text in the message: ${err:0:300}" ;; esac
+}
+contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: ${1:0:400}" ;; esac; }
+
+# 1. a line of a form feed alone
+expect 2 10 "$cli" verify --map-file "$data/formfeed.map"
+contains "$err" "formfeed.map:"
+# 2. nesting, long chains, and a model's meta task
+deep=$(printf '(%.0s' $(seq 9000))T$(printf ')%.0s' $(seq 9000))
+expect 2 10 "$cli" parse "$deep"
+contains "$err" "nested too deeply at column 257"
+chain=T$(printf '|L%.0s' $(seq 15000))
+expect 0 10 "$cli" parse --map four-rooms "$chain"
+expect 2 10 "$cli" parse "$(printf '!%.0s' $(seq 130000))T"
+contains "$err" "expression too long"
+expect 2 10 "$cli" compose --load "$data/meta-task-deep.npz" --expr A
+contains "$err" "meta-task-deep.npz: its meta field 'task'"
+contains "$err" "nested too deeply"
+# 3. large figures draw (no ImGui abort)
+expect 0 60 "$cli" render --map-file "$data/room100.map" --view evf --expr 1 --out "$tmp/room.png"
+expect 0 60 "$cli" render --map-file "$data/goals380.map" --view evf --expr 1 --out "$tmp/goals.png"
+# 4. NaN and infinity in floating-point options, in the CLI and the app
+expect 2 10 "$cli" render --map four-rooms --view evf --expr T --scale nan --out "$tmp/x.png"
+contains "$err" "--scale: a finite number is needed, got nan"
+expect 2 10 "$cli" figures --scale inf --out "$tmp/figs"
+expect 2 10 "$cli" dqn train --setting dsp --task Blue --lr nan --out "$tmp/x.npz"
+expect 2 10 "$app" --ui-scale nan
+contains "$err" "--ui-scale: a finite number is needed"
+expect 2 10 "$app" --slip nan
+# 5. a sample larger than 2^|G| checks every task once
+expect 0 60 "$cli" verify --map-file "$data/goals11.map" --sample 2043
+contains "$out" "all tasks: 2048"
+# 6, 8. maps beyond the size limits are refused before any work
+python3 -c "
+n=500
+print('goals all'); print('#'*n)
+for i in range(n-2): print('#'+'.'*(n-2)+'#')
+print('#'*n)" > "$tmp/room500.map"
+expect 2 10 "$cli" verify --map-file "$tmp/room500.map"
+contains "$err" "more than the limit of 20000"
+python3 -c "
+import string
+n=60
+print('goals all'); print('#'*n)
+for i in range(n-2): print('#'+'.'*(n-2)+'#')
+print('#'*n)" > "$tmp/goals-all60.map"
+expect 2 10 "$cli" verify --map-file "$tmp/goals-all60.map"
+contains "$err" "an EVF table would hold"
+# 7. what is not a regular file
+expect 2 5 "$cli" verify --map-file /dev/zero
+contains "$err" "/dev/zero: is a device, not a regular file"
+expect 2 5 "$cli" compose --load /dev/urandom --expr T
+mkfifo "$tmp/fifo.map"
+expect 2 5 "$cli" verify --map-file "$tmp/fifo.map"
+contains "$err" "is a FIFO"
+expect 2 5 "$cli" dqn q --load "$tmp/fifo.map" --state 1,1 --goal blue-circle
+# 9. .npz members: a declared 4 GiB, an unused 1 GiB member, a repeated name, odd dtypes
+expect 2 10 "$cli" compose --load "$data/member-declares-4gib.npz" --expr A
+contains "$err" "more than the"
+expect 0 10 "$cli" compose --load "$data/unused-member-1gib.npz" --expr A --json
+expect 2 10 "$cli" compose --load "$data/duplicate-member.npz" --expr A
+contains "$err" "appears twice"
+for f in dtype-U-no-length dtype-U-huge; do
+  expect 2 10 "$cli" compose --load "$data/$f.npz" --expr A
+  contains "$err" "unsupported dtype"
+done
+# 10. reward constants that do not fit the map and class
+for f in constants-positive-step constants-empty-over-full constants-diameter-huge constants-discounted-gamma1; do
+  expect 2 10 "$cli" compose --load "$data/$f.npz" --expr A
+  contains "$err" "$f.npz:"
+done
+# 12-15. outputs: empty, a directory, a read-only file, a missing folder
+"$cli" learn --map four-rooms --task T --learner exact --out "$tmp/T.npz" >/dev/null || fail "learn"
+expect 2 10 "$cli" learn --map four-rooms --task T --learner exact --out ""
+contains "$err" "no output file name given"
+expect 2 10 "$cli" learn --map four-rooms --task T --learner exact --out /
+contains "$err" "is a directory"
+cp "$tmp/T.npz" "$tmp/ro.npz" && chmod 444 "$tmp/ro.npz"
+expect 2 10 "$cli" learn --map four-rooms --task T --learner exact --out "$tmp/ro.npz"
+contains "$err" "is read-only"
+expect 2 10 "$cli" learn --map four-rooms --task T --learner exact --out "$tmp/no/such/dir/T.npz"
+contains "$err" "does not exist"
+expect 2 10 "$cli" verify --map-file "$tmp"
+contains "$err" "is a directory"
+ls -a "$tmp" | grep -q '^\.T\.npz\.' && fail "a temporary file was left behind"
+# 17. what a text editor can do to a map, and binary junk
+expect 2 10 "$cli" verify --map-file "$data/tab-in-row.map"
+contains "$err" "a grid row holds a tab"
+expect 2 10 "$cli" verify --map-file "$data/cr-only.map"
+contains "$err" "CR alone"
+expect 0 10 "$cli" verify --map-file "$data/bom.map"
+expect 2 10 "$cli" verify --map-file "$data/junk.map"
+contains "$err" "is not text"
+expect 2 10 "$cli" verify --map-file "$data/ansi-name.map"
+contains "$err" "byte 0x1B"
+expect 2 10 "$cli" parse "T & $(printf '\033')[31m"
+contains "$err" "\\x1B"
+# 18. an unknown task in a model's meta names the file and the field
+expect 2 10 "$cli" compose --load "$data/meta-task-unknown.npz" --expr A
+contains "$err" "meta-task-unknown.npz: its meta field 'task' ('Q')"
+# 19. seeds and meta numbers that would wrap or convert with undefined behaviour
+for s in -1 1e20 18446744073709551616; do
+  expect 2 10 "$cli" learn --map four-rooms --task T --learner exact --seed "$s" --out "$tmp/s.npz"
+done
+for f in format-version-wraps format-version-1e300 samples-1e300; do
+  expect 2 10 "$cli" compose --load "$data/$f.npz" --expr A
+  contains "$err" "must be an integer"
+done
+expect 2 10 "$cli" compose --load "$tmp/T.npz" --expr T --learner ql
+contains "$err" "--learner and --map apply to --all"
+
+[ "$failures" = 0 ] && echo "hostile input: all cases pass"
+exit $((failures > 0))
