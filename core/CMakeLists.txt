@@ -17,6 +17,7 @@ add_library(taskalgebra_core STATIC
   learning_run.cpp
   law_check.cpp
   map_catalog.cpp
+  map_text.cpp
   minimise.cpp
   model_learner.cpp
   task.cpp

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <queue>
 #include <sstream>
 
 #include "file_access.hpp"
+#include "map_text.hpp"
 
 namespace ta {
 
@@ -121,28 +121,6 @@ namespace {
 // One definition of blank for trimming and for splitting words: the C locale's isspace.
 bool is_blank(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
 
-// A map is UTF-8 text: a control character (other than tab, CR, LF, FF, VT) or a malformed
-// sequence means a binary file or a wrong encoding, named with its line and column.
-void check_text(const std::string& text, const std::string& source) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < text.size(); ++column) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-    bool ok = len > 0 && i + len <= text.size() && !(c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') && c != 0x7F;
-    for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-    if (!ok) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "0x%02X", c);
-      throw MapError(source, line, column, std::string("byte ") + hex + " is not text (a control character or not UTF-8): is this a map file?");
-    }
-    if (c == '\n') {
-      ++line;
-      column = 0;
-    }
-    i += len;
-  }
-}
-
 // What the line scan finds: the grid block, and the task lines kept until the goals are known.
 struct ScannedLines {
   std::vector<std::string> grid;
@@ -153,11 +131,7 @@ struct ScannedLines {
 // Pass 1: every line is a comment, a grid row or a directive (name, goals, task, dense).
 ScannedLines scan_lines(const std::string& given, const std::string& source, GridMap& map) {
   ScannedLines out;
-  // a UTF-8 byte-order mark (some editors write one) is not part of the first line
-  const std::string text = given.rfind("\xEF\xBB\xBF", 0) == 0 ? given.substr(3) : given;
-  check_text(text, source);
-  if (const auto cr = text.find('\r'); cr != std::string::npos && (cr + 1 == text.size() || text[cr + 1] != '\n') && text.find('\n') == std::string::npos)
-    throw MapError(source, 1, static_cast<int>(cr + 1), "the lines end in CR alone (old Mac line endings); save the file with LF or CRLF line endings");
+  const std::string text = checked_map_text(given, source);
   bool grid_done = false;
   int name_line = 0, goals_all_line = 0;
   std::istringstream in(text);
@@ -174,7 +148,7 @@ ScannedLines scan_lines(const std::string& given, const std::string& source, Gri
     const auto words = split_words(raw);
     const std::string& head = words[0].text;
     if (words[0].column == 1 && (head[0] == '#' || head[0] == '.') && words.size() > 1) {
-      const std::size_t blank = raw.find_first_of(" \t\f\v");
+      const std::size_t blank = static_cast<std::size_t>(std::find_if(raw.begin(), raw.end(), is_blank) - raw.begin());
       throw MapError(source, line_no, static_cast<int>(blank + 1), std::string("a grid row holds a ") + (raw[blank] == '\t' ? "tab" : "blank") +
                                                                   " here; rows are '#', '.' and goal letters only, with nothing between them");
     }

@@ -157,6 +157,12 @@ std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max,
 
 void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale) {
   const auto layouts = layout_evf_grid(st, min, max, data);
+  if (!layouts.empty() && layouts[0].cell * static_cast<float>(layouts[0].cols) < st.size(16)) {
+    // hundreds of goals: a panel per goal would be a few pixels wide; say so instead
+    draw_text(dl, st, {(min.x + max.x) / 2, (min.y + max.y) / 2}, st.text, kInk,
+              std::to_string(data.panels.size()) + " goals: too many for one panel each at this size (the policy and rewards views show every goal)", 0.5f);
+    return;
+  }
   const float label = evf_label_height(st, data);
   const float label_px = st.text * (data.panel_cols > 6 ? 0.7f : 0.85f);
   float bottom = min.y;
@@ -164,7 +170,11 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     const GoalPanel& p = data.panels[i];
     const GridLayout& g = layouts[i];
     const float w = g.cell * static_cast<float>(g.cols);
-    draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, "g = " + p.label, 0.5f);
+    // a title wider than its panel would run into its neighbours' (hundreds of goals): left out
+    const std::string title = "g = " + p.label;
+    ImFont* font = st.font ? st.font : ImGui::GetFont();
+    if (font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= w + st.size(3))
+      draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, title, 0.5f);
     draw_grid(dl, st, g, p.values, scale, false);
     // the panel's own goal, outlined in white
     const ImVec2 q = g.cell_min(p.goal.row, p.goal.col);

@@ -80,6 +80,37 @@ std::string constants_problem(const RewardSpec& k, const GridMap& map) {
   return "";
 }
 
+// The model's fields from its meta entry (the map, task, learner, seed, samples, class, constants).
+EvfModel model_from_meta(const NpyArray& entry, const std::string& path) {
+  EvfModel m;
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(entry.as_unicode());
+    if (json_integer(meta, "format_version", 0, 1'000'000, "meta") != kModelFormatVersion)
+      throw ModelFileError(path, "format version " + meta.at("format_version").dump() + ", this build reads version " + std::to_string(kModelFormatVersion));
+    m.map_text = meta.at("map_text").get<std::string>();
+    m.task_name = meta.at("task_name").get<std::string>();
+    m.task = meta.at("task").get<std::string>();
+    m.learner = meta.at("learner").get<std::string>();
+    m.seed = json_seed(meta, "seed", "meta");
+    m.samples = json_integer(meta, "samples", 0, std::numeric_limits<long>::max(), "meta");
+    const auto cls = parse_class(meta.at("class").get<std::string>());
+    if (!cls) throw ModelFileError(path, "unknown task class " + meta.at("class").dump());
+    const auto& k = meta.at("constants");
+    const double big = 1e6;
+    m.spec = RewardSpec{*cls, json_number(k, "step_reward", -big, big, "constants"), json_number(k, "r_empty", -big, big, "constants"), json_number(k, "r_full", -big, big, "constants"),
+                        json_number(k, "gamma", 0, 1, "constants"), json_number(k, "rbar_min", -1e12, big, "constants"),
+                        static_cast<int>(json_integer(k, "diameter", 0, static_cast<std::int64_t>(kMaxMapStates), "constants"))};
+  } catch (const nlohmann::json::exception& e) {
+    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
+  } catch (const ModelFileError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // NpzError and the field readers'
+    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
+  }
+  return m;
+}
+
 }  // namespace
 
 EvfModel load_evf_model(const std::string& path) {
@@ -105,32 +136,7 @@ EvfModel parse_evf_model(const std::vector<std::uint8_t>& bytes, const std::stri
     if (it == a.end()) throw ModelFileError(path, std::string("missing entry '") + name + "'; is this a taskalgebra model?");
     return it->second;
   };
-  EvfModel m;
-  nlohmann::json meta;
-  try {
-    meta = nlohmann::json::parse(entry("meta").as_unicode());
-    if (json_integer(meta, "format_version", 0, 1'000'000, "meta") != kModelFormatVersion)
-      throw ModelFileError(path, "format version " + meta.at("format_version").dump() + ", this build reads version " + std::to_string(kModelFormatVersion));
-    m.map_text = meta.at("map_text").get<std::string>();
-    m.task_name = meta.at("task_name").get<std::string>();
-    m.task = meta.at("task").get<std::string>();
-    m.learner = meta.at("learner").get<std::string>();
-    m.seed = json_seed(meta, "seed", "meta");
-    m.samples = json_integer(meta, "samples", 0, std::numeric_limits<long>::max(), "meta");
-    const auto cls = parse_class(meta.at("class").get<std::string>());
-    if (!cls) throw ModelFileError(path, "unknown task class " + meta.at("class").dump());
-    const auto& k = meta.at("constants");
-    const double big = 1e6;
-    m.spec = RewardSpec{*cls, json_number(k, "step_reward", -big, big, "constants"), json_number(k, "r_empty", -big, big, "constants"), json_number(k, "r_full", -big, big, "constants"),
-                        json_number(k, "gamma", 0, 1, "constants"), json_number(k, "rbar_min", -1e12, big, "constants"),
-                        static_cast<int>(json_integer(k, "diameter", 0, static_cast<std::int64_t>(kMaxMapStates), "constants"))};
-  } catch (const nlohmann::json::exception& e) {
-    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
-  } catch (const ModelFileError&) {
-    throw;
-  } catch (const std::runtime_error& e) {  // NpzError and the field readers'
-    throw ModelFileError(path, std::string("bad meta entry: ") + e.what());
-  }
+  EvfModel m = model_from_meta(entry("meta"), path);
   if (!is_valid_task_name(m.task_name)) throw ModelFileError(path, "task name '" + m.task_name + "' is not a valid name");
   GridMap map;
   try {

@@ -241,6 +241,7 @@ std::vector<Member> directory(const std::vector<std::uint8_t>& b) {
     m.name.assign(b.begin() + static_cast<std::ptrdiff_t>(at + 46), b.begin() + static_cast<std::ptrdiff_t>(at + 46 + name_len));
     at += 46 + name_len + extra + comment;
     if (m.name.size() > 4 && m.name.compare(m.name.size() - 4, 4, ".npy") == 0) m.name.resize(m.name.size() - 4);
+    if (m.name.empty()) throw NpzError("an entry has no name");
     if (!names.insert(m.name).second) throw NpzError("entry '" + printable(m.name) + "' appears twice");
     out.push_back(std::move(m));
   }
