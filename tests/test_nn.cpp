@@ -165,6 +165,9 @@ TEST_CASE("the thesis and compact architectures chain and give one value per act
   CHECK_THROWS_AS(Network<float>{broken}, std::invalid_argument);
   Network<float> net(compact_architecture(4));
   CHECK_THROWS_AS(net.forward(Tensor<float>({1, 6, 84, 84})), std::invalid_argument);
+  // the trial design: 4 pixels a cell, one feature vector per cell after conv1 (10 x 10), then 8 x 8 and 6 x 6
+  Network<float> cells(cells_architecture(4));
+  CHECK(cells.forward(Tensor<float>({3, 6, 40, 40})).shape == std::vector<int>{3, 4});
 }
 
 TEST_CASE("Huber is quadratic inside 1 and linear outside; Adam's first step is lr against the gradient's sign") {

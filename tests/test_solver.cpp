@@ -130,3 +130,11 @@ TEST_CASE("a task with its own absorbing set: STAY at an undesired goal does not
   nothing.stops = {false, false, false, false};
   CHECK_THROWS_AS(solve_q(sc.family, nothing), std::runtime_error);
 }
+
+TEST_CASE("a solve that does not converge is an error, not a result") {
+  Scenario sc("four-rooms", TaskClass::Discounted, 0.2);
+  const Task task = boolean_task(all_goal_sets(4)[0b1001], sc.family.spec());
+  SolveOptions few;
+  few.max_sweeps = 3;  // with slip the values need many more sweeps
+  CHECK_THROWS_WITH_AS(solve_evf(sc.family, task, few), doctest::Contains("did not converge in 3 sweeps"), std::runtime_error);
+}

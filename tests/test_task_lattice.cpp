@@ -5,6 +5,8 @@
 #include "algebra.hpp"
 #include "task_lattice.hpp"
 #include "fixtures.hpp"
+#include "grid_map.hpp"
+#include "minimise.hpp"
 #include "rng.hpp"
 
 using namespace ta;
@@ -132,4 +134,16 @@ TEST_CASE("minimisation is exact: exhaustive on 3 variables against brute force"
     if (f == 0b10010110) CHECK(m.expr.leaves() == 3);
     if (f == 0b11101000) CHECK(m.expr.leaves() == 5);
   }
+}
+
+TEST_CASE("past the cover solver's 1024 codes a side, a minimal expression is refused before any work") {
+  std::vector<std::uint32_t> on, off;
+  for (std::uint32_t c = 0; c < 3000; ++c) (c % 2 ? on : off).push_back(c);
+  CHECK_THROWS_WITH_AS(minimal_expression(12, on, off), doctest::Contains("at most 1024 goal classes on each side; this task has 1500 inside and 1500 outside"), std::invalid_argument);
+  // more named tasks than a goal code has bits: the Boolean-table generators instead of an error
+  GridMap map = parse_map("#####\n#ab.#\n#####\n", "m.map");
+  for (int i = 0; i < 40; ++i) map.tasks.push_back({"T" + std::to_string(i), false, {1.0, 0.0}, 0});
+  const MapGenerators gens = map_generators(map);
+  CHECK_FALSE(gens.from_map);
+  CHECK(gens.lattice.bases().sets.size() == 1);
 }

@@ -71,7 +71,7 @@ bool Session::open_map_text(const std::string& text, const std::string& source) 
     return false;
   }
   BaseTasks b = named_boolean_tasks(m);
-  if (b.sets.empty()) b = generators_from_well_order(m.goals.size());
+  if (b.sets.empty() || b.sets.size() > kMaxBaseTasks) b = generators_from_well_order(m.goals.size());  // as map_generators
   std::vector<std::vector<Cell>> cells;
   for (const auto& s : b.sets) cells.push_back(cells_of(m, s));
   // a new map starts from its first base task, not from the old map's expression
