@@ -45,7 +45,15 @@ App::~App() {
   analyst_.cancel();
 }
 
-bool App::idle() const { return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version(); }
+bool App::idle() const {
+  // the Laws view asks for a check in the frame after finished EVFs arrive: until its results are
+  // current (or it failed) the app is not done
+  const auto t = session_.trained();
+  const auto l = laws_.get();
+  const bool laws_wanted = view_.view == View::Laws && t && t->finished && !(l && l->world == session_.world() && l->generation == t->generation) &&
+                           analyst_.status().state != JobState::Failed;
+  return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version() && !laws_wanted;
+}
 
 std::optional<Rect> App::rect(const std::string& id) const {
   const auto it = rects_.find(id);

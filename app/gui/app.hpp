@@ -46,7 +46,7 @@ class App {
 
   // Builds the UI of one frame (between ImGui::NewFrame and ImGui::Render).
   void frame();
-  // Nothing is being trained or checked: what is on screen is final.
+  // Nothing is being trained or checked, and no view waits for a check: what is on screen is final.
   bool idle() const;
   // Something on screen moves by itself (training, playing, an experiment): keep drawing.
   bool animating() const;
