@@ -25,13 +25,15 @@ std::string describe(const struct stat& st) {
 }
 
 // The temporary files of saves in progress, for the signal handler: fixed slots, no allocation.
+// A slot is free, claimed (its path being written) or ready; the handler reads ready ones only.
 constexpr std::size_t kSlots = 8, kPathBytes = 4096;
-std::array<std::atomic<bool>, kSlots> slot_used{};
+enum SlotState : int { kFree, kClaimed, kReady };
+std::array<std::atomic<int>, kSlots> slot_state{};
 std::array<std::array<char, kPathBytes>, kSlots> slot_path{};
 
 extern "C" void remove_temporaries_and_reraise(int sig) {
   for (std::size_t i = 0; i < kSlots; ++i)
-    if (slot_used[i].load()) ::unlink(slot_path[i].data());  // async-signal-safe
+    if (slot_state[i].load() == kReady) ::unlink(slot_path[i].data());  // async-signal-safe
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -56,19 +58,24 @@ class Temporary {
   explicit Temporary(const std::string& path) : path_(path) {
     if (path.size() >= kPathBytes) return;
     for (std::size_t i = 0; i < kSlots; ++i) {
-      bool expected = false;
-      if (slot_used[i].compare_exchange_strong(expected, true)) {
+      int expected = kFree;
+      if (slot_state[i].compare_exchange_strong(expected, kClaimed)) {
         std::memcpy(slot_path[i].data(), path.c_str(), path.size() + 1);
+        slot_state[i].store(kReady);
         slot_ = static_cast<int>(i);
         return;
       }
     }
   }
   ~Temporary() {
+    if (slot_ >= 0) slot_state[static_cast<std::size_t>(slot_)].store(kClaimed);  // no longer the handler's
     if (!renamed_) ::unlink(path_.c_str());
-    if (slot_ >= 0) slot_used[static_cast<std::size_t>(slot_)].store(false);
+    if (slot_ >= 0) slot_state[static_cast<std::size_t>(slot_)].store(kFree);
   }
-  void renamed() { renamed_ = true; }
+  void renamed() {
+    renamed_ = true;
+    if (slot_ >= 0) slot_state[static_cast<std::size_t>(slot_)].store(kClaimed);  // the path is the target's now
+  }
   Temporary(const Temporary&) = delete;
   Temporary& operator=(const Temporary&) = delete;
 
