@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Bad input from a careless or malicious user (issue "Hardening against hostile input"): each case
 # must end quickly with exit 2 (or a normal result) and a message naming the problem, never a
-# crash, a hang or a memory blow-up. Every command runs under a 4 GB address-space limit and a
-# time limit. Usage: hostile_input.sh CLI APP DATA_DIR
+# crash, a hang or a memory blow-up. Every command runs under a 4 GB memory limit and a time limit. Usage: hostile_input.sh CLI APP DATA_DIR
 set -u
 cli=$1
 app=$2
@@ -12,10 +11,18 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+# 4 GB of address space; a sanitizer build reserves terabytes of it for its shadow memory, so there
+# its allocator bounds resident memory instead
+memory_limit="ulimit -v 4000000"
+if ! ( (ulimit -v 4000000; "$cli" parse T) >/dev/null 2>&1 ) 2>/dev/null; then
+  memory_limit=":"
+  export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=4000"
+fi
+
 # expect CODE SECONDS CMD...: exit code CODE within SECONDS; stdout in $out, stderr in $err
 expect() {
   local want=$1 limit=$2; shift 2
-  out=$( (ulimit -v 4000000; timeout "$limit" "$@") 2>"$tmp/err"); local got=$?
+  out=$( (eval "$memory_limit"; timeout "$limit" "$@") 2>"$tmp/err"); local got=$?
   err=$(cat "$tmp/err")
   [ "$got" = "$want" ] || fail "exit $got, expected $want: $*  (stderr: ${err:0:300})"
   case "$err" in *"std::"*|*"basic_filebuf"*|*"stoul"*|*"max_size()"*|*"Success"*) fail "internal text in the message: ${err:0:300}" ;; esac
