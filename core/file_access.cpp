@@ -12,6 +12,8 @@
 #include <cstring>
 #include <filesystem>
 
+#include "utf8.hpp"
+
 namespace ta {
 
 namespace {
@@ -192,7 +194,7 @@ std::string printable(const std::string& text, std::size_t max_chars, bool keep_
       continue;
     }
     // a UTF-8 sequence: decoded, and shown as \u{...} when it is invisible or malformed
-    const std::size_t len = (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    const std::size_t len = utf8_length(c);  // 2 to 4 here, 0 for a byte that cannot lead
     std::uint32_t cp = len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
     bool ok = len > 0 && i + len <= text.size();
     for (std::size_t k = 1; ok && k < len; ++k) {

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "grid_map.hpp"
+#include "utf8.hpp"
 
 namespace ta {
 namespace {
@@ -13,7 +14,7 @@ void check_text(const std::string& text, const std::string& source) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i < text.size(); ++column) {
     const auto c = static_cast<unsigned char>(text[i]);
-    const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    const std::size_t len = utf8_length(c);
     bool ok = len > 0 && i + len <= text.size() && !(c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') && c != 0x7F;
     for (std::size_t k = 1; ok && k < len; ++k) ok = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
     if (!ok) {

@@ -1,7 +1,10 @@
 #include "task_expr.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <sstream>
+
+#include "utf8.hpp"
 
 namespace ta {
 
@@ -16,21 +19,21 @@ TaskExpr TaskExpr::binary(Op op, TaskExpr a, TaskExpr b) {
 
 TaskExpr::~TaskExpr() {
   if (!lhs && !rhs) return;
-  // children this node alone owns are emptied before they die, so no destructor recurses
+  // children this node alone owns and that have children of their own are emptied before they
+  // die, so no destructor recurses; leaves and shared children are released as usual (the list
+  // is allocated only for trees deeper than one level)
   std::vector<std::shared_ptr<const TaskExpr>> pending;
   auto take = [&pending](std::shared_ptr<const TaskExpr>& c) {
-    if (c) pending.push_back(std::move(c));
+    if (c && c.use_count() == 1 && (c->lhs || c->rhs)) pending.push_back(std::move(c));
   };
   take(lhs);
   take(rhs);
   while (!pending.empty()) {
     std::shared_ptr<const TaskExpr> n = std::move(pending.back());
     pending.pop_back();
-    if (n.use_count() == 1) {
-      auto& owned = const_cast<TaskExpr&>(*n);  // made by make_shared<TaskExpr>: not a const object
-      take(owned.lhs);
-      take(owned.rhs);
-    }
+    auto& owned = const_cast<TaskExpr&>(*n);  // made by make_shared<TaskExpr>: not a const object; n is its only owner
+    take(owned.lhs);
+    take(owned.rhs);
   }
 }
 
@@ -137,7 +140,7 @@ std::vector<Token> tokenize(const std::string& s) {
       continue;
     }
     // one UTF-8 character, reported whole
-    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 1;
+    const std::size_t len = std::max<std::size_t>(1, utf8_length(c));
     throw ExprError(column, "unexpected character '" + s.substr(i, len) + "' at column " + std::to_string(column) +
                                 "; expected a task name, a constant (0, 1), an operator (| & ^ !) or a parenthesis");
   }

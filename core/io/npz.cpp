@@ -11,6 +11,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "utf8.hpp"
+
 namespace ta::io {
 
 namespace {
@@ -139,7 +141,8 @@ NpyArray NpyArray::unicode(const std::string& s) {
   std::vector<std::uint32_t> cps;
   for (std::size_t i = 0; i < s.size();) {
     const auto c = static_cast<unsigned char>(s[i]);
-    const int len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : 4;
+    const std::size_t lead = utf8_length(c);
+    const int len = lead ? static_cast<int>(lead) : 4;
     std::uint32_t cp = len == 1 ? c : len == 2 ? c & 0x1F : len == 3 ? c & 0x0F : c & 0x07;
     for (int k = 1; k < len && i + static_cast<std::size_t>(k) < s.size(); ++k) cp = cp << 6 | (static_cast<unsigned char>(s[i + static_cast<std::size_t>(k)]) & 0x3F);
     cps.push_back(cp);
