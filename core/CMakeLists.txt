@@ -29,6 +29,7 @@ add_library(taskalgebra_core STATIC
   dqn/network_algebra.cpp
   dqn/network_set.cpp
   dqn/extended_dqn.cpp
+  dqn/replay.cpp
   dqn/game_inputs.cpp
   game/board.cpp
   game/game_env.cpp

@@ -46,6 +46,14 @@ TEST_CASE("a saved network loads back with the same architecture, weights, meta 
   CHECK(back.meta.command == "taskalgebra-cli dqn train --task Blue");
   CHECK(back.meta.steps == 1234);
   CHECK(back.meta.log.size() == 2);
+  CHECK(back.meta.goals == std::vector<bool>(6, true));
+  io::NetworkMeta some{"relaxed", "Blue", "dqn", 4, 10, {}, 0.95, -2.0, ""};
+  some.goals = {false, false, false, false, true, false};
+  io::save_network(path, net, some);
+  CHECK(io::load_network(path).meta.goals == some.goals);
+  some.goals.assign(6, false);  // a training that never reached an object
+  io::save_network(path, net, some);
+  CHECK(io::load_network(path).meta.goals == some.goals);
   const auto a = net.parameters();
   const auto b = back.network.parameters();
   REQUIRE(a.size() == b.size());
@@ -102,6 +110,8 @@ TEST_CASE("a broken network file is refused with the problem named") {
   expect_refused(meta_edit("\"task\":\"Blue\"", "\"task\":\"Blue & Red\""), "the meta's task does not parse");
   expect_refused(meta_edit("\"setting\":\"dsp\"", "\"setting\":\"chess\""), "unknown setting 'chess'");
   expect_refused(meta_edit("\"learner\":\"dqn\"", "\"learner\":\"dqn\",\"values\":{\"gamma\":2,\"wrong_goal_reward\":-2}"), "gamma in (0, 1]");
+  expect_refused(meta_edit("\"goals\":[\"purple-square\"", "\"goals\":[\"red-square\""), "not an object");
+  expect_refused(meta_edit("\"goals\":[\"purple-square\"", "\"goals\":[\"blue-circle\""), "lists blue-circle twice");
   std::filesystem::remove(path);
 }
 
@@ -153,4 +163,52 @@ TEST_CASE("extended DQN: the same seed gives the same weights bit for bit; the g
   CHECK(seen >= 1);
   CHECK(a->epsilon() < 1.0);
   CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Dsp, blue, nn::compact_architecture(4)), std::invalid_argument);  // 4 outputs, 5 actions
+}
+
+TEST_CASE("n-step transitions: n rewards discounted before the bootstrap, fewer when the episode ends first") {
+  auto board = [](int row) {
+    dqn::BoardState b;
+    b.layout.player = {row, 1};
+    return b;
+  };
+  dqn::NStepWindow w(3, 0.5);
+  CHECK(w.step(board(1), 0, -1.0, board(2), false, false, -1).empty());
+  CHECK(w.step(board(2), 1, -2.0, board(3), false, false, -1).empty());
+  const auto first = w.step(board(3), 2, -4.0, board(4), false, false, -1);
+  REQUIRE(first.size() == 1);  // from board 1, three steps on, at board 4
+  CHECK(first[0].now.layout.player.row == 1);
+  CHECK(first[0].next.layout.player.row == 4);
+  CHECK(first[0].steps == 3);
+  CHECK(first[0].prefix == doctest::Approx(-1.0 + 0.5 * -2.0));
+  CHECK(first[0].reward == -4.0f);
+  CHECK(!first[0].done);
+  // the episode ends at object 2: the two waiting steps and this one, each done
+  const auto end = w.step(board(4), 3, 2.0, board(4), true, false, 2);
+  REQUIRE(end.size() == 3);
+  CHECK(end[0].now.layout.player.row == 2);
+  CHECK(end[0].steps == 3);
+  CHECK(end[0].prefix == doctest::Approx(-2.0 + 0.5 * -4.0));
+  CHECK(end[1].steps == 2);
+  CHECK(end[1].prefix == doctest::Approx(-4.0));
+  CHECK(end[2].steps == 1);
+  CHECK(end[2].prefix == 0.0f);
+  for (const auto& t : end) {
+    CHECK(t.done);
+    CHECK(t.collected == 2);
+    CHECK(t.reward == 2.0f);
+  }
+  // a truncated episode bootstraps from where it was cut
+  CHECK(w.step(board(5), 0, -1.0, board(6), false, false, -1).empty());
+  const auto cut = w.step(board(6), 0, -1.0, board(7), false, true, -1);
+  REQUIRE(cut.size() == 2);
+  CHECK(cut[0].next.layout.player.row == 7);
+  CHECK(cut[0].steps == 2);
+  CHECK(!cut[0].done);
+  CHECK(cut[1].collected == -1);
+  // n = 1: every step at once, as one-step DQN
+  dqn::NStepWindow one(1, 0.9);
+  const auto t = one.step(board(1), 1, -0.1, board(2), false, false, -1);
+  REQUIRE(t.size() == 1);
+  CHECK(t[0].steps == 1);
+  CHECK(t[0].prefix == 0.0f);
 }

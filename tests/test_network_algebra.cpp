@@ -114,3 +114,79 @@ TEST_CASE("a network set composes the predicates it has no network for, and refu
   no_sup.push_back(net("Blue", 1));
   CHECK_THROWS_WITH_AS(dqn::NetworkSet(game::Setting::Dsp, std::move(no_sup), spec), doctest::Contains("no SUP network"), std::invalid_argument);
 }
+
+TEST_CASE("the relaxed game's exact EVF: its GPI value is each layout's optimal return; a goal no episode ends at is worth r / (1 - gamma)") {
+  Rng rng(21);
+  const RewardSpec game_rewards = game::reward_spec_of(game::Setting::Relaxed);
+  RewardSpec cpu = game_rewards;
+  cpu.gamma = 0.95;
+  cpu.rbar_min = -2.0;  // = -0.1 / (1 - 0.95)
+  REQUIRE(dqn::unreached_goal_value(cpu) == -2.0f);
+  RewardSpec other = cpu;
+  other.rbar_min = -29.4;
+  CHECK_FALSE(dqn::unreached_goal_value(other));
+  CHECK_FALSE(dqn::unreached_goal_value(game_rewards));  // γ = 1
+  for (const char* task : {"Blue", "Square", "Purple | Circle", "1"}) {
+    const GoalSet desired = game::desired_objects(game::parse_game_task(task));
+    for (int k = 0; k < 50; ++k) {
+      const game::Layout l = game::random_layout(rng);
+      game::ObjectMask all;
+      all.fill(true);
+      const std::vector<double> q = game::relaxed_evf(l, all, desired, game_rewards);
+      const std::size_t p = static_cast<std::size_t>(l.player.row * game::kBoardSize + l.player.col);
+      double v = -INFINITY;
+      for (std::size_t g : desired.members())
+        for (std::size_t a = 0; a < 4; ++a) v = std::max(v, q[(p * game::kObjects + g) * 4 + a]);
+      CHECK(v == doctest::Approx(*game::relaxed_optimal_return(l, desired)).epsilon(1e-12));
+      // under r̄_MIN = r / (1 - γ) every undesired goal's value is that constant, at every cell
+      // and move; under another r̄_MIN it is not
+      const std::vector<double> c = game::relaxed_evf(l, all, desired, cpu), d = game::relaxed_evf(l, all, desired, other);
+      bool constant = true, varies = false;
+      for (std::size_t g = 0; g < game::kObjects; ++g) {
+        if (desired.contains(g)) continue;
+        for (std::size_t cell = 0; cell < 100; ++cell)
+          for (std::size_t a = 0; a < 4; ++a) {
+            const double x = c[(cell * game::kObjects + g) * 4 + a], y = d[(cell * game::kObjects + g) * 4 + a];
+            if (std::isnan(x)) continue;
+            constant = constant && std::abs(x + 2.0) < 1e-9;
+            varies = varies || std::abs(y + 2.0) > 0.1;
+          }
+      }
+      CHECK(constant);
+      if (desired.count() < game::kObjects) CHECK(varies);
+    }
+  }
+}
+
+TEST_CASE("a network without some goals is read as the constant there, and refused under rewards where that is unknown") {
+  auto net = [](const std::string& task, std::uint64_t seed, std::vector<bool> goals) {
+    dqn::NamedNetwork n{task, nn::Network<float>(nn::compact_architecture(5)), std::move(goals)};
+    Rng rng(seed);
+    n.network.init(rng);
+    return n;
+  };
+  const std::vector<bool> all(6, true), blue_only{false, false, false, false, true, true};
+  RewardSpec cpu = game::reward_spec_of(game::Setting::Dsp);
+  cpu.gamma = 0.95;
+  cpu.rbar_min = -2.0;
+  std::vector<dqn::NamedNetwork> nets;
+  nets.push_back(net("Blue", 1, blue_only));
+  nets.push_back(net("Square", 2, all));
+  nets.push_back(net("1", 3, all));
+  dqn::NetworkSet set(game::Setting::Dsp, std::move(nets), cpu);
+  const dqn::QueryBatch q = dqn::fixed_layout_queries(dqn::GameInputs(42), game::Setting::Dsp);
+  const dqn::NetworkValues v = set.predicate_values(q);
+  std::size_t constant = 0, other = 0;
+  for (std::size_t i = 0; i < v.bases[0].size(); ++i) {
+    const bool blue_goal = q.goals[i / 5] >= 4;
+    if (!blue_goal) constant += v.bases[0][i] == -2.0f;
+    else other += v.bases[0][i] != -2.0f;
+  }
+  CHECK(constant == 58 * 4 * 5);
+  CHECK(other == 58 * 2 * 5);
+  std::vector<dqn::NamedNetwork> again;
+  again.push_back(net("Blue", 1, blue_only));
+  again.push_back(net("1", 3, all));
+  CHECK_THROWS_WITH_AS(dqn::NetworkSet(game::Setting::Dsp, std::move(again), game::reward_spec_of(game::Setting::Dsp)),
+                       doctest::Contains("was not trained on the goal purple-square"), std::invalid_argument);
+}

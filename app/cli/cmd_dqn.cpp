@@ -28,7 +28,7 @@ struct TrainArgs {
   std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
   // the other hyper-parameters; given ones replace the preset's
   std::optional<double> lr, lr_end, epsilon_start, epsilon_end, terminal_share;
-  std::optional<int> batch, train_every, target_every, step_limit;
+  std::optional<int> batch, train_every, target_every, step_limit, n_step;
   std::optional<long> replay, learning_starts, epsilon_steps, lr_decay_steps;
   bool double_dqn = false;
 };
@@ -52,6 +52,7 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.train_every, a.train_every);
   set(o.target_every, a.target_every);
   set(o.step_limit, a.step_limit);
+  set(o.n_step, a.n_step);
   set(o.replay, a.replay);
   set(o.learning_starts, a.learning_starts);
   set(o.epsilon_steps, a.epsilon_steps);
@@ -87,6 +88,7 @@ std::string command_of(const TrainArgs& a) {
   add("--epsilon-end", a.epsilon_end);
   add("--epsilon-steps", a.epsilon_steps);
   add("--step-limit", a.step_limit);
+  add("--n-step", a.n_step);
   if (a.double_dqn) c += " --double";
   if (!a.goals.empty()) c += " --goals " + a.goals;
   return c + " --out " + std::filesystem::path(a.out).filename().string();
@@ -104,7 +106,8 @@ int train(const TrainArgs& a) {
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   // the judges: the setting's optimal returns, and the exact EVF under the rewards the values are
-  // in (the training's γ and wrong-goal reward); relaxed: 200 seeded layouts' success rate
+  // in (the training's γ and wrong-goal reward); relaxed: 200 seeded layouts' success rate, and
+  // the per-layout exact EVF
   std::unique_ptr<game::GameOracle> oracle, value_oracle;
   Evf exact;
   if (setting != game::Setting::Relaxed) {
@@ -112,25 +115,30 @@ int train(const TrainArgs& a) {
     value_oracle = std::make_unique<game::GameOracle>(setting, learner.value_spec());
     exact = value_oracle->evf(task);
   }
-  auto score = [&]() -> std::pair<double, double> {  // optimal_fraction (relaxed: success rate), EVF error median
-    if (!oracle) return {dqn::play_relaxed(task, dqn::network_policy(learner.network(), learner.inputs(), setting), 200, 12345).success_rate(), NAN};
+  auto score = [&]() {  // optimal_fraction (relaxed: success rate)
+    if (!oracle) return dqn::play_relaxed(task, dqn::network_policy(learner.network(), learner.inputs(), setting, learner.goals_seen()), 200, 12345).success_rate();
+    return dqn::score_policy(*oracle, task, dqn::network_evf(learner.network(), learner.inputs()).greedy_policy()).optimal_fraction();
+  };
+  auto evf_error = [&]() {  // the median over every entry; relaxed: over 10 seeded layouts' boards
+    if (!oracle) return median(dqn::relaxed_evf_errors(learner.network(), learner.goals_seen(), learner.inputs(), task, learner.value_spec(), 10, 12345));
     const Evf learned = dqn::network_evf(learner.network(), learner.inputs());
     std::vector<double> errors;
     for (std::size_t i = 0; i < exact.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact.q[i]));
-    return {dqn::score_policy(*oracle, task, learned.greedy_policy()).optimal_fraction(), median(errors)};
+    return median(errors);
   };
   for (long done = 0; done < a.steps;) {
     const long chunk = std::min(a.report, a.steps - done);
     const dqn::DqnProgress p = learner.step(chunk);
     done += chunk;
     if (p.diverged) throw std::runtime_error("training diverged (a NaN or infinity in the loss) after " + std::to_string(p.steps) + " steps");
-    const double fraction = score().first;
+    const double fraction = score();
     meta.log.push_back({p.steps, fraction});
     if (a.json) std::cout << nlohmann::ordered_json{{"steps", p.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
     else std::cerr << p.steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << p.last_loss << "\n";
   }
-  const auto [fraction, error] = score();
+  const double fraction = score(), error = evf_error();
   meta.steps = learner.progress().steps;
+  meta.goals = learner.goals_seen();
   io::save_network(a.out, learner.network(), meta);
   nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)}};
   if (a.json) std::cout << nlohmann::ordered_json{{"summary", summary}}.dump() << "\n";
@@ -171,6 +179,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--epsilon-end", args->epsilon_end, "exploration after annealing (default 0.1; thesis 0.01)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--epsilon-steps", args->epsilon_steps, "steps of linear annealing (default 20000; thesis 100000)")->check(CLI::Range(1L, 100'000'000L));
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
+  t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));
   t->add_option("--out", args->out, "the .npz to write")->required();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "game_oracle.hpp"
 #include "network_algebra.hpp"
 #include "objects.hpp"
 #include "task_lattice.hpp"
@@ -99,6 +100,7 @@ QueryBatch queries_of(game::Setting setting, const std::vector<game::GameState>&
     const QueryBatch one = board_queries(setting, s.layout, s.present, inputs);
     std::copy(one.input.data.begin(), one.input.data.end(), q.input.data.begin() + static_cast<std::ptrdiff_t>(i * one.input.data.size()));
     q.ends_elsewhere.insert(q.ends_elsewhere.end(), one.ends_elsewhere.begin(), one.ends_elsewhere.end());
+    q.goals.insert(q.goals.end(), one.goals.begin(), one.goals.end());
   }
   return q;
 }
@@ -156,13 +158,43 @@ RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::s
   return out;
 }
 
-BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting) {
-  return [&net, &inputs, setting](const std::vector<game::GameState>& states) {
+BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting, const std::vector<bool>& goals) {
+  return [&net, &inputs, setting, goals](const std::vector<game::GameState>& states) {
     return gpi_actions(setting, states, inputs, [&](const QueryBatch& q) {
       const nn::Tensor<float>& v = net.forward(q.input);
-      return std::vector<float>(v.data.begin(), v.data.end());
+      std::vector<float> values(v.data.begin(), v.data.end());
+      for (std::size_t i = 0; i < values.size(); ++i)
+        if (!goals.at(q.goals.at(i / static_cast<std::size_t>(q.actions)))) values[i] = -INFINITY;  // not in the goal buffer
+      return values;
     });
   };
+}
+
+std::vector<double> relaxed_evf_errors(nn::Network<float>& net, const std::vector<bool>& goals, const GameInputs& inputs, const GoalSet& task,
+                                       const RewardSpec& values, std::size_t layouts, std::uint64_t seed) {
+  std::vector<double> errors;
+  Rng rng(seed);
+  game::ObjectMask all;
+  all.fill(true);
+  for (std::size_t k = 0; k < layouts; ++k) {
+    game::Layout layout = game::random_layout(rng);
+    const std::vector<double> exact = game::relaxed_evf(layout, all, task, values);
+    std::vector<game::GameState> boards;
+    for (const Cell c : game::free_cells())
+      if (std::find(layout.objects.begin(), layout.objects.end(), c) == layout.objects.end()) {
+        layout.player = c;
+        boards.push_back({layout, all});
+      }
+    const QueryBatch q = queries_of(game::Setting::Relaxed, boards, 0, boards.size(), inputs);
+    const nn::Tensor<float>& v = net.forward(q.input);
+    for (std::size_t i = 0; i < v.data.size(); ++i) {
+      const std::size_t sample = i / 4, g = q.goals[sample];
+      const Cell p = boards[sample / game::kObjects].layout.player;
+      const double x = exact[(static_cast<std::size_t>(p.row * game::kBoardSize + p.col) * game::kObjects + g) * 4 + i % 4];
+      if (goals.at(g)) errors.push_back(std::abs(v.data[i] - x));
+    }
+  }
+  return errors;
 }
 
 BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInputs& inputs) {

@@ -47,10 +47,16 @@ using BatchPolicy = std::function<std::vector<int>(const std::vector<game::GameS
 // Every layout is played at once, step by step (the layouts: random_layout from Rng(seed), the
 // same as GameEnv::reset after reseeding).
 RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed);
-// GPI over all six goals on any board: argmax_a max_g Q(s, g, a), of one network, or of an
-// expression composed from a network set.
-BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting);
+// GPI on any board: argmax_a max_g Q(s, g, a), of one network over the goals it knows (its goal
+// buffer), or of an expression composed from a network set over all six.
+BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting, const std::vector<bool>& goals);
 BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInputs& inputs);
+
+// The relaxed game's EVF error of one network: |Q̄_net - Q̄*| at the goals it knows, for every move
+// and every player cell of `layouts` seeded layouts (all objects present), Q̄* from relaxed_evf
+// under the rewards the values are in.
+std::vector<double> relaxed_evf_errors(nn::Network<float>& net, const std::vector<bool>& goals, const GameInputs& inputs, const GoalSet& task,
+                                       const RewardSpec& values, std::size_t layouts, std::uint64_t seed);
 
 // A task's table (learned or composed) on the fixed layout, judged: its GPI policy's returns from
 // every start against the setting's optimum, and its values against the exact EVF under the

@@ -31,20 +31,30 @@ DqnOptions DqnOptions::thesis() {
   return o;
 }
 
+namespace {
+
+// The rewards the values are in: the setting's, with the bootstrap's γ and the wrong-goal reward.
+RewardSpec value_spec_of(game::Setting setting, const DqnOptions& opt) {
+  RewardSpec r = game::reward_spec_of(setting);
+  if (!std::isnan(opt.wrong_goal_reward)) r.rbar_min = opt.wrong_goal_reward;
+  if (!std::isnan(opt.gamma)) r.gamma = opt.gamma;
+  return r;
+}
+
+}  // namespace
+
 ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt)
     : setting_(setting), task_(std::move(task)), opt_(opt),
       oracle_(setting == game::Setting::Relaxed ? nullptr : std::make_unique<game::GameOracle>(setting)), inputs_(arch.input.at(1)),
-      env_(setting, task_, arch.input.at(1), opt.step_limit), online_(arch), target_(arch), seen_(game::kObjects, false), rng_(opt.seed) {
+      env_(setting, task_, arch.input.at(1), opt.step_limit), online_(arch), target_(arch), seen_(game::kObjects, false), rng_(opt.seed),
+      value_spec_(value_spec_of(setting, opt)), window_(opt.n_step, value_spec_.gamma) {
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
-  if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0) throw std::invalid_argument("DQN sizes must be positive");
+  if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive");
   Rng init(opt.seed * 7919 + 1);
   online_.init(init);
   target_.copy_weights(online_);
   adam_ = std::make_unique<nn::Adam<float>>(online_.parameters(), opt.lr);
-  value_spec_ = game::reward_spec_of(setting);
-  if (!std::isnan(opt.wrong_goal_reward)) value_spec_.rbar_min = opt.wrong_goal_reward;
-  if (!std::isnan(opt.gamma)) value_spec_.gamma = opt.gamma;
   env_.rng().reseed(opt.seed);
   if (opt.all_goals) seen_.assign(game::kObjects, true);
 }
@@ -52,12 +62,6 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
 double ExtendedDqn::epsilon() const {
   const double f = std::min(1.0, static_cast<double>(progress_.steps) / static_cast<double>(std::max(1L, opt_.epsilon_steps)));
   return opt_.epsilon_start + f * (opt_.epsilon_end - opt_.epsilon_start);
-}
-
-void ExtendedDqn::Ring::add(const Transition& t, std::size_t capacity) {
-  if (items.size() < capacity) items.push_back(t);
-  else items[next] = t;
-  next = (next + 1) % capacity;
 }
 
 double ExtendedDqn::learning_rate() const {
@@ -118,11 +122,9 @@ DqnProgress ExtendedDqn::step(long n) {
     const BoardState now = board_state();
     const int a = act(now);
     const game::GameStep st = env_.step(a);
-    Transition t{now, now, static_cast<std::uint8_t>(a), st.terminated, static_cast<std::int8_t>(env_.state().collected), static_cast<float>(st.reward)};
     if (st.terminated) seen_[static_cast<std::size_t>(env_.state().collected)] = true;  // the goal buffer gains the object
-    else t.next = board_state();
-    replay_.add(t, static_cast<std::size_t>(opt_.replay));
-    if (t.done) terminal_.add(t, static_cast<std::size_t>(opt_.replay));
+    // after a terminal step `next` is any board (unused)
+    for (const Transition& t : window_.step(now, a, st.reward, st.terminated ? now : board_state(), st.terminated, st.truncated, env_.state().collected)) add(t);
     ++progress_.steps;
     if (st.terminated || st.truncated) {
       episode_open_ = false;
@@ -132,6 +134,11 @@ DqnProgress ExtendedDqn::step(long n) {
     if (progress_.steps % opt_.target_every == 0) target_.copy_weights(online_);
   }
   return progress_;
+}
+
+void ExtendedDqn::add(const Transition& t) {
+  replay_.add(t, static_cast<std::size_t>(opt_.replay));
+  if (t.done) terminal_.add(t, static_cast<std::size_t>(opt_.replay));
 }
 
 void ExtendedDqn::train_batch() {
@@ -164,7 +171,7 @@ void ExtendedDqn::train_batch() {
   target.data = q.data;  // no gradient for the actions not taken
   for (int i = 0; i < b; ++i) {
     const Transition& t = *picked[static_cast<std::size_t>(i)];
-    double y = t.reward;
+    double y = t.reward;  // the last step's; r̄_MIN when it ended at another object
     if (t.done) {
       if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = value_spec_.rbar_min;
     } else {
@@ -173,6 +180,7 @@ void ExtendedDqn::train_batch() {
       if (opt_.double_dqn) best = q_next.data[static_cast<std::size_t>(i * actions + pick[static_cast<std::size_t>(i)])];
       y += value_spec_.gamma * best;
     }
+    y = t.prefix + std::pow(value_spec_.gamma, t.steps - 1) * y;
     target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);
   }
   nn::Tensor<float> grad;

@@ -15,6 +15,7 @@
 #include "game_oracle.hpp"
 #include "network.hpp"
 #include "optim.hpp"
+#include "replay.hpp"
 
 namespace ta::dqn {
 
@@ -54,6 +55,9 @@ struct DqnOptions {
   // Blue's and Purple's values at the purple goals). Knowing the six goals (they are the same images
   // in every layout) trains those values too: ending at a desired object other than g pays r̄_MIN.
   bool all_goals = false;
+  // Steps per bootstrap (n-step returns, Sutton & Barto 7.1): the target sums n rewards before
+  // Q' (fewer when the episode ends first), so a goal's value travels n cells per target copy.
+  int n_step = 1;
   // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9; relaxed knows all goals. Measured (dsp,
   // compact, seed 1, 40,000 steps): with lr 1e-3 throughout Blue's greedy policy was optimal from
   // 98% of starts at 39,000 steps and 79% at 40,000; decaying to 1e-4 kept it at 100% from 27,000.
@@ -65,13 +69,6 @@ struct DqnProgress {
   long steps = 0, episodes = 0, updates = 0;
   double last_loss = 0;
   bool diverged = false;  // a NaN or infinity in a loss
-};
-
-// Where the player stands and what is left: enough to draw the observation again.
-struct BoardState {
-  game::Layout layout;
-  game::ObjectMask present{};
-  int board = -1;  // the fixed layout's board index (the oracle's state), else -1
 };
 
 class ExtendedDqn {
@@ -96,17 +93,11 @@ class ExtendedDqn {
   int greedy_action(std::size_t board);  // a fixed-layout board
 
  private:
-  struct Transition {
-    BoardState now, next;
-    std::uint8_t action;
-    bool done;
-    std::int8_t collected;  // the object that ended the episode, or -1
-    float reward;
-  };
   BoardState board_state() const;  // the environment's, now
   void write(nn::Tensor<float>& batch, int n, const BoardState& s, std::size_t goal) const;
   int act(const BoardState& s);
   std::vector<std::size_t> buffered_goals() const;
+  void add(const Transition& t);
 
   game::Setting setting_;
   GoalSet task_;
@@ -117,18 +108,13 @@ class ExtendedDqn {
   nn::Network<float> online_, target_;
   std::unique_ptr<nn::Adam<float>> adam_;
   nn::Tensor<float> now_, next_, select_;  // the batches' inputs, kept to spare an allocation per update
-  // A ring buffer of transitions.
-  struct Ring {
-    std::vector<Transition> items;
-    std::size_t next = 0;
-    void add(const Transition& t, std::size_t capacity);
-  };
   Ring replay_, terminal_;
   std::vector<bool> seen_;
   Rng rng_;
   DqnProgress progress_;
   bool episode_open_ = false;
   RewardSpec value_spec_;
+  NStepWindow window_;  // after value_spec_: it discounts with its γ
 };
 
 }  // namespace ta::dqn

@@ -44,6 +44,7 @@ QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting)
       const int i = static_cast<int>(s * game::kObjects + g);
       inputs.write(q.input, i, s, g);
       mark_ends(q, i, setting, layout, all, g);
+      q.goals.push_back(static_cast<std::uint8_t>(g));
     }
   }
   return q;
@@ -58,6 +59,7 @@ QueryBatch board_queries(game::Setting setting, const game::Layout& layout, cons
   for (int g = 0; g < goals; ++g) {
     inputs.write(q.input, g, layout, present, static_cast<std::size_t>(g));
     mark_ends(q, g, setting, layout, present, static_cast<std::size_t>(g));
+    q.goals.push_back(static_cast<std::uint8_t>(g));
   }
   return q;
 }
@@ -78,16 +80,30 @@ std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std:
   return inf;
 }
 
+std::optional<float> unreached_goal_value(const RewardSpec& r) {
+  if (!(r.gamma < 1.0)) return std::nullopt;
+  const double c = r.step_reward / (1.0 - r.gamma);
+  if (std::abs(r.rbar_min - c) > 1e-9 * std::max(1.0, std::abs(c))) return std::nullopt;
+  return static_cast<float>(r.rbar_min);
+}
+
 NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch) {
-  auto values_of = [&](nn::Network<float>& net) {
-    if (net.outputs() != batch.actions) throw std::invalid_argument("a network's outputs are not the setting's actions");
-    const nn::Tensor<float>& q = net.forward(batch.input);
-    return std::vector<float>(q.data.begin(), q.data.end());
+  auto values_of = [&](const GoalNetwork& n) {
+    if (n.net->outputs() != batch.actions) throw std::invalid_argument("a network's outputs are not the setting's actions");
+    const nn::Tensor<float>& q = n.net->forward(batch.input);
+    std::vector<float> v(q.data.begin(), q.data.end());
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!n.goals.at(batch.goals.at(i / static_cast<std::size_t>(batch.actions)))) {
+        const std::optional<float> c = unreached_goal_value(nets.rewards);
+        if (!c) throw std::invalid_argument("a network without a goal's values, under rewards where they are not constant");
+        v[i] = *c;
+      }
+    return v;
   };
   NetworkValues v;
   v.actions = batch.actions;
-  for (nn::Network<float>* n : nets.bases) v.bases.push_back(values_of(*n));
-  v.sup = values_of(*nets.sup);
+  for (const GoalNetwork& n : nets.bases) v.bases.push_back(values_of(n));
+  v.sup = values_of(nets.sup);
   v.inf = inf_values_from_sup(v.sup, batch.ends_elsewhere, nets.rewards);
   return v;
 }

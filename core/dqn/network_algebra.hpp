@@ -4,6 +4,7 @@
 // the expression is then evaluated by the one `evaluate` over QBatchAlgebra, the same max, min and
 // Q̄_SUP + Q̄_INF - Q̄ as for tables. Q̄_INF comes from Q̄_SUP (no network learns NOT).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "algebra.hpp"
@@ -19,6 +20,7 @@ namespace ta::dqn {
 struct QueryBatch {
   nn::Tensor<float> input;               // (N, 6, S, S)
   std::vector<std::uint8_t> ends_elsewhere;  // N x actions
+  std::vector<std::uint8_t> goals;           // per sample: its goal object
   int actions = 0;
   int size() const { return input.shape.empty() ? 0 : input.shape[0]; }
 };
@@ -27,13 +29,26 @@ QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting)
 // One board (any layout, the objects left) against every goal, sample g.
 QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, const GameInputs& inputs);
 
+// A network and the goal objects it was trained on (its goal buffer at the end).
+struct GoalNetwork {
+  nn::Network<float>* net = nullptr;
+  std::vector<bool> goals = std::vector<bool>(game::kObjects, true);
+};
 struct BaseNetworks {
-  std::vector<nn::Network<float>*> bases;  // in the expression's base order
-  nn::Network<float>* sup = nullptr;       // Q̄_SUP, learned once (task SUP)
+  std::vector<GoalNetwork> bases;  // in the expression's base order
+  GoalNetwork sup;                 // Q̄_SUP, learned once (task SUP)
   RewardSpec rewards;  // the rewards the values are in (the training's γ, r̄_MIN = its wrong-goal reward)
 };
 
-// Every base network's and Q̄_SUP's values on the batch (N x actions each), and Q̄_INF.
+// Q̄(s, g, a) for a goal g that no episode of the task ends at (in the relaxed game a task's
+// undesired objects are collected in passing): every path ends elsewhere, paying the step reward r
+// per step and r̄_MIN on its last, or runs forever, so with r̄_MIN = r / (1 - γ) each is worth
+// r̄_MIN exactly, from every state and action. A network needs no training there (and its goal
+// buffer never holds g). nullopt for other rewards, where the value depends on the path.
+std::optional<float> unreached_goal_value(const RewardSpec& r);
+
+// Every base network's and Q̄_SUP's values on the batch (N x actions each; at a goal outside a
+// network's buffer unreached_goal_value), and Q̄_INF.
 struct NetworkValues {
   std::vector<std::vector<float>> bases;
   std::vector<float> sup, inf;

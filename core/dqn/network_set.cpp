@@ -44,6 +44,10 @@ NetworkSet::NetworkSet(game::Setting setting, std::vector<NamedNetwork> networks
   auto check = [&](const NamedNetwork& n) {
     if (n.network.outputs() != actions) throw std::invalid_argument("network '" + n.task + "' has " + std::to_string(n.network.outputs()) + " outputs; the setting has " + std::to_string(actions) + " actions");
     if (n.network.architecture().input.at(1) != image_size_) throw std::invalid_argument("network '" + n.task + "' takes pictures of another size than SUP's");
+    for (std::size_t o = 0; o < game::kObjects; ++o)
+      if (!n.goals.at(o) && !unreached_goal_value(values_))
+        throw std::invalid_argument("network '" + n.task + "' was not trained on the goal " + game::object_name(o) +
+                                    ", and under its rewards (wrong-goal reward other than step / (1 - gamma)) its value there is unknown; train it with --goals all");
   };
   check(*sup_);
   for (const NamedNetwork& n : nets_) check(n);
@@ -75,8 +79,8 @@ GoalSet NetworkSet::goals_of(const TaskExpr& expr) const { return game::desired_
 
 NetworkValues NetworkSet::predicate_values(const QueryBatch& batch) {
   BaseNetworks learned;
-  for (NamedNetwork& n : nets_) learned.bases.push_back(&n.network);
-  learned.sup = &sup_->network;
+  for (NamedNetwork& n : nets_) learned.bases.push_back({&n.network, n.goals});
+  learned.sup = {&sup_->network, sup_->goals};
   learned.rewards = values_;
   const NetworkValues v = network_values(learned, batch);  // over nets_
   NetworkValues out{{}, v.sup, v.inf, v.actions};

@@ -15,12 +15,14 @@ namespace ta::dqn {
 struct NamedNetwork {
   std::string task;  // the expression it learned, over the predicate names; "1" is SUP
   nn::Network<float> network;
+  std::vector<bool> goals = std::vector<bool>(game::kObjects, true);  // its goal buffer (GoalNetwork)
 };
 
 class NetworkSet {
  public:
   // Needs one SUP network and at least one other; every network's outputs must be the setting's
-  // actions. `values`: the rewards the values are in (they must agree across the networks).
+  // actions. `values`: the rewards the values are in (they must agree across the networks; a
+  // network without every goal needs rewards where unreached_goal_value is known).
   NetworkSet(game::Setting setting, std::vector<NamedNetwork> networks, RewardSpec values);
   game::Setting setting() const { return setting_; }
   const RewardSpec& value_spec() const { return values_; }

@@ -1,5 +1,6 @@
 #include "game_oracle.hpp"
 
+#include <cmath>
 #include <queue>
 #include <stdexcept>
 
@@ -70,6 +71,41 @@ std::vector<int> board_distances(Cell from) {
     }
   }
   return d;
+}
+
+std::vector<double> relaxed_evf(const Layout& layout, const ObjectMask& present, const GoalSet& desired, const RewardSpec& values) {
+  constexpr int kCells = kBoardSize * kBoardSize, kMoves = 4;
+  std::vector<int> ends(kCells, -1);  // the desired object that ends the episode on a cell
+  for (std::size_t o : desired.members())
+    if (present[o]) ends[static_cast<std::size_t>(layout.objects[o].row * kBoardSize + layout.objects[o].col)] = static_cast<int>(o);
+  auto index = [](Cell c) { return static_cast<std::size_t>(c.row * kBoardSize + c.col); };
+  std::vector<double> q(static_cast<std::size_t>(kCells) * kObjects * kMoves, NAN);
+  for (std::size_t g = 0; g < kObjects; ++g) {
+    // γ < 1: value iteration from 0, a contraction (to 1e-13); γ = 1: Bellman-Ford from -inf, exact
+    // after as many sweeps as the longest shortest path (a step costs, so no cycle pays)
+    const bool discounted = values.gamma < 1.0;
+    std::vector<double> v(kCells, discounted ? 0.0 : -INFINITY);
+    for (int sweep = 0; sweep < 20'000; ++sweep) {
+      double change = 0;
+      for (int p = 0; p < kCells; ++p) {
+        const Cell c{p / kBoardSize, p % kBoardSize};
+        if (is_wall(c) || ends[static_cast<std::size_t>(p)] >= 0) continue;
+        double best = -INFINITY;
+        for (int a = 0; a < kMoves; ++a) {
+          const Cell n = move_on_board(c, a);
+          const int o = ends[index(n)];
+          const double value = o >= 0 ? (static_cast<std::size_t>(o) == g ? values.r_full : values.rbar_min) : values.step_reward + values.gamma * v[index(n)];
+          q[(static_cast<std::size_t>(p) * kObjects + g) * kMoves + static_cast<std::size_t>(a)] = value;
+          best = std::max(best, value);
+        }
+        double& old = v[static_cast<std::size_t>(p)];
+        change = std::max(change, best == old ? 0.0 : std::isinf(old) ? INFINITY : std::abs(best - old));
+        old = best;
+      }
+      if (change <= (discounted ? 1e-13 : 0.0)) break;
+    }
+  }
+  return q;
 }
 
 std::optional<double> relaxed_optimal_return(const Layout& layout, const GoalSet& desired, int step_limit) {

@@ -51,6 +51,14 @@ class GameOracle {
 // object (r_U on arrival, the step reward before), or nullopt when none is reachable within
 // the step limit.
 std::optional<double> relaxed_optimal_return(const Layout& layout, const GoalSet& desired, int step_limit = 50);
+// The relaxed game's exact EVF on one layout under `values` (its step reward, γ and r̄_MIN; the goal
+// rewards r_U): Q̄(p, g, a) at index (p * 6 + g) * 4 + a for every board cell p (row-major,
+// kBoardSize² of them) as the player's, with the other objects where `layout` has them. Entering a
+// present desired object ends the episode (r_U at g, r̄_MIN elsewhere); undesired ones are
+// collected at a step's cost. Cells that are walls or hold a present desired object are NaN; with
+// γ = 1 a cell from which no object can be reached is -inf.
+std::vector<double> relaxed_evf(const Layout& layout, const ObjectMask& present, const GoalSet& desired, const RewardSpec& values);
+
 // Moves from a cell to every cell of the board (BFS; -1 for walls and unreachable cells).
 std::vector<int> board_distances(Cell from);
 

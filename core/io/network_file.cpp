@@ -50,6 +50,19 @@ nn::LayerSpec layer_from(const nlohmann::json& j, std::size_t index) {
   return l;
 }
 
+// The meta's goal list: object names, each once (none: a training that never reached an object).
+std::vector<bool> goals_from(const nlohmann::json& list) {
+  if (!list.is_array() || list.size() > game::kObjects) throw std::runtime_error("'goals' must list at most 6 objects (" + game::object_names() + ")");
+  std::vector<bool> goals(game::kObjects, false);
+  for (const auto& name : list) {
+    const auto o = name.is_string() ? game::parse_object(name.get<std::string>()) : std::nullopt;
+    if (!o) throw std::runtime_error("'goals' holds " + printable(name.dump()) + ", not an object (" + game::object_names() + ")");
+    if (goals[*o]) throw std::runtime_error("'goals' lists " + game::object_name(*o) + " twice");
+    goals[*o] = true;
+  }
+  return goals;
+}
+
 }  // namespace
 
 void save_network(const std::string& path, const nn::Network<float>& net, const NetworkMeta& m) {
@@ -75,6 +88,9 @@ void save_network(const std::string& path, const nn::Network<float>& net, const 
   for (const auto& [steps, fraction] : m.log) meta["log"].push_back({steps, fraction});
   if (m.gamma && m.wrong_goal_reward) meta["values"] = {{"gamma", *m.gamma}, {"wrong_goal_reward", *m.wrong_goal_reward}};
   if (!m.command.empty()) meta["command"] = m.command;
+  meta["goals"] = nlohmann::json::array();
+  for (std::size_t o = 0; o < m.goals.size(); ++o)
+    if (m.goals[o]) meta["goals"].push_back(game::object_name(o));
   a["meta"] = NpyArray::unicode(meta.dump());
   write_file_atomically(path, encode_npz(a));
 }
@@ -136,6 +152,7 @@ SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::st
       out.meta.wrong_goal_reward = w;
     }
     if (meta.contains("command") && meta["command"].is_string()) out.meta.command = meta["command"].get<std::string>();
+    if (meta.contains("goals")) out.meta.goals = goals_from(meta["goals"]);
     std::set<std::string> expected{"meta"};
     NpzLimits tensors;
     for (auto* p : out.network.parameters()) tensors[p->name] = npy_bytes(p->value.data.size(), 4);

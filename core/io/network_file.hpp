@@ -9,7 +9,8 @@
 //         log (optional: the training's [steps, optimal_fraction] pairs), values (optional: the
 //         rewards the outputs are in, {"gamma", "wrong_goal_reward"}: the training's bootstrap
 //         discount and its reward for ending at another object), command (optional: how it was
-//         made, to train it again).
+//         made, to train it again), goals (optional, default all six: the goal objects the
+//         network was trained on, its goal buffer at the end).
 // nn.Sequential built from `architecture` and loaded with these tensors gives the same outputs
 // (inputs NCHW, channels 0-2 the observation and 3-5 the goal, flattening in C, H, W order).
 #include <optional>
@@ -39,6 +40,7 @@ struct NetworkMeta {
   std::vector<std::pair<long, double>> log;  // (steps, optimal_fraction) during training
   std::optional<double> gamma, wrong_goal_reward;  // the values' rewards, when known
   std::string command;
+  std::vector<bool> goals = std::vector<bool>(6, true);  // per object: in the network's goal buffer
 };
 
 struct SavedNetwork {

@@ -30,7 +30,7 @@ dqn::NetworkSet load_network_set(game::Setting setting, const std::vector<std::s
     } else if (gamma != values.gamma || wrong != values.rbar_min) {
       throw NetworkFileError(path, "its values are in other rewards (gamma, wrong-goal reward) than " + first + "'s: they do not compose");
     }
-    nets.push_back({s.meta.task, std::move(s.network)});
+    nets.push_back({s.meta.task, std::move(s.network), s.meta.goals});
   }
   try {
     return dqn::NetworkSet(setting, std::move(nets), values);

@@ -29,8 +29,8 @@ Architecture compact_architecture(int actions) {
 
 Architecture cells_architecture(int actions) {
   return {"cells", {6, 40, 40},
-          {conv("conv1", 6, 16, 4, 4), relu(), conv("conv2", 16, 32, 3, 1), relu(), conv("conv3", 32, 32, 3, 1), relu(), flatten(),
-           linear("linear1", 1152, 256), relu(), linear("linear2", 256, actions)}};
+          {conv("conv1", 6, 32, 4, 4), relu(), conv("conv2", 32, 16, 1, 1), relu(), flatten(), linear("linear1", 1600, 256), relu(),
+           linear("linear2", 256, 256), relu(), linear("linear3", 256, 256), relu(), linear("linear4", 256, actions)}};
 }
 
 template <class T>

@@ -31,7 +31,10 @@ Architecture thesis_architecture(int actions);
 // pixels, enough to tell the shapes apart): about 0.65 M multiply-adds per sample, a sixtieth of
 // the thesis network's 39 M.
 Architecture compact_architecture(int actions);
-// Trial: 4 pixels a cell, the first layer one feature vector per cell.
+// For random layouts (relaxed): 4 pixels a cell on 6 x 40 x 40; conv 32@4x4/4 gives one feature
+// vector per board cell, a 1x1 conv 16@1x1 mixes it per cell (what lies there, against the goal
+// image's patch), and three hidden layers of 256 relate the player's cell to the goal's anywhere
+// on the board: about 0.9 M multiply-adds per sample.
 Architecture cells_architecture(int actions);
 
 template <class T>
