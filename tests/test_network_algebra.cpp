@@ -109,6 +109,10 @@ TEST_CASE("a network set composes the predicates it has no network for, and refu
   for (const char* t : {"Blue", "Square", "1"}) two.push_back(net(t, two.size() + 7));
   dqn::NetworkSet partial(game::Setting::Dsp, std::move(two), spec);
   CHECK_NOTHROW(partial.parse("Blue & !Square"));
+  const std::vector<std::string> sixteen = partial.generated_tasks();
+  CHECK(sixteen.size() == 16);  // Blue and Square make four classes of objects
+  for (const std::string& t : sixteen) CHECK_NOTHROW(partial.parse(t));
+  CHECK(set.generated_tasks().size() == 64);
   CHECK_THROWS_WITH_AS(partial.parse("Purple"), doctest::Contains("Purple cannot be composed from the networks of Blue, Square"), std::invalid_argument);
   std::vector<dqn::NamedNetwork> no_sup;
   no_sup.push_back(net("Blue", 1));

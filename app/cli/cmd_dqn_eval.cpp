@@ -15,7 +15,7 @@ namespace {
 struct EvalArgs {
   std::string setting = "dsp", expr;
   std::vector<std::string> load;
-  bool all = false, json = false;
+  bool all = false, generated = false, json = false;
   long layouts = 1000;
   std::uint64_t seed = 1;
 };
@@ -32,9 +32,16 @@ auto file_errors_are_usage(F&& f) {
 }
 
 // The relaxed game: each task's composed policy on --layouts random layouts of --seed.
+// --all: the 64 tasks Blue, Purple and Square generate; --generated: those the loaded networks do.
+std::vector<std::string> tasks_of(const EvalArgs& a, const dqn::NetworkSet& set) {
+  if (a.all) return dqn::all_game_tasks();
+  if (a.generated) return set.generated_tasks();
+  return {a.expr};
+}
+
 int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
   StderrProgress progress("dqn eval: tasks played");
-  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr},
+  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, tasks_of(a, set),
                                                                       static_cast<std::size_t>(a.layouts), a.seed,
                                                                       [&progress](std::size_t done, std::size_t total) { progress(done, total); });
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
@@ -56,12 +63,12 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
 
 int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
-  if (a.all == !a.expr.empty()) throw UsageError("dqn eval needs --expr EXPR or --all");
+  if (a.all + a.generated + !a.expr.empty() != 1) throw UsageError("dqn eval needs one of --expr EXPR, --all and --generated");
   if (a.load.empty() && setting == game::Setting::Relaxed) throw UsageError("no relaxed networks are shipped yet: train them with dqn train --setting relaxed and pass --load");
   const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
   dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
   if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
-  const dqn::ComposedResult r = dqn::evaluate_composed(set, a.all ? dqn::all_game_tasks() : std::vector<std::string>{a.expr});
+  const dqn::ComposedResult r = dqn::evaluate_composed(set, tasks_of(a, set));
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
     const dqn::TableScore& s = r.scores[i];
     nlohmann::json objects = nlohmann::json::array();
@@ -110,6 +117,7 @@ void register_dqn_eval(CLI::App& dqn, std::function<int()>& run) {
   e->add_option("--load", args->load, "network files (default: the shipped Blue, Purple, Square and SUP of the setting)");
   e->add_option("--expr", args->expr, "a task: an expression over Blue, Purple, Beige, Square, Circle");
   e->add_flag("--all", args->all, "all 64 tasks that Blue, Purple and Square generate");
+  e->add_flag("--generated", args->generated, "every task the loaded networks generate, as minimal expressions over their tasks (16 for Blue, Square and SUP)");
   e->add_option("--layouts", args->layouts, "relaxed: random layouts to play")->check(CLI::Range(1L, 1'000'000L))->capture_default_str();
   e->add_option("--seed", args->seed, "relaxed: the layouts' seed")->capture_default_str();
   e->add_flag("--json", args->json, "one JSON line per task, then the totals");

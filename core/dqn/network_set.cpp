@@ -1,5 +1,7 @@
 #include "network_set.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <functional>
 
 #include "objects.hpp"
@@ -73,6 +75,15 @@ TaskExpr NetworkSet::parse(const std::string& text) const {
       throw std::invalid_argument(names[p] + " cannot be composed from the networks of " + learned + " (they do not separate its objects from the others)");
     }
   return e;
+}
+
+std::vector<std::string> NetworkSet::generated_tasks() const {
+  std::vector<std::string> names;
+  for (const std::string& n : lattice_.bases().names)  // a learned expression reads as one operand
+    names.push_back(std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)); }) ? n : "(" + n + ")");
+  std::vector<std::string> out;
+  for (const GeneratedTask& t : lattice_.enumerate()) out.push_back(print_expr(t.expression.expr, names));
+  return out;
 }
 
 GoalSet NetworkSet::goals_of(const TaskExpr& expr) const { return game::desired_objects(expr); }

@@ -33,6 +33,9 @@ class NetworkSet {
   // networks cannot make (goal pairs no network separates).
   TaskExpr parse(const std::string& text) const;
   GoalSet goals_of(const TaskExpr& expr) const;
+  // Every task the learned networks generate (all 64 when they separate the six objects), as
+  // minimal expressions over the learned tasks' names, bottom first.
+  std::vector<std::string> generated_tasks() const;
 
   // The predicates' values on a batch (NetworkValues over the predicate names), each network run
   // once; a predicate that cannot be made is left empty (parse refuses expressions using it).
