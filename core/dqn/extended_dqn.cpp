@@ -50,7 +50,7 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
       value_spec_(value_spec_of(setting, opt)), window_(opt.n_step, value_spec_.gamma) {
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
-  if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive");
+  if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive, n-step 1 to 100");
   Rng init(opt.seed * 7919 + 1);
   online_.init(init);
   target_.copy_weights(online_);
