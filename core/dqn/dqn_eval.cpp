@@ -163,8 +163,7 @@ BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, ga
     return gpi_actions(setting, states, inputs, [&](const QueryBatch& q) {
       const nn::Tensor<float>& v = net.forward(q.input);
       std::vector<float> values(v.data.begin(), v.data.end());
-      for (std::size_t i = 0; i < values.size(); ++i)
-        if (!goals.at(q.goals.at(i / static_cast<std::size_t>(q.actions)))) values[i] = -INFINITY;  // not in the goal buffer
+      set_values_outside(values, q, goals, -INFINITY);  // GPI over the goal buffer alone
       return values;
     });
   };
@@ -187,10 +186,11 @@ std::vector<double> relaxed_evf_errors(nn::Network<float>& net, const std::vecto
       }
     const QueryBatch q = queries_of(game::Setting::Relaxed, boards, 0, boards.size(), inputs);
     const nn::Tensor<float>& v = net.forward(q.input);
+    const auto actions = static_cast<std::size_t>(q.actions);
     for (std::size_t i = 0; i < v.data.size(); ++i) {
-      const std::size_t sample = i / 4, g = q.goals[sample];
+      const std::size_t sample = i / actions, g = q.goals[sample];
       const Cell p = boards[sample / game::kObjects].layout.player;
-      const double x = exact[(static_cast<std::size_t>(p.row * game::kBoardSize + p.col) * game::kObjects + g) * 4 + i % 4];
+      const double x = exact[(static_cast<std::size_t>(p.row * game::kBoardSize + p.col) * game::kObjects + g) * actions + i % actions];
       if (goals.at(g)) errors.push_back(std::abs(v.data[i] - x));
     }
   }

@@ -87,17 +87,21 @@ std::optional<float> unreached_goal_value(const RewardSpec& r) {
   return static_cast<float>(r.rbar_min);
 }
 
+void set_values_outside(std::vector<float>& values, const QueryBatch& batch, const std::vector<bool>& goals, float value) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!goals.at(batch.goals.at(i / static_cast<std::size_t>(batch.actions)))) values[i] = value;
+}
+
 NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch) {
+  const std::optional<float> unreached = unreached_goal_value(nets.rewards);
   auto values_of = [&](const GoalNetwork& n) {
     if (n.net->outputs() != batch.actions) throw std::invalid_argument("a network's outputs are not the setting's actions");
     const nn::Tensor<float>& q = n.net->forward(batch.input);
     std::vector<float> v(q.data.begin(), q.data.end());
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!n.goals.at(batch.goals.at(i / static_cast<std::size_t>(batch.actions)))) {
-        const std::optional<float> c = unreached_goal_value(nets.rewards);
-        if (!c) throw std::invalid_argument("a network without a goal's values, under rewards where they are not constant");
-        v[i] = *c;
-      }
+    if (std::find(n.goals.begin(), n.goals.end(), false) != n.goals.end()) {
+      if (!unreached) throw std::invalid_argument("a network without a goal's values, under rewards where they are not constant");
+      set_values_outside(v, batch, n.goals, *unreached);
+    }
     return v;
   };
   NetworkValues v;

@@ -46,6 +46,8 @@ struct BaseNetworks {
 // r̄_MIN exactly, from every state and action. A network needs no training there (and its goal
 // buffer never holds g). nullopt for other rewards, where the value depends on the path.
 std::optional<float> unreached_goal_value(const RewardSpec& r);
+// Sets the values of every sample of `batch` whose goal is not among `goals` to `value`.
+void set_values_outside(std::vector<float>& values, const QueryBatch& batch, const std::vector<bool>& goals, float value);
 
 // Every base network's and Q̄_SUP's values on the batch (N x actions each; at a goal outside a
 // network's buffer unreached_goal_value), and Q̄_INF.
