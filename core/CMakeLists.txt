@@ -24,6 +24,7 @@ add_library(taskalgebra_core STATIC
   task_expr.cpp
   tabular_learner.cpp
   task_family.cpp
+  poset_examples.cpp
   verify.cpp
   dqn/dqn_eval.cpp
   dqn/network_algebra.cpp

@@ -8,10 +8,12 @@
 
 namespace ta {
 
-Scenario::Scenario(const std::string& map, TaskClass c, double slip)
-    : domain(load_shipped_map(map), slip), family(domain, RewardSpec::for_class(c, domain.diameter())), named(domain.map(), family.spec()) {}
+Scenario::Scenario(const std::string& map, TaskClass c, double slip, bool dense_internal)
+    : domain(load_shipped_map(map), slip),
+      family(domain, RewardSpec::for_class(c, domain.diameter()), dense_internal ? dense_internal_bonus(domain) : std::vector<double>{}),
+      named(domain.map(), family.spec()) {}
 
-SolvedScenario::SolvedScenario(const std::string& map, TaskClass c, double slip) : Scenario(map, c, slip) {
+SolvedScenario::SolvedScenario(const std::string& map, TaskClass c, double slip, bool dense_internal) : Scenario(map, c, slip, dense_internal) {
   for (const auto& t : named.tasks) bases.push_back(solve_evf(family, t));
   sup = solve_evf(family, task_sup(domain.goal_count(), family.spec()));
   inf = solve_evf(family, task_inf(domain.goal_count(), family.spec()));

@@ -17,7 +17,8 @@ namespace ta {
 // with its domain, a task class's family and the map's named tasks.
 class Scenario {
  public:
-  Scenario(const std::string& map, TaskClass c, double slip = 0.0);
+  // dense_internal: the dense internal reward of thesis 5.5.1 on every step
+  Scenario(const std::string& map, TaskClass c, double slip = 0.0, bool dense_internal = false);
   Scenario(const Scenario&) = delete;  // the family refers to the domain
   Scenario& operator=(const Scenario&) = delete;
 
@@ -31,7 +32,7 @@ class Scenario {
 // The same with the exact EVFs of the named tasks and of Q̄_SUP, Q̄_INF.
 class SolvedScenario : public Scenario {
  public:
-  SolvedScenario(const std::string& map, TaskClass c, double slip = 0.0);
+  SolvedScenario(const std::string& map, TaskClass c, double slip = 0.0, bool dense_internal = false);
 
   std::vector<Evf> bases;  // of named.tasks
   Evf sup, inf;

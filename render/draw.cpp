@@ -131,7 +131,10 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
 
 namespace {
 // Each panel's name ("g = a") above it, and one legend line under the panels.
-float evf_label_height(const Style& st, const EvfGridData& data) { return st.size(st.text * (data.panel_cols > 6 ? 0.7f : 0.85f)) * 1.25f; }
+float evf_label_height(const Style& st, const EvfGridData& data) {
+  if (!data.panels.empty() && data.panels[0].label.empty()) return 0;  // untitled panels (the xy-plane's 121 goals)
+  return st.size(st.text * (data.panel_cols > 6 ? 0.7f : 0.85f)) * 1.25f;
+}
 float evf_legend_height(const Style& st) { return st.size(st.text * 0.8f) * 1.8f; }
 }  // namespace
 
@@ -140,7 +143,7 @@ std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max,
   if (data.panels.empty()) return out;
   const CellGrid& first = data.panels[0].values;
   const float gap = st.size(data.panel_cols > 6 ? 3 : 8), label = evf_label_height(st, data);
-  max.y -= evf_legend_height(st);
+  if (data.legend) max.y -= evf_legend_height(st);
   const float pw = (max.x - min.x - gap * static_cast<float>(data.panel_cols - 1)) / static_cast<float>(data.panel_cols);
   const float ph = (max.y - min.y - gap * static_cast<float>(data.panel_rows - 1)) / static_cast<float>(data.panel_rows) - label;
   const float side = std::max(4.0f, std::min(pw, ph));
@@ -173,7 +176,7 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     // a title wider than its panel would run into its neighbours' (hundreds of goals): left out
     const std::string title = "g = " + p.label;
     ImFont* font = st.font ? st.font : ImGui::GetFont();
-    if (font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= w + st.size(3))
+    if (!p.label.empty() && font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= w + st.size(3))
       draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, title, 0.5f);
     draw_grid(dl, st, g, p.values, scale, false);
     // the panel's own goal, outlined in white
@@ -181,6 +184,7 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     dl->AddRect(q, {q.x + g.cell, q.y + g.cell}, col(kBackground), 0, 0, std::max(1.0f, g.cell * 0.15f));
     bottom = std::max(bottom, g.origin.y + g.cell * static_cast<float>(g.rows));
   }
+  if (!data.legend) return;
   // what the squares mean
   const float px = st.size(st.text * 0.8f), box = px * 0.9f;
   float x = min.x;
@@ -199,6 +203,19 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   }
 }
 
+
+void draw_evf_set(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const std::vector<std::pair<std::string, EvfGridData>>& evfs,
+                  const Scale& scale, int cols) {
+  if (evfs.empty() || cols <= 0) return;
+  const int rows = (static_cast<int>(evfs.size()) + cols - 1) / cols;
+  const float w = (max.x - min.x) / static_cast<float>(cols), h = (max.y - min.y) / static_cast<float>(rows);
+  const float title = st.size(st.text) * 1.5f;
+  for (std::size_t i = 0; i < evfs.size(); ++i) {
+    const ImVec2 lo{min.x + w * static_cast<float>(static_cast<int>(i) % cols), min.y + h * static_cast<float>(static_cast<int>(i) / cols)};
+    draw_text(dl, st, {lo.x + w / 2, lo.y}, st.text, kInk, evfs[i].first, 0.5f);
+    draw_evf_grid(dl, st, {lo.x + st.size(6), lo.y + title}, {lo.x + w - st.size(6), lo.y + h - st.size(6)}, evfs[i].second, scale);
+  }
+}
 
 void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const ActionValueData& data, const Scale& scale) {
   for (int r = 0; r < data.rows; ++r)

@@ -45,6 +45,9 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
 std::vector<GridLayout> layout_evf_grid(const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data);
 // The per-goal EVF figure in a rectangle.
 void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const EvfGridData& data, const Scale& scale);
+// Several EVFs' per-goal figures in a rectangle, `cols` a row, each under its title (thesis Figs. 5.1-5.4).
+void draw_evf_set(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const std::vector<std::pair<std::string, EvfGridData>>& evfs,
+                  const Scale& scale, int cols);
 
 
 // Each cell split into four wedges (UP RIGHT DOWN LEFT) and a circle for STAY (thesis Fig. 4.3b).

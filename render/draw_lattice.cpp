@@ -125,12 +125,24 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
   const HasseLayout layout = layout_hasse(st, min, max, data);
   const auto& centre = layout.centre;
   const float thumb = layout.thumb;
+  // a node without a thumbnail (an order-theory example) is its label in a box
+  const float box_h = text * 1.5f;
+  auto labelled = [&](std::size_t i) { return data.nodes[i].thumbnail.rows == 0; };
+  auto top = [&](std::size_t i) { return labelled(i) ? centre[i].y - box_h / 2 : centre[i].y - thumb / 2 - text * 0.2f; };
+  auto bottom = [&](std::size_t i) { return labelled(i) ? centre[i].y + box_h / 2 : centre[i].y + thumb / 2 + text * 2.4f; };
   for (auto [lo, hi] : data.edges)
-    dl->AddLine({centre[lo].x, centre[lo].y - thumb / 2 - text * 0.2f}, {centre[hi].x, centre[hi].y + thumb / 2 + text * 2.4f},
-                Rgba{120, 120, 130, 255}.packed(), st.size(1.2f));
+    dl->AddLine({centre[lo].x, top(lo)}, {centre[hi].x, bottom(hi)}, Rgba{120, 120, 130, 255}.packed(), st.size(1.2f));
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
   for (std::size_t i = 0; i < data.nodes.size(); ++i) {
     const LatticeNode& n = data.nodes[i];
     const ImVec2 c = centre[i];
+    if (labelled(i)) {
+      const float w = font->CalcTextSizeA(text, FLT_MAX, 0.0f, n.expression.c_str()).x + text;
+      dl->AddRectFilled({c.x - w / 2, c.y - box_h / 2}, {c.x + w / 2, c.y + box_h / 2}, Rgba{235, 240, 250, 255}.packed(), text * 0.3f);
+      dl->AddRect({c.x - w / 2, c.y - box_h / 2}, {c.x + w / 2, c.y + box_h / 2}, kInk.packed(), text * 0.3f, 0, st.size(1.2f));
+      draw_text(dl, st, {c.x, c.y - text * 0.55f}, st.text * kHasseLabel, kInk, n.expression, 0.5f);
+      continue;
+    }
     const GridLayout g = layout_grid({c.x - thumb / 2, c.y - thumb / 2}, {c.x + thumb / 2, c.y + thumb / 2}, n.thumbnail.rows, n.thumbnail.cols);
     draw_grid(dl, st, g, n.thumbnail, scale, false);
     if (n.highlighted)

@@ -181,4 +181,11 @@ LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const
   return data;
 }
 
+LatticeData poset_lattice(const Poset& p) {
+  LatticeData out;
+  for (std::size_t i = 0; i < p.size(); ++i) out.nodes.push_back({{}, p.labels[i], {}, p.rank[i], false});
+  out.edges = p.covers;
+  return out;
+}
+
 }  // namespace ta::render

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "poset_examples.hpp"
 #include "task_lattice.hpp"
 #include "colormap.hpp"
 #include "domain.hpp"
@@ -63,6 +64,7 @@ struct GoalPanel {
 struct EvfGridData {
   int panel_rows = 0, panel_cols = 0;
   std::vector<GoalPanel> panels;
+  bool legend = true;  // the line saying what the squares mean (off where several EVFs share one)
 };
 EvfGridData evf_grid(const GridDomain& d, const Evf& evf);
 
@@ -135,5 +137,9 @@ LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const
 // Neighbours are labelled by the goals they add (+) or drop (−); at most max_per_side each way.
 LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattice, const GoalSet& centre, const RewardSpec& spec,
                                   std::size_t max_per_side = 8);
+
+// An order-theory example as a Hasse diagram's data: label-only nodes (no thumbnails, no bits),
+// drawn by the same draw_hasse as the task lattice.
+LatticeData poset_lattice(const Poset& p);
 
 }  // namespace ta::render

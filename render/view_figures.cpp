@@ -86,6 +86,22 @@ Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale&
   return f;
 }
 
+Figure evf_set_figure(const std::string& name, const std::string& title, const std::vector<std::pair<std::string, EvfGridData>>& evfs,
+                      const Scale& scale, int cols, int width, int height) {
+  Figure f;
+  f.name = name;
+  f.colors = scale;
+  f.width = width;
+  f.height = height;
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    title_at_top(dl, st, size, title);
+    const auto [lo, hi] = area_left_of_bar(st, size);
+    draw_evf_set(dl, st, lo, hi, evfs, scale, cols);
+    bar_at_right(dl, st, size, scale, "V̄(s, g)");
+  };
+  return f;
+}
+
 Figure actions_figure(const ActionValueData& data, const std::string& task, const Scale& scale) {
   const std::string title = "Action values Q(s, a) = max_g Q̄(s, g, a) of " + task;
   Figure f;

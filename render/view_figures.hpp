@@ -34,6 +34,10 @@ Figure policy_figure(const PolicyData& policy, const std::string& task, const Sc
 Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, const std::string& task, const Scale& scale);  // "trajectories"
 Figure rewards_figure(const CellGrid& rewards, const std::string& task, const Scale& scale);       // "rewards"
 
+// Several EVFs, each its per-goal value maps under its title, `cols` a row, one colour bar.
+Figure evf_set_figure(const std::string& name, const std::string& title, const std::vector<std::pair<std::string, EvfGridData>>& evfs,
+                      const Scale& scale, int cols, int width, int height);
+
 // The lattice of generated tasks: its Boolean table (a note says what is shown of a large one)
 // and its Hasse diagram.
 Figure table_figure(const LatticeData& data, const std::string& title, const std::string& note = "");  // "table"

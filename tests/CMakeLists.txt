@@ -2,6 +2,7 @@
 add_executable(core_tests
   main.cpp
   test_task_lattice.cpp
+  test_posets.cpp
   test_dqn.cpp
   test_network_algebra.cpp
   test_shipped_networks.cpp

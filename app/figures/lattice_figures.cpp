@@ -1,6 +1,7 @@
 // The Boolean table and Hasse diagrams of the tasks L and T generate, the 40-goal neighbourhood,
 // and the counts of solvable tasks (thesis Figs. 3.6, 5.5, 5.10).
 #include "parts.hpp"
+#include "poset_examples.hpp"
 #include "scenarios.hpp"
 #include "solvable.hpp"
 #include "task_expr.hpp"
@@ -29,10 +30,11 @@ render::Figure boolean_table() {
   return render::table_figure(four_rooms_lattice(fr, false), "Boolean table of Four Rooms");
 }
 
-render::Figure hasse(bool evfs) {
-  const SolvedScenario fr("four-rooms", TaskClass::Dsp);
+render::Figure hasse(bool evfs, TaskClass c) {
+  const SolvedScenario fr("four-rooms", c);
   const render::LatticeData data = four_rooms_lattice(fr, evfs);
-  return render::hasse_figure(data, evfs ? "The lattice of composed EVFs (DSP)" : "The lattice of tasks (DSP goal rewards)",
+  const std::string cls = c == TaskClass::Dsp ? "DSP" : "discounted";
+  return render::hasse_figure(data, evfs ? "The lattice of composed EVFs (" + cls + ")" : "The lattice of tasks (" + cls + " goal rewards)",
                               render::scale_of(render::thumbnails(data), render::ColorMap::Viridis), evfs ? "value" : "goal reward");
 }
 
@@ -81,6 +83,35 @@ render::Figure solvable() {
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     render::draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x / 2 - st.size(10), size.y - st.size(4)}, counts);
     render::draw_plot(dl, st, {size.x / 2 + st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, need);
+  };
+  return f;
+}
+
+render::Figure lattice_examples() {
+  struct Example {
+    std::string title;
+    render::LatticeData data;
+    ImVec2 min, max;  // as fractions of the figure
+  };
+  const std::vector<Example> examples{
+      {"(a) a partial order: a single-rooted tree", render::poset_lattice(rooted_tree_of_four()), {0.0f, 0.0f}, {0.2f, 0.5f}},
+      {"(b) a well order: the chain a < b < c < d", render::poset_lattice(chain_of_four()), {0.2f, 0.0f}, {0.4f, 0.5f}},
+      {"(c) join semi-lattice: subsets of {a,b,c,d} with ≥ 2 elements", render::poset_lattice(subsets_of_at_least_two()), {0.4f, 0.0f}, {1.0f, 0.5f}},
+      {"(d) meet semi-lattice: a tree of 10 nodes", render::poset_lattice(tree_of_ten()), {0.0f, 0.5f}, {0.4f, 1.0f}},
+      {"(e) lattice: the partitions of {a,b,c,d} by refinement", render::poset_lattice(partitions_of_four()), {0.4f, 0.5f}, {1.0f, 1.0f}},
+  };
+  render::Figure f;
+  f.width = 1500;
+  f.height = 900;
+  f.draw = [examples](ImDrawList* dl, const Style& st, ImVec2 size) {
+    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Hasse diagrams: a ≤ b is drawn with a below b, edges are covers", 0.5f);
+    const float top = st.size(40);
+    for (const Example& e : examples) {
+      const ImVec2 lo{size.x * e.min.x + st.size(10), top + (size.y - top) * e.min.y};
+      const ImVec2 hi{size.x * e.max.x - st.size(10), top + (size.y - top) * e.max.y - st.size(10)};
+      render::draw_text(dl, st, {(lo.x + hi.x) / 2, lo.y}, st.text, render::kInk, e.title, 0.5f);
+      render::draw_hasse(dl, st, {lo.x, lo.y + st.size(30)}, hi, e.data, render::Scale{});
+    }
   };
   return f;
 }

@@ -72,6 +72,16 @@ render::Figure rewards_dense() {
   return reward_row("De Morgan task algebra: dense rewards on the xy-plane", panels, 1400, 330);
 }
 
+render::Figure rewards_boolean_xy() {
+  const Scenario xy("xy-plane", TaskClass::Dsp);
+  std::vector<Panel> panels;
+  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
+           {"Left", "L"}, {"Down", "D"}, {"Left | Down", "L ∨ D"}, {"Left & Down", "L ∧ D"}, {"!Left", "¬L"},
+           {"(Left & !Left) & (Down & !Down)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}})
+    panels.push_back({title, render::goal_rewards(xy.domain, xy.task_of(expr)), {}});
+  return reward_row("Boolean task algebra: rewards at the goals on the xy-plane (DSP)", panels, 1400, 330);
+}
+
 render::Figure avg_vs_min() {
   const Scenario xy("xy-plane", TaskClass::Dsp);
   auto r = [&](const char* n) { return xy.task_of(n).goal_reward; };
