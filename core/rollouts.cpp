@@ -47,25 +47,19 @@ EpisodeOutcome run_episode(const TaskFamily& f, const Task& task, const std::vec
   return follow(f, task, policy, s, step_limit, &rng, nullptr);
 }
 
-ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t episodes,
-                                      int step_limit, Rng& rng) {
-  if (episodes == 0) throw std::invalid_argument("at least one episode is needed");
-  std::vector<double> r(episodes);
+ReturnSummary summarise_returns(std::vector<double> r) {
+  if (r.empty()) throw std::invalid_argument("at least one return is needed");
   ReturnSummary out;
-  out.episodes = episodes;
-  for (std::size_t i = 0; i < episodes; ++i) {
-    const auto e = run_episode(f, task, policy, static_cast<std::size_t>(rng.below(f.states())), step_limit, rng);
-    r[i] = e.ret;
-    out.failures += !e.terminated;
-    out.mean += e.ret / static_cast<double>(episodes);
-  }
+  const std::size_t n = r.size();
+  out.episodes = n;
+  for (double x : r) out.mean += x / static_cast<double>(n);
   std::sort(r.begin(), r.end());
   // quartiles by linear interpolation between order statistics (numpy's default)
   auto quantile = [&](double p) {
-    const double pos = p * static_cast<double>(episodes - 1);
+    const double pos = p * static_cast<double>(n - 1);
     const auto lo = static_cast<std::size_t>(pos);
     const double frac = pos - static_cast<double>(lo);
-    return lo + 1 < episodes ? r[lo] + frac * (r[lo + 1] - r[lo]) : r[lo];
+    return lo + 1 < n ? r[lo] + frac * (r[lo + 1] - r[lo]) : r[lo];
   };
   out.q1 = quantile(0.25);
   out.median = quantile(0.5);
@@ -75,6 +69,21 @@ ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, con
   const double iqr = out.q3 - out.q1;
   out.whisker_low = *std::lower_bound(r.begin(), r.end(), out.q1 - 1.5 * iqr);
   out.whisker_high = *(std::upper_bound(r.begin(), r.end(), out.q3 + 1.5 * iqr) - 1);
+  return out;
+}
+
+ReturnSummary summarise_random_starts(const TaskFamily& f, const Task& task, const std::vector<int>& policy, std::size_t episodes,
+                                      int step_limit, Rng& rng) {
+  if (episodes == 0) throw std::invalid_argument("at least one episode is needed");
+  std::vector<double> r(episodes);
+  std::size_t failures = 0;
+  for (std::size_t i = 0; i < episodes; ++i) {
+    const auto e = run_episode(f, task, policy, static_cast<std::size_t>(rng.below(f.states())), step_limit, rng);
+    r[i] = e.ret;
+    failures += !e.terminated;
+  }
+  ReturnSummary out = summarise_returns(std::move(r));
+  out.failures = failures;
   return out;
 }
 

@@ -36,6 +36,8 @@ struct ReturnSummary {
 };
 ReturnSummary summarise_random_starts(const TaskFamily& family, const Task& task, const std::vector<int>& policy,
                                       std::size_t episodes, int step_limit, Rng& rng);
+// The same summary of given returns (failures left 0 for the caller).
+ReturnSummary summarise_returns(std::vector<double> returns);
 
 struct StartReturns {
   std::vector<double> returns;   // per start state (a truncated episode keeps its partial return)

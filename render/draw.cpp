@@ -179,9 +179,11 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     if (!p.label.empty() && font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= w + st.size(3))
       draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, title, 0.5f);
     draw_grid(dl, st, g, p.values, scale, false);
-    // the panel's own goal, outlined in white
-    const ImVec2 q = g.cell_min(p.goal.row, p.goal.col);
-    dl->AddRect(q, {q.x + g.cell, q.y + g.cell}, col(kBackground), 0, 0, std::max(1.0f, g.cell * 0.15f));
+    // the panel's own goal, outlined in white (a panel over all goals has none)
+    if (p.goal.row >= 0) {
+      const ImVec2 q = g.cell_min(p.goal.row, p.goal.col);
+      dl->AddRect(q, {q.x + g.cell, q.y + g.cell}, col(kBackground), 0, 0, std::max(1.0f, g.cell * 0.15f));
+    }
     bottom = std::max(bottom, g.origin.y + g.cell * static_cast<float>(g.rows));
   }
   if (!data.legend) return;
@@ -237,12 +239,17 @@ void draw_action_values(ImDrawList* dl, const Style&, const GridLayout& g, const
     }
 }
 
-void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<Cell>& path, Rgba color, bool stopped) {
+void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<Cell>& path, Rgba color, bool stopped, bool head) {
   if (path.empty()) return;
   for (std::size_t i = 0; i + 1 < path.size(); ++i)
     dl->AddLine(g.cell_centre(path[i].row, path[i].col), g.cell_centre(path[i + 1].row, path[i + 1].col), color.packed(), std::max(st.size(2), g.cell * 0.12f));
   dl->AddCircle(g.cell_centre(path.front().row, path.front().col), g.cell * 0.3f, color.packed(), 20, std::max(st.size(2), g.cell * 0.1f));
   if (stopped) dl->AddCircleFilled(g.cell_centre(path.back().row, path.back().col), g.cell * 0.25f, color.packed(), 20);
+  if (head && !stopped) {
+    const ImVec2 c = g.cell_centre(path.back().row, path.back().col);
+    dl->AddCircleFilled(c, g.cell * 0.22f, Rgba{255, 255, 255, 255}.packed(), 20);
+    dl->AddCircleFilled(c, g.cell * 0.15f, color.packed(), 20);
+  }
 }
 
 void draw_at(ImDrawList* dl, const Style& st, ImVec2 origin, ImVec2 size, const DrawFn& draw) {

@@ -56,7 +56,8 @@ void draw_action_values(ImDrawList* dl, const Style& st, const GridLayout& g, co
 // optimum as a green diamond. y is clipped to [y_min, y_max].
 void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y_min, double y_max);
 // A path through cell centres: a line, a ring at the start and a filled dot where it stopped.
-void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<Cell>& path, Rgba color, bool stopped);
+// `head`: the agent is at the path's end now (an animation's frame): a white-ringed dot there.
+void draw_trajectory(ImDrawList* dl, const Style& st, const GridLayout& g, const std::vector<Cell>& path, Rgba color, bool stopped, bool head = false);
 // A line plot with axes, ticks, a legend and ± bands; log_y plots log10 of y.
 void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot);
 

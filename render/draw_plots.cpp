@@ -13,7 +13,8 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
   const ImVec2 a{min.x + st.size(46), min.y + st.size(st.text) * 1.5f + st.size(12)}, b{max.x - st.size(6), max.y - st.size(46)};
   auto py = [&](double y) { return b.y - static_cast<float>((std::clamp(y, y0, y1) - y0) / (y1 - y0)) * (b.y - a.y); };
   dl->AddRect(a, b, kInk.packed());
-  for (double y = std::ceil(y0); y <= y1 + 1e-9; y += 1.0) {
+  const double tick = plot.tick > 0 ? plot.tick : 1.0;
+  for (double y = std::ceil(y0 / tick) * tick; y <= y1 + 1e-9; y += tick) {
     dl->AddLine({a.x, py(y)}, {b.x, py(y)}, Rgba{225, 225, 225, 255}.packed());
     char buf[16];
     std::snprintf(buf, sizeof buf, "%g", y);
@@ -39,7 +40,7 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
     }
     if (bx.failures > 0) {
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%zu fail", bx.failures);
+      std::snprintf(buf, sizeof buf, "%zu %s", bx.failures, plot.failure_label.c_str());
       draw_text(dl, st, {cx, a.y + st.size(2)}, text * 0.9f, Rgba{200, 30, 30, 255}, buf, 0.5f);
     }
     // the task's expression under the axis, alternating rows so neighbours do not collide

@@ -96,6 +96,8 @@ struct Box {
 struct BoxPlotData {
   std::string title, y_label;
   std::vector<Box> boxes;
+  std::string failure_label = "fail";  // the word after each box's red count
+  double tick = 1.0;                   // the y grid's step
 };
 
 // A line plot: named series of (x, y) with optional ± bands.

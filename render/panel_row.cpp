@@ -46,7 +46,7 @@ void draw_panel_row(ImDrawList* dl, const Style& st, ImVec2 size, const std::str
     draw_text(dl, st, {g.origin.x + static_cast<float>(g.cols) * g.cell / 2, r.top}, st.text, kInk, panels[i].title, 0.5f);
     draw_grid(dl, st, g, panels[i].grid, scale);
     if (!panels[i].arrows.empty()) draw_policy(dl, st, g, panels[i].arrows, panels[i].grid);
-    for (const Path& p : panels[i].paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped);
+    for (const Path& p : panels[i].paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped, p.head);
   }
   const float bar_x = r.x0 + static_cast<float>(panels.size()) * (r.w + r.pad);
   draw_colorbar(dl, st, {bar_x, r.top + r.sub}, {bar_x + r.bar - r.pad, r.bottom}, scale, bar_label);

@@ -12,6 +12,7 @@ struct Path {
   std::vector<Cell> cells;
   bool stopped = false;  // reached an absorbing goal: drawn with a stop mark
   Rgba color;
+  bool head = false;     // an animation's frame: the agent stands at the end now
 };
 // One panel of a row: a grid with its title, optionally with policy arrows and paths.
 struct Panel {

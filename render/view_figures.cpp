@@ -131,6 +131,22 @@ Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, co
   return panel_figure("trajectories", title, {task, policy.values, {}, std::move(paths)}, scale, "value");
 }
 
+std::vector<Figure> trajectory_frames(const PolicyData& policy, const std::vector<Path>& paths, const std::string& task, const Scale& scale) {
+  std::size_t longest = 1;
+  for (const Path& p : paths) longest = std::max(longest, p.cells.size());
+  std::vector<Figure> frames;
+  for (std::size_t t = 0; t < longest; ++t) {
+    std::vector<Path> shown;
+    for (const Path& p : paths) {
+      const std::size_t n = std::min(p.cells.size(), t + 1);
+      // the stop mark once the whole path is out
+      shown.push_back({std::vector<Cell>(p.cells.begin(), p.cells.begin() + static_cast<std::ptrdiff_t>(n)), p.stopped && n == p.cells.size(), p.color, true});
+    }
+    frames.push_back(trajectories_figure(policy, std::move(shown), task, scale));
+  }
+  return frames;
+}
+
 Figure rewards_figure(const CellGrid& rewards, const std::string& task, const Scale& scale) {
   return panel_figure("rewards", "Goal rewards of " + task, {task, rewards, {}}, scale, "goal reward");
 }

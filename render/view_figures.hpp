@@ -32,6 +32,9 @@ Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale&
 Figure actions_figure(const ActionValueData& data, const std::string& task, const Scale& scale);   // "actions"
 Figure policy_figure(const PolicyData& policy, const std::string& task, const Scale& scale);       // "policy"
 Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, const std::string& task, const Scale& scale);  // "trajectories"
+// The frames of the trajectories view animated: frame t draws each path's first t + 1 cells, so
+// there is one frame per state of the longest path, its start first (thesis-style slides).
+std::vector<Figure> trajectory_frames(const PolicyData& policy, const std::vector<Path>& paths, const std::string& task, const Scale& scale);
 Figure rewards_figure(const CellGrid& rewards, const std::string& task, const Scale& scale);       // "rewards"
 
 // Several EVFs, each its per-goal value maps under its title, `cols` a row, one colour bar.

@@ -5,6 +5,9 @@
 #include <set>
 
 #include "exact_solver.hpp"
+#include "gif.hpp"
+#include "rollouts.hpp"
+#include "view_figures.hpp"
 #include "canonical.hpp"
 #include "map_catalog.hpp"
 #include "offscreen.hpp"
@@ -47,7 +50,10 @@ TEST_CASE("the figures the headless program promises are all there") {
   for (const auto& c : figures::canonical_figures()) names.insert(c.name);
   for (const char* n : {"four-rooms-layout", "rewards-boolean", "rewards-dense", "boolean-table", "hasse-tasks", "hasse-evfs", "avg-vs-min",
                         "evf-dsp", "evf-discounted", "action-values", "policy", "compose-dsp", "compose-discounted", "samples", "solvable",
-                        "forty-goals", "relaxed"})
+                        "forty-goals", "relaxed", "lattice-examples", "rewards-boolean-xy", "evf-compose-xy-dsp", "evf-compose-xy-discounted",
+                        "evf-compose-xy-boolean", "hasse-evfs-discounted", "compose-dense", "game-board", "game-evf-dsp", "game-evf-discounted",
+                        "game-base-dsp", "game-compose-dsp", "game-base-discounted", "game-compose-discounted", "game-base-relaxed",
+                        "game-compose-relaxed", "game-returns", "game-learning"})
     CHECK(names.count(n) == 1);
 }
 
@@ -195,4 +201,66 @@ TEST_CASE("colour maps: ends and middle") {
   s.clip = -42;
   CHECK(s.color(-42) == kClipped);
   CHECK(s.color(1.0) == sample(ColorMap::Viridis, 0.5));
+}
+
+TEST_CASE("the trajectories animation: one GIF frame per state of the longest path, the first the paths' starts") {
+  const GridDomain d(load_shipped_map("four-rooms"));
+  const TaskFamily family(d, RewardSpec::dsp(d.diameter()));
+  GoalSet ad(4);
+  ad.insert(0);
+  ad.insert(3);
+  const Task task = boolean_task(ad, family.spec());
+  const Evf evf = solve_evf(family, task);
+  const PolicyData p = policy_of(d, evf);
+  const Scale scale = scale_of({&p.values}, ColorMap::Viridis);
+  std::vector<Path> paths;
+  std::size_t longest = 0;
+  for (std::size_t s : d.corner_starts()) {
+    const Trajectory t = rollout(family, task, evf.greedy_policy(), s, 400);
+    Path path{{}, t.terminated, path_color(paths.size())};
+    for (std::size_t x : t.states) path.cells.push_back(d.cell_of(x));
+    longest = std::max(longest, path.cells.size());
+    paths.push_back(std::move(path));
+  }
+  REQUIRE(longest > 5);
+  const std::vector<Figure> frames = trajectory_frames(p, paths, "a ∨ d", scale);
+  CHECK(frames.size() == longest);
+  std::vector<Image> images;
+  for (const Figure& f : frames) images.push_back(renderer().render(f.width, f.height, f.draw));
+  const std::vector<Image> decoded = decode_gif(encode_gif(images, 20));
+  REQUIRE(decoded.size() == longest);
+  // the first frame is the view with every path at its start: against the picture drawn
+  // directly, only the quantisation to 256 colours differs, and little
+  const Image& first = images.front();
+  const GridLayout g = frames[0].grid(renderer().style(), {static_cast<float>(frames[0].width), static_cast<float>(frames[0].height)});
+  std::size_t close = 0, total = 0;
+  for (int y = 0; y < first.height; ++y)
+    for (int x = 0; x < first.width; ++x) {
+      const Rgba a = first.at(x, y), b = decoded[0].at(x, y);
+      close += std::abs(a.r - b.r) <= 12 && std::abs(a.g - b.g) <= 12 && std::abs(a.b - b.b) <= 12;
+      ++total;
+    }
+  CHECK(static_cast<double>(close) / static_cast<double>(total) >= 0.99);
+  // halfway along a later step of each path (away from the line's ends, where it is blended):
+  // the cell's value colour in frame 0, a path's colour in the last (paths to one goal share cells)
+  int steps_checked = 0;
+  for (const Path& path : paths) {
+    const std::size_t k = path.cells.size() / 2;
+    if (k + 1 >= path.cells.size() || path.cells[k] == path.cells[k + 1]) continue;
+    const ImVec2 a = g.cell_centre(path.cells[k].row, path.cells[k].col), b = g.cell_centre(path.cells[k + 1].row, path.cells[k + 1].col);
+    const int x = static_cast<int>((a.x + b.x) / 2), y = static_cast<int>((a.y + b.y) / 2);
+    CAPTURE(path.cells[k].row);
+    CAPTURE(path.cells[k].col);
+    const Rgba last = images.back().at(x, y);
+    CHECK(std::any_of(paths.begin(), paths.end(), [&](const Path& q) { return q.color == last; }));
+    CHECK_FALSE(std::any_of(paths.begin(), paths.end(), [&](const Path& q) { return q.color == images.front().at(x, y); }));
+    ++steps_checked;
+  }
+  CHECK(steps_checked >= 2);
+}
+
+TEST_CASE("a GIF that is not one is refused with a message") {
+  CHECK_THROWS_AS(decode_gif({'G', 'I', 'F', '8', '9', 'a', 0, 0}), GifError);
+  CHECK_THROWS_AS(decode_gif({}), GifError);
+  CHECK_THROWS_AS(encode_gif({}, 10), GifError);
 }

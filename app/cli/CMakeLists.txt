@@ -13,6 +13,7 @@ add_executable(taskalgebra-cli
   cmd_figures.cpp
   cmd_game.cpp
   cmd_render.cpp
+  render_game.cpp
   cmd_learn.cpp
   cmd_parse.cpp
   cmd_table.cpp

@@ -22,15 +22,6 @@ struct EvalArgs {
 
 nlohmann::json number_or_null(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
-template <class F>
-auto file_errors_are_usage(F&& f) {
-  try {
-    return f();
-  } catch (const io::NetworkFileError& e) {
-    throw UsageError(e.what());
-  }
-}
-
 // The relaxed game: each task's composed policy on --layouts random layouts of --seed.
 // --all: the 64 tasks Blue, Purple and Square generate; --generated: those the loaded networks do.
 std::vector<std::string> tasks_of(const EvalArgs& a, const dqn::NetworkSet& set) {
@@ -65,8 +56,7 @@ int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (a.all + a.generated + !a.expr.empty() != 1) throw UsageError("dqn eval needs one of --expr EXPR, --all and --generated");
   if (a.load.empty() && setting == game::Setting::Relaxed) throw UsageError("no relaxed networks are shipped yet: train them with dqn train --setting relaxed and pass --load");
-  const std::vector<std::string> paths = a.load.empty() ? io::shipped_network_paths(setting) : a.load;
-  dqn::NetworkSet set = file_errors_are_usage([&] { return io::load_network_set(setting, paths); });
+  dqn::NetworkSet set = game_networks(setting, a.load);
   if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
   const dqn::ComposedResult r = dqn::evaluate_composed(set, tasks_of(a, set));
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {

@@ -6,6 +6,9 @@
 #include "cli_common.hpp"
 #include "evf_algebra.hpp"
 #include "figure_output.hpp"
+#include "gif.hpp"
+#include "file_access.hpp"
+#include "render_views.hpp"
 #include "learning.hpp"
 #include "map_tasks.hpp"
 #include "rollouts.hpp"
@@ -19,10 +22,20 @@ namespace {
 
 struct RenderArgs {
   MapOptions map;
-  std::string expr, view, learner = "exact", out, task_class = "dsp", colormap = "auto";
-  std::vector<std::string> starts;
+  std::string game;  // a game setting in place of a map
+  std::string expr, view, learner = "exact", out, gif, task_class = "dsp", colormap = "auto";
+  std::vector<std::string> starts, load;
+  std::uint64_t seed = 1;
+  int delay_cs = 25;
   float scale = 1.0f;
 };
+
+std::optional<render::ColorMap> colors_of(const RenderArgs& args) {
+  // auto: chosen per view from its values (viridis, or diverging when they have both signs)
+  return args.colormap == "auto" ? std::nullopt : render::parse_colormap(args.colormap);
+}
+
+GameViewArgs game_args_of(const RenderArgs& a) { return {a.game, a.expr, a.view, a.load, a.starts, a.seed, colors_of(a)}; }
 
 // --start cells as states, checked before anything is computed.
 std::vector<std::size_t> start_states(const GridDomain& domain, const std::vector<std::string>& cells) {
@@ -50,40 +63,73 @@ Evf composed_evf(const TaskFamily& family, const MapTasks& named, const TaskExpr
   return compose(expr, ptrs, sup, inf);
 }
 
-render::Figure view_figure(const RenderArgs& args) {
-  const GridDomain domain(args.map.load());
-  const TaskFamily family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter()));
-  const MapTasks named(domain.map(), family.spec());
-  const TaskExpr expr = named.parse(args.expr);
-  const std::string title = print_expr(expr, named.names, Notation::Unicode);
-  // auto: chosen per view from its values (viridis, or diverging when they have both signs)
-  const std::optional<render::ColorMap> colors = args.colormap == "auto" ? std::nullopt : render::parse_colormap(args.colormap);
-  const std::vector<std::size_t> starts = start_states(domain, args.starts);
-  if (args.view == "rewards") {
-    const render::CellGrid g = render::goal_rewards(domain, named.task_of(expr));
-    return render::rewards_figure(g, title, render::value_scale({&g}, colors));
+// A map's task: its domain, family and expression, ready for any view.
+struct MapTask {
+  GridDomain domain;
+  TaskFamily family;
+  MapTasks named;
+  TaskExpr expr;
+  std::string title;
+  explicit MapTask(const RenderArgs& args)
+      : domain(args.map.load()),
+        family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter())),
+        named(domain.map(), family.spec()),
+        expr(named.parse(args.expr)),
+        title(print_expr(expr, named.names, Notation::Unicode)) {}
+};
+
+TrajectoryView map_trajectory_view(const RenderArgs& args) {
+  const MapTask m(args);
+  const std::vector<std::size_t> starts = start_states(m.domain, args.starts);
+  const Evf evf = composed_evf(m.family, m.named, m.expr, learner_from(args.learner));
+  TrajectoryView out{render::policy_of(m.domain, evf), {}, m.title, {}};
+  out.scale = render::value_scale({&out.policy.values}, colors_of(args));
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    const Trajectory t = rollout(m.family, m.named.task_of(m.expr), evf.greedy_policy(), starts[i], static_cast<int>(4 * m.domain.state_count()));
+    render::Path path{{}, t.terminated, render::path_color(i)};
+    for (std::size_t x : t.states) path.cells.push_back(m.domain.cell_of(x));
+    out.paths.push_back(std::move(path));
   }
-  const Evf evf = composed_evf(family, named, expr, learner_from(args.learner));
+  return out;
+}
+
+TrajectoryView trajectory_view(const RenderArgs& args) { return args.game.empty() ? map_trajectory_view(args) : game_trajectory_view(game_args_of(args)); }
+
+render::Figure view_figure(const RenderArgs& args) {
+  if (!args.game.empty()) return game_view_figure(game_args_of(args));
+  if (args.view == "trajectories") {
+    TrajectoryView t = map_trajectory_view(args);
+    return render::trajectories_figure(t.policy, std::move(t.paths), t.title, t.scale);
+  }
+  const MapTask m(args);
+  const std::optional<render::ColorMap> colors = colors_of(args);
+  start_states(m.domain, args.starts);  // checked for every view
+  if (args.view == "rewards") {
+    const render::CellGrid g = render::goal_rewards(m.domain, m.named.task_of(m.expr));
+    return render::rewards_figure(g, m.title, render::value_scale({&g}, colors));
+  }
+  const Evf evf = composed_evf(m.family, m.named, m.expr, learner_from(args.learner));
   if (args.view == "actions") {
-    const render::ActionValueData data = render::action_values(domain, evf);
-    return render::actions_figure(data, title, render::actions_scale(data, colors));
+    const render::ActionValueData data = render::action_values(m.domain, evf);
+    return render::actions_figure(data, m.title, render::actions_scale(data, colors));
   }
   if (args.view == "evf") {
-    const render::EvfGridData data = render::evf_grid(domain, evf);
-    const double clip = family.spec().task_class == TaskClass::Dsp ? family.spec().rbar_min : render::kNoValue;
-    return render::evf_figure(data, title, render::value_scale(render::grids_of(data), colors, clip));
+    const render::EvfGridData data = render::evf_grid(m.domain, evf);
+    const double clip = m.family.spec().task_class == TaskClass::Dsp ? m.family.spec().rbar_min : render::kNoValue;
+    return render::evf_figure(data, m.title, render::value_scale(render::grids_of(data), colors, clip));
   }
-  const render::PolicyData p = render::policy_of(domain, evf);
-  const render::Scale s = render::value_scale({&p.values}, colors);
-  if (args.view == "policy") return render::policy_figure(p, title, s);
-  std::vector<render::Path> paths;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    const Trajectory t = rollout(family, named.task_of(expr), evf.greedy_policy(), starts[i], static_cast<int>(4 * domain.state_count()));
-    render::Path path{{}, t.terminated, render::path_color(i)};
-    for (std::size_t x : t.states) path.cells.push_back(domain.cell_of(x));
-    paths.push_back(std::move(path));
-  }
-  return render::trajectories_figure(p, std::move(paths), title, s);
+  const render::PolicyData p = render::policy_of(m.domain, evf);
+  return render::policy_figure(p, m.title, render::value_scale({&p.values}, colors));
+}
+
+// The trajectories view animated, one frame per state of the longest path, written atomically.
+void write_gif(render::OffscreenRenderer& r, const RenderArgs& args) {
+  const TrajectoryView t = trajectory_view(args);
+  const float scale = r.style().scale;
+  std::vector<render::Image> frames;
+  for (const render::Figure& f : render::trajectory_frames(t.policy, t.paths, t.title, t.scale))
+    frames.push_back(r.render(static_cast<int>(static_cast<float>(f.width) * scale), static_cast<int>(static_cast<float>(f.height) * scale), f.draw));
+  write_file_atomically(args.gif, render::encode_gif(frames, args.delay_cs));
 }
 
 }  // namespace
@@ -91,7 +137,15 @@ render::Figure view_figure(const RenderArgs& args) {
 void register_render(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "one figure of any expression over the map's named tasks, as PNG");
-  args->map.add_to(*cmd, true);
+  args->map.add_to(*cmd, false);
+  auto* game = cmd->add_option("--game", args->game, "the object game's setting in place of a map: dsp, discounted or relaxed (views evf, policy, trajectories)")
+                   ->check(CLI::IsMember({"dsp", "discounted", "relaxed"}));
+  auto* what = cmd->add_option_group("domain", "a map or the game");
+  for (const char* name : {"--map", "--map-file"}) what->add_option(cmd->get_option(name));
+  what->add_option(game);
+  what->require_option(1);
+  cmd->add_option("--load", args->load, "--game: network files (default: the setting's shipped Blue, Purple, Square and SUP)");
+  cmd->add_option("--seed", args->seed, "--game relaxed: the seed of the random layout shown")->capture_default_str();
   cmd->add_option("--expr", args->expr, "the expression")->required();
   cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories")->required()
       ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories"}));
@@ -102,12 +156,19 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}))->capture_default_str();
   add_class_option(*cmd, args->task_class);
   cmd->add_option("--scale", args->scale, "size multiplier")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
-  cmd->add_option("--out", args->out, "the PNG to write")->required();
+  auto* png = cmd->add_option("--out", args->out, "the PNG to write");
+  auto* gif = cmd->add_option("--gif", args->gif, "--view trajectories: also (or only) the animation, one frame per step, as an animated GIF");
+  cmd->add_option("--delay", args->delay_cs, "--gif: hundredths of a second per frame")->check(CLI::Range(1, 1000))->capture_default_str();
+  auto* outputs = cmd->add_option_group("output", "what to write");
+  outputs->add_option(png);
+  outputs->add_option(gif);
+  outputs->require_option(1, 2);
   cmd->callback([&run, args] {
     run = [args] {
-      const render::Figure f = view_figure(*args);
+      if (!args->gif.empty() && args->view != "trajectories") throw UsageError("--gif animates the trajectories view: give --view trajectories");
       render::OffscreenRenderer r(font_path(), args->scale);
-      write_png(r, args->out, f);
+      if (!args->out.empty()) write_png(r, args->out, view_figure(*args));
+      if (!args->gif.empty()) write_gif(r, *args);
       return kOk;
     };
   });

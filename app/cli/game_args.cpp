@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "board.hpp"
+#include "network_set_file.hpp"
 #include "objects.hpp"
 
 namespace ta::cli {
@@ -23,5 +24,9 @@ Cell parse_cell(const std::string& text) {
 }
 
 GoalSet task_goals(const std::string& task) { return task == "SUP" ? GoalSet(game::kObjects, true) : game::desired_objects(game::parse_game_task(task)); }
+
+dqn::NetworkSet game_networks(game::Setting setting, const std::vector<std::string>& load) {
+  return file_errors_are_usage([&] { return io::load_network_set(setting, load.empty() ? io::shipped_network_paths(setting) : load); });
+}
 
 }  // namespace ta::cli

@@ -4,11 +4,24 @@
 
 #include "cli_common.hpp"
 #include "game_env.hpp"
+#include "network_file.hpp"
+#include "network_set.hpp"
 
 namespace ta::cli {
 
 game::Setting setting_from(const std::string& name);  // UsageError listing the settings
 Cell parse_cell(const std::string& text);              // 'row,col' of a free cell, else UsageError
 GoalSet task_goals(const std::string& task);           // an expression over the names; SUP: all objects
+// Runs f, a network file's problem becoming a UsageError (exit 2, the file and problem named).
+template <class F>
+auto file_errors_are_usage(F&& f) {
+  try {
+    return f();
+  } catch (const io::NetworkFileError& e) {
+    throw UsageError(e.what());
+  }
+}
+// The networks of --load, or the setting's shipped ones; a file's problem is a UsageError.
+dqn::NetworkSet game_networks(game::Setting setting, const std::vector<std::string>& load);
 
 }  // namespace ta::cli

@@ -1,6 +1,7 @@
 #pragma once
 // The builders behind the canonical figures (canonical.cpp lists them with their names).
 #include "figure.hpp"
+#include "game_env.hpp"
 #include "task.hpp"
 
 namespace ta::figures {
@@ -29,5 +30,12 @@ render::Figure solvable();
 render::Figure samples();
 render::Figure forty_goals();
 render::Figure relaxed();
+
+// the object game, from the shipped networks (game_figures.cpp)
+render::Figure game_board();
+render::Figure game_evf(game::Setting s);
+render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks, const std::string& what);
+render::Figure game_returns();
+render::Figure game_learning();
 
 }  // namespace ta::figures

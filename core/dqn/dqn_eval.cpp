@@ -90,28 +90,13 @@ namespace {
 
 constexpr std::size_t kStatesPerPass = 32;  // 192 pictures: the patch matrices stay near 30 MB
 
-// The queries of a slice of states, six goals each (sample 6 i + g).
-QueryBatch queries_of(game::Setting setting, const std::vector<game::GameState>& states, std::size_t first, std::size_t count, const GameInputs& inputs) {
-  QueryBatch q;
-  q.actions = static_cast<int>(game::action_count(setting));
-  q.input = inputs.batch(static_cast<int>(count * game::kObjects));
-  for (std::size_t i = 0; i < count; ++i) {
-    const game::GameState& s = states[first + i];
-    const QueryBatch one = board_queries(setting, s.layout, s.present, inputs);
-    std::copy(one.input.data.begin(), one.input.data.end(), q.input.data.begin() + static_cast<std::ptrdiff_t>(i * one.input.data.size()));
-    q.ends_elsewhere.insert(q.ends_elsewhere.end(), one.ends_elsewhere.begin(), one.ends_elsewhere.end());
-    q.goals.insert(q.goals.end(), one.goals.begin(), one.goals.end());
-  }
-  return q;
-}
-
 // GPI actions of states by slices: values(queries) gives N x actions values for the slice.
 std::vector<int> gpi_actions(game::Setting setting, const std::vector<game::GameState>& states, const GameInputs& inputs,
                              const std::function<std::vector<float>(const QueryBatch&)>& values) {
   std::vector<int> out;
   for (std::size_t first = 0; first < states.size(); first += kStatesPerPass) {
     const std::size_t count = std::min(kStatesPerPass, states.size() - first);
-    const QueryBatch q = queries_of(setting, states, first, count, inputs);
+    const QueryBatch q = states_queries(setting, states, first, count, inputs);
     const std::vector<float> v = values(q);
     for (std::size_t i = 0; i < count; ++i) out.push_back(gpi_action(v, q.actions, static_cast<int>(i * game::kObjects), static_cast<int>(game::kObjects)));
   }
@@ -184,7 +169,7 @@ std::vector<double> relaxed_evf_errors(nn::Network<float>& net, const std::vecto
         layout.player = c;
         boards.push_back({layout, all});
       }
-    const QueryBatch q = queries_of(game::Setting::Relaxed, boards, 0, boards.size(), inputs);
+    const QueryBatch q = states_queries(game::Setting::Relaxed, boards, 0, boards.size(), inputs);
     const nn::Tensor<float>& v = net.forward(q.input);
     const auto actions = static_cast<std::size_t>(q.actions);
     for (std::size_t i = 0; i < v.data.size(); ++i) {

@@ -64,6 +64,20 @@ QueryBatch board_queries(game::Setting setting, const game::Layout& layout, cons
   return q;
 }
 
+QueryBatch states_queries(game::Setting setting, const std::vector<game::GameState>& states, std::size_t first, std::size_t count, const GameInputs& inputs) {
+  QueryBatch q;
+  q.actions = static_cast<int>(game::action_count(setting));
+  q.input = inputs.batch(static_cast<int>(count * game::kObjects));
+  for (std::size_t i = 0; i < count; ++i) {
+    const game::GameState& s = states[first + i];
+    const QueryBatch one = board_queries(setting, s.layout, s.present, inputs);
+    std::copy(one.input.data.begin(), one.input.data.end(), q.input.data.begin() + static_cast<std::ptrdiff_t>(i * one.input.data.size()));
+    q.ends_elsewhere.insert(q.ends_elsewhere.end(), one.ends_elsewhere.begin(), one.ends_elsewhere.end());
+    q.goals.insert(q.goals.end(), one.goals.begin(), one.goals.end());
+  }
+  return q;
+}
+
 std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std::vector<std::uint8_t>& ends_elsewhere, const RewardSpec& r) {
   std::vector<float> inf(sup.size());
   const double spread = r.r_full - r.r_empty;

@@ -29,6 +29,10 @@ QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting)
 // One board (any layout, the objects left) against every goal, sample g.
 QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, const GameInputs& inputs);
 
+// States[first, first + count) (any layouts, the objects left) against every goal, sample 6 i + g.
+QueryBatch states_queries(game::Setting setting, const std::vector<game::GameState>& states, std::size_t first, std::size_t count,
+                          const GameInputs& inputs);
+
 // A network and the goal objects it was trained on (its goal buffer at the end).
 struct GoalNetwork {
   nn::Network<float>* net = nullptr;

@@ -1,0 +1,56 @@
+#pragma once
+// What the game's views and figures show of one composed task (thesis Figs. 4.6, 4.7, 5.12-5.15,
+// 5.19, 5.20): the composed networks' EVF beside the exact one under the same rewards, the GPI
+// policy, and greedy episodes played in the game itself. Data only; render/ draws it.
+#include <vector>
+
+#include "dqn_eval.hpp"
+#include "evf.hpp"
+#include "game_oracle.hpp"
+#include "network_set.hpp"
+#include "rollouts.hpp"
+
+namespace ta::dqn {
+
+// One greedy episode: the player's cells from the start (the last where it ended) and, per
+// step, the objects still on the board; collected: the object that ended it, or -1.
+struct GameEpisode {
+  std::vector<Cell> cells;
+  std::vector<game::ObjectMask> present;  // per cell above
+  int collected = -1;
+};
+
+// dsp and discounted, on the fixed layout.
+struct FixedLayoutView {
+  GoalSet goals;
+  Evf learned, exact;       // Q̄(s, o, a) over the oracle's states, goals in object order
+  std::vector<int> policy;  // GPI of `learned`, per state
+};
+FixedLayoutView fixed_layout_view(NetworkSet& set, const TaskExpr& expr);
+
+// relaxed, on one layout (all objects present): per board cell p, goal g and move a at
+// (p * 6 + g) * 4 + a; NaN on walls and on the objects' cells.
+struct RelaxedView {
+  game::Layout layout;
+  GoalSet goals;
+  std::vector<double> learned, exact;
+};
+RelaxedView relaxed_view(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout);
+
+// The composed task's greedy episode from a layout (the fixed one with the player at `start` for
+// dsp and discounted), played in the game (at most 50 steps).
+GameEpisode play_episode(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout);
+
+// Each task composed and its GPI policy played from every start of the fixed layout (dsp,
+// discounted), its returns beside V* under the setting's own rewards.
+struct ComposedReturns {
+  std::vector<std::string> tasks;
+  std::vector<GoalSet> goals;
+  std::vector<StartReturns> returns;
+};
+ComposedReturns composed_returns(NetworkSet& set, const std::vector<std::string>& tasks);
+
+// V̄(p, g) = max_a Q̄(p, g, a) of a relaxed view's table, per cell (row-major, NaN where none).
+std::vector<double> relaxed_goal_values(const std::vector<double>& q, std::size_t goal);
+
+}  // namespace ta::dqn
