@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "rollouts.hpp"
+
 #include "view_figures.hpp"
 
 namespace ta::render {
@@ -111,5 +113,25 @@ std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const g
   }
   return out;
 }
+
+// One box per task of the return gaps V*(s) - G(s) over the 58 starts; the red count: starts
+// where the composed policy is not optimal.
+BoxPlotData game_return_gaps(dqn::NetworkSet& set) {
+  const dqn::ComposedReturns r = dqn::composed_returns(set, dqn::all_game_tasks());
+  BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + std::string(game::setting_name(set.setting())) + "): return gap to the optimum from each of the 58 starts",
+                           "V*(s) − return", {}, "off", 0.25};
+  for (std::size_t t = 0; t < r.tasks.size(); ++t) {
+    const StartReturns& sr = r.returns[t];
+    std::vector<double> gaps;
+    for (std::size_t k = 0; k < sr.returns.size(); ++k) gaps.push_back(sr.optimal[k] - sr.returns[k]);
+    const ReturnSummary g = summarise_returns(gaps);
+    std::string bits;
+    for (std::size_t o = 0; o < game::kObjects; ++o) bits += r.goals[t].contains(o) ? '1' : '0';
+    // whiskers to the extremes: a few non-optimal starts are what this figure is for
+    plot.boxes.push_back({bits, g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
+  }
+  return plot;
+}
+
 
 }  // namespace ta::render

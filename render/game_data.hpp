@@ -48,4 +48,8 @@ GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const 
 // relaxed: `relaxed_layout` with the player there), coloured by path_color.
 std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
 
+// All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
+// V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal.
+BoxPlotData game_return_gaps(dqn::NetworkSet& set);
+
 }  // namespace ta::render

@@ -131,19 +131,21 @@ Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, co
   return panel_figure("trajectories", title, {task, policy.values, {}, std::move(paths)}, scale, "value");
 }
 
+std::vector<Path> paths_after(const std::vector<Path>& paths, std::size_t shown) {
+  std::vector<Path> out;
+  for (const Path& p : paths) {
+    const std::size_t n = std::min(p.cells.size(), shown + 1);
+    // the stop mark once the whole path is out
+    out.push_back({std::vector<Cell>(p.cells.begin(), p.cells.begin() + static_cast<std::ptrdiff_t>(n)), p.stopped && n == p.cells.size(), p.color, true});
+  }
+  return out;
+}
+
 std::vector<Figure> trajectory_frames(const PolicyData& policy, const std::vector<Path>& paths, const std::string& task, const Scale& scale) {
   std::size_t longest = 1;
   for (const Path& p : paths) longest = std::max(longest, p.cells.size());
   std::vector<Figure> frames;
-  for (std::size_t t = 0; t < longest; ++t) {
-    std::vector<Path> shown;
-    for (const Path& p : paths) {
-      const std::size_t n = std::min(p.cells.size(), t + 1);
-      // the stop mark once the whole path is out
-      shown.push_back({std::vector<Cell>(p.cells.begin(), p.cells.begin() + static_cast<std::ptrdiff_t>(n)), p.stopped && n == p.cells.size(), p.color, true});
-    }
-    frames.push_back(trajectories_figure(policy, std::move(shown), task, scale));
-  }
+  for (std::size_t t = 0; t < longest; ++t) frames.push_back(trajectories_figure(policy, paths_after(paths, t), task, scale));
   return frames;
 }
 

@@ -34,6 +34,8 @@ Figure policy_figure(const PolicyData& policy, const std::string& task, const Sc
 Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, const std::string& task, const Scale& scale);  // "trajectories"
 // The frames of the trajectories view animated: frame t draws each path's first t + 1 cells, so
 // there is one frame per state of the longest path, its start first (thesis-style slides).
+// The paths as drawn after `shown` steps: each its first shown + 1 cells, the agent at the end.
+std::vector<Path> paths_after(const std::vector<Path>& paths, std::size_t shown);
 std::vector<Figure> trajectory_frames(const PolicyData& policy, const std::vector<Path>& paths, const std::string& task, const Scale& scale);
 Figure rewards_figure(const CellGrid& rewards, const std::string& task, const Scale& scale);       // "rewards"
 

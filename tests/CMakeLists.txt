@@ -47,7 +47,7 @@ add_test(NAME worker_tests COMMAND worker_tests)
 set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
 # the desktop app in a real window: needs a display, so ctest runs it under xvfb-run
-add_executable(app_tests test_app.cpp test_app_files.cpp test_app_training.cpp test_app_ui.cpp)
+add_executable(app_tests test_app.cpp test_app_files.cpp test_app_game.cpp test_app_training.cpp test_app_ui.cpp)
 target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
 target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}"
                            TASKALGEBRA_CLI="$<TARGET_FILE:taskalgebra-cli>")

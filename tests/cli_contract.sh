@@ -189,6 +189,22 @@ expect 2 "$cli" render --map four-rooms --expr T --view trajectories --start 0,0
 contains "$err" "--start '0,0' is not a free cell"
 expect 2 "$cli" render --map four-rooms --expr "T & Q" --view evf --out "$tmp/bad.png"
 [ -e "$tmp/bad.png" ] && fail "a refused render left a file"
+# the trajectories view animated (GIF89a, giflib), for a map and for the game
+expect 0 "$cli" render --map four-rooms --expr "T ^ L" --view trajectories --gif "$tmp/t.gif"
+expect 0 "$cli" render --game dsp --expr "Blue ^ Square" --view trajectories --start 8,8 --out "$tmp/g.png" --gif "$tmp/g.gif"
+expect 0 "$cli" render --game discounted --expr "Blue | Square" --view evf --out "$tmp/ge.png"
+expect 0 "$cli" render --game relaxed --expr "Blue" --view policy --seed 4 --out "$tmp/gr.png"
+for f in t.gif g.gif; do [ "$(head -c 6 "$tmp/$f")" = GIF89a ] || fail "render --gif wrote no GIF89a ($f)"; done
+[ -s "$tmp/g.png" ] && [ -s "$tmp/ge.png" ] && [ -s "$tmp/gr.png" ] || fail "render --game wrote nothing"
+expect 2 "$cli" render --map four-rooms --game dsp --expr T --view policy --out "$tmp/bad.png"
+expect 2 "$cli" render --expr T --view policy --out "$tmp/bad.png"
+expect 2 "$cli" render --map four-rooms --expr T --view policy --gif "$tmp/bad.gif"
+expect 2 "$cli" render --map four-rooms --expr T --view trajectories
+expect 2 "$cli" render --game dsp --expr T --view policy --out "$tmp/bad.png"
+expect 2 "$cli" render --game dsp --expr Blue --view rewards --out "$tmp/bad.png"
+expect 2 "$cli" render --game dsp --expr Blue --view trajectories --start 0,0 --gif "$tmp/bad.gif"
+expect 2 "$cli" render --game dsp --expr Blue --view trajectories --load "$data/tiny.map" --gif "$tmp/bad.gif"
+[ -e "$tmp/bad.png" ] || [ -e "$tmp/bad.gif" ] && fail "a refused render left a file"
 rm -rf "$tmp"
 
 rm -f /tmp/cli_contract_err.$$
@@ -253,8 +269,8 @@ expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue-other.npz" 
 contains "$err" "was not trained on the goal"
 expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/blue.npz" "$tmp/relaxed-sup.npz" --expr Blue
 contains "$err" "not relaxed"
-expect 2 "$cli" dqn eval --setting relaxed --expr Blue
-contains "$err" "no relaxed networks are shipped yet"
+expect 0 "$cli" dqn eval --setting relaxed --expr 'Blue | Purple' --layouts 20 --json
+json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and 0 <= t['success_rate'] <= 1"
 expect 0 "$cli" dqn eval --expr 'Blue & Square' --json
 json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and t['optimal_fraction'] > 0.9"
 # dqn eval and dqn q: composed networks' JSON lines and totals; what the networks cannot make exits 2

@@ -168,6 +168,9 @@ TEST_CASE("the thesis and compact architectures chain and give one value per act
   // the trial design: 4 pixels a cell, one feature vector per cell after conv1 (10 x 10), then 8 x 8 and 6 x 6
   Network<float> cells(cells_architecture(4));
   CHECK(cells.forward(Tensor<float>({3, 6, 40, 40})).shape == std::vector<int>{3, 4});
+  // grid: padded 3x3 convolutions keep the 10 x 10 cell grid, so linear1 reads 16 x 10 x 10
+  Network<float> grid(grid_architecture(4));
+  CHECK(grid.forward(Tensor<float>({2, 6, 40, 40})).shape == std::vector<int>{2, 4});
 }
 
 TEST_CASE("Huber is quadratic inside 1 and linear outside; Adam's first step is lr against the gradient's sign") {

@@ -53,3 +53,21 @@ TEST_CASE("the shipped dsp and discounted networks score what their logs and eva
     CHECK(r.optimal_fraction > 0.5);  // far above a random policy's, whatever was recorded
   }
 }
+
+TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as their logs record") {
+  const std::string dir = asset_dir() + "/networks/relaxed/";
+  for (const char* task : {"Blue", "Purple", "Square", "SUP"}) {
+    CAPTURE(task);
+    io::SavedNetwork net = io::load_network(dir + task + ".npz");
+    const GoalSet goals = std::string(task) == "SUP" ? GoalSet(6, true) : game::desired_objects(game::parse_game_task(task));
+    const dqn::GameInputs inputs(net.network.architecture().input.at(1));
+    // the training's judge: 200 layouts of seed 12345
+    const double success = dqn::play_relaxed(goals, dqn::network_policy(net.network, inputs, game::Setting::Relaxed, net.meta.goals), 200, 12345).success_rate();
+    CHECK(success == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
+    CHECK(net.meta.command.find("dqn train --setting relaxed --task " + std::string(task)) != std::string::npos);
+  }
+  dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
+  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {"Blue | Purple", "Blue & Square"}, 50, 7);
+  REQUIRE(r.scores.size() == 2);
+  for (const auto& s : r.scores) CHECK(s.layouts == 50);
+}

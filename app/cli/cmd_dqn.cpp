@@ -99,7 +99,9 @@ int train(const TrainArgs& a) {
   nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
-  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "cells" ? nn::cells_architecture(actions) : nn::compact_architecture(actions);
+  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "cells" ? nn::cells_architecture(actions)
+                                 : a.net == "grid"  ? nn::grid_architecture(actions)
+                                                    : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
   dqn::ExtendedDqn learner(setting, task, arch, opt);
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
@@ -158,7 +160,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
   t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
   t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
-  t->add_option("--net", args->net, "compact or thesis")->check(CLI::IsMember({"compact", "thesis", "cells"}))->capture_default_str();
+  t->add_option("--net", args->net, "compact, thesis, cells or grid")->check(CLI::IsMember({"compact", "thesis", "cells", "grid"}))->capture_default_str();
   t->add_option("--preset", args->preset, "cpu (the default schedule) or thesis (4.4.2's hyper-parameters)")->check(CLI::IsMember({"cpu", "thesis"}))->capture_default_str();
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();

@@ -55,7 +55,6 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
 int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (a.all + a.generated + !a.expr.empty() != 1) throw UsageError("dqn eval needs one of --expr EXPR, --all and --generated");
-  if (a.load.empty() && setting == game::Setting::Relaxed) throw UsageError("no relaxed networks are shipped yet: train them with dqn train --setting relaxed and pass --load");
   dqn::NetworkSet set = game_networks(setting, a.load);
   if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
   const dqn::ComposedResult r = dqn::evaluate_composed(set, tasks_of(a, set));

@@ -14,12 +14,12 @@ game::Setting setting_from(const std::string& name) {
   return *v;
 }
 
-Cell parse_cell(const std::string& text) {
+Cell parse_cell(const std::string& text, const std::string& option) {
   int r = -1, c = -1;
   char comma = 0;
   std::istringstream in(text);
   if (!(in >> r >> comma >> c) || comma != ',' || !in.eof() || game::is_wall({r, c}))
-    throw UsageError("--state '" + text + "' is not a free cell 'row,col' of the 10 x 10 board (rows and columns 1-8, not a wall)");
+    throw UsageError(option + " '" + text + "' is not a free cell 'row,col' of the 10 x 10 board (rows and columns 1-8, not a wall)");
   return {r, c};
 }
 

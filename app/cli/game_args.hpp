@@ -10,7 +10,7 @@
 namespace ta::cli {
 
 game::Setting setting_from(const std::string& name);  // UsageError listing the settings
-Cell parse_cell(const std::string& text);              // 'row,col' of a free cell, else UsageError
+Cell parse_cell(const std::string& text, const std::string& option = "--state");  // a free cell 'row,col', else UsageError naming the option
 GoalSet task_goals(const std::string& task);           // an expression over the names; SUP: all objects
 // Runs f, a network file's problem becoming a UsageError (exit 2, the file and problem named).
 template <class F>

@@ -30,7 +30,7 @@ Loaded load(const GameViewArgs& a) {
 std::vector<Cell> starts_of(const GameViewArgs& a, const render::GameTaskViews& v, const game::Layout& layout, bool relaxed) {
   std::vector<Cell> out;
   for (const std::string& s : a.starts) {
-    const Cell c = parse_cell(s);
+    const Cell c = parse_cell(s, "--start");
     if (std::find(layout.objects.begin(), layout.objects.end(), c) != layout.objects.end() && relaxed)
       throw UsageError("--start '" + s + "' holds an object in this layout; the player starts on an empty cell");
     out.push_back(c);

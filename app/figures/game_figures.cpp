@@ -110,32 +110,9 @@ render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks
   return task_rows(what + " (" + setting_title(s) + ")", rows);
 }
 
-namespace {
-
-// One box per task of the return gaps V*(s) - G(s) over the 58 starts; the red count: starts
-// where the composed policy is not optimal.
-render::BoxPlotData return_gaps(game::Setting s) {
-  dqn::NetworkSet set = shipped(s);
-  const dqn::ComposedReturns r = dqn::composed_returns(set, dqn::all_game_tasks());
-  render::BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + setting_title(s) + "): return gap to the optimum from each of the 58 starts",
-                           "V*(s) − return", {}, "off", 0.25};
-  for (std::size_t t = 0; t < r.tasks.size(); ++t) {
-    const StartReturns& sr = r.returns[t];
-    std::vector<double> gaps;
-    for (std::size_t k = 0; k < sr.returns.size(); ++k) gaps.push_back(sr.optimal[k] - sr.returns[k]);
-    const ReturnSummary g = summarise_returns(gaps);
-    std::string bits;
-    for (std::size_t o = 0; o < game::kObjects; ++o) bits += r.goals[t].contains(o) ? '1' : '0';
-    // whiskers to the extremes: a few non-optimal starts are what this figure is for
-    plot.boxes.push_back({bits, g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
-  }
-  return plot;
-}
-
-}  // namespace
-
 render::Figure game_returns() {
-  std::vector<render::BoxPlotData> plots{return_gaps(game::Setting::Dsp), return_gaps(game::Setting::Discounted)};
+  dqn::NetworkSet dsp = shipped(game::Setting::Dsp), discounted = shipped(game::Setting::Discounted);
+  std::vector<render::BoxPlotData> plots{render::game_return_gaps(dsp), render::game_return_gaps(discounted)};
   render::Figure f;
   f.width = 2000;
   f.height = 900;

@@ -31,10 +31,27 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
   auto& speeds = tasks_.training.speeds;
   if (opt.speed > 0 && std::find(speeds.begin(), speeds.end(), opt.speed) == speeds.end()) speeds.push_back(opt.speed);
   set_speed(static_cast<int>(std::find(speeds.begin(), speeds.end(), opt.speed) - speeds.begin()));
-  if (!opt.expr.empty()) session_.compose(opt.expr);  // a bad one shows its error in Compose
+  if (!opt.expr.empty() && opt.game.empty()) session_.compose(opt.expr);  // a bad one shows its error in Compose
   document_changed();
-  if (const auto v = parse_view(opt.view)) view_.select(*v);
-  else notice_ = "unknown view '" + opt.view + "'; views: " + view_names();
+  if (!opt.game.empty()) {
+    // the view names the game's view
+  } else if (const auto v = parse_view(opt.view)) {
+    view_.select(*v);
+  } else {
+    notice_ = "unknown view '" + opt.view + "'; views: " + view_names();
+  }
+  if (!opt.game.empty()) {
+    const auto s = game::parse_setting(opt.game);
+    if (!s) notice_ = "error: unknown game setting '" + opt.game + "' (dsp, discounted, relaxed)";
+    else if (open_game(*s)) {
+      if (!opt.expr.empty()) {
+        game_->compose(opt.expr);
+        game_panels_.text = opt.expr;
+      }
+      if (const auto v = parse_game_view(opt.view)) game_panels_.select(*v);
+      else if (opt.view != "evf") notice_ = "the object game's views: " + game_view_names();
+    }
+  }
   if (opt.first_launch && notice_.empty())
     notice_ = "Welcome! Help > Tour explains the algebra in 7 steps; or type an expression in Compose, e.g. (T | L) & !(T & L).";
 }
@@ -50,7 +67,7 @@ bool App::idle() const {
   // current (or it failed) the app is not done
   const auto t = session_.trained();
   const auto l = laws_.get();
-  const bool laws_wanted = view_.view == View::Laws && t && t->finished && !(l && l->world == session_.world() && l->generation == t->generation) &&
+  const bool laws_wanted = !game_ && view_.view == View::Laws && t && t->finished && !(l && l->world == session_.world() && l->generation == t->generation) &&
                            analyst_.status().state != JobState::Failed;
   return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version() && !laws_wanted;
 }
@@ -108,7 +125,7 @@ bool App::animating() const {
   // a paused job that has parked moves nothing; a snapshot not yet shown, or exact EVFs still to
   // solve for new base tasks, will change the screen
   const bool training = trainer_.busy() && !trainer_.parked();
-  return training || analyst_.busy() || view_.player.playing || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
+  return training || analyst_.busy() || view_.player.playing || game_panels_.animating() || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
 }
 
 namespace {
@@ -163,14 +180,25 @@ void App::frame() {
     if (refit_) ImGui::SetNextWindowCollapsed(false, cond);
   };
   const UiContext ui = context();
-  place(0);
-  domain_.draw(session_, ui, out);
-  place(1);
-  tasks_.draw(session_, ui, out);
-  place(2);
-  compose_.draw(session_, ui, out);
-  place(3);
-  view_.draw(session_, ui, out);
+  if (game_) {
+    place(0);
+    game_panels_.draw_domain(*game_, ui, out);
+    place(1);
+    game_panels_.draw_networks(*game_, ui);
+    place(2);
+    game_panels_.draw_compose(*game_, ui, out);
+    place(3);
+    game_panels_.draw_view(*game_, ui, out);
+  } else {
+    place(0);
+    domain_.draw(session_, ui, out);
+    place(1);
+    tasks_.draw(session_, ui, out);
+    place(2);
+    compose_.draw(session_, ui, out);
+    place(3);
+    view_.draw(session_, ui, out);
+  }
   refit_ = false;
   // the sync point: every panel has drawn from the same state; now their requests apply
   for (const Command& c : out.take()) apply(c);

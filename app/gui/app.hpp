@@ -16,6 +16,7 @@
 #include "compose_panel.hpp"
 #include "domain_panel.hpp"
 #include "file_browser.hpp"
+#include "game_panels.hpp"
 #include "session.hpp"
 #include "tasks_panel.hpp"
 #include "ui_context.hpp"
@@ -36,6 +37,7 @@ struct AppOptions {
   std::string learner;             // train the base tasks with it at start (default: exact)
   double speed = 0;                // steps a second for that training (0: full speed)
   bool first_launch = false;       // no saved layout yet: greet and point to the Tour
+  std::string game;                // dsp, discounted or relaxed: open the object game instead of a map
 };
 
 class App {
@@ -61,6 +63,13 @@ class App {
   // Set by the platform: draws a figure into a PNG file; false with a message on failure.
   std::function<bool(const ViewFigure&, const std::string& path, std::string* error)> export_png;
 
+  // Set by the platform: draws figures as the frames of an animated GIF.
+  std::function<bool(const std::vector<ViewFigure>&, int delay_cs, const std::string& path, std::string* error)> export_gif;
+  // The trajectories view animated (File > Export animation): one frame per state of the longest
+  // path, the first with every path at its start; empty on other views.
+  std::vector<ViewFigure> animation_frames();
+  void export_animation(const std::string& path);
+
   // For tests and the benchmark.
   Session& session() { return session_; }
   View view() const { return view_.view; }
@@ -72,9 +81,14 @@ class App {
   int tour_step() const { return view_.tour.step; }
   bool playing() const { return view_.player.playing; }
   std::size_t shown_steps() const { return view_.player.play.shown; }
-  const ViewFigure& current_figure() { return view_.figure(session_, context()); }
+  const ViewFigure& current_figure() { return game_ ? game_panels_.figure(*game_) : view_.figure(session_, context()); }
+  // The object game, while it is open (else nullptr).
+  GameSession* game() { return game_.get(); }
+  GamePanels& game_panels() { return game_panels_; }
+  // Opens the game in a setting (its shipped networks); false with the notice saying why not.
+  bool open_game(game::Setting s);
   // the style the view's figure was last drawn with (its text scale), for mapping clicks
-  const render::Style& figure_style() const { return view_.figure_style(); }
+  const render::Style& figure_style() const { return game_ ? game_panels_.figure_style() : view_.figure_style(); }
   JobStatus training_status() const { return trainer_.status(); }
   void train(LearnerKind kind, bool paused = false);
   // Training controls: the speed (an index into speeds()), one chunk while paused (or a start).
@@ -134,6 +148,8 @@ class App {
   ComposePanel compose_;
   ViewPanel view_;
   FileBrowser browser_;
+  std::unique_ptr<GameSession> game_;  // the object game, in place of the map while open
+  GamePanels game_panels_;
   std::string notice_;
   std::map<std::string, Rect> rects_;
 };

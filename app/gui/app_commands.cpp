@@ -29,6 +29,19 @@ void App::apply_cell_edit(Cell c, bool drag) {
   else if (notice_.starts_with("error")) notice_.clear();  // the map is valid again
 }
 
+bool App::open_game(game::Setting s) {
+  try {
+    auto g = std::make_unique<GameSession>(s);
+    game_panels_.text = g->expression().text;
+    game_panels_.shown = std::size_t{1} << 30;
+    game_ = std::move(g);
+    return true;
+  } catch (const std::exception& e) {
+    notice_ = std::string("error: cannot open the object game: ") + e.what();
+    return false;
+  }
+}
+
 void App::apply(const Command& command) {
   std::visit(Overloaded{
                  [&](const cmd::Train& c) { train(c.learner.value_or(trainable_learner(tasks_.training.learner)), c.paused); },
@@ -72,6 +85,26 @@ void App::apply(const Command& command) {
                  [&](const cmd::ResetLayout&) { reset_layout(); },
                  [&](const cmd::ShowHelp& c) { show_help_ = c.shown; },
                  [&](const cmd::Quit&) { quit_ = true; },
+                 [&](const cmd::OpenGame& c) { open_game(c.setting); },
+                 [&](const cmd::CloseGame&) { game_.reset(); },
+                 [&](const cmd::GameCompose& c) {
+                   game_panels_.text = c.text;
+                   if (game_) game_->compose(c.text);
+                 },
+                 [&](const cmd::GameToggleObject& c) {
+                   if (!game_) return;
+                   game_->toggle_object(c.object);
+                   game_panels_.text = game_->expression().text;
+                 },
+                 [&](const cmd::GameNewLayout&) {
+                   if (game_) game_->new_layout();
+                 },
+                 [&](const cmd::GameAddStart& c) {
+                   if (game_) game_->add_start(c.cell);
+                 },
+                 [&](const cmd::GameResetStarts&) {
+                   if (game_) game_->reset_starts();
+                 },
              },
              command);
 }

@@ -37,6 +37,10 @@ void App::open_dialog(cmd::Dialog d) {
       browser_.open("Export the view as PNG", FileBrowser::Mode::SaveFile, {".png"}, keep_open_on_error([this](const std::string& p) { export_view(p); }),
                     current_figure().name + ".png");
       break;
+    case cmd::Dialog::ExportAnimation:
+      browser_.open("Export the trajectories as an animated GIF", FileBrowser::Mode::SaveFile, {".gif"},
+                    keep_open_on_error([this](const std::string& p) { export_animation(fs::path(p).extension() == ".gif" ? p : p + ".gif"); }), "trajectories.gif");
+      break;
     case cmd::Dialog::SaveMap:
       browser_.open("Save the map as .map", FileBrowser::Mode::SaveFile, {".map"},
                     keep_open_on_error([this](const std::string& p) { save_map(fs::path(p).extension() == ".map" ? p : p + ".map"); }),
@@ -50,6 +54,7 @@ void App::open_dialog(cmd::Dialog d) {
 }
 
 void App::open_shipped(const std::string& name) {
+  game_.reset();  // a map takes the game's place
   if (name == session_.map_origin()) {
     notice_ = name + " is open already (Edit > Undo takes back edits)";  // re-picking it keeps it as it is
     return;
@@ -95,6 +100,7 @@ void App::save_map(const std::string& path) {
 }
 
 void App::open_path(const std::string& path) {
+  game_.reset();  // a map or models take the game's place
   const std::string ext = fs::path(path).extension().string();
   if (ext == ".npz") {
     load_models(path);
@@ -212,6 +218,32 @@ void App::export_view(const std::string& path) {
   std::string error;
   if (!export_png) notice_ = "error: this build cannot export PNG";
   else if (export_png(current_figure(), path, &error)) notice_ = "exported " + path;
+  else notice_ = "error: " + error;
+}
+
+std::vector<ViewFigure> App::animation_frames() {
+  std::vector<ViewFigure> frames;
+  if (game_) {
+    if (game_panels_.view != GameView::Trajectories) return frames;
+    std::size_t longest = 0;
+    game_trajectories_view(*game_, 0, &longest);
+    for (std::size_t t = 0; t <= longest; ++t) frames.push_back(game_trajectories_view(*game_, t, nullptr));
+    return frames;
+  }
+  if (view_.view != View::Trajectories || !session_.composed()) return frames;
+  TrajectoryPlay play = view_.player.play;
+  std::size_t longest = 0;
+  trajectories_view(session_, play, &longest);
+  for (play.shown = 1; play.shown <= longest; ++play.shown) frames.push_back(trajectories_view(session_, play));
+  return frames;
+}
+
+void App::export_animation(const std::string& path) {
+  const std::vector<ViewFigure> frames = animation_frames();
+  std::string error;
+  if (frames.empty()) notice_ = "error: the animation is of the Trajectories view: open it first";
+  else if (!export_gif) notice_ = "error: this build cannot export GIF";
+  else if (export_gif(frames, 25, path, &error)) notice_ = "exported " + path + " (" + std::to_string(frames.size()) + " frames)";
   else notice_ = "error: " + error;
 }
 

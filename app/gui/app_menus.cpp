@@ -25,8 +25,10 @@ void App::menu_bar(Commands& out) {
     if (ImGui::MenuItem("Open map or models...", "Ctrl+O")) out.push(cmd::OpenDialog{cmd::Dialog::Open});
     if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, session_.has_evfs())) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
     if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E")) out.push(cmd::OpenDialog{cmd::Dialog::Export});
+    const bool trajectories = game_ ? game_panels_.view == GameView::Trajectories : view_.view == View::Trajectories;
+    if (ImGui::MenuItem("Export animation (GIF)...", nullptr, false, trajectories)) out.push(cmd::OpenDialog{cmd::Dialog::ExportAnimation});
     if (ImGui::MenuItem("Save map as .map...")) out.push(cmd::OpenDialog{cmd::Dialog::SaveMap});
-    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, session_.composed() != nullptr)) out.push(cmd::OpenDialog{cmd::Dialog::ExportEvf});
+    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, !game_ && session_.composed() != nullptr)) out.push(cmd::OpenDialog{cmd::Dialog::ExportEvf});
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) out.push(cmd::Quit{});
     ImGui::EndMenu();
@@ -66,7 +68,8 @@ void App::status_bar() {
   std::string evfs = !t ? "no EVFs" : "EVFs: " + t->source + (t->finished ? "" : st.active() ? " (learning)" : " (partly learned)");
   if (st.active()) evfs += "  |  " + st.title + ": " + job_state_name(st.state) + ", " + std::to_string(static_cast<int>(100 * std::max(0.0, st.fraction))) + "% converged";
   else if (st.state == JobState::Failed) evfs += "  |  " + st.title + " failed: " + st.detail;
-  ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
+  if (game_) ImGui::Text("object game (%s)  |  %zu base networks, shipped", game::setting_name(game_->setting()), game_->networks().size());
+  else ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
   if (!notice_.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(notice_.starts_with("error") ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.45f, 0.1f, 1}, "  |  %s", notice_.c_str());

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "game_env.hpp"
 #include "learning.hpp"
 #include "session.hpp"
 #include "views.hpp"
@@ -33,13 +34,21 @@ struct RemoveTask { std::size_t index; };
 struct UseGenerators {};
 struct EditCell { Cell cell; bool drag; };  // what the current tool does to a cell of the map view
 struct SetPicked { GoalSet goals; };
-enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf };
+enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, ExportAnimation };
 struct OpenDialog { Dialog dialog; };
 struct Undo {};
 struct Redo {};
 struct ResetLayout {};
 struct ShowHelp { bool shown; };
 struct Quit {};
+// the object game
+struct OpenGame { game::Setting setting; };
+struct CloseGame {};
+struct GameCompose { std::string text; };
+struct GameToggleObject { std::size_t object; };
+struct GameNewLayout {};
+struct GameAddStart { Cell cell; };
+struct GameResetStarts {};
 
 }  // namespace ta::app::cmd
 
@@ -48,7 +57,8 @@ namespace ta::app {
 using Command = std::variant<cmd::Train, cmd::StepTraining, cmd::PauseTraining, cmd::ResumeTraining, cmd::CancelTraining, cmd::SetSpeed,
                              cmd::Compose, cmd::SelectView, cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings,
                              cmd::SetTool, cmd::AddTask, cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::SetPicked, cmd::OpenDialog, cmd::Undo,
-                             cmd::Redo, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit>;
+                             cmd::Redo, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit, cmd::OpenGame, cmd::CloseGame, cmd::GameCompose,
+                             cmd::GameToggleObject, cmd::GameNewLayout, cmd::GameAddStart, cmd::GameResetStarts>;
 
 class Commands {
  public:

@@ -73,6 +73,9 @@ void DomainPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
     return;
   }
   map_chooser(s, ui, out);
+  // the second domain: pictures and networks (thesis 4.4.2)
+  if (ImGui::Button("Object game (pixels, networks)")) out.push(cmd::OpenGame{game::Setting::Dsp});
+  ui.remember("open-game");
   edit_tools(s, out);
   reward_fields(edit, ui.ui_scale);
   const std::string problem = settings_problem(edit);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace ta::app {
 namespace {
@@ -11,7 +12,7 @@ float figure_text_scale(ImVec2 avail, float ui_scale) { return ui_scale * std::c
 
 }  // namespace
 
-FigureInput FigureArea::draw(const ViewFigure& f, ImVec2 avail, bool interactive, const Session& s, const UiContext& ui) {
+FigureInput FigureArea::draw(const ViewFigure& f, ImVec2 avail, bool interactive, const CellTip& tip, const UiContext& ui) {
   if (avail.x < 50 || avail.y < 50) return {};
   render::Style st;
   st.font = ui.figure_font;
@@ -34,12 +35,12 @@ FigureInput FigureArea::draw(const ViewFigure& f, ImVec2 avail, bool interactive
   ImGui::InvisibleButton("figure", size);
   ui.remember("figure");
   style_ = st;
-  const FigureInput in = interactive ? input(f, origin, size, s) : FigureInput{};
+  const FigureInput in = interactive ? input(f, origin, size, tip) : FigureInput{};
   if (scroll) ImGui::EndChild();
   return in;
 }
 
-FigureInput FigureArea::input(const ViewFigure& f, ImVec2 origin, ImVec2 size, const Session& s) {
+FigureInput FigureArea::input(const ViewFigure& f, ImVec2 origin, ImVec2 size, const CellTip& tip) {
   FigureInput out;
   const ImVec2 m = ImGui::GetIO().MousePos;
   const ImVec2 local{m.x - origin.x, m.y - origin.y};
@@ -52,13 +53,24 @@ FigureInput FigureArea::input(const ViewFigure& f, ImVec2 origin, ImVec2 size, c
         out.cell = c;
         last_drag_ = c;
       }
-      const int state = s.world()->domain.state_at(c);
-      if (const Evf* e = s.composed(); e && state >= 0) ImGui::SetTooltip("cell %d,%d   V = %.4g", c.row, c.col, e->values()[static_cast<std::size_t>(state)]);
+      if (tip)
+        if (const std::string t = tip(c); !t.empty()) ImGui::SetTooltip("%s", t.c_str());
     }
   }
   if ((f.hasse || f.table_row) && ImGui::IsItemClicked(0))
     out.node = f.hasse ? f.hasse(style_, size).node_at(local, style_.size(style_.text) * 2.4f) : f.table_row(style_, size, local.y);
   return out;
+}
+
+FigureArea::CellTip value_tip(const Session& s) {
+  return [&s](Cell c) -> std::string {
+    const int state = s.world()->domain.state_at(c);
+    const Evf* e = s.composed();
+    if (!e || state < 0) return "";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "cell %d,%d   V = %.4g", c.row, c.col, e->values()[static_cast<std::size_t>(state)]);
+    return buf;
+  };
 }
 
 }  // namespace ta::app

@@ -1,7 +1,9 @@
 #pragma once
 // A figure in a panel: scaled to the room it has (text grows with the view, a figure below its
 // readable size scrolls), and the mouse mapped back to what is under it.
+#include <functional>
 #include <optional>
+#include <string>
 
 #include "session.hpp"
 #include "ui_context.hpp"
@@ -17,15 +19,20 @@ struct FigureInput {
 
 class FigureArea {
  public:
-  // Draws f in `avail`; interactive: reports clicks and shows the value under the mouse.
-  FigureInput draw(const ViewFigure& f, ImVec2 avail, bool interactive, const Session& s, const UiContext& ui);
+  // What the tooltip says of a grid cell under the mouse ("" for none).
+  using CellTip = std::function<std::string(Cell)>;
+  // Draws f in `avail`; interactive: reports clicks and shows `tip` of the cell under the mouse.
+  FigureInput draw(const ViewFigure& f, ImVec2 avail, bool interactive, const CellTip& tip, const UiContext& ui);
   // The style the figure was last drawn with (its text scale), for mapping clicks in tests.
   const render::Style& style() const { return style_; }
 
  private:
-  FigureInput input(const ViewFigure& f, ImVec2 origin, ImVec2 size, const Session& s);
+  FigureInput input(const ViewFigure& f, ImVec2 origin, ImVec2 size, const CellTip& tip);
   render::Style style_;
   Cell last_drag_{-1, -1};
 };
+
+// The map views' tooltip: the composed task's value at the cell.
+FigureArea::CellTip value_tip(const Session& s);
 
 }  // namespace ta::app

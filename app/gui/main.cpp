@@ -42,6 +42,8 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
     return s;
   }())->capture_default_str();
   cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
+  cli.add_option("--game", opt.game, "open the object game in a setting instead of a map: dsp, discounted or relaxed (views: board, evf, policy, trajectories, laws)")
+      ->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->excludes(map);
   cli.add_option("--expr", opt.expr, "the expression to compose, e.g. \"(T | L) & !(T & L)\"");
   cli.add_option("--view", opt.view, "the view to show: " + view_names())->capture_default_str();
   cli.add_option("--slip", opt.slip, "slip probability of the moves")->check(CLI::Range(0.0, kMaxSlip))->capture_default_str();
@@ -70,7 +72,12 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
     std::cerr << "error: --slip: " << why << "\n";
     return 2;
   }
-  if (!parse_view(opt.view)) {
+  if (!opt.game.empty()) {
+    if (!parse_game_view(opt.view)) {
+      std::cerr << "error: unknown view '" << opt.view << "' of the object game; views: " << game_view_names() << "\n";
+      return 2;
+    }
+  } else if (!parse_view(opt.view)) {
     std::cerr << "error: unknown view '" << opt.view << "'; views: " << view_names() << "\n";
     return 2;
   }
@@ -113,6 +120,9 @@ int run(Launch& l) {
   l.app.first_launch = !l.capturing() && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
   App app(l.app, platform.font());
   app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
+  app.export_gif = [&platform](const std::vector<ViewFigure>& frames, int delay, const std::string& path, std::string* error) {
+    return platform.export_gif(frames, delay, path, error);
+  };
   // captures show the app, not wherever the X server's pointer happens to be
   const auto no_pointer = [](ImGuiIO& io) { io.MousePos = {-FLT_MAX, -FLT_MAX}; };
   const std::function<void(ImGuiIO&)> inject = l.capturing() ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;

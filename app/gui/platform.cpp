@@ -1,5 +1,7 @@
 #include "platform.hpp"
 
+#include "gif.hpp"
+
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -186,8 +188,7 @@ void Platform::frame(const std::function<void()>& ui, const std::function<void(I
   glfwSwapBuffers(window_);
 }
 
-bool Platform::export_png(const ViewFigure& f, const std::string& path, std::string* error) {
-  const int w = f.width, h = f.height;
+bool Platform::draw_offscreen(const ViewFigure& f, int w, int h, render::Image* out) {
   GLuint fbo = 0, rb = 0;
   glGenFramebuffers(1, &fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -196,11 +197,10 @@ bool Platform::export_png(const ViewFigure& f, const std::string& path, std::str
   glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
   const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-  render::Image img;
   if (complete) {
     render::Style st;
     st.font = export_font_;
-    const render::FrameBackend gl3{ImGui_ImplOpenGL3_NewFrame, [&img](ImDrawData* data, int width, int height) {
+    const render::FrameBackend gl3{ImGui_ImplOpenGL3_NewFrame, [out](ImDrawData* data, int width, int height) {
                                      glViewport(0, 0, width, height);
                                      glClearColor(1, 1, 1, 1);
                                      glClear(GL_COLOR_BUFFER_BIT);
@@ -208,19 +208,46 @@ bool Platform::export_png(const ViewFigure& f, const std::string& path, std::str
                                      std::vector<std::uint8_t> px(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
                                      glPixelStorei(GL_PACK_ALIGNMENT, 1);
                                      glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-                                     img = render::image_from_gl_rows(width, height, px);
+                                     *out = render::image_from_gl_rows(width, height, px);
                                    }};
     render::render_frame(export_, st, w, h, f.draw, gl3);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glDeleteRenderbuffers(1, &rb);
   glDeleteFramebuffers(1, &fbo);
-  if (!complete) {
+  return complete;
+}
+
+bool Platform::export_png(const ViewFigure& f, const std::string& path, std::string* error) {
+  render::Image img;
+  if (!draw_offscreen(f, f.width, f.height, &img)) {
     *error = "the offscreen framebuffer is not available";
     return false;
   }
   try {
     io::write_file_atomically(path, render::encode_png(img));
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool Platform::export_gif(const std::vector<ViewFigure>& frames, int delay_cs, const std::string& path, std::string* error) {
+  if (frames.empty()) {
+    *error = "no frames to export";
+    return false;
+  }
+  std::vector<render::Image> images;
+  for (const ViewFigure& f : frames) {
+    images.emplace_back();
+    if (!draw_offscreen(f, frames[0].width, frames[0].height, &images.back())) {
+      *error = "the offscreen framebuffer is not available";
+      return false;
+    }
+  }
+  try {
+    io::write_file_atomically(path, render::encode_gif(images, delay_cs));
   } catch (const std::exception& e) {
     *error = e.what();
     return false;

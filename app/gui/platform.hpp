@@ -23,6 +23,9 @@ struct PlatformOptions {
 };
 
 class Platform {
+  // A figure drawn at its natural size into an offscreen framebuffer; false when there is none.
+  bool draw_offscreen(const ViewFigure& f, int w, int h, render::Image* out);
+
  public:
   explicit Platform(const PlatformOptions& opt);
   ~Platform();
@@ -47,6 +50,8 @@ class Platform {
   std::vector<std::string> take_dropped();
   // The figure at its natural size into a PNG (atomically written).
   bool export_png(const ViewFigure& f, const std::string& path, std::string* error);
+  // The figures as the frames of an animated GIF (all of the first one's size), written atomically.
+  bool export_gif(const std::vector<ViewFigure>& frames, int delay_cs, const std::string& path, std::string* error);
 
  private:
   GLFWwindow* window_ = nullptr;

@@ -109,7 +109,7 @@ void ViewPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
   } else {
     if (view == View::Trajectories) player.draw_controls(ui);
     const ViewFigure& f = figure(s, ui);
-    clicked(s, area_.draw(f, ImGui::GetContentRegionAvail(), true, s, ui), f, out);
+    clicked(s, area_.draw(f, ImGui::GetContentRegionAvail(), true, value_tip(s), ui), f, out);
   }
   ImGui::End();
 }

@@ -105,7 +105,7 @@ void LawsTab::draw(const Session& s, const UiContext& ui, Commands& out, const V
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("lawmap");
-  area.draw(map, ImGui::GetContentRegionAvail(), false, s, ui);
+  area.draw(map, ImGui::GetContentRegionAvail(), false, value_tip(s), ui);
   ImGui::EndChild();
 }
 
@@ -132,7 +132,7 @@ void ExperimentsTab::draw(const Session& s, const UiContext& ui, Commands& out, 
     ImGui::ProgressBar(static_cast<float>(std::max(0.0, st.fraction)), {-1, 0}, (std::string(job_state_name(st.state)) + "  " + st.detail).c_str());
   }
   ImGui::TextWrapped("%s", experiment_caption(running ? st.title : ui.experiment ? ui.experiment->name : chosen()).c_str());
-  area.draw(plot, ImGui::GetContentRegionAvail(), false, s, ui);
+  area.draw(plot, ImGui::GetContentRegionAvail(), false, value_tip(s), ui);
 }
 
 void TourTab::draw(const Session& s, const UiContext& ui, FigureArea& area) {
@@ -189,12 +189,12 @@ void TourTab::draw(const Session& s, const UiContext& ui, FigureArea& area) {
   ImGui::TextWrapped("%s", here.text);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
   if (std::strcmp(here.figure, "live") == 0) {
-    area.draw(policy_view(s), avail, false, s, ui);
+    area.draw(policy_view(s), avail, false, value_tip(s), ui);
     return;
   }
   if (!*here.figure) {
     if (!standard) standard = standard_vs_evf_view();
-    area.draw(*standard, avail, false, s, ui);
+    area.draw(*standard, avail, false, value_tip(s), ui);
     return;
   }
   auto built = figures.find(here.figure);
@@ -204,7 +204,7 @@ void TourTab::draw(const Session& s, const UiContext& ui, FigureArea& area) {
     built = figures.emplace(here.figure, c->build()).first;
     built->second.keep_aspect = true;  // the thesis figures are composed for their proportions
   }
-  area.draw(built->second, avail, false, s, ui);
+  area.draw(built->second, avail, false, value_tip(s), ui);
 }
 
 }  // namespace ta::app

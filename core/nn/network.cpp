@@ -9,6 +9,7 @@ namespace ta::nn {
 namespace {
 
 LayerSpec conv(const char* name, int in, int out, int kernel, int stride) { return {"conv2d", name, in, out, kernel, stride, 0}; }
+LayerSpec padded_conv(const char* name, int in, int out, int kernel) { return {"conv2d", name, in, out, kernel, 1, kernel / 2}; }
 LayerSpec linear(const char* name, int in, int out) { return {"linear", name, in, out, 0, 1, 0}; }
 LayerSpec relu() { return {"relu", "", 0, 0, 0, 1, 0}; }
 LayerSpec flatten() { return {"flatten", "", 0, 0, 0, 1, 0}; }
@@ -31,6 +32,13 @@ Architecture cells_architecture(int actions) {
   return {"cells", {6, 40, 40},
           {conv("conv1", 6, 32, 4, 4), relu(), conv("conv2", 32, 16, 1, 1), relu(), flatten(), linear("linear1", 1600, 256), relu(),
            linear("linear2", 256, 256), relu(), linear("linear3", 256, 256), relu(), linear("linear4", 256, actions)}};
+}
+
+Architecture grid_architecture(int actions) {
+  return {"grid", {6, 40, 40},
+          {conv("conv1", 6, 32, 4, 4), relu(), padded_conv("conv2", 32, 32, 3), relu(), padded_conv("conv3", 32, 32, 3), relu(), padded_conv("conv4", 32, 32, 3),
+           relu(), padded_conv("conv5", 32, 32, 3), relu(), conv("conv6", 32, 16, 1, 1), relu(), flatten(), linear("linear1", 1600, 256), relu(),
+           linear("linear2", 256, actions)}};
 }
 
 template <class T>

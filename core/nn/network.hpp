@@ -36,6 +36,10 @@ Architecture compact_architecture(int actions);
 // image's patch), and three hidden layers of 256 relate the player's cell to the goal's anywhere
 // on the board: about 0.9 M multiply-adds per sample.
 Architecture cells_architecture(int actions);
+// For random layouts, translation-equivariant: conv 32@4x4/4 (one vector per board cell), four
+// 3x3 convolutions over the cell grid (padding 1, so each cell sees 9 x 9 cells around it), a
+// 1x1 to 16 channels, FC 1600->256->actions: about 4.5 M multiply-adds a picture.
+Architecture grid_architecture(int actions);
 
 template <class T>
 class Network {

@@ -1,0 +1,45 @@
+#pragma once
+// The app's panels while the object game is open, in the places of Domain, Base tasks, Compose
+// and View: the setting and layout, the networks, the expression, and the game's views.
+#include <optional>
+#include <string>
+#include <tuple>
+
+#include "commands.hpp"
+#include "figure_area.hpp"
+#include "game_app_views.hpp"
+#include "ui_context.hpp"
+
+namespace ta::app {
+
+class GamePanels {
+ public:
+  GameView view = GameView::Board;
+  bool select_tab = true;
+  std::string text;  // the Compose field
+  // the trajectories' animation
+  std::size_t shown = std::size_t{1} << 30, longest = 0;
+  bool playing = false;
+
+  void select(GameView v) {
+    view = v;
+    select_tab = true;
+  }
+  void draw_domain(const GameSession& g, const UiContext& ui, Commands& out);
+  void draw_networks(const GameSession& g, const UiContext& ui);
+  void draw_compose(const GameSession& g, const UiContext& ui, Commands& out);
+  void draw_view(GameSession& g, const UiContext& ui, Commands& out);
+  // The current view's figure (Export writes it).
+  const ViewFigure& figure(GameSession& g);
+  bool animating() const { return playing; }
+  const render::Style& figure_style() const { return area_.style(); }
+
+ private:
+  void player_controls(const UiContext& ui, Commands& out);
+  FigureArea area_;
+  double clock_ = 0;
+  std::optional<ViewFigure> figure_;
+  std::optional<std::tuple<GameView, std::uint64_t, std::size_t>> key_;
+};
+
+}  // namespace ta::app

@@ -1,0 +1,95 @@
+#include "game_session.hpp"
+
+#include "board.hpp"
+#include "network_file.hpp"
+#include "network_set_file.hpp"
+#include "rng.hpp"
+
+namespace ta::app {
+
+GameSession::GameSession(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
+  if (files.empty()) files = io::shipped_network_paths(setting);
+  set_ = std::make_unique<dqn::NetworkSet>(io::load_network_set(setting, files));
+  for (const std::string& f : files) {
+    const io::SavedNetwork n = io::load_network(f);
+    info_.push_back({n.meta.task == "1" ? "SUP" : n.meta.task, f, n.meta.steps, n.meta.log});
+  }
+  generated_ = set_->generated_tasks();
+  layout_ = game::fixed_layout();
+  if (setting_ == game::Setting::Relaxed) new_layout();
+  reset_starts();
+  compose(set_->learned_tasks().empty() ? "Blue" : set_->learned_tasks().front());
+}
+
+bool GameSession::compose(const std::string& text) {
+  expr_.text = text;
+  try {
+    expr_.expr = set_->parse(text);
+    expr_.error = {};
+  } catch (const ExprError& e) {
+    expr_.error = Problem(e.what(), 1, e.column());
+    return false;
+  } catch (const std::invalid_argument& e) {
+    expr_.error = Problem(e.what());
+    return false;
+  }
+  changed();
+  return true;
+}
+
+GoalSet GameSession::objects() const { return expr_.expr ? set_->goals_of(*expr_.expr) : GoalSet(game::kObjects); }
+
+void GameSession::toggle_object(std::size_t object) {
+  GoalSet want = objects();
+  want.contains(object) ? want.erase(object) : want.insert(object);
+  for (const std::string& t : generated_)
+    if (set_->goals_of(set_->parse(t)) == want) {
+      compose(t);
+      return;
+    }
+}
+
+void GameSession::new_layout() {
+  Rng rng(++seed_);
+  layout_ = game::random_layout(rng);
+  reset_starts();
+  changed();
+}
+
+void GameSession::add_start(Cell c) {
+  if (game::is_wall(c)) return;
+  if (setting_ == game::Setting::Relaxed && std::find(layout_.objects.begin(), layout_.objects.end(), c) != layout_.objects.end()) return;
+  starts_.push_back(c);
+  paths_.reset();
+  ++version_;
+}
+
+void GameSession::reset_starts() {
+  starts_.clear();
+  if (setting_ == game::Setting::Relaxed) {
+    starts_.push_back(layout_.player);
+  } else {
+    const game::GameOracle oracle(setting_);
+    for (std::size_t s : oracle.domain().corner_starts()) starts_.push_back(oracle.domain().cell_of(s));
+  }
+  paths_.reset();
+  ++version_;
+}
+
+const render::GameTaskViews& GameSession::views() {
+  if (!views_) views_ = render::game_task_views(*set_, *expr_.expr, layout_);
+  return *views_;
+}
+
+const std::vector<render::Path>& GameSession::paths() {
+  if (!paths_) paths_ = render::game_paths(*set_, *expr_.expr, layout_, starts_);
+  return *paths_;
+}
+
+void GameSession::changed() {
+  views_.reset();
+  paths_.reset();
+  ++version_;
+}
+
+}  // namespace ta::app

@@ -1,0 +1,71 @@
+#pragma once
+// The object game as the app's document (thesis 4.4.2, 5.4, 5.5.2): a setting, its base networks
+// (the shipped ones or files), the expression and the views of its zero-shot composition, the
+// random layout shown in relaxed, and the starts of the trajectories. No drawing, no threads.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "game_data.hpp"
+#include "session.hpp"
+
+namespace ta::app {
+
+// A network of the set, as its file says.
+struct NetworkInfo {
+  std::string task, file;
+  long steps = 0;
+  std::vector<std::pair<long, double>> log;  // (steps, optimal fraction or success rate)
+};
+
+class GameSession {
+ public:
+  // Loads the setting's shipped networks, or `files`; throws io::NetworkFileError naming a bad file.
+  explicit GameSession(game::Setting setting, std::vector<std::string> files = {});
+
+  game::Setting setting() const { return setting_; }
+  const std::vector<NetworkInfo>& networks() const { return info_; }
+  dqn::NetworkSet& network_set() { return *set_; }
+
+  // --- the expression (over Blue, Purple, Beige, Square, Circle)
+  bool compose(const std::string& text);
+  const ExpressionState& expression() const { return expr_; }
+  GoalSet objects() const;  // what the expression desires (empty before one parses)
+  // Adds or removes an object and composes the minimal expression of the result.
+  void toggle_object(std::size_t object);
+  // Every task the networks generate, as minimal expressions (for the picker).
+  const std::vector<std::string>& generated() const { return generated_; }
+
+  // --- the board
+  const game::Layout& layout() const { return layout_; }
+  std::uint64_t layout_seed() const { return seed_; }
+  void new_layout();  // relaxed: the next seeded random layout
+  // Trajectory starts (cells); default: the corners, relaxed: the layout's start.
+  const std::vector<Cell>& starts() const { return starts_; }
+  void add_start(Cell c);
+  void reset_starts();
+
+  // --- what the views draw, rebuilt when the expression or the layout changes
+  const render::GameTaskViews& views();
+  const std::vector<render::Path>& paths();
+  // changes whenever anything the views draw does
+  std::uint64_t version() const { return version_; }
+
+ private:
+  void changed();
+  game::Setting setting_;
+  std::unique_ptr<dqn::NetworkSet> set_;
+  std::vector<NetworkInfo> info_;
+  std::vector<std::string> generated_;
+  ExpressionState expr_;
+  game::Layout layout_;
+  std::uint64_t seed_ = 1;
+  std::vector<Cell> starts_;
+  std::optional<render::GameTaskViews> views_;
+  std::optional<std::vector<render::Path>> paths_;
+  std::uint64_t version_ = 1;
+};
+
+}  // namespace ta::app

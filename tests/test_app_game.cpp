@@ -1,0 +1,121 @@
+// The object game in the app: opened from the Domain panel, its views drawn from the shipped
+// networks, objects picked on the board, starts added on the trajectories view, and back.
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "app_harness.hpp"
+#include "gif.hpp"
+
+using namespace ta;
+using namespace ta::app;
+using namespace ta::app::test;
+
+
+TEST_CASE("the object game: every view of every setting draws from the shipped networks") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  click(app, app.rect("open-game")->centre());
+  run(app, 3);
+  REQUIRE(app.game());
+  CHECK(app.game()->setting() == game::Setting::Dsp);
+  for (const char* setting : {"dsp", "discounted", "relaxed"}) {
+    CAPTURE(setting);
+    click(app, app.rect(std::string("game-") + setting)->centre());
+    run(app, 3);
+    REQUIRE(app.game());
+    CHECK(std::string(game::setting_name(app.game()->setting())) == setting);
+    for (GameView v : kGameViews) {
+      CAPTURE(game_view_name(v));
+      app.game_panels().select(v);
+      const render::Image img = run(app, 3);
+      REQUIRE(app.rect("figure"));
+      CHECK(app.current_figure().name == game_view_name(v));
+      std::set<std::uint32_t> inside;
+      const Rect r = *app.rect("figure");
+      for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 4)
+        for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 4) inside.insert(img.at(x, y).packed());
+      CHECK(inside.size() > 8);
+    }
+  }
+  click(app, app.rect("close-game")->centre());
+  run(app, 3);
+  CHECK_FALSE(app.game());
+}
+
+TEST_CASE("the object game: clicking objects on the board composes their minimal expression") {
+  AppOptions opt;
+  opt.game = "dsp";
+  opt.expr = "Blue";
+  opt.view = "board";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  CHECK(app.game()->objects().members() == std::vector<std::size_t>{4, 5});
+  // add the purple square: Blue or the purple square, which the networks make as one expression
+  click(app, cell_on_screen(app, game::fixed_layout().objects[0]));
+  run(app, 3);
+  CHECK(app.game()->objects().members() == std::vector<std::size_t>{0, 4, 5});
+  CHECK(app.game()->expression().error.empty());
+  // and remove both blue ones: the purple square alone
+  click(app, cell_on_screen(app, game::fixed_layout().objects[4]));
+  run(app, 3);
+  click(app, cell_on_screen(app, game::fixed_layout().objects[5]));
+  run(app, 3);
+  CHECK(app.game()->objects().members() == std::vector<std::size_t>{0});
+  CHECK(app.game()->network_set().goals_of(app.game()->network_set().parse(app.game()->expression().text)).members() == std::vector<std::size_t>{0});
+}
+
+TEST_CASE("the object game: a click on the trajectories view adds a start and plays its episode") {
+  AppOptions opt;
+  opt.game = "discounted";
+  opt.expr = "Square";
+  opt.view = "trajectories";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  const std::size_t before = app.game()->starts().size();
+  click(app, cell_on_screen(app, {4, 1}));
+  run(app, 3);
+  REQUIRE(app.game()->starts().size() == before + 1);
+  CHECK(app.game()->starts().back() == Cell{4, 1});
+  // the new episode ends at a square (collected), as the composed networks play it
+  const auto& paths = app.game()->paths();
+  REQUIRE(paths.size() == before + 1);
+  CHECK(paths.back().cells.front() == Cell{4, 1});
+  CHECK(paths.back().stopped);
+}
+
+TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame per state of the longest path") {
+  for (bool game : {false, true}) {
+    CAPTURE(game);
+    AppOptions opt;
+    if (game) opt.game = "dsp";
+    opt.expr = game ? "Blue | Square" : "T ^ L";
+    opt.view = "trajectories";
+    App app(opt, platform().font());
+    app.export_gif = [](const std::vector<ViewFigure>& frames, int delay, const std::string& path, std::string* error) {
+      return platform().export_gif(frames, delay, path, error);
+    };
+    run(app, 4);
+    const std::vector<ViewFigure> frames = app.animation_frames();
+    REQUIRE(frames.size() > 3);
+    const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-anim-" + (game ? "game" : "map") + ".gif";
+    app.export_animation(path);
+    CHECK(app.notice().starts_with("exported"));
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<render::Image> decoded = render::decode_gif(bytes);
+    CHECK(decoded.size() == frames.size());
+    CHECK(decoded.front().width == frames.front().width);
+    std::remove(path.c_str());
+    // on another view there is nothing to animate, and the app says so
+    if (game) app.game_panels().select(GameView::Board);
+    else app.select_view(View::Evf);
+    run(app, 2);
+    CHECK(app.animation_frames().empty());
+    app.export_animation(path);
+    CHECK(app.notice().starts_with("error"));
+  }
+}
