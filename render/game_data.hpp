@@ -34,22 +34,4 @@ std::vector<int> relaxed_arrows(const std::vector<double>& relaxed_q);
 // An episode as a path on the board.
 Path path_of(const dqn::GameEpisode& e, Rgba color);
 
-// Everything the game's views draw of one composed task: on the fixed layout (dsp, discounted)
-// or on `layout` (relaxed), the networks' and the exact values with their GPI arrows, and the
-// per-goal maps (game_evf_grid).
-struct GameTaskViews {
-  GridDomain board;
-  CellGrid learned, exact;
-  std::vector<int> learned_arrows, exact_arrows;
-  EvfGridData evf;
-};
-GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout);
-// Greedy episodes of the composed task from each start (the fixed layout with the player there;
-// relaxed: `relaxed_layout` with the player there), coloured by path_color.
-std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
-
-// All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
-// V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal.
-BoxPlotData game_return_gaps(dqn::NetworkSet& set);
-
 }  // namespace ta::render

@@ -66,8 +66,13 @@ TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as t
     CHECK(success == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
     CHECK(net.meta.command.find("dqn train --setting relaxed --task " + std::string(task)) != std::string::npos);
   }
+  // composed zero-shot, they play as the committed `dqn eval --setting relaxed --expr 'Blue & Square'
+  // --layouts 30 --seed 1 --json` recorded (a regression check: these networks are far from optimal)
   dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
-  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {"Blue | Purple", "Blue & Square"}, 50, 7);
-  REQUIRE(r.scores.size() == 2);
-  for (const auto& s : r.scores) CHECK(s.layouts == 50);
+  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {"Blue & Square"}, 30, 1);
+  const std::vector<nlohmann::json> recorded = json_lines(dir + "eval-30-layouts.jsonl");
+  REQUIRE(recorded.size() == 2);
+  REQUIRE(r.scores.size() == 1);
+  CHECK(r.scores[0].success_rate() == doctest::Approx(recorded[0]["success_rate"].get<double>()).epsilon(1e-12));
+  CHECK(r.scores[0].mean_return_gap == doctest::Approx(recorded[0]["mean_return_gap"].get<double>()).epsilon(1e-9));
 }

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "draw_game.hpp"
-#include "game_data.hpp"
+#include "game_task_views.hpp"
 #include "network_file.hpp"
 #include "network_set_file.hpp"
 #include "parts.hpp"
@@ -37,13 +37,13 @@ struct TaskRow {
 
 TaskRow task_row(dqn::NetworkSet& set, const std::string& task, const game::Layout& relaxed_layout) {
   const TaskExpr expr = set.parse(task);
-  render::GameTaskViews v = render::game_task_views(set, expr, relaxed_layout);
+  GameTaskViews v = game_task_views(set, expr, relaxed_layout);
   const std::vector<Cell> starts = set.setting() == game::Setting::Relaxed ? std::vector<Cell>{relaxed_layout.player} : [&] {
     std::vector<Cell> cells;
     for (std::size_t s : v.board.corner_starts()) cells.push_back(v.board.cell_of(s));
     return cells;
   }();
-  const std::vector<render::Path> paths = render::game_paths(set, expr, relaxed_layout, starts);
+  const std::vector<render::Path> paths = game_paths(set, expr, relaxed_layout, starts);
   return {task, {{"networks: value, GPI policy", v.learned, v.learned_arrows},
                  {starts.size() > 1 ? "networks: greedy episodes" : "networks: greedy episode", v.learned, {}, paths},
                  {"exact value (same rewards)", v.exact, v.exact_arrows}}};
@@ -96,7 +96,7 @@ render::Figure game_board() {
 
 render::Figure game_evf(game::Setting s) {
   dqn::NetworkSet set = shipped(s);
-  const render::GameTaskViews v = render::game_task_views(set, set.parse("Blue"), relaxed_figure_layout());
+  const GameTaskViews v = game_task_views(set, set.parse("Blue"), relaxed_figure_layout());
   const render::Scale scale = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
   return render::evf_set_figure("", "The Blue network's values V̄(s, g) over the board (" + setting_title(s) + "): top the network, bottom the exact EVF under its rewards",
                                 {{"", v.evf}}, scale, 1, 1500, 560);
@@ -112,7 +112,7 @@ render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks
 
 render::Figure game_returns() {
   dqn::NetworkSet dsp = shipped(game::Setting::Dsp), discounted = shipped(game::Setting::Discounted);
-  std::vector<render::BoxPlotData> plots{render::game_return_gaps(dsp), render::game_return_gaps(discounted)};
+  std::vector<render::BoxPlotData> plots{game_return_gaps(dsp), game_return_gaps(discounted)};
   render::Figure f;
   f.width = 2000;
   f.height = 900;

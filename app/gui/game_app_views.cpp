@@ -89,18 +89,18 @@ ViewFigure game_board_view(GameSession& g) {
 }
 
 ViewFigure game_evf_view(GameSession& g) {
-  const render::GameTaskViews& v = g.views();
+  const figures::GameTaskViews& v = g.views();
   return render::evf_set_figure("evf", "EVF of " + game_title(g) + ": the networks (top), the exact values under their rewards (bottom)", {{"", v.evf}},
                                 render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis), 1, 1500, 560);
 }
 
 ViewFigure game_policy_view(GameSession& g) {
-  const render::GameTaskViews& v = g.views();
+  const figures::GameTaskViews& v = g.views();
   return render::policy_figure({v.learned, v.learned_arrows}, game_title(g), render::value_scale({&v.learned}, render::ColorMap::Viridis));
 }
 
 ViewFigure game_trajectories_view(GameSession& g, std::size_t shown, std::size_t* longest) {
-  const render::GameTaskViews& v = g.views();
+  const figures::GameTaskViews& v = g.views();
   const std::vector<render::Path>& paths = g.paths();
   std::size_t most = 0;
   for (const auto& p : paths) most = std::max(most, p.cells.size() - 1);
@@ -127,7 +127,7 @@ ViewFigure game_laws_view(GameSession& g) {
   std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", game_title(g).c_str(), s.policy.optimal_starts,
                 s.policy.starts, s.policy.mean_return_gap, s.evf_error_max());
   current = line;
-  const render::BoxPlotData gaps = render::game_return_gaps(set);
+  const render::BoxPlotData gaps = figures::game_return_gaps(set);
   double top = 0.25;
   for (const auto& b : gaps.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
   render::BoxPlotData plot = gaps;

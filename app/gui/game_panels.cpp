@@ -67,7 +67,7 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
     std::string objects;
     for (std::size_t o : g.objects().members()) objects += (objects.empty() ? "" : ", ") + game::object_name(o);
     ImGui::TextWrapped("desires: %s", objects.empty() ? "nothing" : objects.c_str());
-    wrapped_disabled("Click objects on the Board, EVF or policy view to add or remove them.");
+    wrapped_disabled("Click objects on the Board or Value + policy view to add or remove them.");
   }
   ImGui::End();
 }

@@ -59,6 +59,7 @@ void GameSession::new_layout() {
 void GameSession::add_start(Cell c) {
   if (game::is_wall(c)) return;
   if (setting_ == game::Setting::Relaxed && std::find(layout_.objects.begin(), layout_.objects.end(), c) != layout_.objects.end()) return;
+  if (starts_.size() >= 6) starts_.erase(starts_.begin());  // the oldest makes room: a readable view
   starts_.push_back(c);
   paths_.reset();
   ++version_;
@@ -76,13 +77,13 @@ void GameSession::reset_starts() {
   ++version_;
 }
 
-const render::GameTaskViews& GameSession::views() {
-  if (!views_) views_ = render::game_task_views(*set_, *expr_.expr, layout_);
+const figures::GameTaskViews& GameSession::views() {
+  if (!views_) views_ = figures::game_task_views(*set_, *expr_.expr, layout_);
   return *views_;
 }
 
 const std::vector<render::Path>& GameSession::paths() {
-  if (!paths_) paths_ = render::game_paths(*set_, *expr_.expr, layout_, starts_);
+  if (!paths_) paths_ = figures::game_paths(*set_, *expr_.expr, layout_, starts_);
   return *paths_;
 }
 

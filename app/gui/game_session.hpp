@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "game_data.hpp"
+#include "game_task_views.hpp"
 #include "session.hpp"
 
 namespace ta::app {
@@ -48,7 +48,7 @@ class GameSession {
   void reset_starts();
 
   // --- what the views draw, rebuilt when the expression or the layout changes
-  const render::GameTaskViews& views();
+  const figures::GameTaskViews& views();
   const std::vector<render::Path>& paths();
   // changes whenever anything the views draw does
   std::uint64_t version() const { return version_; }
@@ -63,7 +63,7 @@ class GameSession {
   game::Layout layout_;
   std::uint64_t seed_ = 1;
   std::vector<Cell> starts_;
-  std::optional<render::GameTaskViews> views_;
+  std::optional<figures::GameTaskViews> views_;
   std::optional<std::vector<render::Path>> paths_;
   std::uint64_t version_ = 1;
 };

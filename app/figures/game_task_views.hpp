@@ -1,0 +1,34 @@
+#pragma once
+// The object game's views of one composed task, computed from a network set (core's views,
+// episodes and returns) and turned into figure data by render/'s conversions: what the app's game
+// views, `render --game` and the game figures draw.
+#include <vector>
+
+#include "game_data.hpp"
+
+namespace ta::figures {
+
+using render::BoxPlotData;
+using render::CellGrid;
+using render::EvfGridData;
+using render::Path;
+
+// Everything the game's views draw of one composed task: on the fixed layout (dsp, discounted)
+// or on `layout` (relaxed), the networks' and the exact values with their GPI arrows, and the
+// per-goal maps (game_evf_grid).
+struct GameTaskViews {
+  GridDomain board;
+  CellGrid learned, exact;
+  std::vector<int> learned_arrows, exact_arrows;
+  EvfGridData evf;
+};
+GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout);
+// Greedy episodes of the composed task from each start (the fixed layout with the player there;
+// relaxed: `relaxed_layout` with the player there), coloured by path_color.
+std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
+
+// All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
+// V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal.
+BoxPlotData game_return_gaps(dqn::NetworkSet& set);
+
+}  // namespace ta::figures
