@@ -27,6 +27,7 @@ add_library(taskalgebra_core STATIC
   poset_examples.cpp
   verify.cpp
   dqn/dqn_eval.cpp
+  dqn/dqn_training.cpp
   dqn/game_views.cpp
   dqn/network_algebra.cpp
   dqn/network_set.cpp

@@ -7,6 +7,7 @@
 
 #include "app_harness.hpp"
 #include "gif.hpp"
+#include "network_file.hpp"
 
 using namespace ta;
 using namespace ta::app;
@@ -118,4 +119,34 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
     app.export_animation(path);
     CHECK(app.notice().starts_with("error"));
   }
+}
+
+TEST_CASE("the object game: a network trained live in the app has the weights dqn train gives, and joins the set") {
+  AppOptions opt;
+  opt.game = "dsp";
+  opt.expr = "Blue ^ Square";
+  opt.view = "policy";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  app.game_panels().train_task = 0;  // Blue
+  app.game_panels().train_steps = 1500;
+  app.game_panels().train_seed = 2;
+  click(app, app.rect("game-train")->centre());
+  shot("game-training", run(app, 3));  // until the job is done and its last snapshot applied
+  CHECK(app.game_training_status().state == JobState::Finished);
+  const auto& nets = app.game()->named_networks();
+  const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
+  REQUIRE(blue != nets.end());
+  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == 1500; }));
+  // the command line, same setting, task, seed and steps: the same weights, bit for bit
+  const std::string out = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-live-blue.npz";
+  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train --setting dsp --task Blue --steps 1500 --seed 2 --out " + out + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  io::SavedNetwork cli = io::load_network(out);
+  std::remove(out.c_str());
+  nn::Network<float> live = blue->network;
+  const auto a = live.parameters(), b = cli.network.parameters();
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
 }

@@ -11,7 +11,7 @@
 #include "cli_common.hpp"
 #include "game_args.hpp"
 #include "dqn_eval.hpp"
-#include "extended_dqn.hpp"
+#include "dqn_training.hpp"
 #include "network_file.hpp"
 #include "objects.hpp"
 #include "threads.hpp"
@@ -61,11 +61,6 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   return o;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
 // The command that trains the same network again (kept in its meta).
 std::string command_of(const TrainArgs& a) {
   std::string c = "taskalgebra-cli dqn train --setting " + a.setting + " --task " + a.task + " --net " + a.net + " --preset " + a.preset + " --steps " +
@@ -103,42 +98,21 @@ int train(const TrainArgs& a) {
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
                                                     : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
-  dqn::ExtendedDqn learner(setting, task, arch, opt);
+  dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report);
+  dqn::ExtendedDqn& learner = run.learner();
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  // the judges: the setting's optimal returns, and the exact EVF under the rewards the values are
-  // in (the training's γ and wrong-goal reward); relaxed: 200 seeded layouts' success rate, and
-  // the per-layout exact EVF
-  std::unique_ptr<game::GameOracle> oracle, value_oracle;
-  Evf exact;
-  if (setting != game::Setting::Relaxed) {
-    oracle = std::make_unique<game::GameOracle>(setting);
-    value_oracle = std::make_unique<game::GameOracle>(setting, learner.value_spec());
-    exact = value_oracle->evf(task);
+  while (!run.finished()) {
+    const std::size_t reports = run.log().size();
+    run.advance(a.report);
+    if (run.log().size() == reports) continue;
+    const auto [steps, fraction] = run.log().back();
+    if (a.json) std::cout << nlohmann::ordered_json{{"steps", steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
+    else std::cerr << steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << learner.progress().last_loss << "\n";
   }
-  auto score = [&]() {  // optimal_fraction (relaxed: success rate)
-    if (!oracle) return dqn::play_relaxed(task, dqn::network_policy(learner.network(), learner.inputs(), setting, learner.goals_seen()), 200, 12345).success_rate();
-    return dqn::score_policy(*oracle, task, dqn::network_evf(learner.network(), learner.inputs()).greedy_policy()).optimal_fraction();
-  };
-  auto evf_error = [&]() {  // the median over every entry; relaxed: over 10 seeded layouts' boards
-    if (!oracle) return median(dqn::relaxed_evf_errors(learner.network(), learner.goals_seen(), learner.inputs(), task, learner.value_spec(), 10, 12345));
-    const Evf learned = dqn::network_evf(learner.network(), learner.inputs());
-    std::vector<double> errors;
-    for (std::size_t i = 0; i < exact.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact.q[i]));
-    return median(errors);
-  };
-  for (long done = 0; done < a.steps;) {
-    const long chunk = std::min(a.report, a.steps - done);
-    const dqn::DqnProgress p = learner.step(chunk);
-    done += chunk;
-    if (p.diverged) throw std::runtime_error("training diverged (a NaN or infinity in the loss) after " + std::to_string(p.steps) + " steps");
-    const double fraction = score();
-    meta.log.push_back({p.steps, fraction});
-    if (a.json) std::cout << nlohmann::ordered_json{{"steps", p.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
-    else std::cerr << p.steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << p.last_loss << "\n";
-  }
-  const double fraction = score(), error = evf_error();
+  meta.log = run.log();
+  const double fraction = run.score(), error = run.evf_error();
   meta.steps = learner.progress().steps;
   meta.goals = learner.goals_seen();
   io::save_network(a.out, learner.network(), meta);

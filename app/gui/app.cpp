@@ -58,6 +58,7 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
 
 App::~App() {
   // stop the jobs before anything they write into goes away
+  game_trainer_.cancel();
   trainer_.cancel();
   analyst_.cancel();
 }
@@ -69,7 +70,8 @@ bool App::idle() const {
   const auto l = laws_.get();
   const bool laws_wanted = !game_ && view_.view == View::Laws && t && t->finished && !(l && l->world == session_.world() && l->generation == t->generation) &&
                            analyst_.status().state != JobState::Failed;
-  return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version() && !laws_wanted;
+  return !trainer_.busy() && !analyst_.busy() && !game_trainer_.busy() && seen_trained_ == trained_.version() &&
+         seen_game_trained_ == game_trained_.version() && !laws_wanted;
 }
 
 std::optional<Rect> App::rect(const std::string& id) const {
@@ -105,6 +107,11 @@ void App::step_training() {
 }
 
 void App::poll_workers() {
+  // a network trained live takes its place in the game's set at every report
+  if (game_trained_.version() != seen_game_trained_) {
+    seen_game_trained_ = game_trained_.version();
+    if (const auto snap = game_trained_.get(); snap && game_) game_->accept(*snap);
+  }
   // every new map or set of base tasks gets exact EVFs at once, until the user trains otherwise
   if (trained_generation_ != session_.generation()) {
     train(first_learner_.value_or(LearnerKind::Exact));
@@ -124,7 +131,7 @@ void App::poll_workers() {
 bool App::animating() const {
   // a paused job that has parked moves nothing; a snapshot not yet shown, or exact EVFs still to
   // solve for new base tasks, will change the screen
-  const bool training = trainer_.busy() && !trainer_.parked();
+  const bool training = (trainer_.busy() && !trainer_.parked()) || (game_trainer_.busy() && !game_trainer_.parked());
   return training || analyst_.busy() || view_.player.playing || game_panels_.animating() || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
 }
 
@@ -184,7 +191,7 @@ void App::frame() {
     place(0);
     game_panels_.draw_domain(*game_, ui, out);
     place(1);
-    game_panels_.draw_networks(*game_, ui);
+    game_panels_.draw_networks(*game_, ui, game_trainer_.status(), out);
     place(2);
     game_panels_.draw_compose(*game_, ui, out);
     place(3);

@@ -90,6 +90,7 @@ class App {
   // the style the view's figure was last drawn with (its text scale), for mapping clicks
   const render::Style& figure_style() const { return game_ ? game_panels_.figure_style() : view_.figure_style(); }
   JobStatus training_status() const { return trainer_.status(); }
+  JobStatus game_training_status() const { return game_trainer_.status(); }
   void train(LearnerKind kind, bool paused = false);
   // Training controls: the speed (an index into speeds()), one chunk while paused (or a start).
   void set_speed(int index);
@@ -134,7 +135,10 @@ class App {
   Latest<TrainingSnapshot> trained_;
   Latest<LawSnapshot> laws_;
   Latest<ExperimentSnapshot> experiment_;
+  Latest<NetworkSnapshot> game_trained_;
   Worker trainer_;   // training (a new training cancels the old one)
+  Worker game_trainer_;  // the object game's network trained live
+  std::uint64_t seen_game_trained_ = 0;
   Worker analyst_;   // laws and experiments, alongside training
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for

@@ -85,8 +85,14 @@ void App::apply(const Command& command) {
                  [&](const cmd::ResetLayout&) { reset_layout(); },
                  [&](const cmd::ShowHelp& c) { show_help_ = c.shown; },
                  [&](const cmd::Quit&) { quit_ = true; },
-                 [&](const cmd::OpenGame& c) { open_game(c.setting); },
-                 [&](const cmd::CloseGame&) { game_.reset(); },
+                 [&](const cmd::OpenGame& c) {
+                   game_trainer_.cancel();  // a network of another setting would not fit
+                   open_game(c.setting);
+                 },
+                 [&](const cmd::CloseGame&) {
+                   game_trainer_.cancel();
+                   game_.reset();
+                 },
                  [&](const cmd::GameCompose& c) {
                    game_panels_.text = c.text;
                    if (game_) game_->compose(c.text);
@@ -104,6 +110,14 @@ void App::apply(const Command& command) {
                  },
                  [&](const cmd::GameResetStarts&) {
                    if (game_) game_->reset_starts();
+                 },
+                 [&](const cmd::GameTrain& c) {
+                   if (game_) game_trainer_.start("train " + c.task, network_training_job(game_->setting(), c.task, c.steps, c.seed, 1000, game_trained_));
+                 },
+                 [&](const cmd::GameTrainingControl& c) {
+                   if (c.what == cmd::GameTraining::Pause) game_trainer_.pause();
+                   else if (c.what == cmd::GameTraining::Resume) game_trainer_.resume();
+                   else game_trainer_.cancel();
                  },
              },
              command);

@@ -68,7 +68,7 @@ void App::status_bar() {
   std::string evfs = !t ? "no EVFs" : "EVFs: " + t->source + (t->finished ? "" : st.active() ? " (learning)" : " (partly learned)");
   if (st.active()) evfs += "  |  " + st.title + ": " + job_state_name(st.state) + ", " + std::to_string(static_cast<int>(100 * std::max(0.0, st.fraction))) + "% converged";
   else if (st.state == JobState::Failed) evfs += "  |  " + st.title + " failed: " + st.detail;
-  if (game_) ImGui::Text("object game (%s)  |  %zu base networks, shipped", game::setting_name(game_->setting()), game_->networks().size());
+  if (game_) ImGui::Text("object game (%s)  |  %zu base networks", game::setting_name(game_->setting()), game_->networks().size());
   else ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
   if (!notice_.empty()) {
     ImGui::SameLine();

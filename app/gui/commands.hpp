@@ -49,6 +49,9 @@ struct GameToggleObject { std::size_t object; };
 struct GameNewLayout {};
 struct GameAddStart { Cell cell; };
 struct GameResetStarts {};
+struct GameTrain { std::string task; long steps; std::uint64_t seed; };
+enum class GameTraining { Pause, Resume, Cancel };
+struct GameTrainingControl { GameTraining what; };
 
 }  // namespace ta::app::cmd
 
@@ -58,7 +61,7 @@ using Command = std::variant<cmd::Train, cmd::StepTraining, cmd::PauseTraining, 
                              cmd::Compose, cmd::SelectView, cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings,
                              cmd::SetTool, cmd::AddTask, cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::SetPicked, cmd::OpenDialog, cmd::Undo,
                              cmd::Redo, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit, cmd::OpenGame, cmd::CloseGame, cmd::GameCompose,
-                             cmd::GameToggleObject, cmd::GameNewLayout, cmd::GameAddStart, cmd::GameResetStarts>;
+                             cmd::GameToggleObject, cmd::GameNewLayout, cmd::GameAddStart, cmd::GameResetStarts, cmd::GameTrain, cmd::GameTrainingControl>;
 
 class Commands {
  public:

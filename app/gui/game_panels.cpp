@@ -4,6 +4,9 @@
 
 #include "panel_widgets.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ta::app {
 
 void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands& out) {
@@ -29,7 +32,7 @@ void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands
   ImGui::End();
 }
 
-void GamePanels::draw_networks(const GameSession& g, const UiContext& ui) {
+void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const JobStatus& training, Commands& out) {
   if (ImGui::Begin("Base tasks")) {
     ImGui::TextWrapped("Base networks (extended DQN, thesis Algorithm 2); every other task is composed from them zero-shot.");
     for (const NetworkInfo& n : g.networks()) {
@@ -38,7 +41,47 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui) {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.file.c_str());
     }
     ui.remember("network-list");
-    wrapped_disabled("Train new ones with taskalgebra-cli dqn train (see the README); the app loads the shipped ones.");
+    ImGui::Separator();
+    // train one again, live, as `dqn train` would (compact, the CPU preset)
+    static const char* const kTasks[] = {"Blue", "Purple", "Square", "SUP"};
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+    ImGui::Combo("##train-task", &train_task, kTasks, 4);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+    ImGui::InputInt("steps", &train_steps, 1000, 10000);
+    train_steps = std::clamp(train_steps, 100, 1'000'000);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);
+    ImGui::InputInt("seed", &train_seed, 0);
+    train_seed = std::max(train_seed, 0);
+    const bool active = training.active();
+    ImGui::BeginDisabled(active);
+    if (ImGui::Button("Train")) out.push(cmd::GameTrain{kTasks[train_task], train_steps, static_cast<std::uint64_t>(train_seed)});
+    ImGui::EndDisabled();
+    ui.remember("game-train");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!active);
+    const bool paused = training.state == JobState::Paused;
+    if (ImGui::Button(paused ? "Resume" : "Pause")) out.push(cmd::GameTrainingControl{paused ? cmd::GameTraining::Resume : cmd::GameTraining::Pause});
+    ui.remember("game-pause");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) out.push(cmd::GameTrainingControl{cmd::GameTraining::Cancel});
+    ui.remember("game-cancel");
+    ImGui::EndDisabled();
+    if (training.state != JobState::Idle) {
+      ImGui::ProgressBar(static_cast<float>(std::max(0.0, training.fraction)), {-1, 0}, training.detail.c_str());
+      ui.remember("game-progress");
+      ImGui::Text("%s: %.0f steps/s, %.0f s", job_state_name(training.state), training.samples_per_second, training.seconds);
+    }
+    // the learning curve of the network being trained (or last trained)
+    for (const NetworkInfo& n : g.networks())
+      if (n.file.find("in the app") != std::string::npos && !n.log.empty()) {
+        std::vector<float> y;
+        for (const auto& [steps, f] : n.log) y.push_back(static_cast<float>(f));
+        ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, (n.task + " (judged every 1,000 steps)").c_str(), 0.0f, 1.0f,
+                         {-1, ImGui::GetFontSize() * 2.5f});
+        ui.remember("game-curve");
+      }
   }
   ImGui::End();
 }

@@ -26,7 +26,9 @@ class GamePanels {
     select_tab = true;
   }
   void draw_domain(const GameSession& g, const UiContext& ui, Commands& out);
-  void draw_networks(const GameSession& g, const UiContext& ui);
+  void draw_networks(const GameSession& g, const UiContext& ui, const JobStatus& training, Commands& out);
+  // what Train starts: a base task (Blue, Purple, Square, SUP), its steps and seed
+  int train_task = 0, train_steps = 30000, train_seed = 1;
   void draw_compose(const GameSession& g, const UiContext& ui, Commands& out);
   void draw_view(GameSession& g, const UiContext& ui, Commands& out);
   // The current view's figure (Export writes it).

@@ -9,16 +9,36 @@ namespace ta::app {
 
 GameSession::GameSession(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
   if (files.empty()) files = io::shipped_network_paths(setting);
-  set_ = std::make_unique<dqn::NetworkSet>(io::load_network_set(setting, files));
+  set_ = std::make_unique<dqn::NetworkSet>(io::load_network_set(setting, files));  // checks the files as a set
+  values_ = set_->value_spec();
   for (const std::string& f : files) {
-    const io::SavedNetwork n = io::load_network(f);
+    io::SavedNetwork n = io::load_network(f);
     info_.push_back({n.meta.task == "1" ? "SUP" : n.meta.task, f, n.meta.steps, n.meta.log});
+    nets_.push_back({n.meta.task, std::move(n.network), n.meta.goals});
   }
   generated_ = set_->generated_tasks();
   layout_ = game::fixed_layout();
   if (setting_ == game::Setting::Relaxed) new_layout();
   reset_starts();
   compose(set_->learned_tasks().empty() ? "Blue" : set_->learned_tasks().front());
+}
+
+void GameSession::accept(const NetworkSnapshot& trained) {
+  if (trained.setting != setting_) return;
+  const std::string task = trained.task == "SUP" ? "1" : trained.task;
+  std::size_t i = 0;
+  while (i < nets_.size() && nets_[i].task != task) ++i;
+  if (i == nets_.size()) {
+    nets_.push_back({task, trained.network, trained.goals});
+    info_.push_back({});
+  } else {
+    nets_[i].network = trained.network;
+    nets_[i].goals = trained.goals;
+  }
+  info_[i] = {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log};
+  set_ = std::make_unique<dqn::NetworkSet>(setting_, nets_, values_);
+  generated_ = set_->generated_tasks();
+  changed();
 }
 
 bool GameSession::compose(const std::string& text) {

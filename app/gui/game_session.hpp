@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "game_task_views.hpp"
+#include "network_job.hpp"
 #include "session.hpp"
 
 namespace ta::app {
@@ -28,6 +29,11 @@ class GameSession {
   game::Setting setting() const { return setting_; }
   const std::vector<NetworkInfo>& networks() const { return info_; }
   dqn::NetworkSet& network_set() { return *set_; }
+  const std::vector<dqn::NamedNetwork>& named_networks() const { return nets_; }
+
+  // A network trained in the app takes the place of the set's network of its task (or joins the
+  // set): the views follow it.
+  void accept(const NetworkSnapshot& trained);
 
   // --- the expression (over Blue, Purple, Beige, Square, Circle)
   bool compose(const std::string& text);
@@ -56,6 +62,8 @@ class GameSession {
  private:
   void changed();
   game::Setting setting_;
+  std::vector<dqn::NamedNetwork> nets_;  // the set's networks, kept to rebuild it
+  RewardSpec values_;
   std::unique_ptr<dqn::NetworkSet> set_;
   std::vector<NetworkInfo> info_;
   std::vector<std::string> generated_;
