@@ -1,5 +1,8 @@
 #include "draw_game.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ta::render {
 
 void draw_frame(ImDrawList* dl, ImVec2 origin, float pixel, const game::Frame& f) {
@@ -13,6 +16,27 @@ void draw_frame(ImDrawList* dl, ImVec2 origin, float pixel, const game::Frame& f
                         {origin.x + static_cast<float>(end) * pixel, origin.y + static_cast<float>(y + 1) * pixel}, c.packed());
       x = end;
     }
+}
+
+Figure board_paths_figure(const std::string& title, const game::Frame& board, std::vector<Path> paths) {
+  Figure f;
+  f.name = "trajectories";
+  f.width = 760;
+  f.height = 800;
+  constexpr int kCells = 10;  // the board's cells: 8.4 of the picture's 84 pixels each
+  auto place = [](const Style& st, ImVec2 size) {
+    const float side = std::floor(std::min(size.x - st.size(32), size.y - st.size(60)));
+    return GridLayout{{std::floor((size.x - side) / 2), st.size(44)}, side / static_cast<float>(kCells), kCells, kCells};
+  };
+  f.grid = place;
+  f.keep_aspect = false;
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, title, 0.5f);
+    const GridLayout g = place(st, size);
+    draw_frame(dl, g.origin, g.cell * static_cast<float>(kCells) / static_cast<float>(board.width), board);
+    for (const Path& p : paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped, p.head);
+  };
+  return f;
 }
 
 }  // namespace ta::render

@@ -8,6 +8,10 @@
 #include "gif.hpp"
 #include "rollouts.hpp"
 #include "view_figures.hpp"
+#include "draw_game.hpp"
+#include "game_task_views.hpp"
+#include "network_set_file.hpp"
+#include "sprites.hpp"
 #include "canonical.hpp"
 #include "map_catalog.hpp"
 #include "offscreen.hpp"
@@ -263,4 +267,32 @@ TEST_CASE("a GIF that is not one is refused with a message") {
   CHECK_THROWS_AS(decode_gif({'G', 'I', 'F', '8', '9', 'a', 0, 0}), GifError);
   CHECK_THROWS_AS(decode_gif({}), GifError);
   CHECK_THROWS_AS(encode_gif({}, 10), GifError);
+}
+
+TEST_CASE("the game's views: the difference row is the networks' values less the exact ones; episodes drawn on the board's own picture") {
+  dqn::NetworkSet set = io::load_network_set(game::Setting::Dsp, io::shipped_network_paths(game::Setting::Dsp));
+  const figures::GameTaskViews v = figures::game_task_views(set, set.parse("Blue ^ Square"), game::fixed_layout());
+  REQUIRE(v.evf.panels.size() == 14);
+  REQUIRE(v.difference.panels.size() == 7);
+  int checked = 0;
+  for (std::size_t o = 0; o < 7; ++o)
+    for (std::size_t i = 0; i < v.difference.panels[o].values.value.size(); ++i) {
+      const double net = v.evf.panels[o].values.value[i], exact = v.evf.panels[7 + o].values.value[i];
+      if (std::isnan(net)) continue;
+      CHECK(v.difference.panels[o].values.value[i] == doctest::Approx(net - exact).epsilon(1e-12));
+      ++checked;
+    }
+  CHECK(checked == 7 * 58);
+  // the trajectories view: the picture the agent sees, a wall cell in its own colour, the path over it
+  game::ObjectMask all;
+  all.fill(true);
+  const game::Frame board = game::render_board(game::fixed_layout(), all, 84);
+  const std::vector<Path> paths = figures::game_paths(set, set.parse("Blue"), game::fixed_layout(), {{4, 1}});
+  const Figure f = board_paths_figure("episodes", board, paths);
+  const Image img = renderer().render(f.width, f.height, f.draw);
+  const GridLayout g = f.grid(renderer().style(), {static_cast<float>(f.width), static_cast<float>(f.height)});
+  const ImVec2 wall = g.cell_centre(0, 0);
+  CHECK(img.at(static_cast<int>(wall.x), static_cast<int>(wall.y)) == Rgba{board.at(4, 4, 0), board.at(4, 4, 1), board.at(4, 4, 2), 255});
+  REQUIRE(paths.size() == 1);
+  CHECK(paths[0].stopped);  // Blue from (4, 1): the shipped network collects a blue object
 }

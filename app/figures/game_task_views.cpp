@@ -10,34 +10,62 @@ namespace ta::figures {
 
 using namespace render;
 
+namespace {
+
+// Per cell and object: a - b (NaN where either has no value).
+std::vector<std::vector<double>> minus(const std::vector<std::vector<double>>& a, const std::vector<std::vector<double>>& b) {
+  std::vector<std::vector<double>> out = a;
+  for (std::size_t o = 0; o < a.size(); ++o)
+    for (std::size_t i = 0; i < a[o].size(); ++i) out[o][i] = a[o][i] - b[o][i];
+  return out;
+}
+
+GameTaskViews views_of(GridDomain board, const std::vector<std::vector<double>>& learned, const std::vector<std::vector<double>>& exact,
+                       std::vector<int> learned_arrows, std::vector<int> exact_arrows) {
+  GameTaskViews out{std::move(board), {}, {}, std::move(learned_arrows), std::move(exact_arrows), {}, {}};
+  out.learned = board_values(out.board, max_over_objects(learned));
+  out.exact = board_values(out.board, max_over_objects(exact));
+  out.evf = game_evf_grid(out.board, learned, exact);
+  // the difference row: each object's, and that of the max over goals
+  std::vector<std::vector<double>> diff = minus(learned, exact);
+  EvfGridData d = game_evf_grid(out.board, diff, diff);
+  d.panels.resize(game::kObjects + 1);
+  d.panel_rows = 1;
+  const std::vector<double> max_l = max_over_objects(learned), max_e = max_over_objects(exact);
+  std::vector<double> max_d(max_l.size());
+  for (std::size_t i = 0; i < max_d.size(); ++i) max_d[i] = max_l[i] - max_e[i];
+  d.panels.back().values = board_values(out.board, max_d);
+  out.difference = std::move(d);
+  return out;
+}
+
+}  // namespace
+
 GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout) {
   if (set.setting() == game::Setting::Relaxed) {
     const dqn::RelaxedView v = dqn::relaxed_view(set, expr, relaxed_layout);
-    GridDomain board(game::board_map(relaxed_layout));
-    const auto learned = object_values(v.learned), exact = object_values(v.exact);
-    GameTaskViews out{board, board_values(board, max_over_objects(learned)), board_values(board, max_over_objects(exact)), relaxed_arrows(v.learned),
-                      relaxed_arrows(v.exact), {}};
-    out.evf = game_evf_grid(out.board, learned, exact);
-    return out;
+    return views_of(GridDomain(game::board_map(relaxed_layout)), object_values(v.learned), object_values(v.exact), relaxed_arrows(v.learned),
+                    relaxed_arrows(v.exact));
   }
   const dqn::FixedLayoutView v = dqn::fixed_layout_view(set, expr);
   const game::GameOracle oracle(set.setting());
   const GridDomain& board = oracle.domain();
-  return {board,
-          state_values(board, v.learned.values()),
-          state_values(board, v.exact.values()),
-          arrows_of(board, v.policy),
-          arrows_of(board, v.exact.greedy_policy()),
-          game_evf_grid(board, object_values(board, v.learned), object_values(board, v.exact))};
+  return views_of(board, object_values(board, v.learned), object_values(board, v.exact), arrows_of(board, v.policy), arrows_of(board, v.exact.greedy_policy()));
+}
+
+std::vector<dqn::GameEpisode> game_episodes(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts) {
+  std::vector<dqn::GameEpisode> out;
+  for (const Cell start : starts) {
+    game::Layout layout = set.setting() == game::Setting::Relaxed ? relaxed_layout : game::fixed_layout();
+    layout.player = start;
+    out.push_back(dqn::play_episode(set, expr, layout));
+  }
+  return out;
 }
 
 std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts) {
   std::vector<Path> out;
-  for (std::size_t i = 0; i < starts.size(); ++i) {
-    game::Layout layout = set.setting() == game::Setting::Relaxed ? relaxed_layout : game::fixed_layout();
-    layout.player = starts[i];
-    out.push_back(path_of(dqn::play_episode(set, expr, layout), path_color(i)));
-  }
+  for (const dqn::GameEpisode& e : game_episodes(set, expr, relaxed_layout, starts)) out.push_back(path_of(e, path_color(out.size())));
   return out;
 }
 

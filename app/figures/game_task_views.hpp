@@ -21,11 +21,14 @@ struct GameTaskViews {
   CellGrid learned, exact;
   std::vector<int> learned_arrows, exact_arrows;
   EvfGridData evf;
+  EvfGridData difference;  // networks - exact, per object and of the max over goals (one row)
 };
 GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout);
 // Greedy episodes of the composed task from each start (the fixed layout with the player there;
 // relaxed: `relaxed_layout` with the player there), coloured by path_color.
 std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
+// The same episodes with the objects left at every step (the pixel board's animation).
+std::vector<dqn::GameEpisode> game_episodes(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
 
 // All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
 // V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal.

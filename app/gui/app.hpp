@@ -85,6 +85,8 @@ class App {
   // The object game, while it is open (else nullptr).
   GameSession* game() { return game_.get(); }
   GamePanels& game_panels() { return game_panels_; }
+  // Trains a base network of the open game live (Base tasks > Train).
+  void train_game(const std::string& task, long steps, std::uint64_t seed);
   // Opens the game in a setting (its shipped networks); false with the notice saying why not.
   bool open_game(game::Setting s);
   // the style the view's figure was last drawn with (its text scale), for mapping clicks

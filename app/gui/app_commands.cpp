@@ -29,6 +29,10 @@ void App::apply_cell_edit(Cell c, bool drag) {
   else if (notice_.starts_with("error")) notice_.clear();  // the map is valid again
 }
 
+void App::train_game(const std::string& task, long steps, std::uint64_t seed) {
+  if (game_) game_trainer_.start("train " + task, network_training_job(game_->setting(), task, steps, seed, 1000, game_trained_));
+}
+
 bool App::open_game(game::Setting s) {
   try {
     auto g = std::make_unique<GameSession>(s);
@@ -111,9 +115,7 @@ void App::apply(const Command& command) {
                  [&](const cmd::GameResetStarts&) {
                    if (game_) game_->reset_starts();
                  },
-                 [&](const cmd::GameTrain& c) {
-                   if (game_) game_trainer_.start("train " + c.task, network_training_job(game_->setting(), c.task, c.steps, c.seed, 1000, game_trained_));
-                 },
+                 [&](const cmd::GameTrain& c) { train_game(c.task, c.steps, c.seed); },
                  [&](const cmd::GameTrainingControl& c) {
                    if (c.what == cmd::GameTraining::Pause) game_trainer_.pause();
                    else if (c.what == cmd::GameTraining::Resume) game_trainer_.resume();

@@ -78,6 +78,29 @@ nlohmann::ordered_json bench_frame(int runs) {
     j["vertices"] = vertices;
     j["frames"] = runs;
   }
+  {
+    // the object game's EVF view while a network trains on the worker: frames at 60 a second for
+    // 20 s, the view rebuilt at each of the training's judgements (every 1,000 steps)
+    AppOptions opt;
+    opt.game = "dsp";
+    opt.view = "evf";
+    opt.expr = "Blue ^ Square";
+    App a(opt, font);
+    for (int i = 0; i < 5; ++i) frame_seconds(a);
+    a.train_game("Blue", 30000, 1);
+    std::vector<double> t;
+    const auto end = Clock::now() + std::chrono::seconds(20);
+    while (Clock::now() < end) {
+      t.push_back(frame_seconds(a));
+      std::this_thread::sleep_for(std::chrono::milliseconds(16));
+    }
+    const JobStatus st = a.game_training_status();
+    j["game_view"] = "evf";
+    j["game_frame_ms"] = median(t) * 1e3;
+    j["game_frame_max_ms"] = *std::max_element(t.begin(), t.end()) * 1e3;
+    j["game_frames"] = t.size();
+    j["game_training_steps"] = st.samples;
+  }
   ImGui::DestroyContext(ctx);
   return j;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "draw_game.hpp"
+#include "sprites.hpp"
 #include "dqn_eval.hpp"
 #include "task_expr.hpp"
 
@@ -90,8 +91,24 @@ ViewFigure game_board_view(GameSession& g) {
 
 ViewFigure game_evf_view(GameSession& g) {
   const figures::GameTaskViews& v = g.views();
-  return render::evf_set_figure("evf", "EVF of " + game_title(g) + ": the networks (top), the exact values under their rewards (bottom)", {{"", v.evf}},
-                                render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis), 1, 1500, 560);
+  const render::Scale values = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
+  const render::Scale diff = render::value_scale(render::grids_of(v.difference), render::ColorMap::Diverging);
+  const std::string title = "EVF of " + game_title(g) + ": the networks, the exact values under their rewards, and their difference";
+  const render::EvfGridData evf = v.evf, difference = v.difference;
+  ViewFigure f;
+  f.name = "evf";
+  f.width = 1500;
+  f.height = 820;
+  f.colors = values;
+  f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
+    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
+    const float split = st.size(40) + (size.y - st.size(40)) * 0.64f;
+    render::draw_evf_set(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(120), split}, {{"networks (top), exact (bottom)", evf}}, values, 1);
+    render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), split}, values, "V̄(s, g)");
+    render::draw_evf_set(dl, st, {st.size(12), split}, {size.x - st.size(120), size.y - st.size(8)}, {{"networks − exact", difference}}, diff, 1);
+    render::draw_colorbar(dl, st, {size.x - st.size(100), split + st.size(4)}, {size.x - st.size(8), size.y - st.size(8)}, diff, "difference");
+  };
+  return f;
 }
 
 ViewFigure game_policy_view(GameSession& g) {
@@ -100,13 +117,23 @@ ViewFigure game_policy_view(GameSession& g) {
 }
 
 ViewFigure game_trajectories_view(GameSession& g, std::size_t shown, std::size_t* longest) {
-  const figures::GameTaskViews& v = g.views();
   const std::vector<render::Path>& paths = g.paths();
+  const std::vector<dqn::GameEpisode>& episodes = g.episodes();
   std::size_t most = 0;
   for (const auto& p : paths) most = std::max(most, p.cells.size() - 1);
   if (longest) *longest = most;
-  return render::trajectories_figure({v.learned, v.learned_arrows}, render::paths_after(paths, shown), game_title(g),
-                                     render::value_scale({&v.learned}, render::ColorMap::Viridis));
+  // the picture the agent of the first episode sees after `shown` steps (objects collected in
+  // relaxed gone), every episode's path so far drawn over it
+  game::Layout layout = g.layout();
+  game::ObjectMask present;
+  present.fill(true);
+  if (!episodes.empty()) {
+    const std::size_t k = std::min(shown, episodes[0].cells.size() - 1);
+    layout.player = episodes[0].cells[k];
+    present = episodes[0].present[k];
+  }
+  return render::board_paths_figure("Greedy episodes of " + game_title(g) + " on the board" + (paths.empty() ? ": click cells to start them" : ""),
+                                    game::render_board(layout, present, 84), render::paths_after(paths, shown));
 }
 
 ViewFigure game_laws_view(GameSession& g) {

@@ -1,6 +1,7 @@
 #include "game_session.hpp"
 
 #include "board.hpp"
+#include "view_figures.hpp"
 #include "network_file.hpp"
 #include "network_set_file.hpp"
 #include "rng.hpp"
@@ -82,6 +83,7 @@ void GameSession::add_start(Cell c) {
   if (starts_.size() >= 6) starts_.erase(starts_.begin());  // the oldest makes room: a readable view
   starts_.push_back(c);
   paths_.reset();
+  episodes_.reset();
   ++version_;
 }
 
@@ -94,6 +96,7 @@ void GameSession::reset_starts() {
     for (std::size_t s : oracle.domain().corner_starts()) starts_.push_back(oracle.domain().cell_of(s));
   }
   paths_.reset();
+  episodes_.reset();
   ++version_;
 }
 
@@ -102,14 +105,23 @@ const figures::GameTaskViews& GameSession::views() {
   return *views_;
 }
 
+const std::vector<dqn::GameEpisode>& GameSession::episodes() {
+  if (!episodes_) episodes_ = figures::game_episodes(*set_, *expr_.expr, layout_, starts_);
+  return *episodes_;
+}
+
 const std::vector<render::Path>& GameSession::paths() {
-  if (!paths_) paths_ = figures::game_paths(*set_, *expr_.expr, layout_, starts_);
+  if (!paths_) {
+    paths_.emplace();
+    for (const dqn::GameEpisode& e : episodes()) paths_->push_back(render::path_of(e, render::path_color(paths_->size())));
+  }
   return *paths_;
 }
 
 void GameSession::changed() {
   views_.reset();
   paths_.reset();
+  episodes_.reset();
   ++version_;
 }
 

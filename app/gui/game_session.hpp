@@ -56,6 +56,7 @@ class GameSession {
   // --- what the views draw, rebuilt when the expression or the layout changes
   const figures::GameTaskViews& views();
   const std::vector<render::Path>& paths();
+  const std::vector<dqn::GameEpisode>& episodes();  // the same, with the objects left at each step
   // changes whenever anything the views draw does
   std::uint64_t version() const { return version_; }
 
@@ -73,6 +74,7 @@ class GameSession {
   std::vector<Cell> starts_;
   std::optional<figures::GameTaskViews> views_;
   std::optional<std::vector<render::Path>> paths_;
+  std::optional<std::vector<dqn::GameEpisode>> episodes_;
   std::uint64_t version_ = 1;
 };
 
