@@ -2,6 +2,7 @@
 
 #include <gif_lib.h>
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -24,8 +25,8 @@ struct Source {
 };
 int read_bytes(GifFileType* gif, GifByteType* data, int n) {
   auto* src = static_cast<Source*>(gif->UserData);
-  const std::size_t k = std::min(static_cast<std::size_t>(n), src->bytes->size() - src->at);
-  std::memcpy(data, src->bytes->data() + src->at, k);
+  const std::size_t k = std::min(static_cast<std::size_t>(std::max(n, 0)), src->bytes->size() - src->at);
+  if (k > 0) std::memcpy(data, src->bytes->data() + src->at, k);  // an empty input has no data() to copy from
   src->at += k;
   return static_cast<int>(k);
 }

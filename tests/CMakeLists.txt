@@ -73,7 +73,8 @@ set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES L
 # 342 s side by side there
 set_tests_properties(core_tests PROPERTIES TIMEOUT 1200)
 set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 1200)
-set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 900)
+# the object game's tests run networks, some 6 to 10 times slower under the sanitizers
+set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 1500)
 if(XVFB_RUN)
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
   set_tests_properties(app_every_view PROPERTIES LABELS app TIMEOUT 1800)

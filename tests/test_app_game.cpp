@@ -130,7 +130,7 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   run(app, 3);
   REQUIRE(app.game());
   app.game_panels().train_task = 0;  // Blue
-  app.game_panels().train_steps = 1500;
+  app.game_panels().train_steps = 1200;
   app.game_panels().train_seed = 2;
   click(app, app.rect("game-train")->centre());
   shot("game-training", run(app, 3));  // until the job is done and its last snapshot applied
@@ -138,10 +138,10 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   const auto& nets = app.game()->named_networks();
   const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
   REQUIRE(blue != nets.end());
-  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == 1500; }));
+  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == 1200; }));
   // the command line, same setting, task, seed and steps: the same weights, bit for bit
   const std::string out = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-live-blue.npz";
-  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train --setting dsp --task Blue --steps 1500 --seed 2 --out " + out + " > /dev/null 2>&1";
+  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train --setting dsp --task Blue --steps 1200 --seed 2 --out " + out + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   io::SavedNetwork cli = io::load_network(out);
   std::remove(out.c_str());
