@@ -3,6 +3,7 @@
 set -uo pipefail
 app=$1
 data=$2
+assets=${TASKALGEBRA_ASSETS:-$(cd "$(dirname "$0")/.." && pwd)/assets}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -63,5 +64,13 @@ for i, a in enumerate(panels):
 print("FAIL saved layout: " + ", ".join(bad) if bad else "ok   the saved layout fits the window")
 sys.exit(1 if bad else 0)
 PY
+# the object game's own network files: one replaces its task's shipped network; refusals exit 2
+check "--networks with --game" 0 "$app" --game discounted --networks "$assets/networks/discounted/Square.npz" --view evf --frames 2 --screenshot "$tmp/net.png"
+check "--networks without --game" 2 "$app" --networks "$assets/networks/dsp/Blue.npz" --frames 1 --screenshot "$tmp/x.png"
+grep -q "needs --game" "$tmp/err" || { echo "FAIL --networks without --game message"; cat "$tmp/err"; fail=1; }
+check "--networks of another setting" 2 "$app" --game dsp --networks "$assets/networks/relaxed/Blue.npz" --frames 1 --screenshot "$tmp/x.png"
+grep -q "relaxed setting, not dsp" "$tmp/err" || { echo "FAIL --networks setting message"; cat "$tmp/err"; fail=1; }
+check "--networks not a network" 2 "$app" --game dsp --networks "$data/tiny.map" --frames 1 --screenshot "$tmp/x.png"
+[ ! -e "$tmp/x.png" ] || { echo "FAIL a refused run wrote a screenshot"; fail=1; }
 check "--no-wait captures while training" 0 "$app" --map four-rooms-40 --learner eql --speed 10000 --no-wait --frames 3 --screenshot "$tmp/live.png"
 exit $fail

@@ -49,13 +49,17 @@ inline void apply_input(ImGuiIO& io) {
   g_input.chars.clear();
 }
 
-// Runs frames until the app is idle (and at least n frames), returning the last capture.
-inline render::Image run(App& app, int n = 3) {
+// Runs frames until the app is idle (and at least n frames, at most `limit` of waiting), returning
+// the last capture. `pause` between waiting frames leaves the cores to a worker (the sanitizer
+// builds train networks several times slower, and every frame drawn competes with them).
+inline render::Image run(App& app, int n = 3, std::chrono::seconds limit = std::chrono::seconds(60),
+                         std::chrono::milliseconds pause = std::chrono::milliseconds(0)) {
   render::Image img;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  const auto end = std::chrono::steady_clock::now() + limit;
   bool waited = false;
   for (int i = 0; i < n || (!app.idle() && std::chrono::steady_clock::now() < end); ++i) {
     waited = i >= n;
+    if (waited) std::this_thread::sleep_for(pause);
     platform().frame([&] { app.frame(); }, apply_input, &img);
   }
   if (waited) platform().frame([&] { app.frame(); }, apply_input, &img);  // the finished state drawn

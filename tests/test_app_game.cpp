@@ -82,7 +82,8 @@ TEST_CASE("the object game: a click on the trajectories view adds a start and pl
   REQUIRE(app.game()->starts().size() == before + 1);
   CHECK(app.game()->starts().back() == Cell{4, 1});
   // the new episode ends at a square (collected), as the composed networks play it
-  const auto& paths = app.game()->paths();
+  REQUIRE(app.game_view_data());
+  const auto& paths = app.game_view_data()->paths;
   REQUIRE(paths.size() == before + 1);
   CHECK(paths.back().cells.front() == Cell{4, 1});
   CHECK(paths.back().stopped);
@@ -133,7 +134,8 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   app.game_panels().train_steps = 1200;
   app.game_panels().train_seed = 2;
   click(app, app.rect("game-train")->centre());
-  shot("game-training", run(app, 3));  // until the job is done and its last snapshot applied
+  // until the job is done and its last snapshot applied (1,200 steps: 5 s here, minutes under ASan)
+  shot("game-training", run(app, 3, std::chrono::seconds(900), std::chrono::milliseconds(100)));
   CHECK(app.game_training_status().state == JobState::Finished);
   const auto& nets = app.game()->named_networks();
   const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
@@ -144,9 +146,92 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train --setting dsp --task Blue --steps 1200 --seed 2 --out " + out + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   io::SavedNetwork cli = io::load_network(out);
-  std::remove(out.c_str());
   nn::Network<float> live = blue->network;
   const auto a = live.parameters(), b = cli.network.parameters();
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
+  // the CLI's file loaded into the app (Base tasks > Load network...) takes Blue's place, and the
+  // views are computed again for it
+  const auto before = app.game_view_data();
+  app.load_network(out);
+  CHECK(app.notice() == "loaded " + out + " as the Blue network");
+  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [&](const NetworkInfo& n) { return n.file == out && n.steps == 1200; }));
+  run(app, 3);
+  REQUIRE(app.game_view_data());
+  CHECK(app.game_view_data() != before);
+  CHECK(app.game_view_data()->views_key == app.game()->views_key());
+  std::remove(out.c_str());
+}
+
+TEST_CASE("the object game: network files that do not fit the set are refused with the reason, and the set stays") {
+  AppOptions opt;
+  opt.game = "dsp";
+  opt.view = "evf";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  const std::uint64_t key = app.game()->views_key();
+  const std::vector<NetworkInfo> nets = app.game()->networks();
+  auto unchanged = [&] {
+    CHECK(app.game()->views_key() == key);
+    CHECK(app.game()->networks().size() == nets.size());
+    for (std::size_t i = 0; i < nets.size(); ++i) CHECK(app.game()->networks()[i].file == nets[i].file);
+  };
+  // another setting's network (relaxed: 4 actions)
+  app.load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz");
+  CHECK(app.notice().find("a network of the relaxed setting, not dsp") != std::string::npos);
+  unchanged();
+  // a map, a file that is not there
+  for (const std::string& f : {std::string(TASKALGEBRA_TEST_DATA) + "/tiny.map", std::string("/nonexistent/Blue.npz")}) {
+    CAPTURE(f);
+    app.load_network(f);
+    CHECK(app.notice().starts_with("error: " + f + ": "));
+    unchanged();
+  }
+  // a trained snapshot of another setting, and one whose network has the wrong actions
+  NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz").network, {}, 10, 10, 1, {}, true};
+  CHECK_FALSE(app.game()->accept(other).empty());
+  other.setting = game::Setting::Dsp;
+  other.goals.assign(game::kObjects, true);
+  const std::string why = app.game()->accept(other);
+  CHECK(why.find("action") != std::string::npos);
+  unchanged();
+  // while the game is open, dropping a network file loads it; a tabular EVF model opens as models
+  app.open_path(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/dsp/Square.npz");
+  CHECK(app.game());
+  CHECK(app.notice().ends_with("as the Square network"));
+  const std::string model = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-tabular-T.npz";
+  const std::string cmd = std::string(TASKALGEBRA_CLI) + " learn --map four-rooms --task T --learner exact --out " + model + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  app.open_path(model);
+  CHECK_FALSE(app.game());
+  CHECK(app.notice().find("error") == std::string::npos);
+  std::remove(model.c_str());
+}
+
+TEST_CASE("the object game: the views are computed on a worker; the window draws the last ones meanwhile") {
+  AppOptions opt;
+  opt.game = "dsp";
+  opt.expr = "Blue";
+  opt.view = "laws";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  const auto first = app.game_view_data();
+  REQUIRE(first);
+  REQUIRE(first->laws);
+  CHECK(first->laws->gaps);
+  // a new expression: the Laws view's 64 tasks take seconds, so the frame right after it draws
+  // the previous data, marked as updating, and the app is not idle until the new data arrives
+  app.game()->compose("Blue & Square");
+  frames(app, 1);
+  CHECK(app.game_view_data() == first);
+  CHECK(app.rect("game-updating"));
+  CHECK_FALSE(app.idle());
+  run(app, 3, std::chrono::seconds(600));
+  REQUIRE(app.game_view_data() != first);
+  CHECK(app.game_view_data()->views_key == app.game()->views_key());
+  CHECK(app.current_figure().name == "laws");
+  frames(app, 1);
+  CHECK_FALSE(app.rect("game-updating"));
 }

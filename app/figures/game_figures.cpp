@@ -112,21 +112,14 @@ render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks
 
 render::Figure game_returns() {
   dqn::NetworkSet dsp = shipped(game::Setting::Dsp), discounted = shipped(game::Setting::Discounted);
-  std::vector<render::BoxPlotData> plots{game_return_gaps(dsp), game_return_gaps(discounted)};
+  const std::vector<ReturnGapPlot> plots{game_return_gaps(dsp), game_return_gaps(discounted)};
   render::Figure f;
   f.width = 2000;
   f.height = 900;
-  std::vector<double> tops;  // each plot's y range: up to its largest gap, in quarters
-  for (auto& p : plots) {
-    double top = 0.25;
-    for (const auto& b : p.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
-    tops.push_back(top);
-    p.tick = top <= 1 ? 0.25 : top <= 3 ? 0.5 : 1.0;
-  }
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     const float h = (size.y - st.size(30)) / 2;
     for (std::size_t i = 0; i < plots.size(); ++i)
-      render::draw_boxplot(dl, st, {st.size(8), st.size(6) + h * static_cast<float>(i)}, {size.x - st.size(8), h * static_cast<float>(i + 1)}, plots[i], 0.0, tops[i]);
+      render::draw_boxplot(dl, st, {st.size(8), st.size(6) + h * static_cast<float>(i)}, {size.x - st.size(8), h * static_cast<float>(i + 1)}, plots[i].boxes, 0.0, plots[i].top);
     render::draw_text(dl, st, {st.size(8), size.y - st.size(22)}, st.text * 0.85f, render::kInk,
                       "each task labelled by the objects it desires, in the order purple-square, purple-circle, beige-square, beige-circle, blue-square, blue-circle; box: quartiles, whiskers: the smallest and largest gap");
   };

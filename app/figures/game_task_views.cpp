@@ -48,8 +48,7 @@ GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const 
                     relaxed_arrows(v.exact));
   }
   const dqn::FixedLayoutView v = dqn::fixed_layout_view(set, expr);
-  const game::GameOracle oracle(set.setting());
-  const GridDomain& board = oracle.domain();
+  const GridDomain board(game::board_map(game::fixed_layout()));  // the oracle's board
   return views_of(board, object_values(board, v.learned), object_values(board, v.exact), arrows_of(board, v.policy), arrows_of(board, v.exact.greedy_policy()));
 }
 
@@ -63,15 +62,19 @@ std::vector<dqn::GameEpisode> game_episodes(dqn::NetworkSet& set, const TaskExpr
   return out;
 }
 
-std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts) {
+std::vector<Path> game_paths(const std::vector<dqn::GameEpisode>& episodes) {
   std::vector<Path> out;
-  for (const dqn::GameEpisode& e : game_episodes(set, expr, relaxed_layout, starts)) out.push_back(path_of(e, path_color(out.size())));
+  for (const dqn::GameEpisode& e : episodes) out.push_back(path_of(e, path_color(out.size())));
   return out;
+}
+
+std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts) {
+  return game_paths(game_episodes(set, expr, relaxed_layout, starts));
 }
 
 // One box per task of the return gaps V*(s) - G(s) over the 58 starts; the red count: starts
 // where the composed policy is not optimal.
-BoxPlotData game_return_gaps(dqn::NetworkSet& set) {
+ReturnGapPlot game_return_gaps(dqn::NetworkSet& set) {
   const dqn::ComposedReturns r = dqn::composed_returns(set, dqn::all_game_tasks());
   BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + std::string(game::setting_name(set.setting())) + "): return gap to the optimum from each of the 58 starts",
                            "V*(s) − return", {}, "off", 0.25};
@@ -85,7 +88,10 @@ BoxPlotData game_return_gaps(dqn::NetworkSet& set) {
     // whiskers to the extremes: a few non-optimal starts are what this figure is for
     plot.boxes.push_back({bits, g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
   }
-  return plot;
+  double top = 0.25;
+  for (const auto& b : plot.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
+  plot.tick = top <= 1 ? 0.25 : top <= 3 ? 0.5 : 1.0;
+  return {std::move(plot), top};
 }
 
 

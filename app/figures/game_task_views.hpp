@@ -29,9 +29,15 @@ GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const 
 std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
 // The same episodes with the objects left at every step (the pixel board's animation).
 std::vector<dqn::GameEpisode> game_episodes(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);
+std::vector<Path> game_paths(const std::vector<dqn::GameEpisode>& episodes);
 
 // All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
-// V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal.
-BoxPlotData game_return_gaps(dqn::NetworkSet& set);
+// V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal;
+// the y axis from 0 to `top`, the largest gap rounded up to a quarter, its tick to suit.
+struct ReturnGapPlot {
+  BoxPlotData boxes;
+  double top = 0.25;
+};
+ReturnGapPlot game_return_gaps(dqn::NetworkSet& set);
 
 }  // namespace ta::figures

@@ -44,6 +44,8 @@ App::App(const AppOptions& opt, ImFont* figure_font) : font_(figure_font), ui_sc
     const auto s = game::parse_setting(opt.game);
     if (!s) notice_ = "error: unknown game setting '" + opt.game + "' (dsp, discounted, relaxed)";
     else if (open_game(*s)) {
+      for (const std::string& f : opt.networks)
+        if (const std::string error = game_->load(f); !error.empty()) notice_ = "error: " + error;
       if (!opt.expr.empty()) {
         game_->compose(opt.expr);
         game_panels_.text = opt.expr;
@@ -71,7 +73,7 @@ bool App::idle() const {
   const bool laws_wanted = !game_ && view_.view == View::Laws && t && t->finished && !(l && l->world == session_.world() && l->generation == t->generation) &&
                            analyst_.status().state != JobState::Failed;
   return !trainer_.busy() && !analyst_.busy() && !game_trainer_.busy() && seen_trained_ == trained_.version() &&
-         seen_game_trained_ == game_trained_.version() && !laws_wanted;
+         seen_game_trained_ == game_trained_.version() && !laws_wanted && (!game_ || game_views_.settled(*game_, game_panels_.view == GameView::Laws));
 }
 
 std::optional<Rect> App::rect(const std::string& id) const {
@@ -110,7 +112,8 @@ void App::poll_workers() {
   // a network trained live takes its place in the game's set at every report
   if (game_trained_.version() != seen_game_trained_) {
     seen_game_trained_ = game_trained_.version();
-    if (const auto snap = game_trained_.get(); snap && game_) game_->accept(*snap);
+    if (const auto snap = game_trained_.get(); snap && game_)
+      if (const std::string error = game_->accept(*snap); !error.empty()) notice_ = "error: the trained network cannot join the set: " + error;
   }
   // every new map or set of base tasks gets exact EVFs at once, until the user trains otherwise
   if (trained_generation_ != session_.generation()) {
@@ -132,7 +135,7 @@ bool App::animating() const {
   // a paused job that has parked moves nothing; a snapshot not yet shown, or exact EVFs still to
   // solve for new base tasks, will change the screen
   const bool training = (trainer_.busy() && !trainer_.parked()) || (game_trainer_.busy() && !game_trainer_.parked());
-  return training || analyst_.busy() || view_.player.playing || game_panels_.animating() || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
+  return training || analyst_.busy() || game_views_.busy() || view_.player.playing || game_panels_.animating() || seen_trained_ != trained_.version() || trained_generation_ != session_.generation();
 }
 
 namespace {
@@ -195,7 +198,9 @@ void App::frame() {
     place(2);
     game_panels_.draw_compose(*game_, ui, out);
     place(3);
-    game_panels_.draw_view(*game_, ui, out);
+    const bool laws = game_panels_.view == GameView::Laws;
+    const auto data = game_views_.get(*game_, laws);
+    game_panels_.draw_view(*game_, data, data && data->answers(game_->views_key(), game_->starts_key(), laws), game_views_.error(*game_), ui, out);
   } else {
     place(0);
     domain_.draw(session_, ui, out);

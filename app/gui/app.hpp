@@ -17,6 +17,7 @@
 #include "domain_panel.hpp"
 #include "file_browser.hpp"
 #include "game_panels.hpp"
+#include "game_view_worker.hpp"
 #include "session.hpp"
 #include "tasks_panel.hpp"
 #include "ui_context.hpp"
@@ -38,6 +39,7 @@ struct AppOptions {
   double speed = 0;                // steps a second for that training (0: full speed)
   bool first_launch = false;       // no saved layout yet: greet and point to the Tour
   std::string game;                // dsp, discounted or relaxed: open the object game instead of a map
+  std::vector<std::string> networks;  // with game: network files, each in place of its task's shipped one
 };
 
 class App {
@@ -81,10 +83,12 @@ class App {
   int tour_step() const { return view_.tour.step; }
   bool playing() const { return view_.player.playing; }
   std::size_t shown_steps() const { return view_.player.play.shown; }
-  const ViewFigure& current_figure() { return game_ ? game_panels_.figure(*game_) : view_.figure(session_, context()); }
+  const ViewFigure& current_figure() { return game_ ? game_panels_.figure(*game_, game_views_.last()) : view_.figure(session_, context()); }
   // The object game, while it is open (else nullptr).
   GameSession* game() { return game_.get(); }
   GamePanels& game_panels() { return game_panels_; }
+  // What the game's views last drew from (computed on a worker; nullptr before any).
+  std::shared_ptr<const GameViewData> game_view_data() const { return game_views_.last(); }
   // Trains a base network of the open game live (Base tasks > Train).
   void train_game(const std::string& task, long steps, std::uint64_t seed);
   // Opens the game in a setting (its shipped networks); false with the notice saying why not.
@@ -103,6 +107,7 @@ class App {
   // The user's file actions (menus, shortcuts, drops); results and errors go to notice().
   void save_models(const std::string& folder);
   void load_models(const std::string& path);
+  void load_network(const std::string& path);  // into the open game's set
   void export_view(const std::string& path);
   void save_map(const std::string& path);  // the map format, atomically
   void open_shipped(const std::string& name);
@@ -156,6 +161,7 @@ class App {
   FileBrowser browser_;
   std::unique_ptr<GameSession> game_;  // the object game, in place of the map while open
   GamePanels game_panels_;
+  GameViewWorker game_views_;  // the game's views computed off the UI thread
   std::string notice_;
   std::map<std::string, Rect> rects_;
 };

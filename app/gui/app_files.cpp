@@ -9,6 +9,7 @@
 #include "map_catalog.hpp"
 #include "map_tasks.hpp"
 #include "model_set.hpp"
+#include "network_file.hpp"
 #include "npz.hpp"
 
 namespace fs = std::filesystem;
@@ -45,6 +46,10 @@ void App::open_dialog(cmd::Dialog d) {
       browser_.open("Save the map as .map", FileBrowser::Mode::SaveFile, {".map"},
                     keep_open_on_error([this](const std::string& p) { save_map(fs::path(p).extension() == ".map" ? p : p + ".map"); }),
                     session_.world()->map().name + ".map");
+      break;
+    case cmd::Dialog::LoadNetwork:
+      browser_.open("Load a network of the object game (.npz, from dqn train)", FileBrowser::Mode::OpenFile, {".npz"},
+                    keep_open_on_error([this](const std::string& p) { load_network(p); }));
       break;
     case cmd::Dialog::ExportEvf:
       browser_.open("Export the composed EVF", FileBrowser::Mode::SaveFile, {".npz"}, keep_open_on_error([this](const std::string& p) { export_evf(p); }),
@@ -100,8 +105,13 @@ void App::save_map(const std::string& path) {
 }
 
 void App::open_path(const std::string& path) {
-  game_.reset();  // a map or models take the game's place
   const std::string ext = fs::path(path).extension().string();
+  // while the game is open, a network file joins its set
+  if (game_ && ext == ".npz" && io::is_network_file(path)) {
+    load_network(path);
+    return;
+  }
+  game_.reset();  // a map or models take the game's place
   if (ext == ".npz") {
     load_models(path);
     return;
@@ -112,6 +122,21 @@ void App::open_path(const std::string& path) {
   } else {
     notice_ = "error: " + session_.map_problem().message;
   }
+}
+
+void App::load_network(const std::string& path) {
+  if (!game_) {
+    notice_ = "error: open the object game first (Domain > Object game)";
+    return;
+  }
+  const std::string error = game_->load(path);
+  if (!error.empty()) {
+    notice_ = "error: " + error;
+    return;
+  }
+  const auto& nets = game_->networks();
+  const auto it = std::find_if(nets.begin(), nets.end(), [&](const NetworkInfo& n) { return n.file == path; });
+  notice_ = "loaded " + path + (it != nets.end() ? " as the " + it->task + " network" : std::string());
 }
 
 void App::save_models(const std::string& folder) {
@@ -224,10 +249,11 @@ void App::export_view(const std::string& path) {
 std::vector<ViewFigure> App::animation_frames() {
   std::vector<ViewFigure> frames;
   if (game_) {
-    if (game_panels_.view != GameView::Trajectories) return frames;
+    const auto data = game_views_.last();  // what the view shows
+    if (game_panels_.view != GameView::Trajectories || !data) return frames;
     std::size_t longest = 0;
-    game_trajectories_view(*game_, 0, &longest);
-    for (std::size_t t = 0; t <= longest; ++t) frames.push_back(game_trajectories_view(*game_, t, nullptr));
+    game_trajectories_view(*data, game_->layout(), 0, &longest);
+    for (std::size_t t = 0; t <= longest; ++t) frames.push_back(game_trajectories_view(*data, game_->layout(), t, nullptr));
     return frames;
   }
   if (view_.view != View::Trajectories || !session_.composed()) return frames;

@@ -80,7 +80,8 @@ nlohmann::ordered_json bench_frame(int runs) {
   }
   {
     // the object game's EVF view while a network trains on the worker: frames at 60 a second for
-    // 20 s, the view rebuilt at each of the training's judgements (every 1,000 steps)
+    // 20 s; at each of the training's judgements (every 1,000 steps) the network joins the set and
+    // the view's data is computed again on a worker
     AppOptions opt;
     opt.game = "dsp";
     opt.view = "evf";
@@ -89,9 +90,11 @@ nlohmann::ordered_json bench_frame(int runs) {
     for (int i = 0; i < 5; ++i) frame_seconds(a);
     a.train_game("Blue", 30000, 1);
     std::vector<double> t;
+    std::size_t updates = 0;  // new view data drawn: the views followed the training
     const auto end = Clock::now() + std::chrono::seconds(20);
-    while (Clock::now() < end) {
+    for (auto seen = a.game_view_data(); Clock::now() < end;) {
       t.push_back(frame_seconds(a));
+      if (a.game_view_data() != seen) ++updates, seen = a.game_view_data();
       std::this_thread::sleep_for(std::chrono::milliseconds(16));
     }
     const JobStatus st = a.game_training_status();
@@ -100,6 +103,7 @@ nlohmann::ordered_json bench_frame(int runs) {
     j["game_frame_max_ms"] = *std::max_element(t.begin(), t.end()) * 1e3;
     j["game_frames"] = t.size();
     j["game_training_steps"] = st.samples;
+    j["game_view_updates"] = updates;
   }
   ImGui::DestroyContext(ctx);
   return j;

@@ -34,7 +34,7 @@ struct RemoveTask { std::size_t index; };
 struct UseGenerators {};
 struct EditCell { Cell cell; bool drag; };  // what the current tool does to a cell of the map view
 struct SetPicked { GoalSet goals; };
-enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, ExportAnimation };
+enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, ExportAnimation, LoadNetwork };
 struct OpenDialog { Dialog dialog; };
 struct Undo {};
 struct Redo {};

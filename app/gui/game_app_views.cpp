@@ -1,12 +1,9 @@
 #include "game_app_views.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "draw_game.hpp"
 #include "sprites.hpp"
-#include "dqn_eval.hpp"
-#include "task_expr.hpp"
 
 namespace ta::app {
 
@@ -44,12 +41,7 @@ std::string game_view_names() {
   return s;
 }
 
-std::string game_title(const GameSession& g) {
-  const auto& e = g.expression();
-  return (e.expr ? print_expr(*e.expr, game::predicate_names(), Notation::Unicode) : std::string("?")) + " (" + game::setting_name(g.setting()) + ")";
-}
-
-ViewFigure game_board_view(GameSession& g) {
+ViewFigure game_board_view(const GameSession& g) {
   game::ObjectMask all;
   all.fill(true);
   const game::Frame board = game::render_board(g.layout(), all, 84);
@@ -89,11 +81,11 @@ ViewFigure game_board_view(GameSession& g) {
   return f;
 }
 
-ViewFigure game_evf_view(GameSession& g) {
-  const figures::GameTaskViews& v = g.views();
+ViewFigure game_evf_view(const GameViewData& d) {
+  const figures::GameTaskViews& v = d.views;
   const render::Scale values = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
   const render::Scale diff = render::value_scale(render::grids_of(v.difference), render::ColorMap::Diverging);
-  const std::string title = "EVF of " + game_title(g) + ": the networks, the exact values under their rewards, and their difference";
+  const std::string title = "EVF of " + d.title + ": the networks, the exact values under their rewards, and their difference";
   const render::EvfGridData evf = v.evf, difference = v.difference;
   ViewFigure f;
   f.name = "evf";
@@ -111,61 +103,42 @@ ViewFigure game_evf_view(GameSession& g) {
   return f;
 }
 
-ViewFigure game_policy_view(GameSession& g) {
-  const figures::GameTaskViews& v = g.views();
-  return render::policy_figure({v.learned, v.learned_arrows}, game_title(g), render::value_scale({&v.learned}, render::ColorMap::Viridis));
+ViewFigure game_policy_view(const GameViewData& d) {
+  const figures::GameTaskViews& v = d.views;
+  return render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis));
 }
 
-ViewFigure game_trajectories_view(GameSession& g, std::size_t shown, std::size_t* longest) {
-  const std::vector<render::Path>& paths = g.paths();
-  const std::vector<dqn::GameEpisode>& episodes = g.episodes();
+ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest) {
   std::size_t most = 0;
-  for (const auto& p : paths) most = std::max(most, p.cells.size() - 1);
+  for (const auto& p : d.paths) most = std::max(most, p.cells.size() - 1);
   if (longest) *longest = most;
   // the picture the agent of the first episode sees after `shown` steps (objects collected in
   // relaxed gone), every episode's path so far drawn over it
-  game::Layout layout = g.layout();
+  game::Layout layout = board;
   game::ObjectMask present;
   present.fill(true);
-  if (!episodes.empty()) {
-    const std::size_t k = std::min(shown, episodes[0].cells.size() - 1);
-    layout.player = episodes[0].cells[k];
-    present = episodes[0].present[k];
+  if (!d.episodes.empty()) {
+    const std::size_t k = std::min(shown, d.episodes[0].cells.size() - 1);
+    layout.player = d.episodes[0].cells[k];
+    present = d.episodes[0].present[k];
   }
-  return render::board_paths_figure("Greedy episodes of " + game_title(g) + " on the board" + (paths.empty() ? ": click cells to start them" : ""),
-                                    game::render_board(layout, present, 84), render::paths_after(paths, shown));
+  return render::board_paths_figure("Greedy episodes of " + d.title + " on the board" + (d.paths.empty() ? ": click cells to start them" : ""),
+                                    game::render_board(layout, present, 84), render::paths_after(d.paths, shown));
 }
 
-ViewFigure game_laws_view(GameSession& g) {
-  dqn::NetworkSet& set = g.network_set();
-  // the expression on screen (the last that parsed), in the language the set reads
-  const std::string task = print_expr(*g.expression().expr, game::predicate_names());
-  char line[256];
-  std::string current;
-  if (g.setting() == game::Setting::Relaxed) {
-    const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {task}, 200, 1);
-    const dqn::RelaxedScore& s = r.scores[0];
-    std::snprintf(line, sizeof line, "%s on 200 seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", game_title(g).c_str(),
-                  100 * s.success_rate(), 100 * s.optimal_fraction(), s.mean_return_gap);
-    return message_figure("laws", line);
-  }
-  const dqn::ComposedResult r = dqn::evaluate_composed(set, {task});
-  const dqn::TableScore& s = r.scores[0];
-  std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", game_title(g).c_str(), s.policy.optimal_starts,
-                s.policy.starts, s.policy.mean_return_gap, s.evf_error_max());
-  current = line;
-  const render::BoxPlotData gaps = figures::game_return_gaps(set);
-  double top = 0.25;
-  for (const auto& b : gaps.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
-  render::BoxPlotData plot = gaps;
-  plot.tick = top <= 1 ? 0.25 : top <= 3 ? 0.5 : 1.0;
+ViewFigure game_laws_view(const GameViewData& d) {
+  if (!d.laws) return message_figure("laws", "computing the composed networks' scores ...");
+  const GameLaws& laws = *d.laws;
+  if (!laws.gaps) return message_figure("laws", laws.current);
+  const std::string current = laws.current;
+  const figures::ReturnGapPlot gaps = *laws.gaps;
   ViewFigure f;
   f.name = "laws";
   f.width = 1500;
   f.height = 620;
   f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
     render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, current, 0.5f);
-    render::draw_boxplot(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, plot, 0.0, top);
+    render::draw_boxplot(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, gaps.boxes, 0.0, gaps.top);
   };
   return f;
 }

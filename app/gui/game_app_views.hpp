@@ -1,6 +1,6 @@
 #pragma once
-// The object game's views as figures, built from the game session by render/'s builders (the
-// ones `render --game` and the game figures use).
+// The object game's views as figures, built by render/'s builders (the ones `render --game` and
+// the game figures use) from the session and the data computed for it.
 #include <optional>
 #include <string>
 
@@ -17,17 +17,16 @@ std::optional<GameView> parse_game_view(const std::string& name);
 std::string game_view_names();
 
 // The board as the agent sees it (84 x 84), its cells clickable.
-ViewFigure game_board_view(GameSession& g);
+ViewFigure game_board_view(const GameSession& g);
+// The other views draw what the worker computed (game_view_data), titled by its task.
 // Per-goal values of the composed task: the networks' above the exact EVF under their rewards.
-ViewFigure game_evf_view(GameSession& g);
-ViewFigure game_policy_view(GameSession& g);
-// shown: steps of each episode drawn (the animation); longest: set to the longest episode's
-ViewFigure game_trajectories_view(GameSession& g, std::size_t shown, std::size_t* longest);
+ViewFigure game_evf_view(const GameViewData& d);
+ViewFigure game_policy_view(const GameViewData& d);
+// Episodes drawn on `board` (the session's layout); shown: steps of each episode drawn (the
+// animation); longest: set to the longest episode's
+ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest);
 // The composed networks against the oracle: the current task's scores, and all 64 tasks' return
 // gaps (dsp, discounted) or the current task on 200 layouts (relaxed).
-ViewFigure game_laws_view(GameSession& g);
-
-// The task's name as the views title it.
-std::string game_title(const GameSession& g);
+ViewFigure game_laws_view(const GameViewData& d);
 
 }  // namespace ta::app

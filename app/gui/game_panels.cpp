@@ -41,6 +41,9 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.file.c_str());
     }
     ui.remember("network-list");
+    if (ImGui::Button("Load network...")) out.push(cmd::OpenDialog{cmd::Dialog::LoadNetwork});
+    ui.remember("game-load-network");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("a .npz of this setting (from taskalgebra-cli dqn train) takes the place of its task's network");
     ImGui::Separator();
     // train one again, live, as `dqn train` would (compact, the CPU preset)
     static const char* const kTasks[] = {"Blue", "Purple", "Square", "SUP"};
@@ -115,17 +118,21 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
   ImGui::End();
 }
 
-const ViewFigure& GamePanels::figure(GameSession& g) {
-  const auto k = std::make_tuple(view, g.version(), view == GameView::Trajectories ? shown : 0);
+const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const GameViewData> data) {
+  // the board is the session's; the other views are the data's (a new computation, a new pointer)
+  const auto k = view == GameView::Board ? std::make_tuple(view, nullptr, g.views_key(), std::size_t{0})
+                                         : std::make_tuple(view, data.get(), g.starts_key(), view == GameView::Trajectories ? shown : 0);
   if (!figure_ || key_ != k) {
-    switch (view) {
+    if (view != GameView::Board && !data) figure_ = message_figure(game_view_name(view), "computing the networks' values over the board ...");
+    else switch (view) {
       case GameView::Board: figure_ = game_board_view(g); break;
-      case GameView::Evf: figure_ = game_evf_view(g); break;
-      case GameView::Policy: figure_ = game_policy_view(g); break;
-      case GameView::Trajectories: figure_ = game_trajectories_view(g, shown, &longest); break;
-      case GameView::Laws: figure_ = game_laws_view(g); break;
+      case GameView::Evf: figure_ = game_evf_view(*data); break;
+      case GameView::Policy: figure_ = game_policy_view(*data); break;
+      case GameView::Trajectories: figure_ = game_trajectories_view(*data, g.layout(), shown, &longest); break;
+      case GameView::Laws: figure_ = game_laws_view(*data); break;
     }
     key_ = k;
+    data_ = std::move(data);
   }
   return *figure_;
 }
@@ -154,7 +161,7 @@ void GamePanels::player_controls(const UiContext& ui, Commands& out) {
   }
 }
 
-void GamePanels::draw_view(GameSession& g, const UiContext& ui, Commands& out) {
+void GamePanels::draw_view(const GameSession& g, std::shared_ptr<const GameViewData> data, bool fresh, const std::string& error, const UiContext& ui, Commands& out) {
   ImGui::Begin("View");
   if (ImGui::BeginTabBar("game-views", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (GameView v : kGameViews) {
@@ -169,8 +176,19 @@ void GamePanels::draw_view(GameSession& g, const UiContext& ui, Commands& out) {
     ImGui::EndTabBar();
   }
   if (view == GameView::Trajectories) player_controls(ui, out);
-  const ViewFigure& f = figure(g);
+  if (!error.empty()) wrapped(kErrorColour, "the views could not be computed: " + error);
+  const ViewFigure& f = figure(g, std::move(data));
+  const ImVec2 corner = ImGui::GetCursorScreenPos();
   const FigureInput in = area_.draw(f, ImGui::GetContentRegionAvail(), true, {}, ui);
+  if (!fresh && error.empty() && view != GameView::Board) {
+    // over the figure's corner, so the figure keeps its place while the worker computes
+    const char* note = "updating: computing the networks' values for the latest change ...";
+    const ImVec2 pad = ImGui::GetStyle().FramePadding, size = ImGui::CalcTextSize(note);
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddRectFilled(corner, {corner.x + size.x + 2 * pad.x, corner.y + size.y + 2 * pad.y}, IM_COL32(255, 250, 220, 235));
+    dl->AddText({corner.x + pad.x, corner.y + pad.y}, IM_COL32(90, 70, 0, 255), note);
+    ui.remember_rect("game-updating", {corner, {corner.x + size.x + 2 * pad.x, corner.y + size.y + 2 * pad.y}});
+  }
   ImGui::End();
   if (!in.cell || in.drag) return;
   if (view == GameView::Trajectories) {

@@ -1,6 +1,7 @@
 #pragma once
 // The app's panels while the object game is open, in the places of Domain, Base tasks, Compose
 // and View: the setting and layout, the networks, the expression, and the game's views.
+#include <memory>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -30,9 +31,11 @@ class GamePanels {
   // what Train starts: a base task (Blue, Purple, Square, SUP), its steps and seed
   int train_task = 0, train_steps = 30000, train_seed = 1;
   void draw_compose(const GameSession& g, const UiContext& ui, Commands& out);
-  void draw_view(GameSession& g, const UiContext& ui, Commands& out);
+  // data: what the worker last computed (nullptr before any); fresh: it is for the session as it
+  // is now (else the view says it is updating); error: why the computation failed, or ""
+  void draw_view(const GameSession& g, std::shared_ptr<const GameViewData> data, bool fresh, const std::string& error, const UiContext& ui, Commands& out);
   // The current view's figure (Export writes it).
-  const ViewFigure& figure(GameSession& g);
+  const ViewFigure& figure(const GameSession& g, std::shared_ptr<const GameViewData> data);
   bool animating() const { return playing; }
   const render::Style& figure_style() const { return area_.style(); }
 
@@ -41,7 +44,8 @@ class GamePanels {
   FigureArea area_;
   double clock_ = 0;
   std::optional<ViewFigure> figure_;
-  std::optional<std::tuple<GameView, std::uint64_t, std::size_t>> key_;
+  std::shared_ptr<const GameViewData> data_;  // what figure_ was drawn from (kept: its address is in key_)
+  std::optional<std::tuple<GameView, const GameViewData*, std::uint64_t, std::size_t>> key_;
 };
 
 }  // namespace ta::app

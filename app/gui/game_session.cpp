@@ -1,22 +1,29 @@
 #include "game_session.hpp"
 
 #include "board.hpp"
-#include "view_figures.hpp"
+#include "task_expr.hpp"
 #include "network_file.hpp"
 #include "network_set_file.hpp"
 #include "rng.hpp"
 
 namespace ta::app {
 
+namespace {
+// Keys drawn from one counter: a key of one session never answers for another.
+std::uint64_t next_key() {
+  static std::uint64_t counter = 0;  // the UI thread's alone
+  return ++counter;
+}
+std::string shown_task(const std::string& task) { return task == "1" ? "SUP" : task; }
+}  // namespace
+
 GameSession::GameSession(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
   if (files.empty()) files = io::shipped_network_paths(setting);
-  set_ = std::make_unique<dqn::NetworkSet>(io::load_network_set(setting, files));  // checks the files as a set
-  values_ = set_->value_spec();
-  for (const std::string& f : files) {
-    io::SavedNetwork n = io::load_network(f);
-    info_.push_back({n.meta.task == "1" ? "SUP" : n.meta.task, f, n.meta.steps, n.meta.log});
-    nets_.push_back({n.meta.task, std::move(n.network), n.meta.goals});
-  }
+  io::LoadedNetworks loaded = io::load_networks(setting, files);
+  for (std::size_t i = 0; i < files.size(); ++i) info_.push_back({shown_task(loaded.metas[i].task), files[i], loaded.metas[i].steps, loaded.metas[i].log});
+  nets_ = loaded.nets;
+  values_ = loaded.values;
+  set_ = std::make_unique<dqn::NetworkSet>(io::network_set_of(setting, std::move(loaded)));  // checks the files as a set
   generated_ = set_->generated_tasks();
   layout_ = game::fixed_layout();
   if (setting_ == game::Setting::Relaxed) new_layout();
@@ -24,22 +31,49 @@ GameSession::GameSession(game::Setting setting, std::vector<std::string> files) 
   compose(set_->learned_tasks().empty() ? "Blue" : set_->learned_tasks().front());
 }
 
-void GameSession::accept(const NetworkSnapshot& trained) {
-  if (trained.setting != setting_) return;
-  const std::string task = trained.task == "SUP" ? "1" : trained.task;
+std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
+  std::vector<dqn::NamedNetwork> nets = nets_;
   std::size_t i = 0;
-  while (i < nets_.size() && nets_[i].task != task) ++i;
-  if (i == nets_.size()) {
-    nets_.push_back({task, trained.network, trained.goals});
-    info_.push_back({});
-  } else {
-    nets_[i].network = trained.network;
-    nets_[i].goals = trained.goals;
+  while (i < nets.size() && nets[i].task != net.task) ++i;
+  if (i == nets.size()) nets.push_back(std::move(net));
+  else nets[i] = std::move(net);
+  try {
+    set_ = std::make_unique<dqn::NetworkSet>(setting_, nets, values_);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
   }
-  info_[i] = {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log};
-  set_ = std::make_unique<dqn::NetworkSet>(setting_, nets_, values_);
+  nets_ = std::move(nets);
+  if (i == info_.size()) info_.emplace_back();
+  info_[i] = std::move(info);
   generated_ = set_->generated_tasks();
+  // the expression on screen may use a predicate the new set cannot make
+  if (expr_.expr) try {
+      (void)set_->parse(print_expr(*expr_.expr, game::predicate_names()));
+    } catch (const std::exception&) {
+      compose(set_->learned_tasks().front());
+    }
   changed();
+  return {};
+}
+
+std::string GameSession::load(const std::string& file) {
+  try {
+    io::LoadedNetworks loaded = io::load_networks(setting_, {file});
+    if (loaded.values.gamma != values_.gamma || loaded.values.rbar_min != values_.rbar_min)
+      return file + ": its values are in other rewards (gamma, wrong-goal reward) than the set's: they do not compose";
+    const io::NetworkMeta& m = loaded.metas[0];
+    const std::string error = replace(std::move(loaded.nets[0]), {shown_task(m.task), file, m.steps, m.log});
+    return error.empty() ? error : file + ": " + error;
+  } catch (const io::NetworkFileError& e) {
+    return e.what();
+  }
+}
+
+std::string GameSession::accept(const NetworkSnapshot& trained) {
+  if (trained.setting != setting_) return "a network of the " + std::string(game::setting_name(trained.setting)) + " setting does not fit this one";
+  const std::string task = trained.task == "SUP" ? "1" : trained.task;
+  return replace({task, trained.network, trained.goals},
+                 {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log});
 }
 
 bool GameSession::compose(const std::string& text) {
@@ -82,9 +116,7 @@ void GameSession::add_start(Cell c) {
   if (setting_ == game::Setting::Relaxed && std::find(layout_.objects.begin(), layout_.objects.end(), c) != layout_.objects.end()) return;
   if (starts_.size() >= 6) starts_.erase(starts_.begin());  // the oldest makes room: a readable view
   starts_.push_back(c);
-  paths_.reset();
-  episodes_.reset();
-  ++version_;
+  starts_changed();
 }
 
 void GameSession::reset_starts() {
@@ -92,37 +124,25 @@ void GameSession::reset_starts() {
   if (setting_ == game::Setting::Relaxed) {
     starts_.push_back(layout_.player);
   } else {
-    const game::GameOracle oracle(setting_);
-    for (std::size_t s : oracle.domain().corner_starts()) starts_.push_back(oracle.domain().cell_of(s));
+    const GridDomain board(game::board_map(layout_));
+    for (std::size_t s : board.corner_starts()) starts_.push_back(board.cell_of(s));
   }
-  paths_.reset();
-  episodes_.reset();
-  ++version_;
+  starts_changed();
 }
 
-const figures::GameTaskViews& GameSession::views() {
-  if (!views_) views_ = figures::game_task_views(*set_, *expr_.expr, layout_);
-  return *views_;
+GameViewInput GameSession::view_input(bool laws) const {
+  // before any expression parsed (none of the set's names did): the empty task
+  const std::string task = expr_.expr ? print_expr(*expr_.expr, game::predicate_names()) : "0";
+  return {setting_, nets_, values_, task, game_title(*this), layout_, starts_, laws, views_key_, starts_key_};
 }
 
-const std::vector<dqn::GameEpisode>& GameSession::episodes() {
-  if (!episodes_) episodes_ = figures::game_episodes(*set_, *expr_.expr, layout_, starts_);
-  return *episodes_;
+std::string game_title(const GameSession& g) {
+  const auto& e = g.expression();
+  return (e.expr ? print_expr(*e.expr, game::predicate_names(), Notation::Unicode) : std::string("?")) + " (" + game::setting_name(g.setting()) + ")";
 }
 
-const std::vector<render::Path>& GameSession::paths() {
-  if (!paths_) {
-    paths_.emplace();
-    for (const dqn::GameEpisode& e : episodes()) paths_->push_back(render::path_of(e, render::path_color(paths_->size())));
-  }
-  return *paths_;
-}
+void GameSession::changed() { views_key_ = next_key(); }
 
-void GameSession::changed() {
-  views_.reset();
-  paths_.reset();
-  episodes_.reset();
-  ++version_;
-}
+void GameSession::starts_changed() { starts_key_ = next_key(); }
 
 }  // namespace ta::app

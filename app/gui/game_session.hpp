@@ -1,14 +1,15 @@
 #pragma once
 // The object game as the app's document (thesis 4.4.2, 5.4, 5.5.2): a setting, its base networks
 // (the shipped ones or files), the expression and the views of its zero-shot composition, the
-// random layout shown in relaxed, and the starts of the trajectories. No drawing, no threads.
+// random layout shown in relaxed, and the starts of the trajectories. No drawing, no threads:
+// its views' data is computed from view_input() (game_view_data).
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "game_task_views.hpp"
+#include "game_view_data.hpp"
 #include "network_job.hpp"
 #include "session.hpp"
 
@@ -28,12 +29,14 @@ class GameSession {
 
   game::Setting setting() const { return setting_; }
   const std::vector<NetworkInfo>& networks() const { return info_; }
-  dqn::NetworkSet& network_set() { return *set_; }
+  const dqn::NetworkSet& network_set() const { return *set_; }
   const std::vector<dqn::NamedNetwork>& named_networks() const { return nets_; }
 
-  // A network trained in the app takes the place of the set's network of its task (or joins the
-  // set): the views follow it.
-  void accept(const NetworkSnapshot& trained);
+  // A network file (of this setting, in the set's rewards) takes the place of the set's network
+  // of its task, or joins the set; "" or why it was refused (the set then stays as it was).
+  std::string load(const std::string& file);
+  // The same for a network trained in the app (at every report): the views follow it.
+  std::string accept(const NetworkSnapshot& trained);
 
   // --- the expression (over Blue, Purple, Beige, Square, Circle)
   bool compose(const std::string& text);
@@ -53,15 +56,17 @@ class GameSession {
   void add_start(Cell c);
   void reset_starts();
 
-  // --- what the views draw, rebuilt when the expression or the layout changes
-  const figures::GameTaskViews& views();
-  const std::vector<render::Path>& paths();
-  const std::vector<dqn::GameEpisode>& episodes();  // the same, with the objects left at each step
-  // changes whenever anything the views draw does
-  std::uint64_t version() const { return version_; }
+  // --- what the views draw is computed elsewhere (a worker) from this copy of the session
+  GameViewInput view_input(bool laws) const;
+  // views_key: changes with the networks, the expression or the layout (unique across sessions);
+  // starts_key: with the starts
+  std::uint64_t views_key() const { return views_key_; }
+  std::uint64_t starts_key() const { return starts_key_; }
 
  private:
+  std::string replace(dqn::NamedNetwork net, NetworkInfo info);
   void changed();
+  void starts_changed();
   game::Setting setting_;
   std::vector<dqn::NamedNetwork> nets_;  // the set's networks, kept to rebuild it
   RewardSpec values_;
@@ -72,10 +77,10 @@ class GameSession {
   game::Layout layout_;
   std::uint64_t seed_ = 1;
   std::vector<Cell> starts_;
-  std::optional<figures::GameTaskViews> views_;
-  std::optional<std::vector<render::Path>> paths_;
-  std::optional<std::vector<dqn::GameEpisode>> episodes_;
-  std::uint64_t version_ = 1;
+  std::uint64_t views_key_ = 0, starts_key_ = 0;
 };
+
+// The task's name as the views title it.
+std::string game_title(const GameSession& g);
 
 }  // namespace ta::app

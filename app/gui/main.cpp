@@ -14,6 +14,7 @@
 #include "app.hpp"
 #include "finite_options.hpp"
 #include "map_catalog.hpp"
+#include "network_set_file.hpp"
 #include "npz.hpp"
 #include "platform.hpp"
 
@@ -44,6 +45,8 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
   cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
   cli.add_option("--game", opt.game, "open the object game in a setting instead of a map: dsp, discounted or relaxed (views: board, evf, policy, trajectories, laws)")
       ->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->excludes(map);
+  cli.add_option("--networks", opt.networks, "with --game: network files (.npz from taskalgebra-cli dqn train), each in place of its task's shipped one")
+      ->check(CLI::ExistingFile);
   cli.add_option("--expr", opt.expr, "the expression to compose, e.g. \"(T | L) & !(T & L)\"");
   cli.add_option("--view", opt.view, "the view to show: " + view_names())->capture_default_str();
   cli.add_option("--slip", opt.slip, "slip probability of the moves")->check(CLI::Range(0.0, kMaxSlip))->capture_default_str();
@@ -72,11 +75,23 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
     std::cerr << "error: --slip: " << why << "\n";
     return 2;
   }
+  if (!opt.networks.empty() && opt.game.empty()) {
+    std::cerr << "error: --networks needs --game (the setting the networks are of)\n";
+    return 2;
+  }
   if (!opt.game.empty()) {
     if (!parse_game_view(opt.view)) {
       std::cerr << "error: unknown view '" << opt.view << "' of the object game; views: " << game_view_names() << "\n";
       return 2;
     }
+    // each file read as it will be (its setting, its tensors): a bad one is a usage error
+    if (const auto s = game::parse_setting(opt.game))
+      for (const std::string& f : opt.networks) try {
+          (void)io::load_networks(*s, {f});
+        } catch (const io::NetworkFileError& e) {
+          std::cerr << "error: --networks: " << e.what() << "\n";
+          return 2;
+        }
   } else if (!parse_view(opt.view)) {
     std::cerr << "error: unknown view '" << opt.view << "'; views: " << view_names() << "\n";
     return 2;

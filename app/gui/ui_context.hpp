@@ -30,7 +30,8 @@ struct UiContext {
   std::map<std::string, Rect>* rects = nullptr;
 
   // The last item's rectangle, under a name the tests look up.
-  void remember(const std::string& id) const { (*rects)[id] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}; }
+  void remember(const std::string& id) const { remember_rect(id, {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()}); }
+  void remember_rect(const std::string& id, Rect r) const { (*rects)[id] = r; }
   bool analysis_running(const char* title) const { return analysis.active() && analysis.title == title; }
 };
 

@@ -1,5 +1,6 @@
 #include "network_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -103,6 +104,16 @@ SavedNetwork load_network(const std::string& path) {
     throw NetworkFileError(path, e.reason());
   }
   return parse_network(bytes, path);
+}
+
+bool is_network_file(const std::string& path) {
+  try {
+    const std::vector<std::string> members = npz_members(read_file(path));
+    auto has = [&](const char* name) { return std::find(members.begin(), members.end(), name) != members.end(); };
+    return has("meta") && !has("Q");
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path) {

@@ -57,5 +57,8 @@ void save_network(const std::string& path, const nn::Network<float>& net, const 
 SavedNetwork load_network(const std::string& path);
 // The same from a file's bytes (`path` names it in messages).
 SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path);
+// A .npz that is meant as a network (a meta and no tabular "Q"), whether or not it loads; false
+// for a tabular EVF model and for what cannot be read as a .npz at all.
+bool is_network_file(const std::string& path);
 
 }  // namespace ta::io

@@ -13,9 +13,9 @@ std::vector<std::string> shipped_network_paths(game::Setting setting) {
   return {dir + "Blue.npz", dir + "Purple.npz", dir + "Square.npz", dir + "SUP.npz"};
 }
 
-dqn::NetworkSet load_network_set(game::Setting setting, const std::vector<std::string>& paths) {
-  std::vector<dqn::NamedNetwork> nets;
-  RewardSpec values = game::reward_spec_of(setting);
+LoadedNetworks load_networks(game::Setting setting, const std::vector<std::string>& paths) {
+  LoadedNetworks out;
+  out.values = game::reward_spec_of(setting);
   const dqn::DqnOptions defaults = dqn::DqnOptions::cpu(setting);
   std::string first;
   for (const std::string& path : paths) {
@@ -25,18 +25,28 @@ dqn::NetworkSet load_network_set(game::Setting setting, const std::vector<std::s
     const double gamma = s.meta.gamma.value_or(defaults.gamma), wrong = s.meta.wrong_goal_reward.value_or(defaults.wrong_goal_reward);
     if (first.empty()) {
       first = path;
-      values.gamma = gamma;
-      values.rbar_min = wrong;
-    } else if (gamma != values.gamma || wrong != values.rbar_min) {
+      out.values.gamma = gamma;
+      out.values.rbar_min = wrong;
+    } else if (gamma != out.values.gamma || wrong != out.values.rbar_min) {
       throw NetworkFileError(path, "its values are in other rewards (gamma, wrong-goal reward) than " + first + "'s: they do not compose");
     }
-    nets.push_back({s.meta.task, std::move(s.network), s.meta.goals});
+    out.nets.push_back({s.meta.task, std::move(s.network), s.meta.goals});
+    out.metas.push_back(std::move(s.meta));
   }
+  return out;
+}
+
+dqn::NetworkSet network_set_of(game::Setting setting, LoadedNetworks loaded) {
+  const std::size_t n = loaded.nets.size();
   try {
-    return dqn::NetworkSet(setting, std::move(nets), values);
+    return dqn::NetworkSet(setting, std::move(loaded.nets), loaded.values);
   } catch (const std::invalid_argument& e) {
-    throw NetworkFileError("the " + std::to_string(paths.size()) + " networks given", e.what());
+    throw NetworkFileError("the " + std::to_string(n) + " networks given", e.what());
   }
+}
+
+dqn::NetworkSet load_network_set(game::Setting setting, const std::vector<std::string>& paths) {
+  return network_set_of(setting, load_networks(setting, paths));
 }
 
 }  // namespace ta::io

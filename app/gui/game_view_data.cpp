@@ -1,0 +1,48 @@
+#include "game_view_data.hpp"
+
+#include <cstdio>
+
+#include "dqn_eval.hpp"
+
+namespace ta::app {
+
+namespace {
+
+GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
+  char line[256];
+  if (in.setting == game::Setting::Relaxed) {
+    const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {in.task}, 200, 1);
+    const dqn::RelaxedScore& s = r.scores[0];
+    std::snprintf(line, sizeof line, "%s on 200 seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), 100 * s.success_rate(),
+                  100 * s.optimal_fraction(), s.mean_return_gap);
+    return {line, std::nullopt};
+  }
+  const dqn::ComposedResult r = dqn::evaluate_composed(set, {in.task});
+  const dqn::TableScore& s = r.scores[0];
+  std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", in.title.c_str(), s.policy.optimal_starts,
+                s.policy.starts, s.policy.mean_return_gap, s.evf_error_max());
+  return {line, figures::game_return_gaps(set)};
+}
+
+}  // namespace
+
+GameViewData compute_game_view_data(const GameViewInput& in, const GameViewData* previous, const std::function<void()>& check) {
+  dqn::NetworkSet set(in.setting, in.nets, in.values);
+  const TaskExpr expr = set.parse(in.task);
+  const bool same_views = previous && previous->views_key == in.views_key;
+  GameViewData out{in.views_key, in.starts_key, in.title, same_views ? previous->views : figures::game_task_views(set, expr, in.layout), {}, {}, {}};
+  check();
+  if (same_views && previous->starts_key == in.starts_key) {
+    out.episodes = previous->episodes;
+    out.paths = previous->paths;
+  } else {
+    out.episodes = figures::game_episodes(set, expr, in.layout, in.starts);
+    out.paths = figures::game_paths(out.episodes);
+  }
+  check();
+  if (same_views && previous->laws) out.laws = previous->laws;
+  else if (in.laws) out.laws = laws_of(set, in);
+  return out;
+}
+
+}  // namespace ta::app
