@@ -2,7 +2,9 @@
 #include "draw.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <string>
 
 namespace ta::render {
 
@@ -22,6 +24,20 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
   }
   draw_text(dl, st, {min.x, a.y - st.size(text) * 1.5f}, text, kInk, plot.y_label);
   const float w = (b.x - a.x) / static_cast<float>(std::max<std::size_t>(1, plot.boxes.size()));
+  // labels wider than a box take turns on up to three rows, so neighbours do not collide
+  ImFont* font = st.font ? st.font : ImGui::GetFont();
+  auto rows_for = [&](float size, auto label_of) {
+    float widest = 0;
+    for (const Box& bx : plot.boxes) widest = std::max(widest, font->CalcTextSizeA(st.size(size), FLT_MAX, 0.0f, label_of(bx).c_str()).x);
+    return std::clamp(static_cast<int>(std::ceil(widest * 1.15f / w)), 1, 3);
+  };
+  const int label_rows = rows_for(text, [](const Box& bx) { return bx.label; });
+  auto failure_text = [&](const Box& bx, bool short_form) {
+    return std::to_string(bx.failures) + (short_form ? std::string() : " " + plot.failure_label);
+  };
+  // the red counts: "3 off" when two rows give it room, else the count alone
+  const bool short_failures = rows_for(text * 0.9f, [&](const Box& bx) { return failure_text(bx, false); }) > 2;
+  const int failure_rows = rows_for(text * 0.9f, [&](const Box& bx) { return failure_text(bx, short_failures); });
   for (std::size_t i = 0; i < plot.boxes.size(); ++i) {
     const Box& bx = plot.boxes[i];
     const float cx = a.x + w * (static_cast<float>(i) + 0.5f), hw = w * 0.3f;
@@ -39,12 +55,11 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
       dl->AddQuadFilled({m.x, m.y - r}, {m.x + r, m.y}, {m.x, m.y + r}, {m.x - r, m.y}, kGoal.packed());
     }
     if (bx.failures > 0) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%zu %s", bx.failures, plot.failure_label.c_str());
-      draw_text(dl, st, {cx, a.y + st.size(2)}, text * 0.9f, Rgba{200, 30, 30, 255}, buf, 0.5f);
+      const float row = static_cast<float>(i % static_cast<std::size_t>(failure_rows)) * st.size(text * 0.9f) * 1.1f;
+      draw_text(dl, st, {cx, a.y + st.size(2) + row}, text * 0.9f, Rgba{200, 30, 30, 255}, failure_text(bx, short_failures), 0.5f);
     }
-    // the task's expression under the axis, alternating rows so neighbours do not collide
-    draw_text(dl, st, {cx, b.y + st.size(4) + (i % 2) * st.size(text) * 1.1f}, text, kInk, bx.label, 0.5f);
+    // the task's expression under the axis
+    draw_text(dl, st, {cx, b.y + st.size(4) + static_cast<float>(i % static_cast<std::size_t>(label_rows)) * st.size(text) * 1.1f}, text, kInk, bx.label, 0.5f);
   }
 }
 

@@ -103,9 +103,26 @@ ViewFigure game_evf_view(const GameViewData& d) {
   return f;
 }
 
+namespace {
+
+// A line under the figure saying which object each goal letter is (the cells show a to f).
+ViewFigure with_object_legend(ViewFigure f) {
+  std::string legend = "objects:";
+  for (std::size_t o = 0; o < game::kObjects; ++o) legend += std::string(o ? "," : "") + " " + static_cast<char>('a' + o) + " " + game::object_name(o);
+  auto above = [](const render::Style& st, ImVec2 size) { return ImVec2{size.x, size.y - st.size(st.text) * 1.6f}; };
+  f.draw = [draw = f.draw, above, legend](ImDrawList* dl, const render::Style& st, ImVec2 size) {
+    draw(dl, st, above(st, size));
+    render::draw_text(dl, st, {size.x / 2, size.y - st.size(st.text) * 1.4f}, st.text, render::kInk, legend, 0.5f);
+  };
+  if (f.grid) f.grid = [grid = f.grid, above](const render::Style& st, ImVec2 size) { return grid(st, above(st, size)); };
+  return f;
+}
+
+}  // namespace
+
 ViewFigure game_policy_view(const GameViewData& d) {
   const figures::GameTaskViews& v = d.views;
-  return render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis));
+  return with_object_legend(render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis)));
 }
 
 ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest) {
