@@ -37,6 +37,7 @@ std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
   while (i < nets.size() && nets[i].task != net.task) ++i;
   if (i == nets.size()) nets.push_back(std::move(net));
   else nets[i] = std::move(net);
+  const std::vector<std::string> tasks_before = set_->learned_tasks();
   try {
     set_ = std::make_unique<dqn::NetworkSet>(setting_, nets, values_);
   } catch (const std::invalid_argument& e) {
@@ -45,7 +46,8 @@ std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
   nets_ = std::move(nets);
   if (i == info_.size()) info_.emplace_back();
   info_[i] = std::move(info);
-  generated_ = set_->generated_tasks();
+  // the minimal expressions depend on the learned tasks alone (5 ms: not at every report of a training)
+  if (set_->learned_tasks() != tasks_before) generated_ = set_->generated_tasks();
   // the expression on screen may use a predicate the new set cannot make
   if (expr_.expr) try {
       (void)set_->parse(print_expr(*expr_.expr, game::predicate_names()));
