@@ -7,6 +7,7 @@
 
 #include "app_harness.hpp"
 #include "gif.hpp"
+#include "dqn_eval.hpp"
 #include "network_file.hpp"
 
 using namespace ta;
@@ -220,7 +221,20 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   const auto first = app.game_view_data();
   REQUIRE(first);
   REQUIRE(first->laws);
-  CHECK(first->laws->gaps);
+  REQUIRE(first->laws->gaps);
+  REQUIRE(first->laws->evf_errors);
+  // all 64 tasks in both plots, in the same order; Blue's bar is Blue's own EVF error
+  REQUIRE(first->laws->evf_errors->plot.boxes.size() == 64);
+  REQUIRE(first->laws->gaps->plot.boxes.size() == 64);
+  dqn::NetworkSet set(game::Setting::Dsp, app.game()->named_networks(), app.game()->network_set().value_spec());
+  const double blue = dqn::evaluate_composed(set, {"Blue"}).scores[0].evf_error_max();
+  for (std::size_t t = 0; t < 64; ++t) {
+    const render::Box& e = first->laws->evf_errors->plot.boxes[t];
+    CHECK(e.label == first->laws->gaps->plot.boxes[t].label);
+    CHECK(e.median >= 0);
+    CHECK(e.median <= first->laws->evf_errors->top);
+    if (e.label == "000011") CHECK(e.median == doctest::Approx(blue).epsilon(1e-12));
+  }
   // a new expression: the Laws view's 64 tasks take seconds, so the frame right after it draws
   // the previous data, marked as updating, and the app is not idle until the new data arrives
   app.game()->compose("Blue & Square");

@@ -112,14 +112,14 @@ render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks
 
 render::Figure game_returns() {
   dqn::NetworkSet dsp = shipped(game::Setting::Dsp), discounted = shipped(game::Setting::Discounted);
-  const std::vector<ReturnGapPlot> plots{game_return_gaps(dsp), game_return_gaps(discounted)};
+  const std::vector<RangedBoxPlot> plots{game_return_gaps(dsp), game_return_gaps(discounted)};
   render::Figure f;
   f.width = 2000;
   f.height = 900;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     const float h = (size.y - st.size(30)) / 2;
     for (std::size_t i = 0; i < plots.size(); ++i)
-      render::draw_boxplot(dl, st, {st.size(8), st.size(6) + h * static_cast<float>(i)}, {size.x - st.size(8), h * static_cast<float>(i + 1)}, plots[i].boxes, 0.0, plots[i].top);
+      render::draw_boxplot(dl, st, {st.size(8), st.size(6) + h * static_cast<float>(i)}, {size.x - st.size(8), h * static_cast<float>(i + 1)}, plots[i].plot, 0.0, plots[i].top);
     render::draw_text(dl, st, {st.size(8), size.y - st.size(22)}, st.text * 0.85f, render::kInk,
                       "each task labelled by the objects it desires, in the order purple-square, purple-circle, beige-square, beige-circle, blue-square, blue-circle; box: quartiles, whiskers: the smallest and largest gap");
   };

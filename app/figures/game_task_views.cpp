@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dqn_eval.hpp"
 #include "rollouts.hpp"
 #include "view_figures.hpp"
 
@@ -37,6 +38,21 @@ GameTaskViews views_of(GridDomain board, const std::vector<std::vector<double>>&
   d.panels.back().values = board_values(out.board, max_d);
   out.difference = std::move(d);
   return out;
+}
+
+// A task's label: its objects' bits, in object order.
+std::string bits_of(const GoalSet& goals) {
+  std::string bits;
+  for (std::size_t o = 0; o < game::kObjects; ++o) bits += goals.contains(o) ? '1' : '0';
+  return bits;
+}
+
+// The y axis from 0 to the largest whisker rounded up to a quarter, its tick to suit.
+RangedBoxPlot with_range(BoxPlotData plot) {
+  double top = 0.25;
+  for (const auto& b : plot.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
+  plot.tick = top <= 1 ? 0.25 : top <= 3 ? 0.5 : 1.0;
+  return {std::move(plot), top};
 }
 
 }  // namespace
@@ -74,7 +90,7 @@ std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const g
 
 // One box per task of the return gaps V*(s) - G(s) over the 58 starts; the red count: starts
 // where the composed policy is not optimal.
-ReturnGapPlot game_return_gaps(dqn::NetworkSet& set) {
+RangedBoxPlot game_return_gaps(dqn::NetworkSet& set) {
   const dqn::ComposedReturns r = dqn::composed_returns(set, dqn::all_game_tasks());
   BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + std::string(game::setting_name(set.setting())) + "): return gap to the optimum from each of the 58 starts",
                            "V*(s) − return", {}, "off", 0.25};
@@ -83,15 +99,20 @@ ReturnGapPlot game_return_gaps(dqn::NetworkSet& set) {
     std::vector<double> gaps;
     for (std::size_t k = 0; k < sr.returns.size(); ++k) gaps.push_back(sr.optimal[k] - sr.returns[k]);
     const ReturnSummary g = summarise_returns(gaps);
-    std::string bits;
-    for (std::size_t o = 0; o < game::kObjects; ++o) bits += r.goals[t].contains(o) ? '1' : '0';
     // whiskers to the extremes: a few non-optimal starts are what this figure is for
-    plot.boxes.push_back({bits, g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
+    plot.boxes.push_back({bits_of(r.goals[t]), g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
   }
-  double top = 0.25;
-  for (const auto& b : plot.boxes) top = std::max(top, std::ceil(b.whisker_high * 4) / 4);
-  plot.tick = top <= 1 ? 0.25 : top <= 3 ? 0.5 : 1.0;
-  return {std::move(plot), top};
+  return with_range(std::move(plot));
+}
+
+RangedBoxPlot game_evf_errors(dqn::NetworkSet& set) {
+  const dqn::ComposedResult r = dqn::evaluate_composed(set, dqn::all_game_tasks());
+  BoxPlotData plot{"The same tasks' EVF error: the largest |Q_net − Q*| over states, goals and actions", "EVF error", {}, "off", 0.25};
+  for (std::size_t t = 0; t < r.tasks.size(); ++t) {
+    const double e = r.scores[t].evf_error_max();
+    plot.boxes.push_back({bits_of(r.goals[t]), 0.0, e, e, 0.0, e, 1, 0, false, 0});
+  }
+  return with_range(std::move(plot));
 }
 
 

@@ -34,10 +34,13 @@ std::vector<Path> game_paths(const std::vector<dqn::GameEpisode>& episodes);
 // All 64 tasks composed from the set (dsp, discounted): per task a box of the return gaps
 // V*(s) - return over the 58 starts, labelled by its objects' bits, and the starts not optimal;
 // the y axis from 0 to `top`, the largest gap rounded up to a quarter, its tick to suit.
-struct ReturnGapPlot {
-  BoxPlotData boxes;
+struct RangedBoxPlot {
+  BoxPlotData plot;
   double top = 0.25;
 };
-ReturnGapPlot game_return_gaps(dqn::NetworkSet& set);
+RangedBoxPlot game_return_gaps(dqn::NetworkSet& set);
+// The same 64 tasks' EVF errors (max over states, goals and actions of |Q_net - Q*|), one bar each
+// (a box from 0 to the error), labelled alike; the y axis from 0 to `top`.
+RangedBoxPlot game_evf_errors(dqn::NetworkSet& set);
 
 }  // namespace ta::figures

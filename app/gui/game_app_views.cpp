@@ -148,14 +148,16 @@ ViewFigure game_laws_view(const GameViewData& d) {
   const GameLaws& laws = *d.laws;
   if (!laws.gaps) return message_figure("laws", laws.current);
   const std::string current = laws.current;
-  const figures::ReturnGapPlot gaps = *laws.gaps;
+  const figures::RangedBoxPlot gaps = *laws.gaps, errors = *laws.evf_errors;
   ViewFigure f;
   f.name = "laws";
   f.width = 1500;
-  f.height = 620;
+  f.height = 900;
   f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
     render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, current, 0.5f);
-    render::draw_boxplot(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, gaps.boxes, 0.0, gaps.top);
+    const float split = st.size(40) + (size.y - st.size(40)) * 0.55f;
+    render::draw_boxplot(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), split}, gaps.plot, 0.0, gaps.top);
+    render::draw_boxplot(dl, st, {st.size(8), split + st.size(8)}, {size.x - st.size(8), size.y - st.size(8)}, errors.plot, 0.0, errors.top);
   };
   return f;
 }

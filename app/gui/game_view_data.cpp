@@ -15,13 +15,13 @@ GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
     const dqn::RelaxedScore& s = r.scores[0];
     std::snprintf(line, sizeof line, "%s on 200 seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), 100 * s.success_rate(),
                   100 * s.optimal_fraction(), s.mean_return_gap);
-    return {line, std::nullopt};
+    return {line, std::nullopt, std::nullopt};
   }
   const dqn::ComposedResult r = dqn::evaluate_composed(set, {in.task});
   const dqn::TableScore& s = r.scores[0];
   std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", in.title.c_str(), s.policy.optimal_starts,
                 s.policy.starts, s.policy.mean_return_gap, s.evf_error_max());
-  return {line, figures::game_return_gaps(set)};
+  return {line, figures::game_return_gaps(set), figures::game_evf_errors(set)};
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ struct GameViewInput {
 // return gaps of all 64 tasks.
 struct GameLaws {
   std::string current;
-  std::optional<figures::ReturnGapPlot> gaps;
+  std::optional<figures::RangedBoxPlot> gaps, evf_errors;
 };
 
 struct GameViewData {
