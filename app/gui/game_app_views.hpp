@@ -26,7 +26,7 @@ ViewFigure game_policy_view(const GameViewData& d);
 // animation); longest: set to the longest episode's
 ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest);
 // The composed networks against the oracle: the current task's scores, and all 64 tasks' return
-// gaps (dsp, discounted) or the current task on 200 layouts (relaxed).
+// gaps (dsp, discounted) or the current task on 100 layouts (relaxed).
 ViewFigure game_laws_view(const GameViewData& d);
 
 }  // namespace ta::app

@@ -8,12 +8,16 @@ namespace ta::app {
 
 namespace {
 
+// relaxed: each layout is a game played by the composed networks, ~0.1 s here (1000 would take
+// two minutes); 100 judge a success rate to about ±5%
+constexpr std::size_t kLawLayouts = 100;
+
 GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
   char line[256];
   if (in.setting == game::Setting::Relaxed) {
-    const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {in.task}, 200, 1);
+    const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {in.task}, kLawLayouts, 1);
     const dqn::RelaxedScore& s = r.scores[0];
-    std::snprintf(line, sizeof line, "%s on 200 seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), 100 * s.success_rate(),
+    std::snprintf(line, sizeof line, "%s on %zu seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), kLawLayouts, 100 * s.success_rate(),
                   100 * s.optimal_fraction(), s.mean_return_gap);
     return {line, std::nullopt, std::nullopt};
   }
