@@ -248,4 +248,17 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   CHECK(app.current_figure().name == "laws");
   frames(app, 1);
   CHECK_FALSE(app.rect("game-updating"));
+  // relaxed: the views are of the layout on screen, after New layout too
+  click(app, app.rect("game-relaxed")->centre());
+  app.game_panels().select(GameView::Trajectories);
+  run(app, 3, std::chrono::seconds(600));
+  REQUIRE(app.game()->setting() == game::Setting::Relaxed);
+  for (int i = 0; i < 2; ++i) {
+    REQUIRE(app.game_view_data());
+    CHECK(app.game_view_data()->setting == game::Setting::Relaxed);
+    CHECK(app.game_view_data()->layout.objects == app.game()->layout().objects);
+    CHECK(app.game_view_data()->paths.front().cells.front() == app.game()->layout().player);
+    click(app, app.rect("new-layout")->centre());
+    run(app, 3, std::chrono::seconds(600));
+  }
 }

@@ -252,8 +252,8 @@ std::vector<ViewFigure> App::animation_frames() {
     const auto data = game_views_.last();  // what the view shows
     if (game_panels_.view != GameView::Trajectories || !data) return frames;
     std::size_t longest = 0;
-    game_trajectories_view(*data, game_->layout(), 0, &longest);
-    for (std::size_t t = 0; t <= longest; ++t) frames.push_back(game_trajectories_view(*data, game_->layout(), t, nullptr));
+    game_trajectories_view(*data, 0, &longest);
+    for (std::size_t t = 0; t <= longest; ++t) frames.push_back(game_trajectories_view(*data, t, nullptr));
     return frames;
   }
   if (view_.view != View::Trajectories || !session_.composed()) return frames;

@@ -125,13 +125,13 @@ ViewFigure game_policy_view(const GameViewData& d) {
   return with_object_legend(render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis)));
 }
 
-ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest) {
+ViewFigure game_trajectories_view(const GameViewData& d, std::size_t shown, std::size_t* longest) {
   std::size_t most = 0;
   for (const auto& p : d.paths) most = std::max(most, p.cells.size() - 1);
   if (longest) *longest = most;
   // the picture the agent of the first episode sees after `shown` steps (objects collected in
   // relaxed gone), every episode's path so far drawn over it
-  game::Layout layout = board;
+  game::Layout layout = d.layout;
   game::ObjectMask present;
   present.fill(true);
   if (!d.episodes.empty()) {

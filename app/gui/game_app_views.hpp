@@ -22,9 +22,9 @@ ViewFigure game_board_view(const GameSession& g);
 // Per-goal values of the composed task: the networks' above the exact EVF under their rewards.
 ViewFigure game_evf_view(const GameViewData& d);
 ViewFigure game_policy_view(const GameViewData& d);
-// Episodes drawn on `board` (the session's layout); shown: steps of each episode drawn (the
-// animation); longest: set to the longest episode's
-ViewFigure game_trajectories_view(const GameViewData& d, const game::Layout& board, std::size_t shown, std::size_t* longest);
+// Episodes drawn on their board; shown: steps of each episode drawn (the animation); longest: set
+// to the longest episode's
+ViewFigure game_trajectories_view(const GameViewData& d, std::size_t shown, std::size_t* longest);
 // The composed networks against the oracle: the current task's scores, and all 64 tasks' return
 // gaps (dsp, discounted) or the current task on 100 layouts (relaxed).
 ViewFigure game_laws_view(const GameViewData& d);

@@ -119,6 +119,7 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
 }
 
 const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const GameViewData> data) {
+  if (data && data->setting != g.setting()) data.reset();  // another setting's views: not drawn meanwhile
   // the board is the session's; the other views are the data's (a new computation, a new pointer)
   const auto k = view == GameView::Board ? std::make_tuple(view, nullptr, g.views_key(), std::size_t{0})
                                          : std::make_tuple(view, data.get(), g.starts_key(), view == GameView::Trajectories ? shown : 0);
@@ -128,7 +129,7 @@ const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const
       case GameView::Board: figure_ = game_board_view(g); break;
       case GameView::Evf: figure_ = game_evf_view(*data); break;
       case GameView::Policy: figure_ = game_policy_view(*data); break;
-      case GameView::Trajectories: figure_ = game_trajectories_view(*data, g.layout(), shown, &longest); break;
+      case GameView::Trajectories: figure_ = game_trajectories_view(*data, shown, &longest); break;
       case GameView::Laws: figure_ = game_laws_view(*data); break;
     }
     key_ = k;

@@ -34,7 +34,7 @@ GameViewData compute_game_view_data(const GameViewInput& in, const GameViewData*
   dqn::NetworkSet set(in.setting, in.nets, in.values);
   const TaskExpr expr = set.parse(in.task);
   const bool same_views = previous && previous->views_key == in.views_key;
-  GameViewData out{in.views_key, in.starts_key, in.title, same_views ? previous->views : figures::game_task_views(set, expr, in.layout), {}, {}, {}};
+  GameViewData out{in.views_key, in.starts_key, in.setting, in.layout, in.title, same_views ? previous->views : figures::game_task_views(set, expr, in.layout), {}, {}, {}};
   check();
   if (same_views && previous->starts_key == in.starts_key) {
     out.episodes = previous->episodes;

@@ -36,6 +36,8 @@ struct GameLaws {
 
 struct GameViewData {
   std::uint64_t views_key = 0, starts_key = 0;
+  game::Setting setting = game::Setting::Dsp;
+  game::Layout layout;  // the board the views are of
   std::string title;
   figures::GameTaskViews views;
   std::vector<dqn::GameEpisode> episodes;
