@@ -179,12 +179,14 @@ void GamePanels::draw_view(const GameSession& g, std::shared_ptr<const GameViewD
   if (view == GameView::Trajectories) player_controls(ui, out);
   if (!error.empty()) wrapped(kErrorColour, "the views could not be computed: " + error);
   const ViewFigure& f = figure(g, std::move(data));
-  const ImVec2 corner = ImGui::GetCursorScreenPos();
-  const FigureInput in = area_.draw(f, ImGui::GetContentRegionAvail(), true, {}, ui);
+  const ImVec2 top_left = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
+  const FigureInput in = area_.draw(f, avail, true, {}, ui);
   if (!fresh && error.empty() && view != GameView::Board) {
-    // over the figure's corner, so the figure keeps its place while the worker computes
-    const char* note = "updating: computing the networks' values for the latest change ...";
+    // over the figure's top right corner (clear of the centred title), so the figure keeps its
+    // place while the worker computes the views for the latest change
+    const char* note = "updating ...";
     const ImVec2 pad = ImGui::GetStyle().FramePadding, size = ImGui::CalcTextSize(note);
+    const ImVec2 corner{top_left.x + avail.x - size.x - 2 * pad.x, top_left.y};
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRectFilled(corner, {corner.x + size.x + 2 * pad.x, corner.y + size.y + 2 * pad.y}, IM_COL32(255, 250, 220, 235));
     dl->AddText({corner.x + pad.x, corner.y + pad.y}, IM_COL32(90, 70, 0, 255), note);

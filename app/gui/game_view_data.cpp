@@ -1,5 +1,6 @@
 #include "game_view_data.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "dqn_eval.hpp"
@@ -12,19 +13,22 @@ namespace {
 // two minutes); 100 judge a success rate to about ±5%
 constexpr std::size_t kLawLayouts = 100;
 
+// A mean of float32 gaps that are all zero can print as -0.0000: shown as 0 below the last digit.
+double shown_gap(double gap, double digit) { return std::abs(gap) < digit / 2 ? 0.0 : gap; }
+
 GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
   char line[256];
   if (in.setting == game::Setting::Relaxed) {
     const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {in.task}, kLawLayouts, 1);
     const dqn::RelaxedScore& s = r.scores[0];
     std::snprintf(line, sizeof line, "%s on %zu seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), kLawLayouts, 100 * s.success_rate(),
-                  100 * s.optimal_fraction(), s.mean_return_gap);
+                  100 * s.optimal_fraction(), shown_gap(s.mean_return_gap, 1e-3));
     return {line, std::nullopt, std::nullopt};
   }
   const dqn::ComposedResult r = dqn::evaluate_composed(set, {in.task});
   const dqn::TableScore& s = r.scores[0];
   std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", in.title.c_str(), s.policy.optimal_starts,
-                s.policy.starts, s.policy.mean_return_gap, s.evf_error_max());
+                s.policy.starts, shown_gap(s.policy.mean_return_gap, 1e-4), s.evf_error_max());
   return {line, figures::game_return_gaps(set), figures::game_evf_errors(set)};
 }
 
