@@ -28,6 +28,7 @@ add_library(taskalgebra_core STATIC
   verify.cpp
   dqn/dqn_eval.cpp
   dqn/dqn_training.cpp
+  dqn/network_probe.cpp
   dqn/game_views.cpp
   dqn/network_algebra.cpp
   dqn/network_set.cpp

@@ -232,7 +232,7 @@ expect 2 "$cli" game observe --state 3,4 --goal blue-circle --out "$tmp/x.npy"
 # dqn train: JSON progress and summary keys, the saved network's layout; bad tasks and options exit 2
 expect 0 "$cli" dqn train --task Blue --steps 400 --report 200 --json --out "$tmp/blue.npz"
 json_check "$(echo "$out" | head -1)" "assert list(d) == ['steps', 'seconds', 'optimal_fraction'] and d['steps'] == 200"
-json_check "$(echo "$out" | tail -1)" "s = d['summary']; assert list(s) == ['steps', 'seconds', 'optimal_fraction', 'evf_error_median'] and s['steps'] == 400"
+json_check "$(echo "$out" | tail -1)" "s = d['summary']; assert list(s) == ['steps', 'seconds', 'optimal_fraction', 'evf_error_median', 'hidden_active'] and s['steps'] == 400 and 0 < s['hidden_active'] <= 1"
 "$py" -c "
 import numpy as np, json
 d = np.load('$tmp/blue.npz', allow_pickle=False)

@@ -1,5 +1,6 @@
 // Saved game networks, networks read as EVF tables, policies scored against the oracle, and the
-// extended DQN learner's determinism and goal buffer.
+// extended DQN learner's determinism, goal buffer and value bounds; how much of a network is alive;
+// the relaxed game's random and fixed-direction baselines.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -9,7 +10,9 @@
 #include "dqn_eval.hpp"
 #include "extended_dqn.hpp"
 #include "network_file.hpp"
+#include "network_probe.hpp"
 #include "npz.hpp"
+#include "objects.hpp"
 #include "threads.hpp"
 
 using namespace ta;
@@ -211,4 +214,83 @@ TEST_CASE("n-step transitions: n rewards discounted before the bootstrap, fewer 
   REQUIRE(t.size() == 1);
   CHECK(t[0].steps == 1);
   CHECK(t[0].prefix == 0.0f);
+}
+
+TEST_CASE("value_range bounds every return an episode can earn, and the bounds are returns") {
+  const RewardSpec relaxed = dqn::ExtendedDqn(game::Setting::Relaxed, GoalSet(game::kObjects, true), nn::compact_architecture(4)).value_spec();
+  RewardSpec discounted = relaxed;
+  discounted.step_reward = 0, discounted.r_empty = 0, discounted.r_full = 2, discounted.gamma = 0.9, discounted.rbar_min = 0;
+  RewardSpec undiscounted = relaxed;
+  undiscounted.gamma = 1;
+  CHECK(dqn::value_range(relaxed) == std::pair(-2.0, 2.0));  // γ 0.95, step -0.1, r̄_MIN -2
+  CHECK(dqn::value_range(discounted) == std::pair(0.0, 2.0));
+  CHECK(dqn::value_range(undiscounted).first == -std::numeric_limits<double>::infinity());
+  CHECK(dqn::value_range(undiscounted).second == 2.0);
+  for (const RewardSpec& r : {relaxed, discounted, undiscounted}) {
+    const auto [lo, hi] = dqn::value_range(r);
+    double seen_lo = 1e300, seen_hi = -1e300;
+    for (int k = 0; k <= 400; ++k)  // k steps, then each terminal reward (or none: the steps alone)
+      for (double end : {r.r_full, r.r_empty, r.rbar_min, 0.0}) {
+        double ret = 0, discount = 1;
+        for (int t = 0; t < k; ++t, discount *= r.gamma) ret += discount * r.step_reward;
+        if (end != 0.0) ret += discount * end;
+        CHECK(ret >= lo - 1e-9);
+        CHECK(ret <= hi + 1e-9);
+        seen_lo = std::min(seen_lo, ret), seen_hi = std::max(seen_hi, ret);
+      }
+    CHECK(seen_hi == doctest::Approx(hi));
+    if (std::isfinite(lo)) CHECK(seen_lo == doctest::Approx(lo).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("clip_values: bootstrapped values are clamped to value_range before they enter a target") {
+  // the online and target networks value everything at about 100: an unclipped target bootstraps
+  // about -0.1 + 0.95 * 100, a clipped one at most -0.1 + 0.95 * 2
+  auto first_loss = [](bool clip) {
+    dqn::DqnOptions o = dqn::DqnOptions::cpu(game::Setting::Relaxed);
+    o.learning_starts = 2, o.target_every = 1, o.clip_values = clip, o.terminal_share = 0;
+    dqn::ExtendedDqn learner(game::Setting::Relaxed, GoalSet(game::kObjects, true), nn::compact_architecture(4), o);
+    learner.network().parameters().back()->value.data.assign(4, 100.0f);  // linear2's biases
+    learner.step(1);  // the target network copies them
+    learner.step(1);  // the first update
+    REQUIRE(learner.progress().updates == 1);
+    return learner.progress().last_loss;
+  };
+  const double unclipped = first_loss(false), clipped = first_loss(true);
+  CHECK(unclipped < 10);
+  CHECK(clipped > 90);
+}
+
+TEST_CASE("hidden_activity: the share of the last hidden layer's units on; none when its biases shut them") {
+  nn::Network<float> net = random_network(3);
+  const dqn::GameInputs inputs(net.architecture().input.at(1));
+  const double fresh = dqn::hidden_activity(net, inputs, game::Setting::Dsp);
+  CHECK(fresh > 0.2);  // He initialisation, zero biases: about half on
+  CHECK(fresh < 0.8);
+  CHECK(dqn::hidden_activity(net, inputs, game::Setting::Relaxed) > 0.2);
+  auto params = net.parameters();
+  for (float& b : params[params.size() - 3]->value.data) b = -1e6f;  // linear1's biases: every unit off
+  CHECK(dqn::hidden_activity(net, inputs, game::Setting::Dsp) == 0.0);
+  nn::Tensor<float> two = inputs.batch(2);
+  inputs.write(two, 0, 7, 1);
+  inputs.write(two, 1, 30, 4);
+  const auto q = net.forward(two).data;
+  CHECK(q == net.forward(inputs.batch(2)).data);  // the output is the last bias, whatever the input
+}
+
+TEST_CASE("relaxed baselines: a random walk and a fixed direction succeed as an independent simulation found") {
+  // 20,000 episodes of a separate simulation of the rules gave: random Blue 47.7%, SUP 85.1%;
+  // always UP Blue 9.2%, SUP 24.7% (the level of the relaxed networks that learned nothing)
+  const GoalSet blue = game::desired_objects(game::parse_game_task("Blue")), sup(game::kObjects, true);
+  Rng rng(99);
+  const dqn::BatchPolicy random = [&rng](const std::vector<game::GameState>& s) {
+    std::vector<int> a(s.size());
+    for (int& x : a) x = static_cast<int>(rng.below(4));
+    return a;
+  };
+  const dqn::BatchPolicy up = [](const std::vector<game::GameState>& s) { return std::vector<int>(s.size(), 0); };
+  CHECK(dqn::play_relaxed(blue, random, 2000, 7).success_rate() == doctest::Approx(0.477).epsilon(0.035 / 0.477));
+  CHECK(dqn::play_relaxed(sup, random, 2000, 8).success_rate() == doctest::Approx(0.851).epsilon(0.025 / 0.851));
+  CHECK(dqn::play_relaxed(blue, up, 2000, 9).success_rate() == doctest::Approx(0.092).epsilon(0.02 / 0.092));
+  CHECK(dqn::play_relaxed(sup, up, 2000, 10).success_rate() == doctest::Approx(0.247).epsilon(0.03 / 0.247));
 }

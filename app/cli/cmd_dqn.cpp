@@ -12,6 +12,7 @@
 #include "game_args.hpp"
 #include "dqn_eval.hpp"
 #include "dqn_training.hpp"
+#include "network_probe.hpp"
 #include "network_file.hpp"
 #include "objects.hpp"
 #include "threads.hpp"
@@ -31,6 +32,7 @@ struct TrainArgs {
   std::optional<int> batch, train_every, target_every, step_limit, n_step;
   std::optional<long> replay, learning_starts, epsilon_steps, lr_decay_steps;
   bool double_dqn = false;
+  std::string clip_values;  // "on", "off" or "" (the preset's)
 };
 
 // The preset's options with the given ones in their place.
@@ -57,6 +59,7 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.learning_starts, a.learning_starts);
   set(o.epsilon_steps, a.epsilon_steps);
   if (a.double_dqn) o.double_dqn = true;
+  if (!a.clip_values.empty()) o.clip_values = a.clip_values == "on";
   if (!a.goals.empty()) o.all_goals = a.goals == "all";
   return o;
 }
@@ -85,6 +88,7 @@ std::string command_of(const TrainArgs& a) {
   add("--step-limit", a.step_limit);
   add("--n-step", a.n_step);
   if (a.double_dqn) c += " --double";
+  if (!a.clip_values.empty()) c += " --clip-values " + a.clip_values;
   if (!a.goals.empty()) c += " --goals " + a.goals;
   return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
@@ -113,10 +117,12 @@ int train(const TrainArgs& a) {
   }
   meta.log = run.log();
   const double fraction = run.score(), error = run.evf_error();
+  const double active = dqn::hidden_activity(learner.network(), learner.inputs(), setting);
   meta.steps = learner.progress().steps;
   meta.goals = learner.goals_seen();
   io::save_network(a.out, learner.network(), meta);
-  nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)}};
+  nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)},
+                                 {"hidden_active", std::isfinite(active) ? nlohmann::json(active) : nlohmann::json(nullptr)}};
   if (a.json) std::cout << nlohmann::ordered_json{{"summary", summary}}.dump() << "\n";
   else std::cout << summary.dump(2) << "\n";
   return kOk;
@@ -157,6 +163,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
+  t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default on for relaxed, off otherwise)")->check(CLI::IsMember({"on", "off"}));
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");

@@ -121,8 +121,8 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
 const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const GameViewData> data) {
   if (data && data->setting != g.setting()) data.reset();  // another setting's views: not drawn meanwhile
   // the board is the session's; the other views are the data's (a new computation, a new pointer)
-  const auto k = view == GameView::Board ? std::make_tuple(view, nullptr, g.views_key(), std::size_t{0})
-                                         : std::make_tuple(view, data.get(), g.starts_key(), view == GameView::Trajectories ? shown : 0);
+  auto k = view == GameView::Board ? std::make_tuple(view, std::shared_ptr<const GameViewData>{}, g.views_key(), std::size_t{0})
+                                   : std::make_tuple(view, data, g.starts_key(), view == GameView::Trajectories ? shown : std::size_t{0});
   if (!figure_ || key_ != k) {
     if (view != GameView::Board && !data) figure_ = message_figure(game_view_name(view), "computing the networks' values over the board ...");
     else switch (view) {
@@ -132,8 +132,7 @@ const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const
       case GameView::Trajectories: figure_ = game_trajectories_view(*data, shown, &longest); break;
       case GameView::Laws: figure_ = game_laws_view(*data); break;
     }
-    key_ = k;
-    data_ = std::move(data);
+    key_ = std::move(k);
   }
   return *figure_;
 }

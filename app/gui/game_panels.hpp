@@ -44,8 +44,9 @@ class GamePanels {
   FigureArea area_;
   double clock_ = 0;
   std::optional<ViewFigure> figure_;
-  std::shared_ptr<const GameViewData> data_;  // what figure_ was drawn from (kept: its address is in key_)
-  std::optional<std::tuple<GameView, const GameViewData*, std::uint64_t, std::size_t>> key_;
+  // what figure_ was drawn from: the view, its data (held, so a new computation never reuses its
+  // address), the starts' key and the episode shown
+  std::optional<std::tuple<GameView, std::shared_ptr<const GameViewData>, std::uint64_t, std::size_t>> key_;
 };
 
 }  // namespace ta::app

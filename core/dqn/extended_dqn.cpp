@@ -43,11 +43,16 @@ RewardSpec value_spec_of(game::Setting setting, const DqnOptions& opt) {
 
 }  // namespace
 
+std::pair<double, double> value_range(const RewardSpec& r) {
+  const double forever = r.gamma < 1 ? r.step_reward / (1 - r.gamma) : r.step_reward < 0 ? -std::numeric_limits<double>::infinity() : 0.0;
+  return {std::min({forever, r.r_full, r.r_empty, r.rbar_min}), std::max({forever, r.r_full, r.r_empty, r.rbar_min})};
+}
+
 ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt)
     : setting_(setting), task_(std::move(task)), opt_(opt),
       oracle_(setting == game::Setting::Relaxed ? nullptr : std::make_unique<game::GameOracle>(setting)), inputs_(arch.input.at(1)),
       env_(setting, task_, arch.input.at(1), opt.step_limit), online_(arch), target_(arch), seen_(game::kObjects, false), rng_(opt.seed),
-      value_spec_(value_spec_of(setting, opt)), window_(opt.n_step, value_spec_.gamma) {
+      value_spec_(value_spec_of(setting, opt)), bounds_(value_range(value_spec_)), window_(opt.n_step, value_spec_.gamma) {
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
   if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive, n-step 1 to 100");
@@ -178,6 +183,7 @@ void ExtendedDqn::train_batch() {
       float best = -1e30f;
       for (int a = 0; a < actions; ++a) best = std::max(best, q_next.data[static_cast<std::size_t>(i * actions + a)]);
       if (opt_.double_dqn) best = q_next.data[static_cast<std::size_t>(i * actions + pick[static_cast<std::size_t>(i)])];
+      if (opt_.clip_values) best = static_cast<float>(std::clamp(static_cast<double>(best), bounds_.first, bounds_.second));
       y += value_spec_.gamma * best;
     }
     y = t.prefix + std::pow(value_spec_.gamma, t.steps - 1) * y;

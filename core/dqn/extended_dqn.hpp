@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "game_env.hpp"
@@ -43,6 +44,10 @@ struct DqnOptions {
   double gamma = 0.95;
   double wrong_goal_reward = -2.0;
   bool double_dqn = false;
+  // Bootstrapped values clamped to the range every return lies in (value_range). Without it the
+  // relaxed game's values ran away: max_b over noisy Q' adds a bias that 1 / (1 - γ) = 20 steps of
+  // bootstrapping multiply (compact, Blue, 10,000 steps: Q̄ 4.2-4.5 where no return exceeds 2).
+  bool clip_values = false;
   // The share of each minibatch drawn from the terminal transitions alone (they hold every reward
   // that differs between tasks; uniform draws found one that ended at a given object about once in
   // 20 updates, and Purple's network then never learned that the purple square pays: 52% of
@@ -65,6 +70,12 @@ struct DqnOptions {
   static DqnOptions thesis();
 };
 
+// The smallest and largest return an episode can earn under `r` (Q̄ of every state, goal and
+// action lies between): Σ_{t<k} γ^t r_step + γ^k r_end = (1 - γ^k) r_step / (1 - γ) + γ^k r_end is
+// a mixture of r_step / (1 - γ) (never ending) and a terminal reward r_end (r_U, r_∅ or r̄_MIN);
+// with γ = 1 a negative step reward has no lower bound (-infinity).
+std::pair<double, double> value_range(const RewardSpec& r);
+
 struct DqnProgress {
   long steps = 0, episodes = 0, updates = 0;
   double last_loss = 0;
@@ -86,6 +97,7 @@ class ExtendedDqn {
   // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
   // wrong-goal reward as r̄_MIN (what Q̄_INF and the values' exact oracle use).
   const RewardSpec& value_spec() const { return value_spec_; }
+  const std::pair<double, double>& value_bounds() const { return bounds_; }
   // One minibatch update (Algorithm 2's inner loop); step() calls it every train_every steps.
   void train_batch();
   // The GPI action argmax_a max_{g in the goal buffer} Q(s, g, a) (-1 while the buffer is empty).
@@ -114,6 +126,7 @@ class ExtendedDqn {
   DqnProgress progress_;
   bool episode_open_ = false;
   RewardSpec value_spec_;
+  std::pair<double, double> bounds_;  // value_range(value_spec_)
   NStepWindow window_;  // after value_spec_: it discounts with its γ
 };
 

@@ -54,6 +54,9 @@ class Network {
   const Tensor<T>& forward(const Tensor<T>& x);
   // dLoss/d(output) of the last forward: adds every parameter's gradient.
   void backward(const Tensor<T>& grad_out);
+  // Layer i's output in the last forward (what a probe of dead ReLU units reads).
+  const Tensor<T>& activation(std::size_t i) const { return activations_.at(i); }
+  std::size_t layer_count() const { return layers_.size(); }
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
   void zero_grad();
