@@ -163,7 +163,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
-  t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default on for relaxed, off otherwise)")->check(CLI::IsMember({"on", "off"}));
+  t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default off)")->check(CLI::IsMember({"on", "off"}));
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));
   t->add_option("--out", args->out, "the .npz to write")->required();
   t->add_flag("--json", args->json, "progress and summary as JSON lines");

@@ -97,7 +97,6 @@ class ExtendedDqn {
   // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
   // wrong-goal reward as r̄_MIN (what Q̄_INF and the values' exact oracle use).
   const RewardSpec& value_spec() const { return value_spec_; }
-  const std::pair<double, double>& value_bounds() const { return bounds_; }
   // One minibatch update (Algorithm 2's inner loop); step() calls it every train_every steps.
   void train_batch();
   // The GPI action argmax_a max_{g in the goal buffer} Q(s, g, a) (-1 while the buffer is empty).
