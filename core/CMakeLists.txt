@@ -41,6 +41,7 @@ add_library(taskalgebra_core STATIC
   game/objects.cpp
   game/sprites.cpp
   nn/layers.cpp
+  nn/matrix_product.cpp
   nn/network.cpp
   nn/optim.cpp
   nn/threads.cpp
@@ -50,12 +51,17 @@ add_library(taskalgebra_core STATIC
 # vector width, so none may cross into a file built for the generic CPU); GCC 12 warns of (maybe)
 # uninitialized registers in its own AVX-512 headers.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-set(nn_sources nn/layers.cpp nn/network.cpp nn/optim.cpp nn/threads.cpp)
+set(nn_sources nn/layers.cpp nn/matrix_product.cpp nn/network.cpp nn/optim.cpp nn/threads.cpp)
 set(nn_options ${OpenMP_CXX_FLAGS})
 if(TASKALGEBRA_NATIVE)
   list(APPEND nn_options -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
 endif()
 set_source_files_properties(${nn_sources} PROPERTIES COMPILE_OPTIONS "${nn_options}")
+if(TASKALGEBRA_SANITIZE)
+  # Eigen's product kernels, instrumented, made every network about 25 times slower and the
+  # sanitizer run's tests took 45 minutes; the file checks every size it is given instead
+  set_source_files_properties(nn/matrix_product.cpp PROPERTIES COMPILE_OPTIONS "${nn_options};-fno-sanitize=all")
+endif()
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn ${CMAKE_CURRENT_SOURCE_DIR}/dqn)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "matrix_product.hpp"
 #include "network.hpp"
 #include "optim.hpp"
 
@@ -150,6 +151,38 @@ TEST_CASE("float32 layers agree with the float64 reference") {
   for (std::size_t k = 0; k < pd.size(); ++k)
     for (std::size_t i = 0; i < pd[k]->grad.size(); ++i) worst = std::max(worst, std::abs(pd[k]->grad.data[i] - pf[k]->grad.data[i]) / std::max(1e-2, std::abs(pd[k]->grad.data[i])));
   CHECK(worst < 1e-4);
+}
+
+TEST_CASE("matrix products: every transposition against the definition; overrunning views and unchained shapes refused") {
+  Rng rng(5);
+  const int m = 7, k = 5, n = 3;
+  for (Transpose ta : {Transpose::No, Transpose::Yes})
+    for (Transpose tb : {Transpose::No, Transpose::Yes}) {
+      const Tensor<double> a = random_tensor<double>({m * k}, rng), b = random_tensor<double>({k * n}, rng);
+      const auto at = [&](int i, int l) { return ta == Transpose::Yes ? a.data[l * m + i] : a.data[i * k + l]; };
+      const auto bt = [&](int l, int j) { return tb == Transpose::Yes ? b.data[j * k + l] : b.data[l * n + j]; };
+      const MatrixRef<const double> av{a.data.data(), a.size(), ta == Transpose::Yes ? k : m, ta == Transpose::Yes ? m : k};
+      const MatrixRef<const double> bv{b.data.data(), b.size(), tb == Transpose::Yes ? n : k, tb == Transpose::Yes ? k : n};
+      for (Accumulate acc : {Accumulate::No, Accumulate::Yes}) {
+        Tensor<double> c({m * n}, 1.0);  // accumulated onto, or overwritten
+        multiply(av, ta, bv, tb, MatrixRef<double>{c.data.data(), c.size(), m, n}, acc);
+        double worst = 0;
+        for (int i = 0; i < m; ++i)
+          for (int j = 0; j < n; ++j) {
+            double want = acc == Accumulate::Yes ? 1.0 : 0.0;
+            for (int l = 0; l < k; ++l) want += at(i, l) * bt(l, j);
+            worst = std::max(worst, std::abs(c.data[i * n + j] - want));
+          }
+        CHECK(worst < 1e-12);
+      }
+    }
+  std::vector<float> a(12), b(12), c(9);
+  const MatrixRef<const float> a34{a.data(), a.size(), 3, 4}, b43{b.data(), b.size(), 4, 3};
+  CHECK_NOTHROW(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No));
+  CHECK_THROWS_WITH_AS(multiply(MatrixRef<const float>{a.data(), 11, 3, 4}, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No),
+                       doctest::Contains("overruns its 11 elements"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), 8, 3, 3}, Accumulate::No), doctest::Contains("C (3 x 3)"), std::invalid_argument);
+  CHECK_THROWS_WITH_AS(multiply(a34, Transpose::Yes, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No), doctest::Contains("do not chain"), std::invalid_argument);
 }
 
 TEST_CASE("the thesis and compact architectures chain and give one value per action") {

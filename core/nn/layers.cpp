@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "eigen_maps.hpp"
+#include "matrix_product.hpp"
 
 namespace ta::nn {
 
@@ -13,6 +14,15 @@ std::string shape_text(const std::vector<int>& shape) {
 }
 
 namespace {
+
+template <class V>
+MatrixRef<const typename V::value_type> in_view(const V& v, int rows, int cols) {
+  return {v.data(), v.size(), rows, cols};
+}
+template <class V>
+MatrixRef<typename V::value_type> out_view(V& v, int rows, int cols) {
+  return {v.data(), v.size(), rows, cols};
+}
 
 template <class T>
 Parameter<T> parameter(const std::string& name, std::vector<int> shape) {
@@ -90,8 +100,8 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   const int n = x.shape[0], ho = os[2], wo = os[3], plane = ho * wo, ckk = in * kernel * kernel;
   im2row(x, ho, wo);
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
-  MatrixMap<T> yt(rows_.data(), n * plane, out);  // [N * plane, out]
-  yt.noalias() = ConstMatrixMap<T>(patches_.data(), n * plane, ckk) * ConstMatrixMap<T>(weight.value.data.data(), out, ckk).transpose();
+  multiply(in_view(patches_, n * plane, ckk), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::Yes, out_view(rows_, n * plane, out), Accumulate::No);
+  const ConstMatrixMap<T> yt(rows_.data(), n * plane, out);  // [N * plane, out]
   y.reshape(os);
   const Eigen::Map<const Vector<T>> b(bias.value.data.data(), out);
 #pragma omp parallel for schedule(static)
@@ -110,14 +120,13 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   MatrixMap<T> dyt(rows_.data(), n * plane, out);  // dLoss/dY as [N * plane, out]
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < n; ++s) dyt.middleRows(s * plane, plane) = ConstMatrixMap<T>(gy.data.data() + static_cast<std::size_t>(s) * out * plane, out, plane).transpose();
-  const ConstMatrixMap<T> pm(patches_.data(), n * plane, ckk);
-  MatrixMap<T>(weight.grad.data.data(), out, ckk).noalias() += dyt.transpose() * pm;
+  multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::Yes);
   Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dyt.colwise().sum().transpose();
   gx.reshape(in_shape_);
   if (!this->needs_input_grad) return;  // the network's input: nobody reads its gradient
   // dLoss/d(patches), then every patch entry adds back to the pixel it was read from
   AlignedVector<T>& dp = patches_;  // the patches are no longer needed
-  MatrixMap<T>(dp.data(), n * plane, ckk).noalias() = dyt * ConstMatrixMap<T>(weight.value.data.data(), out, ckk);
+  multiply(in_view(rows_, n * plane, out), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::No, out_view(dp, n * plane, ckk), Accumulate::No);
   std::fill(gx.data.begin(), gx.data.end(), T(0));
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < n; ++s)  // a sample's pixels are its own: no two threads add to one
@@ -153,20 +162,18 @@ void Linear<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   y.reshape(output_shape(x.shape));
   input_ = &x;
   const int n = x.shape[0];
-  MatrixMap<T> ym(y.data.data(), n, out);
-  ym.noalias() = ConstMatrixMap<T>(x.data.data(), n, in) * ConstMatrixMap<T>(weight.value.data.data(), out, in).transpose();
-  ym.rowwise() += Eigen::Map<const Vector<T>>(bias.value.data.data(), out).transpose();
+  multiply(in_view(x.data, n, in), Transpose::No, in_view(weight.value.data, out, in), Transpose::Yes, out_view(y.data, n, out), Accumulate::No);
+  MatrixMap<T>(y.data.data(), n, out).rowwise() += Eigen::Map<const Vector<T>>(bias.value.data.data(), out).transpose();
 }
 
 template <class T>
 void Linear<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   const int n = input_->shape[0];
   if (gy.shape != std::vector<int>{n, out}) throw std::invalid_argument("linear " + weight.name + ": gradient of shape " + shape_text(gy.shape));
-  const ConstMatrixMap<T> dy(gy.data.data(), n, out);
-  MatrixMap<T>(weight.grad.data.data(), out, in).noalias() += dy.transpose() * ConstMatrixMap<T>(input_->data.data(), n, in);
-  Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += dy.colwise().sum().transpose();
+  multiply(in_view(gy.data, n, out), Transpose::Yes, in_view(input_->data, n, in), Transpose::No, out_view(weight.grad.data, out, in), Accumulate::Yes);
+  Eigen::Map<Vector<T>>(bias.grad.data.data(), out) += ConstMatrixMap<T>(gy.data.data(), n, out).colwise().sum().transpose();
   gx.reshape(input_->shape);
-  MatrixMap<T>(gx.data.data(), n, in).noalias() = dy * ConstMatrixMap<T>(weight.value.data.data(), out, in);
+  multiply(in_view(gy.data, n, out), Transpose::No, in_view(weight.value.data, out, in), Transpose::No, out_view(gx.data, n, in), Accumulate::No);
 }
 
 template <class T>
