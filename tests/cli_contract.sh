@@ -247,24 +247,32 @@ contains "$err" "known tasks: Blue, Purple, Beige, Square, Circle"
 expect 2 "$cli" dqn train --task Blue --threads 0 --out "$tmp/x.npz"
 expect 2 "$cli" dqn train --task Blue --gamma nan --out "$tmp/x.npz"
 contains "$err" "finite"
-expect 0 "$cli" dqn train --task Blue --setting relaxed --steps 300 --report 300 --json --out "$tmp/relaxed-blue.npz"
-json_check "$(echo "$out" | tail -1)" "s = d['summary']; assert s['steps'] == 300 and 0 <= s['optimal_fraction'] <= 1 and s['evf_error_median'] >= 0"
-expect 0 "$cli" dqn train --task SUP --setting relaxed --steps 200 --report 200 --out "$tmp/relaxed-sup.npz"
+expect 0 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 20 --steps 300 --report 300 --json --out "$tmp/relaxed-blue.npz"
+# --judge-layouts 20: the success rate is a count of 20 layouts, the summary's that of the last report
+python3 -c "
+import json, sys
+first, s = json.loads(sys.argv[1]), json.loads(sys.argv[2])['summary']
+assert s['steps'] == 300 and 0 <= s['optimal_fraction'] <= 1 and s['evf_error_median'] >= 0
+f = s['optimal_fraction'] * 20
+assert abs(f - round(f)) < 1e-9 and s['optimal_fraction'] == first['optimal_fraction'], (first, s)
+" "$(echo "$out" | head -1)" "$(echo "$out" | tail -1)" || fail "relaxed dqn train's judge: 20 layouts, the summary as the last report"
+expect 2 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 0 --out "$tmp/x.npz"
+expect 0 "$cli" dqn train --task SUP --setting relaxed --judge-layouts 20 --steps 200 --report 200 --out "$tmp/relaxed-sup.npz"
 expect 0 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue.npz" "$tmp/relaxed-sup.npz" --expr 'Blue | !Blue' --layouts 20 --json
 json_check "$(echo "$out" | head -1)" "assert list(d) == ['task', 'objects', 'optimal_fraction', 'mean_return_gap', 'success_rate', 'layouts'] and d['layouts'] == 20 and len(d['objects']) == 6"
 json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and 0 <= t['success_rate'] <= 1"
 # trained on its goal buffer only (--goals seen): the goals it never reached read as the constant
 # r̄_MIN = r / (1 - γ); under rewards where that value is unknown the set is refused
-expect 0 "$cli" dqn train --task Blue --setting relaxed --goals seen --n-step 3 --steps 300 --report 300 --out "$tmp/relaxed-blue-seen.npz"
+expect 0 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 20 --goals seen --n-step 3 --steps 300 --report 300 --out "$tmp/relaxed-blue-seen.npz"
 /usr/bin/python3 -c "
 import json, numpy as np
 m = json.loads(str(np.load('$tmp/relaxed-blue-seen.npz')['meta']))
 assert set(m['goals']) <= {'blue-square', 'blue-circle'}, m['goals']
-assert '--n-step 3' in m['command']
+assert '--n-step 3' in m['command'] and '--judge-layouts 20' in m['command'], m['command']
 " || fail "relaxed network's goals"
 expect 0 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue-seen.npz" "$tmp/relaxed-sup.npz" --expr 'Blue' --layouts 20 --json
-expect 0 "$cli" dqn train --task Blue --setting relaxed --goals seen --gamma 0.9 --steps 300 --report 300 --out "$tmp/relaxed-blue-other.npz"
-expect 0 "$cli" dqn train --task SUP --setting relaxed --gamma 0.9 --steps 200 --report 200 --out "$tmp/relaxed-sup-other.npz"
+expect 0 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 20 --goals seen --gamma 0.9 --steps 300 --report 300 --out "$tmp/relaxed-blue-other.npz"
+expect 0 "$cli" dqn train --task SUP --setting relaxed --judge-layouts 20 --gamma 0.9 --steps 200 --report 200 --out "$tmp/relaxed-sup-other.npz"
 expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue-other.npz" "$tmp/relaxed-sup-other.npz" --expr 'Blue' --layouts 20
 contains "$err" "was not trained on the goal"
 expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/blue.npz" "$tmp/relaxed-sup.npz" --expr Blue

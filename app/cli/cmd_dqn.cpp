@@ -31,6 +31,7 @@ struct TrainArgs {
   std::optional<double> lr, lr_end, epsilon_start, epsilon_end, terminal_share;
   std::optional<int> batch, train_every, target_every, step_limit, n_step;
   std::optional<long> replay, learning_starts, epsilon_steps, lr_decay_steps;
+  std::optional<std::size_t> judge_layouts;  // relaxed: layouts of each report's success rate
   bool double_dqn = false;
   std::string clip_values;  // "on", "off" or "" (the preset's)
 };
@@ -87,6 +88,7 @@ std::string command_of(const TrainArgs& a) {
   add("--epsilon-steps", a.epsilon_steps);
   add("--step-limit", a.step_limit);
   add("--n-step", a.n_step);
+  add("--judge-layouts", a.judge_layouts);
   if (a.double_dqn) c += " --double";
   if (!a.clip_values.empty()) c += " --clip-values " + a.clip_values;
   if (!a.goals.empty()) c += " --goals " + a.goals;
@@ -102,7 +104,7 @@ int train(const TrainArgs& a) {
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
                                                     : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
-  dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report);
+  dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report, a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts));
   dqn::ExtendedDqn& learner = run.learner();
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
@@ -116,7 +118,7 @@ int train(const TrainArgs& a) {
     else std::cerr << steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << learner.progress().last_loss << "\n";
   }
   meta.log = run.log();
-  const double fraction = run.score(), error = run.evf_error();
+  const double fraction = run.log().back().second, error = run.evf_error();  // the last report is at the last step
   const double active = dqn::hidden_activity(learner.network(), learner.inputs(), setting);
   meta.steps = learner.progress().steps;
   meta.goals = learner.goals_seen();
@@ -162,6 +164,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--epsilon-steps", args->epsilon_steps, "steps of linear annealing (default 20000; thesis 100000)")->check(CLI::Range(1L, 100'000'000L));
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
+  t->add_option("--judge-layouts", args->judge_layouts, "relaxed: seeded layouts for each report's success rate (default 200; the EVF error uses a twentieth of them)")->check(CLI::Range(1, 100'000));
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
   t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default off)")->check(CLI::IsMember({"on", "off"}));
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));

@@ -17,8 +17,9 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-DqnTraining::DqnTraining(game::Setting setting, GoalSet task, const nn::Architecture& arch, const DqnOptions& opt, long steps, long report)
-    : task_(task), learner_(setting, std::move(task), arch, opt), total_(steps), report_(std::max(1L, report)) {
+DqnTraining::DqnTraining(game::Setting setting, GoalSet task, const nn::Architecture& arch, const DqnOptions& opt, long steps, long report,
+                         std::size_t judge_layouts)
+    : task_(task), learner_(setting, std::move(task), arch, opt), total_(steps), report_(std::max(1L, report)), judge_layouts_(std::max<std::size_t>(1, judge_layouts)) {
   if (setting != game::Setting::Relaxed) {
     oracle_ = std::make_unique<game::GameOracle>(setting);
     exact_ = game::GameOracle(setting, learner_.value_spec()).evf(task_);
@@ -35,12 +36,13 @@ void DqnTraining::advance(long max_steps) {
 
 double DqnTraining::score() {
   const game::Setting s = learner_.setting();
-  if (!oracle_) return play_relaxed(task_, network_policy(learner_.network(), learner_.inputs(), s, learner_.goals_seen()), 200, 12345).success_rate();
+  if (!oracle_) return play_relaxed(task_, network_policy(learner_.network(), learner_.inputs(), s, learner_.goals_seen()), judge_layouts_, 12345).success_rate();
   return score_policy(*oracle_, task_, network_evf(learner_.network(), learner_.inputs()).greedy_policy()).optimal_fraction();
 }
 
 double DqnTraining::evf_error() {
-  if (!oracle_) return median(relaxed_evf_errors(learner_.network(), learner_.goals_seen(), learner_.inputs(), task_, learner_.value_spec(), 10, 12345));
+  if (!oracle_) return median(relaxed_evf_errors(learner_.network(), learner_.goals_seen(), learner_.inputs(), task_, learner_.value_spec(),
+                                       std::max<std::size_t>(1, judge_layouts_ / 20), 12345));
   const Evf learned = network_evf(learner_.network(), learner_.inputs());
   std::vector<double> errors;
   for (std::size_t i = 0; i < exact_.q.size(); ++i) errors.push_back(std::abs(learned.q[i] - exact_.q[i]));

@@ -1,8 +1,9 @@
 #pragma once
 // One base network's training as `dqn train` runs it and the app's worker drives it: extended DQN
 // (thesis Algorithm 2) in pieces of any size, judged against the oracle every `report` steps (the
-// share of the 58 starts solved optimally; relaxed: the success rate on 200 seeded layouts). The
+// share of the 58 starts solved optimally; relaxed: the success rate on judge_layouts seeded layouts). The
 // same setting, task, options and steps give the same weights however the steps are split.
+#include <cstddef>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -14,7 +15,9 @@ namespace ta::dqn {
 
 class DqnTraining {
  public:
-  DqnTraining(game::Setting setting, GoalSet task, const nn::Architecture& arch, const DqnOptions& opt, long steps, long report);
+  static constexpr std::size_t kJudgeLayouts = 200;
+  DqnTraining(game::Setting setting, GoalSet task, const nn::Architecture& arch, const DqnOptions& opt, long steps, long report,
+              std::size_t judge_layouts = kJudgeLayouts);
 
   long steps_done() const { return learner_.progress().steps; }
   long total() const { return total_; }
@@ -25,13 +28,14 @@ class DqnTraining {
   // (steps, optimal fraction or success rate) at every report so far.
   const std::vector<std::pair<long, double>>& log() const { return log_; }
   double score();       // optimal fraction now (relaxed: success rate)
-  double evf_error();   // median |Q̄_net - Q̄*| (relaxed: over 10 seeded layouts' boards)
+  double evf_error();   // median |Q̄_net - Q̄*| (relaxed: over a twentieth of judge_layouts' boards, at least 1)
   ExtendedDqn& learner() { return learner_; }
 
  private:
   GoalSet task_;
   ExtendedDqn learner_;
   long total_, report_;
+  std::size_t judge_layouts_;
   std::unique_ptr<game::GameOracle> oracle_;  // dsp, discounted: the setting's returns
   Evf exact_;                                 // the exact EVF under the values' rewards
   std::vector<std::pair<long, double>> log_;
