@@ -24,13 +24,14 @@ endif()
 if(TASKALGEBRA_WERROR)
   add_compile_options(-Werror)
 endif()
+# -g1: line tables are all a sanitizer's report needs, and full debug info cost a fifth of the build
 if(TASKALGEBRA_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(TASKALGEBRA_TSAN)
-  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=thread)
 endif()
 

@@ -69,12 +69,11 @@ set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASK
 
 # every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract)
 set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
-# under ASan the networks run about five times slower, and the sanitizer run's times swing with the
-# machine's other work: core_tests, cli_contract and app_tests took 598, 888 and 501 s side by side
-# on a quiet machine, 908, over 1,200 and 1,020 s beside two trainings (the whole CI has its own limit)
+# the sanitizer run's long tests: with Eigen's product kernels uninstrumented (core/CMakeLists.txt)
+# core_tests, cli_contract and app_tests took 327, 402 and 346 s under ASan, two at a time; the
+# limits leave room for a busy machine (the whole CI has its own)
 set_tests_properties(core_tests PROPERTIES TIMEOUT 2400)
 set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 2400)
-# the object game's tests run networks, some 6 to 10 times slower under the sanitizers
 set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 2400)
 if(XVFB_RUN)
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
