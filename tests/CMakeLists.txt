@@ -70,8 +70,8 @@ set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASK
 # every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract)
 set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
 # the sanitizer run's long tests: with Eigen's product kernels uninstrumented (core/CMakeLists.txt)
-# core_tests, cli_contract and app_tests took 327, 402 and 346 s under ASan, two at a time; the
-# limits leave room for a busy machine (the whole CI has its own)
+# core_tests, cli_contract and app_tests took 565, 128 and 323 s in a CI run under ASan (ctest -j2);
+# the limits leave room for a busy machine (the whole CI has its own)
 set_tests_properties(core_tests PROPERTIES TIMEOUT 2400)
 set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 2400)
 set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 2400)
