@@ -118,7 +118,7 @@ int train(const TrainArgs& a) {
     else std::cerr << steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << learner.progress().last_loss << "\n";
   }
   meta.log = run.log();
-  const double fraction = run.log().back().second, error = run.evf_error();  // the last report is at the last step
+  const double fraction = run.log().back().second, error = run.evf_error();  // judged at the last step
   const double active = dqn::hidden_activity(learner.network(), learner.inputs(), setting);
   meta.steps = learner.progress().steps;
   meta.goals = learner.goals_seen();

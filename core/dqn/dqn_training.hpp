@@ -25,13 +25,13 @@ class DqnTraining {
   // At most max_steps steps, stopping at the next report, which is then judged and logged.
   // Throws std::runtime_error when the loss turns NaN or infinite.
   void advance(long max_steps);
-  // (steps, optimal fraction or success rate) at every report so far.
+  // (steps, optimal fraction or success rate) at every report so far (once finished, the last is at the last step).
   const std::vector<std::pair<long, double>>& log() const { return log_; }
-  double score();       // optimal fraction now (relaxed: success rate)
   double evf_error();   // median |Q̄_net - Q̄*| (relaxed: over a twentieth of judge_layouts' boards, at least 1)
   ExtendedDqn& learner() { return learner_; }
 
  private:
+  double score();  // judged now: optimal fraction (relaxed: success rate); log() keeps each report's
   GoalSet task_;
   ExtendedDqn learner_;
   long total_, report_;
