@@ -91,33 +91,35 @@ TEST_CASE("every layer's gradients equal central finite differences (float64)") 
 
 TEST_CASE("convolutions against the definition, with padding up to the kernel's width and strides") {
   Rng rng(7);
+  constexpr int batch = 2, cin = 2, cout = 3, h = 5, w = 6;
   // (kernel, stride, padding): none, the usual half, wider than half, a stride with padding, and
   // padding that leaves whole kernel rows outside the picture
   for (auto [k, st, pad] : std::vector<std::array<int, 3>>{{3, 1, 0}, {3, 1, 1}, {7, 1, 3}, {9, 1, 4}, {3, 2, 1}, {5, 3, 4}}) {
     CAPTURE(k);
     CAPTURE(st);
     CAPTURE(pad);
-    Conv2d<double> conv("c", 2, 3, k, st, pad);
+    Conv2d<double> conv("c", cin, cout, k, st, pad);
     for (auto* p : conv.parameters()) p->value = random_tensor<double>(p->value.shape, rng);
-    const Tensor<double> x = random_tensor<double>({2, 2, 5, 6}, rng);
+    const Tensor<double> x = random_tensor<double>({batch, cin, h, w}, rng);
     Tensor<double> y;
     conv.forward(x, y);
-    const int ho = (5 + 2 * pad - k) / st + 1, wo = (6 + 2 * pad - k) / st + 1;
-    REQUIRE(y.shape == std::vector<int>{2, 3, ho, wo});
+    const int ho = (h + 2 * pad - k) / st + 1, wo = (w + 2 * pad - k) / st + 1;
+    REQUIRE(y.shape == std::vector<int>{batch, cout, ho, wo});
+    auto weight = [&](int o, int c, int ki, int kj) { return conv.weight.value.data[static_cast<std::size_t>(((o * cin + c) * k + ki) * k + kj)]; };
+    auto input = [&](int n, int c, int iy, int ix) { return x.data[static_cast<std::size_t>(((n * cin + c) * h + iy) * w + ix)]; };
     double worst = 0;
-    for (int n = 0; n < 2; ++n)
-      for (int o = 0; o < 3; ++o)
+    for (int n = 0; n < batch; ++n)
+      for (int o = 0; o < cout; ++o)
         for (int i = 0; i < ho; ++i)
           for (int j = 0; j < wo; ++j) {
             double sum = conv.bias.value.data[static_cast<std::size_t>(o)];
-            for (int c = 0; c < 2; ++c)
+            for (int c = 0; c < cin; ++c)
               for (int ki = 0; ki < k; ++ki)
                 for (int kj = 0; kj < k; ++kj) {
                   const int iy = i * st - pad + ki, ix = j * st - pad + kj;
-                  if (iy < 0 || iy >= 5 || ix < 0 || ix >= 6) continue;  // the zero padding
-                  sum += conv.weight.value.data[static_cast<std::size_t>(((o * 2 + c) * k + ki) * k + kj)] * x.data[static_cast<std::size_t>(((n * 2 + c) * 5 + iy) * 6 + ix)];
+                  if (iy >= 0 && iy < h && ix >= 0 && ix < w) sum += weight(o, c, ki, kj) * input(n, c, iy, ix);  // else the zero padding
                 }
-            worst = std::max(worst, std::abs(sum - y.data[static_cast<std::size_t>(((n * 3 + o) * ho + i) * wo + j)]));
+            worst = std::max(worst, std::abs(sum - y.data[static_cast<std::size_t>(((n * cout + o) * ho + i) * wo + j)]));
           }
     CHECK(worst < 1e-12);
     CHECK(layer_gradient_error(conv, x, rng) < 1e-7);
