@@ -1,6 +1,6 @@
 // Saved game networks, networks read as EVF tables, policies scored against the oracle, and the
 // extended DQN learner's determinism, goal buffer and value bounds; how much of a network is alive;
-// the relaxed game's random and fixed-direction baselines.
+// the relaxed game's random and fixed-direction baselines; the relaxed all-move targets and near draws.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "dqn_eval.hpp"
+#include "game_oracle.hpp"
 #include "extended_dqn.hpp"
 #include "network_file.hpp"
 #include "network_probe.hpp"
@@ -293,4 +294,77 @@ TEST_CASE("relaxed baselines: a random walk and a fixed direction succeed as an 
   CHECK(dqn::play_relaxed(sup, random, 2000, 8).success_rate() == doctest::Approx(0.851).epsilon(0.025 / 0.851));
   CHECK(dqn::play_relaxed(blue, up, 2000, 9).success_rate() == doctest::Approx(0.092).epsilon(0.02 / 0.092));
   CHECK(dqn::play_relaxed(sup, up, 2000, 10).success_rate() == doctest::Approx(0.247).epsilon(0.03 / 0.247));
+}
+
+TEST_CASE("relaxed_outcomes: the exact EVF satisfies the Bellman equation through them, on every move of random boards") {
+  // Q*(s, g, a) = the move's ending reward, or r + γ max_b Q*(s', g, b) on the board it leads to
+  // (an undesired object collected on the way): the one-step model the all-move targets use
+  Rng rng(17);
+  for (const char* task : {"Blue", "Square", "Purple | Circle", "1"}) {
+    const GoalSet desired = game::desired_objects(game::parse_game_task(task));
+    const RewardSpec values = dqn::ExtendedDqn(game::Setting::Relaxed, desired, nn::cells_architecture(4)).value_spec();
+    int endings = 0, collections = 0;
+    for (int k = 0; k < 30; ++k) {
+      dqn::BoardState s{game::random_layout(rng), {}, -1};
+      s.present.fill(true);
+      if (k % 3 == 0) s.present[rng.below(game::kObjects)] = false;  // a board with an object already taken
+      if (game::object_on(s.layout, s.present, s.layout.player) >= 0) continue;
+      const std::vector<double> q = game::relaxed_evf(s.layout, s.present, desired, values);
+      const std::size_t p = static_cast<std::size_t>(s.layout.player.row * game::kBoardSize + s.layout.player.col);
+      for (std::size_t g = 0; g < game::kObjects; ++g) {
+        const std::vector<dqn::MoveOutcome> moves = dqn::relaxed_outcomes(s, g, desired, values);
+        REQUIRE(moves.size() == 4);
+        for (std::size_t a = 0; a < 4; ++a) {
+          const dqn::MoveOutcome& m = moves[a];
+          const double exact = q[(p * game::kObjects + g) * 4 + a];
+          if (!std::isnan(m.ending)) {
+            ++endings;
+            CHECK(exact == doctest::Approx(m.ending).epsilon(1e-6));
+            continue;
+          }
+          collections += m.next.present != s.present;
+          const std::vector<double> qn = game::relaxed_evf(m.next.layout, m.next.present, desired, values);
+          const std::size_t pn = static_cast<std::size_t>(m.next.layout.player.row * game::kBoardSize + m.next.layout.player.col);
+          double best = -INFINITY;
+          for (std::size_t b = 0; b < 4; ++b) best = std::max(best, qn[(pn * game::kObjects + g) * 4 + b]);
+          CHECK(exact == doctest::Approx(values.step_reward + values.gamma * best).epsilon(1e-9));
+        }
+      }
+    }
+    CHECK(endings > 0);
+    if (std::string(task) != "1") CHECK(collections > 0);
+  }
+}
+
+TEST_CASE("near draws: the near ring holds transitions that start next to an object an episode ended at; all-move training runs") {
+  const GoalSet blue = game::desired_objects(game::parse_game_task("Blue"));
+  dqn::DqnOptions o = dqn::DqnOptions::cpu(game::Setting::Relaxed);
+  o.epsilon_end = 1, o.learning_starts = 200, o.train_every = 8, o.batch = 8, o.near_share = 0.5, o.terminal_share = 0, o.all_moves = true;
+  dqn::ExtendedDqn learner(game::Setting::Relaxed, blue, nn::cells_architecture(4), o);
+  learner.step(2000);
+  CHECK(learner.progress().updates == (2000 - 200) / 8 + 1);
+  CHECK(!learner.progress().diverged);
+  REQUIRE(!learner.near_replay().items.empty());
+  for (const dqn::Transition& t : learner.near_replay().items) {
+    REQUIRE(t.near_goal >= 0);
+    const std::size_t g = static_cast<std::size_t>(t.near_goal);
+    CHECK(blue.contains(g));  // only desired objects end an episode
+    CHECK(t.now.present[g]);
+    const Cell c = t.now.layout.objects[g], p = t.now.layout.player;
+    CHECK(std::abs(c.row - p.row) + std::abs(c.col - p.col) == 1);
+  }
+  // without near_share the ring stays empty; the default path is untouched
+  o.near_share = 0, o.all_moves = false;
+  dqn::ExtendedDqn plain(game::Setting::Relaxed, blue, nn::cells_architecture(4), o);
+  plain.step(500);
+  CHECK(plain.near_replay().items.empty());
+  // refused: all-move targets outside the relaxed game or with n-step returns; shares over 1
+  dqn::DqnOptions bad = o;
+  bad.all_moves = true;
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Dsp, blue, nn::compact_architecture(5), bad), std::invalid_argument);
+  bad.n_step = 3;
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::cells_architecture(4), bad), std::invalid_argument);
+  bad = o;
+  bad.near_share = 0.8, bad.terminal_share = 0.25;
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::cells_architecture(4), bad), std::invalid_argument);
 }

@@ -28,11 +28,11 @@ struct TrainArgs {
   bool json = false;
   std::optional<double> gamma, wrong_goal_reward;  // given: they replace the preset's
   // the other hyper-parameters; given ones replace the preset's
-  std::optional<double> lr, lr_end, epsilon_start, epsilon_end, terminal_share;
+  std::optional<double> lr, lr_end, epsilon_start, epsilon_end, terminal_share, near_share;
   std::optional<int> batch, train_every, target_every, step_limit, n_step;
   std::optional<long> replay, learning_starts, epsilon_steps, lr_decay_steps;
   std::optional<std::size_t> judge_layouts;  // relaxed: layouts of each report's success rate
-  bool double_dqn = false;
+  bool double_dqn = false, all_moves = false;
   std::string clip_values;  // "on", "off" or "" (the preset's)
 };
 
@@ -48,6 +48,7 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.lr, a.lr);
   set(o.lr_end, a.lr_end);
   set(o.terminal_share, a.terminal_share);
+  set(o.near_share, a.near_share);
   set(o.lr_decay_steps, a.lr_decay_steps);
   set(o.epsilon_start, a.epsilon_start);
   set(o.epsilon_end, a.epsilon_end);
@@ -60,6 +61,7 @@ dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
   set(o.learning_starts, a.learning_starts);
   set(o.epsilon_steps, a.epsilon_steps);
   if (a.double_dqn) o.double_dqn = true;
+  if (a.all_moves) o.all_moves = true;
   if (!a.clip_values.empty()) o.clip_values = a.clip_values == "on";
   if (!a.goals.empty()) o.all_goals = a.goals == "all";
   return o;
@@ -77,6 +79,7 @@ std::string command_of(const TrainArgs& a) {
   add("--lr", a.lr);
   add("--lr-end", a.lr_end);
   add("--terminal-share", a.terminal_share);
+  add("--near-share", a.near_share);
   add("--lr-decay-steps", a.lr_decay_steps);
   add("--batch", a.batch);
   add("--train-every", a.train_every);
@@ -90,6 +93,7 @@ std::string command_of(const TrainArgs& a) {
   add("--n-step", a.n_step);
   add("--judge-layouts", a.judge_layouts);
   if (a.double_dqn) c += " --double";
+  if (a.all_moves) c += " --all-moves";
   if (!a.clip_values.empty()) c += " --clip-values " + a.clip_values;
   if (!a.goals.empty()) c += " --goals " + a.goals;
   return c + " --out " + std::filesystem::path(a.out).filename().string();
@@ -165,6 +169,8 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
   t->add_option("--judge-layouts", args->judge_layouts, "relaxed: seeded layouts for each report's success rate (default 200; the EVF error uses a twentieth of them)")->check(CLI::Range(1, 100'000));
+  t->add_option("--near-share", args->near_share, "relaxed: share of each minibatch from transitions that start next to an object an episode ended at, the goal that object (default 0)")->check(CLI::Range(0.0, 1.0));
+  t->add_flag("--all-moves", args->all_moves, "relaxed: targets for all four moves of each drawn state, their outcomes from the game's rules (beyond Algorithm 2: a model of the moves)");
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
   t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default off)")->check(CLI::IsMember({"on", "off"}));
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));

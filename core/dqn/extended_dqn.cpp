@@ -43,6 +43,17 @@ RewardSpec value_spec_of(game::Setting setting, const DqnOptions& opt) {
 
 }  // namespace
 
+std::vector<MoveOutcome> relaxed_outcomes(const BoardState& s, std::size_t goal, const GoalSet& task, const RewardSpec& values) {
+  std::vector<MoveOutcome> out;
+  for (int a = 0; a < static_cast<int>(game::action_count(game::Setting::Relaxed)); ++a) {
+    MoveOutcome m{s, std::numeric_limits<float>::quiet_NaN()};
+    const int o = game::relaxed_move(m.next.layout, m.next.present, a);
+    if (o >= 0 && task.contains(static_cast<std::size_t>(o))) m.ending = static_cast<float>(static_cast<std::size_t>(o) == goal ? values.r_full : values.rbar_min);
+    out.push_back(m);
+  }
+  return out;
+}
+
 std::pair<double, double> value_range(const RewardSpec& r) {
   const double forever = r.gamma < 1 ? r.step_reward / (1 - r.gamma) : r.step_reward < 0 ? -std::numeric_limits<double>::infinity() : 0.0;
   return {std::min({forever, r.r_full, r.r_empty, r.rbar_min}), std::max({forever, r.r_full, r.r_empty, r.rbar_min})};
@@ -56,12 +67,15 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
   if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive, n-step 1 to 100");
+  if (opt.near_share < 0 || opt.terminal_share < 0 || opt.near_share + opt.terminal_share > 1) throw std::invalid_argument("the terminal and near shares must be at least 0 and sum to at most 1");
+  if (opt.all_moves && (setting != game::Setting::Relaxed || opt.n_step != 1)) throw std::invalid_argument("all-move targets are for the relaxed game, with one-step targets");
   Rng init(opt.seed * 7919 + 1);
   online_.init(init);
   target_.copy_weights(online_);
   adam_ = std::make_unique<nn::Adam<float>>(online_.parameters(), opt.lr);
   env_.rng().reseed(opt.seed);
   if (opt.all_goals) seen_.assign(game::kObjects, true);
+  ended_.assign(game::kObjects, false);
 }
 
 double ExtendedDqn::epsilon() const {
@@ -127,7 +141,10 @@ DqnProgress ExtendedDqn::step(long n) {
     const BoardState now = board_state();
     const int a = act(now);
     const game::GameStep st = env_.step(a);
-    if (st.terminated) seen_[static_cast<std::size_t>(env_.state().collected)] = true;  // the goal buffer gains the object
+    if (st.terminated) {  // the goal buffer gains the object
+      seen_[static_cast<std::size_t>(env_.state().collected)] = true;
+      ended_[static_cast<std::size_t>(env_.state().collected)] = true;
+    }
     // after a terminal step `next` is any board (unused)
     for (const Transition& t : window_.step(now, a, st.reward, st.terminated ? now : board_state(), st.terminated, st.truncated, env_.state().collected)) add(t);
     ++progress_.steps;
@@ -144,55 +161,45 @@ DqnProgress ExtendedDqn::step(long n) {
 void ExtendedDqn::add(const Transition& t) {
   replay_.add(t, static_cast<std::size_t>(opt_.replay));
   if (t.done) terminal_.add(t, static_cast<std::size_t>(opt_.replay));
+  if (opt_.near_share <= 0) return;
+  const Cell p = t.now.layout.player;
+  for (std::size_t o = 0; o < game::kObjects; ++o) {
+    const Cell c = t.now.layout.objects[o];
+    if (ended_[o] && t.now.present[o] && std::abs(c.row - p.row) + std::abs(c.col - p.col) == 1) {
+      Transition near = t;
+      near.near_goal = static_cast<std::int8_t>(o);
+      near_.add(near, static_cast<std::size_t>(opt_.replay));
+      return;
+    }
+  }
 }
 
 void ExtendedDqn::train_batch() {
   const std::vector<std::size_t> goals = buffered_goals();
   if (goals.empty() || replay_.items.empty()) return;
   const int b = opt_.batch, actions = online_.outputs();
+  const int terminals = static_cast<int>(std::lround(opt_.terminal_share * b)), nears = static_cast<int>(std::lround(opt_.near_share * b));
   std::vector<const Transition*> picked;
   std::vector<std::size_t> goal;
   now_.reshape({b, 6, inputs_.size(), inputs_.size()});
   next_.reshape(now_.shape);
   for (int i = 0; i < b; ++i) {
-    const bool terminal = !terminal_.items.empty() && i < static_cast<int>(std::lround(opt_.terminal_share * b));
-    const std::vector<Transition>& from = terminal ? terminal_.items : replay_.items;
+    const bool terminal = !terminal_.items.empty() && i < terminals;
+    const bool near = !terminal && !near_.items.empty() && i >= terminals && i < terminals + nears;
+    const std::vector<Transition>& from = terminal ? terminal_.items : near ? near_.items : replay_.items;
     picked.push_back(&from[static_cast<std::size_t>(rng_.below(from.size()))]);
-    goal.push_back(goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
+    goal.push_back(near ? static_cast<std::size_t>(picked.back()->near_goal) : goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
     write(now_, i, picked.back()->now, goal.back());
-    write(next_, i, picked.back()->next, goal.back());  // after a terminal step any board (unused)
-  }
-  // the usual DQN target r̄ + γ max_b Q'(s', g, b) with the target network Q' (Algorithm 2 as
-  // printed swaps the two networks); r̄ is r̄_MIN when the episode ended at another object
-  const nn::Tensor<float> q_next = target_.forward(next_);
-  std::vector<int> pick(static_cast<std::size_t>(b), -1);  // double DQN: the online network's choice at s'
-  if (opt_.double_dqn) {
-    const nn::Tensor<float>& q_online = online_.forward(next_);
-    for (int i = 0; i < b; ++i)
-      pick[static_cast<std::size_t>(i)] = static_cast<int>(std::max_element(q_online.data.begin() + i * actions, q_online.data.begin() + (i + 1) * actions) - (q_online.data.begin() + i * actions));
+    if (!opt_.all_moves) write(next_, i, picked.back()->next, goal.back());  // after a terminal step any board (unused)
   }
   nn::Tensor<float> target({b, actions});
-  const nn::Tensor<float>& q = online_.forward(now_);
-  target.data = q.data;  // no gradient for the actions not taken
-  for (int i = 0; i < b; ++i) {
-    const Transition& t = *picked[static_cast<std::size_t>(i)];
-    double y = t.reward;  // the last step's; r̄_MIN when it ended at another object
-    if (t.done) {
-      if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = value_spec_.rbar_min;
-    } else {
-      float best = -1e30f;
-      for (int a = 0; a < actions; ++a) best = std::max(best, q_next.data[static_cast<std::size_t>(i * actions + a)]);
-      if (opt_.double_dqn) best = q_next.data[static_cast<std::size_t>(i * actions + pick[static_cast<std::size_t>(i)])];
-      if (opt_.clip_values) best = static_cast<float>(std::clamp(static_cast<double>(best), bounds_.first, bounds_.second));
-      y += value_spec_.gamma * best;
-    }
-    y = t.prefix + std::pow(value_spec_.gamma, t.steps - 1) * y;
-    target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);
-  }
+  const nn::Tensor<float>& q = opt_.all_moves ? all_move_targets(picked, goal, target) : taken_move_targets(picked, goal, target);
   nn::Tensor<float> grad;
   const float loss = nn::huber_loss(q, target, grad);
-  for (float& g : grad.data) g *= static_cast<float>(actions);  // the mean over the batch's taken actions, not over every output
-  progress_.last_loss = loss * static_cast<float>(actions);
+  // the mean over the targets given: the taken actions, or every action
+  const float scale = opt_.all_moves ? 1.0f : static_cast<float>(actions);
+  for (float& g : grad.data) g *= scale;
+  progress_.last_loss = loss * scale;
   if (!std::isfinite(loss)) {
     progress_.diverged = true;
     return;
@@ -202,6 +209,60 @@ void ExtendedDqn::train_batch() {
   adam_->set_learning_rate(learning_rate());
   adam_->step();
   ++progress_.updates;
+}
+
+std::vector<float> ExtendedDqn::bootstrap(const nn::Tensor<float>& next) {
+  const int n = next.shape[0], actions = online_.outputs();
+  const nn::Tensor<float> q_next = target_.forward(next);
+  std::vector<float> out(static_cast<std::size_t>(n));
+  const nn::Tensor<float>* chooser = opt_.double_dqn ? &online_.forward(next) : &q_next;  // double DQN: the online network picks b at s'
+  for (int i = 0; i < n; ++i) {
+    const auto row = chooser->data.begin() + i * actions;
+    const int pick = static_cast<int>(std::max_element(row, row + actions) - row);
+    float best = q_next.data[static_cast<std::size_t>(i * actions + pick)];
+    if (opt_.clip_values) best = static_cast<float>(std::clamp(static_cast<double>(best), bounds_.first, bounds_.second));
+    out[static_cast<std::size_t>(i)] = best;
+  }
+  return out;
+}
+
+const nn::Tensor<float>& ExtendedDqn::taken_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target) {
+  // the usual DQN target r̄ + γ max_b Q'(s', g, b) with the target network Q' (Algorithm 2 as
+  // printed swaps the two networks); r̄ is r̄_MIN when the episode ended at another object
+  const int b = opt_.batch, actions = online_.outputs();
+  const std::vector<float> next_value = bootstrap(next_);
+  const nn::Tensor<float>& q = online_.forward(now_);
+  target.data = q.data;  // no gradient for the actions not taken
+  for (int i = 0; i < b; ++i) {
+    const Transition& t = *picked[static_cast<std::size_t>(i)];
+    double y = t.reward;  // the last step's; r̄_MIN when it ended at another object
+    if (t.done) {
+      if (t.collected != static_cast<int>(goal[static_cast<std::size_t>(i)])) y = value_spec_.rbar_min;
+    } else {
+      y += value_spec_.gamma * next_value[static_cast<std::size_t>(i)];
+    }
+    y = t.prefix + std::pow(value_spec_.gamma, t.steps - 1) * y;
+    target.data[static_cast<std::size_t>(i * actions + t.action)] = static_cast<float>(y);
+  }
+  return q;
+}
+
+const nn::Tensor<float>& ExtendedDqn::all_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target) {
+  const int b = opt_.batch, actions = online_.outputs();
+  next_.reshape({b * actions, 6, inputs_.size(), inputs_.size()});
+  std::vector<float> ending(static_cast<std::size_t>(b * actions), std::numeric_limits<float>::quiet_NaN());  // a terminal reward, or NaN: bootstrap
+  for (int i = 0; i < b; ++i) {
+    const std::vector<MoveOutcome> moves = relaxed_outcomes(picked[static_cast<std::size_t>(i)]->now, goal[static_cast<std::size_t>(i)], task_, value_spec_);
+    for (int a = 0; a < actions; ++a) {
+      const std::size_t k = static_cast<std::size_t>(i * actions + a);
+      ending[k] = moves[static_cast<std::size_t>(a)].ending;
+      write(next_, static_cast<int>(k), moves[static_cast<std::size_t>(a)].next, goal[static_cast<std::size_t>(i)]);  // after a terminal move any board (unused)
+    }
+  }
+  const std::vector<float> next_value = bootstrap(next_);
+  for (std::size_t k = 0; k < target.data.size(); ++k)
+    target.data[k] = std::isnan(ending[k]) ? static_cast<float>(value_spec_.step_reward + value_spec_.gamma * next_value[k]) : ending[k];
+  return online_.forward(now_);
 }
 
 }  // namespace ta::dqn

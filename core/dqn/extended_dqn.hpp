@@ -60,6 +60,18 @@ struct DqnOptions {
   // Blue's and Purple's values at the purple goals). Knowing the six goals (they are the same images
   // in every layout) trains those values too: ending at a desired object other than g pays r̄_MIN.
   bool all_goals = false;
+  // Relaxed game, measured on Blue (`cells`, gamma 0.9, r̄_MIN -1, batch 64, ε = 1, an update every
+  // 16 steps, seed 1): Algorithm 2's one move a transition stayed at the fixed-direction level
+  // (about 10% success) through 10,000 to 17,500 updates with or without near_share; with all_moves and
+  // near_share 0.25 (terminal_share 0) 95% after 15,000 updates (13 minutes). See the README's relaxed section.
+  // The share of each minibatch drawn from transitions that start next to an object an episode
+  // ended at, with that object as the goal: TD values nothing until it has valued the step onto
+  // the goal, and uniform draws rarely show it beside the other moves from the same cell.
+  double near_share = 0;
+  // Relaxed: targets for all four moves of each drawn state, their outcomes from the game's rules
+  // on the replay's symbolic board (game::relaxed_move), not only for the move taken: beyond
+  // Algorithm 2 (a model of the moves), and what lets the network compare the moves of a state.
+  bool all_moves = false;
   // Steps per bootstrap (n-step returns, Sutton & Barto 7.1): the target sums n rewards before
   // Q' (fewer when the episode ends first), so a goal's value travels n cells per target copy.
   int n_step = 1;
@@ -75,6 +87,15 @@ struct DqnOptions {
 // a mixture of r_step / (1 - γ) (never ending) and a terminal reward r_end (r_U, r_∅ or r̄_MIN);
 // with γ = 1 a negative step reward has no lower bound (-infinity).
 std::pair<double, double> value_range(const RewardSpec& r);
+
+// What each move from board s does for goal g under the relaxed rules (game::relaxed_move): the
+// board it leads to, and the reward when it ends the episode (r_U at g, r̄_MIN at another desired
+// object), else NaN (the target bootstraps from the board).
+struct MoveOutcome {
+  BoardState next;
+  float ending;
+};
+std::vector<MoveOutcome> relaxed_outcomes(const BoardState& s, std::size_t goal, const GoalSet& task, const RewardSpec& values);
 
 struct DqnProgress {
   long steps = 0, episodes = 0, updates = 0;
@@ -92,6 +113,7 @@ class ExtendedDqn {
   nn::Network<float>& network() { return online_; }
   const GameInputs& inputs() const { return inputs_; }
   const std::vector<bool>& goals_seen() const { return seen_; }
+  const Ring& near_replay() const { return near_; }  // the transitions near_share draws from
   double epsilon() const;
   double learning_rate() const;
   // The rewards the network's values are in: the setting's, with the bootstrap's γ and the
@@ -109,6 +131,12 @@ class ExtendedDqn {
   int act(const BoardState& s);
   std::vector<std::size_t> buffered_goals() const;
   void add(const Transition& t);
+  // max_b Q'(s', g, b) for each of the boards (double and clipped as the options say).
+  std::vector<float> bootstrap(const nn::Tensor<float>& next);
+  // Fill the minibatch's targets (the online network's outputs where there is none); return the
+  // online network's outputs on the minibatch, its last forward pass (for backward).
+  const nn::Tensor<float>& taken_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target);
+  const nn::Tensor<float>& all_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target);
 
   game::Setting setting_;
   GoalSet task_;
@@ -119,8 +147,8 @@ class ExtendedDqn {
   nn::Network<float> online_, target_;
   std::unique_ptr<nn::Adam<float>> adam_;
   nn::Tensor<float> now_, next_, select_;  // the batches' inputs, kept to spare an allocation per update
-  Ring replay_, terminal_;
-  std::vector<bool> seen_;
+  Ring replay_, terminal_, near_;
+  std::vector<bool> seen_, ended_;  // the goal buffer; the objects an episode ended at
   Rng rng_;
   DqnProgress progress_;
   bool episode_open_ = false;

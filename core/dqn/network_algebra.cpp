@@ -6,18 +6,11 @@
 namespace ta::dqn {
 namespace {
 
-// The object on a cell, or -1.
-int object_on(const game::Layout& layout, const game::ObjectMask& present, Cell c) {
-  for (std::size_t o = 0; o < game::kObjects; ++o)
-    if (present[o] && layout.objects[o] == c) return static_cast<int>(o);
-  return -1;
-}
-
 // The object an action collects from the board: PICKUP on it (dsp, discounted) or a move onto it
 // (relaxed), or -1.
 int collected_by(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, int action) {
-  if (setting == game::Setting::Relaxed) return object_on(layout, present, game::move_on_board(layout.player, action));
-  return action == game::kPickup ? object_on(layout, present, layout.player) : -1;
+  if (setting == game::Setting::Relaxed) return game::object_on(layout, present, game::move_on_board(layout.player, action));
+  return action == game::kPickup ? game::object_on(layout, present, layout.player) : -1;
 }
 
 void mark_ends(QueryBatch& q, int sample, game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, std::size_t goal) {

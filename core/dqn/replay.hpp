@@ -25,6 +25,7 @@ struct Transition {
   float reward;            // of the last of its steps (the goal's, when done)
   float prefix = 0;        // the discounted rewards of the steps before the last
   std::uint8_t steps = 1;  // environment steps from now to next
+  std::int8_t near_goal = -1;  // in the near ring: the object next to `now` an episode ended at
 };
 
 // A ring buffer of transitions.

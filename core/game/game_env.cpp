@@ -62,10 +62,17 @@ const char* game_action_name(int action) {
   return action >= 0 && action < 5 ? names[action] : "?";
 }
 
-int GameEnv::object_at(Cell c) const {
+int object_on(const Layout& layout, const ObjectMask& present, Cell c) {
   for (std::size_t o = 0; o < kObjects; ++o)
-    if (state_.present[o] && state_.layout.objects[o] == c) return static_cast<int>(o);
+    if (present[o] && layout.objects[o] == c) return static_cast<int>(o);
   return -1;
+}
+
+int relaxed_move(Layout& layout, ObjectMask& present, int action) {
+  layout.player = move_on_board(layout.player, action);
+  const int o = object_on(layout, present, layout.player);
+  if (o >= 0) present[static_cast<std::size_t>(o)] = false;
+  return o;
 }
 
 const Frame& GameEnv::observe() {
@@ -86,9 +93,7 @@ GameStep GameEnv::step(int action) {
   ++state_.steps;
   GameStep out{nullptr, rewards_.step, false, false};
   if (setting_ == Setting::Relaxed) {
-    state_.layout.player = move_on_board(state_.layout.player, action);
-    if (const int o = object_at(state_.layout.player); o >= 0) {
-      state_.present[static_cast<std::size_t>(o)] = false;  // collected, desired or not
+    if (const int o = relaxed_move(state_.layout, state_.present, action); o >= 0) {  // collected, desired or not
       if (desired_.contains(static_cast<std::size_t>(o))) {
         out.reward = rewards_.r_full;
         out.terminated = true;
@@ -96,7 +101,7 @@ GameStep GameEnv::step(int action) {
       }
     }
   } else if (action == kPickup) {
-    if (const int o = object_at(state_.layout.player); o >= 0) {
+    if (const int o = object_on(state_.layout, state_.present, state_.layout.player); o >= 0) {
       out.reward = desired_.contains(static_cast<std::size_t>(o)) ? rewards_.r_full : rewards_.r_empty;
       out.terminated = true;
       state_.collected = o;

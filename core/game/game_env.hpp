@@ -37,6 +37,14 @@ struct GameState {
   bool done = true;
 };
 
+// The object on cell c among those present, or -1.
+int object_on(const Layout& layout, const ObjectMask& present, Cell c);
+
+// One relaxed move on a symbolic board (thesis 5.5.2): the player moves; an object on the cell it
+// enters is collected (removed from `present`). Returns that object, or -1. The environment and
+// extended DQN's all-move targets share it.
+int relaxed_move(Layout& layout, ObjectMask& present, int action);
+
 struct GameStep {
   const Frame* observation;  // valid until the next step or reset
   double reward = 0;
@@ -61,7 +69,6 @@ class GameEnv {
 
  private:
   const Frame& observe();
-  int object_at(Cell c) const;
 
   Setting setting_;
   GoalSet desired_;
