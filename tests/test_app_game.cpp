@@ -177,6 +177,9 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
     CHECK(app.game()->views_key() == key);
     CHECK(app.game()->networks().size() == nets.size());
     for (std::size_t i = 0; i < nets.size(); ++i) CHECK(app.game()->networks()[i].file == nets[i].file);
+    // the refused network was put back out of the set's networks, which the views are drawn from
+    REQUIRE(app.game()->named_networks().size() == nets.size());
+    for (const dqn::NamedNetwork& n : app.game()->named_networks()) CHECK(n.network.outputs() == 5);
   };
   // another setting's network (relaxed: 4 actions)
   app.load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz");

@@ -1,14 +1,17 @@
 // The shipped networks (assets/networks/SETTING/): they load, each solves its own task as its
-// training log's summary says, and their zero-shot compositions of all 64 tasks score exactly
-// what the committed `dqn eval --all --json` output (eval.jsonl, quoted in the README) says.
+// training log's summary says, and their zero-shot compositions score exactly what the committed
+// `dqn eval --all --json` output (eval.jsonl, quoted in the README) says: all 64 tasks for dsp and
+// discounted, the issue's three target tasks on 1000 layouts for relaxed.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "dqn_eval.hpp"
 #include "map_catalog.hpp"
 #include "network_set_file.hpp"
+#include "objects.hpp"
 
 using namespace ta;
 
@@ -66,13 +69,27 @@ TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as t
     CHECK(success == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
     CHECK(net.meta.command.find("dqn train --setting relaxed --task " + std::string(task)) != std::string::npos);
   }
-  // composed zero-shot, they play as the committed `dqn eval --setting relaxed --expr 'Blue & Square'
-  // --layouts 30 --seed 1 --json` recorded (a regression check: these networks are far from optimal)
+  // composed zero-shot, the issue's three target tasks play the 1000 layouts of the committed
+  // `dqn eval --setting relaxed --all --layouts 1000 --seed 1 --json` (eval.jsonl) as it recorded
   dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
-  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {"Blue & Square"}, 30, 1);
-  const std::vector<nlohmann::json> recorded = json_lines(dir + "eval-30-layouts.jsonl");
-  REQUIRE(recorded.size() == 2);
-  REQUIRE(r.scores.size() == 1);
-  CHECK(r.scores[0].success_rate() == doctest::Approx(recorded[0]["success_rate"].get<double>()).epsilon(1e-12));
-  CHECK(r.scores[0].mean_return_gap == doctest::Approx(recorded[0]["mean_return_gap"].get<double>()).epsilon(1e-9));
+  const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {"Blue | Purple", "Blue & Square", "Blue ^ Square"}, 1000, 1);
+  const std::vector<nlohmann::json> recorded = json_lines(dir + "eval.jsonl");
+  REQUIRE(recorded.size() == 65);
+  REQUIRE(r.scores.size() == 3);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CAPTURE(r.tasks[i]);
+    std::vector<std::string> objects;
+    for (std::size_t o : r.goals[i].members()) objects.push_back(game::object_name(o));
+    const auto line = std::find_if(recorded.begin(), recorded.end() - 1, [&](const nlohmann::json& j) { return j["objects"].get<std::vector<std::string>>() == objects; });
+    REQUIRE(line != recorded.end() - 1);
+    CHECK(r.scores[i].layouts == 1000);
+    CHECK(r.scores[i].success_rate() == doctest::Approx((*line)["success_rate"].get<double>()).epsilon(1e-12));
+    CHECK(r.scores[i].mean_return_gap == doctest::Approx((*line)["mean_return_gap"].get<double>()).epsilon(1e-9));
+    // the targets (>= 95% success, mean return gap <= 0.1), which Blue | Purple and Blue & Square
+    // meet and must keep meeting; Blue ^ Square, through SUP's values, does not yet (README)
+    if (i < 2) {
+      CHECK(r.scores[i].success_rate() >= 0.95);
+      CHECK(r.scores[i].mean_return_gap <= 0.1);
+    }
+  }
 }

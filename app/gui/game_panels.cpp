@@ -11,7 +11,9 @@ namespace ta::app {
 
 void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands& out) {
   if (ImGui::Begin("Domain")) {
-    ImGui::TextWrapped("Object game (thesis 4.4.2): a 10 x 10 board, six objects; the networks see only its 84 x 84 pictures.");
+    // the thesis's pictures are 84 x 84; the shipped networks see smaller ones (42, or 40 in relaxed)
+    const int side = g.network_set().image_size();
+    ImGui::TextWrapped("Object game (thesis 4.4.2): a 10 x 10 board, six objects; the networks see only its %d x %d pictures.", side, side);
     for (game::Setting s : {game::Setting::Dsp, game::Setting::Discounted, game::Setting::Relaxed}) {
       if (ImGui::RadioButton(game::setting_name(s), g.setting() == s) && g.setting() != s) out.push(cmd::OpenGame{s});
       ui.remember(std::string("game-") + game::setting_name(s));

@@ -6,6 +6,8 @@
 #include "network_set_file.hpp"
 #include "rng.hpp"
 
+#include <utility>
+
 namespace ta::app {
 
 namespace {
@@ -32,18 +34,20 @@ GameSession::GameSession(game::Setting setting, std::vector<std::string> files) 
 }
 
 std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
-  std::vector<dqn::NamedNetwork> nets = nets_;
   std::size_t i = 0;
-  while (i < nets.size() && nets[i].task != net.task) ++i;
-  if (i == nets.size()) nets.push_back(std::move(net));
-  else nets[i] = std::move(net);
+  while (i < nets_.size() && nets_[i].task != net.task) ++i;
+  // in place, the old network kept aside should the set refuse the new one: no copy of the others
+  std::optional<dqn::NamedNetwork> old;
+  if (i == nets_.size()) nets_.push_back(std::move(net));
+  else old = std::exchange(nets_[i], std::move(net));
   const std::vector<std::string> tasks_before = set_->learned_tasks();
   try {
-    set_ = std::make_unique<dqn::NetworkSet>(setting_, nets, values_);
+    set_ = std::make_unique<dqn::NetworkSet>(setting_, nets_, values_);
   } catch (const std::invalid_argument& e) {
+    if (old) nets_[i] = std::move(*old);
+    else nets_.pop_back();
     return e.what();
   }
-  nets_ = std::move(nets);
   if (i == info_.size()) info_.emplace_back();
   info_[i] = std::move(info);
   // the minimal expressions depend on the learned tasks alone (5 ms: not at every report of a training)
