@@ -9,8 +9,8 @@ namespace ta::app {
 
 namespace {
 
-// relaxed: each layout is a game played by the composed networks, ~0.1 s here (1000 would take
-// two minutes); 100 judge a success rate to about ±5%
+// relaxed: each layout is a game played by the composed networks, 6-19 ms each with the shipped
+// ones (1000 took 6-19 s a task in `dqn eval`); 100 judge a success rate to about ±5%
 constexpr std::size_t kLawLayouts = 100;
 
 // A mean of float32 gaps that are all zero can print as -0.0000: shown as 0 below the last digit.
