@@ -27,6 +27,7 @@ add_library(taskalgebra_core STATIC
   poset_examples.cpp
   verify.cpp
   dqn/dqn_eval.cpp
+  dqn/exact_composition.cpp
   dqn/dqn_training.cpp
   dqn/network_probe.cpp
   dqn/game_views.cpp

@@ -5,6 +5,7 @@ add_executable(core_tests
   test_posets.cpp
   test_dqn.cpp
   test_network_algebra.cpp
+  test_exact_composition.cpp
   test_shipped_networks.cpp
   test_env.cpp
   test_evf_algebra.cpp

@@ -279,6 +279,12 @@ expect 2 "$cli" dqn eval --setting relaxed --load "$tmp/blue.npz" "$tmp/relaxed-
 contains "$err" "not relaxed"
 expect 0 "$cli" dqn eval --setting relaxed --expr 'Blue | Purple' --layouts 20 --json
 json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and 0 <= t['success_rate'] <= 1"
+# --exact: the oracle's EVFs of the networks' tasks composed instead (the relaxed game's ceiling);
+# a learned task's own exact values play it optimally
+expect 0 "$cli" dqn eval --setting relaxed --exact --expr Blue --layouts 20 --json
+json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['values'] == 'exact' and t['optimal_fraction'] == 1 and t['success_rate'] == 1"
+expect 2 "$cli" dqn eval --setting dsp --exact --expr Blue
+contains "$err" "--exact is for --setting relaxed"
 expect 0 "$cli" dqn eval --expr 'Blue & Square' --json
 json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 and t['optimal_fraction'] > 0.9"
 # dqn eval and dqn q: composed networks' JSON lines and totals; what the networks cannot make exits 2

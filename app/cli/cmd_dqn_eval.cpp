@@ -15,7 +15,7 @@ namespace {
 struct EvalArgs {
   std::string setting = "dsp", expr;
   std::vector<std::string> load;
-  bool all = false, generated = false, json = false;
+  bool all = false, generated = false, json = false, exact = false;
   long layouts = 1000;
   std::uint64_t seed = 1;
 };
@@ -34,7 +34,8 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
   StderrProgress progress("dqn eval: tasks played");
   const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, tasks_of(a, set),
                                                                       static_cast<std::size_t>(a.layouts), a.seed,
-                                                                      [&progress](std::size_t done, std::size_t total) { progress(done, total); });
+                                                                      [&progress](std::size_t done, std::size_t total) { progress(done, total); },
+                                                                      a.exact ? dqn::ComposedValues::Exact : dqn::ComposedValues::Networks);
   for (std::size_t i = 0; i < r.tasks.size(); ++i) {
     const dqn::RelaxedScore& s = r.scores[i];
     nlohmann::json objects = nlohmann::json::array();
@@ -47,6 +48,7 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
   }
   nlohmann::ordered_json totals{{"tasks", r.tasks.size()}, {"optimal_fraction", number_or_null(r.optimal_fraction)}, {"mean_return_gap", r.mean_return_gap},
                                 {"success_rate", number_or_null(r.success_rate)}};
+  if (a.exact) totals["values"] = "exact";
   if (a.json) std::cout << nlohmann::ordered_json{{"totals", totals}}.dump() << "\n";
   else std::cout << "totals: " << totals.dump() << "\n";
   return kOk;
@@ -55,6 +57,7 @@ int eval_relaxed(const EvalArgs& a, dqn::NetworkSet& set) {
 int eval(const EvalArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   if (a.all + a.generated + !a.expr.empty() != 1) throw UsageError("dqn eval needs one of --expr EXPR, --all and --generated");
+  if (a.exact && setting != game::Setting::Relaxed) throw UsageError("--exact is for --setting relaxed (in dsp and discounted the networks are judged against the oracle's own values)");
   dqn::NetworkSet set = game_networks(setting, a.load);
   if (setting == game::Setting::Relaxed) return eval_relaxed(a, set);
   const dqn::ComposedResult r = dqn::evaluate_composed(set, tasks_of(a, set));
@@ -109,6 +112,7 @@ void register_dqn_eval(CLI::App& dqn, std::function<int()>& run) {
   e->add_flag("--generated", args->generated, "every task the loaded networks generate, as minimal expressions over their tasks (16 for Blue, Square and SUP)");
   e->add_option("--layouts", args->layouts, "relaxed: random layouts to play")->check(CLI::Range(1L, 1'000'000L))->capture_default_str();
   e->add_option("--seed", args->seed, "relaxed: the layouts' seed")->capture_default_str();
+  e->add_flag("--exact", args->exact, "relaxed: compose the oracle's exact EVFs of the networks' tasks (under their rewards) instead of the networks: the ceiling zero-shot composition has in this game");
   e->add_flag("--json", args->json, "one JSON line per task, then the totals");
   e->callback([&run, args] { run = [args] { return eval(*args); }; });
 

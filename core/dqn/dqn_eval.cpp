@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "exact_composition.hpp"
 #include "game_oracle.hpp"
 #include "network_algebra.hpp"
 #include "objects.hpp"
@@ -189,7 +190,7 @@ BatchPolicy composed_policy(NetworkSet& set, const TaskExpr& expr, const GameInp
 }
 
 ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed,
-                                                const std::function<void(std::size_t done, std::size_t total)>& progress) {
+                                                const std::function<void(std::size_t done, std::size_t total)>& progress, ComposedValues values) {
   ComposedRelaxedResult out;
   const GameInputs inputs(set.image_size());
   std::size_t with_goals = 0;
@@ -198,7 +199,8 @@ ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vect
     const TaskExpr e = set.parse(t);
     out.tasks.push_back(t);
     out.goals.push_back(set.goals_of(e));
-    out.scores.push_back(play_relaxed(out.goals.back(), composed_policy(set, e, inputs), layouts, seed));
+    const BatchPolicy policy = values == ComposedValues::Exact ? exact_composed_policy(set, e) : composed_policy(set, e, inputs);
+    out.scores.push_back(play_relaxed(out.goals.back(), policy, layouts, seed));
     if (out.scores.back().layouts) {
       success += out.scores.back().success_rate();
       optimal += out.scores.back().optimal_fraction();

@@ -89,7 +89,11 @@ struct ComposedRelaxedResult {
   std::vector<RelaxedScore> scores;
   double success_rate = NAN, optimal_fraction = NAN, mean_return_gap = 0;  // over the tasks that desire an object
 };
+// Whose values are composed: the networks', or the oracle's exact EVFs of the same learned tasks
+// (exact_composition.hpp: the ceiling composition has in this game).
+enum class ComposedValues { Networks, Exact };
 ComposedRelaxedResult evaluate_composed_relaxed(NetworkSet& set, const std::vector<std::string>& tasks, std::size_t layouts, std::uint64_t seed,
-                                                const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+                                                const std::function<void(std::size_t done, std::size_t total)>& progress = {},
+                                                ComposedValues values = ComposedValues::Networks);
 
 }  // namespace ta::dqn

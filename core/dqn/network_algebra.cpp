@@ -22,6 +22,14 @@ void mark_ends(QueryBatch& q, int sample, game::Setting setting, const game::Lay
 
 }  // namespace
 
+std::vector<std::uint8_t> ends_elsewhere_of(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present) {
+  QueryBatch q;
+  q.actions = static_cast<int>(game::action_count(setting));
+  q.ends_elsewhere.assign(game::kObjects * static_cast<std::size_t>(q.actions), 0);
+  for (std::size_t g = 0; g < game::kObjects; ++g) mark_ends(q, static_cast<int>(g), setting, layout, present, g);
+  return q.ends_elsewhere;
+}
+
 QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting) {
   QueryBatch q;
   q.actions = static_cast<int>(game::action_count(setting));
@@ -48,10 +56,9 @@ QueryBatch board_queries(game::Setting setting, const game::Layout& layout, cons
   q.actions = static_cast<int>(game::action_count(setting));
   const int goals = static_cast<int>(game::kObjects);
   q.input = inputs.batch(goals);
-  q.ends_elsewhere.assign(static_cast<std::size_t>(goals * q.actions), 0);
+  q.ends_elsewhere = ends_elsewhere_of(setting, layout, present);
   for (int g = 0; g < goals; ++g) {
     inputs.write(q.input, g, layout, present, static_cast<std::size_t>(g));
-    mark_ends(q, g, setting, layout, present, static_cast<std::size_t>(g));
     q.goals.push_back(static_cast<std::uint8_t>(g));
   }
   return q;

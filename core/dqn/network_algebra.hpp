@@ -29,6 +29,9 @@ QueryBatch fixed_layout_queries(const GameInputs& inputs, game::Setting setting)
 // One board (any layout, the objects left) against every goal, sample g.
 QueryBatch board_queries(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present, const GameInputs& inputs);
 
+// One board's ends_elsewhere, sample g (as board_queries has it), without the pictures.
+std::vector<std::uint8_t> ends_elsewhere_of(game::Setting setting, const game::Layout& layout, const game::ObjectMask& present);
+
 // States[first, first + count) (any layouts, the objects left) against every goal, sample 6 i + g.
 QueryBatch states_queries(game::Setting setting, const std::vector<game::GameState>& states, std::size_t first, std::size_t count,
                           const GameInputs& inputs);

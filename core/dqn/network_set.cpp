@@ -93,9 +93,12 @@ NetworkValues NetworkSet::predicate_values(const QueryBatch& batch) {
   for (NamedNetwork& n : nets_) learned.bases.push_back({&n.network, n.goals});
   learned.sup = {&sup_->network, sup_->goals};
   learned.rewards = values_;
-  const NetworkValues v = network_values(learned, batch);  // over nets_
-  NetworkValues out{{}, v.sup, v.inf, v.actions};
-  for (const auto& m : made_of_) out.bases.push_back(m ? compose_values(*m, v) : std::vector<float>{});
+  return predicates_of(network_values(learned, batch));
+}
+
+NetworkValues NetworkSet::predicates_of(const NetworkValues& learned) const {
+  NetworkValues out{{}, learned.sup, learned.inf, learned.actions};
+  for (const auto& m : made_of_) out.bases.push_back(m ? compose_values(*m, learned) : std::vector<float>{});
   return out;
 }
 

@@ -40,6 +40,10 @@ class NetworkSet {
   // The predicates' values on a batch (NetworkValues over the predicate names), each network run
   // once; a predicate that cannot be made is left empty (parse refuses expressions using it).
   NetworkValues predicate_values(const QueryBatch& batch);
+  // The predicates' values from values of the learned tasks (in learned_tasks() order, with SUP's
+  // and INF's): what predicate_values does after the networks have run, for other sources of the
+  // learned tasks' values (the oracle's, in exact_composition.hpp).
+  NetworkValues predicates_of(const NetworkValues& learned) const;
 
  private:
   game::Setting setting_;
