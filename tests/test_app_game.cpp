@@ -264,4 +264,23 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
     click(app, app.rect("new-layout")->centre());
     run(app, 3, std::chrono::seconds(600));
   }
+  // relaxed Laws: the networks' score and, beside it, the exact EVFs composed the same way (for
+  // Blue ^ Square the two differ: 90% and 93% with the shipped networks)
+  app.game()->compose("Blue ^ Square");
+  app.game_panels().select(GameView::Laws);
+  run(app, 3, std::chrono::seconds(600));
+  REQUIRE(app.game_view_data()->laws);
+  const GameLaws& laws = *app.game_view_data()->laws;
+  CHECK_FALSE(laws.gaps);
+  REQUIRE(laws.ceiling);
+  dqn::NetworkSet relaxed(game::Setting::Relaxed, app.game()->named_networks(), app.game()->network_set().value_spec());
+  auto success = [&](dqn::ComposedValues values) {
+    char text[32];
+    std::snprintf(text, sizeof text, "success %.1f%%", 100 * dqn::evaluate_composed_relaxed(relaxed, {"Blue ^ Square"}, 100, 1, {}, values).scores[0].success_rate());
+    return std::string(text);
+  };
+  CHECK(laws.current.find(success(dqn::ComposedValues::Networks)) != std::string::npos);
+  CHECK(laws.ceiling->find("ceiling") != std::string::npos);
+  CHECK(laws.ceiling->find(success(dqn::ComposedValues::Exact)) != std::string::npos);
+  CHECK(app.current_figure().name == "laws");
 }

@@ -19,17 +19,23 @@ double shown_gap(double gap, double digit) { return std::abs(gap) < digit / 2 ? 
 GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
   char line[256];
   if (in.setting == game::Setting::Relaxed) {
-    const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, {in.task}, kLawLayouts, 1);
-    const dqn::RelaxedScore& s = r.scores[0];
-    std::snprintf(line, sizeof line, "%s on %zu seeded layouts: success %.1f%%, optimal %.1f%%, mean return gap %.3f", in.title.c_str(), kLawLayouts, 100 * s.success_rate(),
-                  100 * s.optimal_fraction(), shown_gap(s.mean_return_gap, 1e-3));
-    return {line, std::nullopt, std::nullopt};
+    auto score = [&](dqn::ComposedValues values) {
+      const dqn::RelaxedScore s = dqn::evaluate_composed_relaxed(set, {in.task}, kLawLayouts, 1, {}, values).scores[0];
+      std::snprintf(line, sizeof line, "success %.1f%%, optimal %.1f%%, mean return gap %.3f", 100 * s.success_rate(), 100 * s.optimal_fraction(),
+                    shown_gap(s.mean_return_gap, 1e-3));
+      return std::string(line);
+    };
+    GameLaws laws{in.title + " on " + std::to_string(kLawLayouts) + " seeded layouts, the networks composed: " + score(dqn::ComposedValues::Networks), std::nullopt, std::nullopt, {}};
+    // the game's own ceiling (5.5.2: each task its own absorbing set): exact EVFs through the same
+    // algebra; undefined for undiscounted values, where an unreachable goal is worth -inf
+    if (set.value_spec().gamma < 1.0) laws.ceiling = "the exact EVFs composed the same way (the game's own ceiling, 5.5.2): " + score(dqn::ComposedValues::Exact);
+    return laws;
   }
   const dqn::ComposedResult r = dqn::evaluate_composed(set, {in.task});
   const dqn::TableScore& s = r.scores[0];
   std::snprintf(line, sizeof line, "%s: optimal from %zu of %zu starts, mean return gap %.4f, EVF error %.3f", in.title.c_str(), s.policy.optimal_starts,
                 s.policy.starts, shown_gap(s.policy.mean_return_gap, 1e-4), s.evf_error_max());
-  return {line, figures::game_return_gaps(set), figures::game_evf_errors(set)};
+  return {line, figures::game_return_gaps(set), figures::game_evf_errors(set), std::nullopt};
 }
 
 }  // namespace

@@ -27,11 +27,12 @@ struct GameViewInput {
   std::uint64_t views_key = 0, starts_key = 0;
 };
 
-// The Laws view's numbers: the current task against the oracle, and (dsp, discounted) the
-// return gaps of all 64 tasks.
+// The Laws view's numbers: the current task against the oracle, (dsp, discounted) the return
+// gaps of all 64 tasks, and (relaxed) the same task composed from exact EVFs.
 struct GameLaws {
   std::string current;
   std::optional<figures::RangedBoxPlot> gaps, evf_errors;
+  std::optional<std::string> ceiling;
 };
 
 struct GameViewData {
