@@ -27,11 +27,20 @@ GridLayout layout_grid(ImVec2 min, ImVec2 max, int rows, int cols) {
   return g;
 }
 
-void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x) {
+void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x, float max_width) {
   ImFont* font = st.font ? st.font : ImGui::GetFont();
-  const float px = st.size(size);
-  if (align_x != 0.0f) pos.x -= font->CalcTextSizeA(px, FLT_MAX, 0.0f, text.c_str()).x * align_x;
+  float px = st.size(size);
+  float width = font->CalcTextSizeA(px, FLT_MAX, 0.0f, text.c_str()).x;
+  if (max_width > 0 && width > max_width) {
+    px *= max_width / width;
+    width = max_width;
+  }
+  pos.x -= width * align_x;
   dl->AddText(font, px, {std::floor(pos.x), std::floor(pos.y)}, col(color), text.c_str());
+}
+
+void draw_title(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title) {
+  draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, title, 0.5f, size.x - st.size(16));
 }
 
 bool goal_letters_shown(const CellGrid& grid) {
@@ -173,11 +182,12 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
     const GoalPanel& p = data.panels[i];
     const GridLayout& g = layouts[i];
     const float w = g.cell * static_cast<float>(g.cols);
-    // a title wider than its panel would run into its neighbours' (hundreds of goals): left out
+    // a title a little wider than its panel is drawn smaller; one far wider would be unreadable
+    // at its panel's width (hundreds of goals): left out
     const std::string title = "g = " + p.label;
     ImFont* font = st.font ? st.font : ImGui::GetFont();
-    if (!p.label.empty() && font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= w + st.size(3))
-      draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, title, 0.5f);
+    if (!p.label.empty() && font->CalcTextSizeA(st.size(label_px), FLT_MAX, 0.0f, title.c_str()).x <= 1.5f * (w + st.size(3)))
+      draw_text(dl, st, {g.origin.x + w / 2, g.origin.y - label}, label_px, kInk, title, 0.5f, w + st.size(3));
     draw_grid(dl, st, g, p.values, scale, false);
     // the panel's own goal, outlined in white (a panel over all goals has none)
     if (p.goal.row >= 0) {

@@ -30,7 +30,10 @@ struct GridLayout {
 };
 GridLayout layout_grid(ImVec2 min, ImVec2 max, int rows, int cols);
 
-void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x = 0.0f);
+// max_width > 0: a text wider than that is drawn smaller to fit (a long title in a narrow window)
+void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x = 0.0f, float max_width = 0.0f);
+// A figure's title, centred at its top, made smaller where the figure is narrower than it.
+void draw_title(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title);
 
 // Heatmap of a grid: walls, values through the scale, goals outlined in green with their letters.
 void draw_grid(ImDrawList* dl, const Style& st, const GridLayout& g, const CellGrid& grid, const Scale& scale, bool letters = true);

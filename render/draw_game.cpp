@@ -31,7 +31,7 @@ Figure board_paths_figure(const std::string& title, const game::Frame& board, st
   f.grid = place;
   f.keep_aspect = false;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, title, 0.5f);
+    draw_title(dl, st, size, title);
     const GridLayout g = place(st, size);
     draw_frame(dl, g.origin, g.cell * static_cast<float>(kCells) / static_cast<float>(board.width), board);
     for (const Path& p : paths) draw_trajectory(dl, st, g, p.cells, p.color, p.stopped, p.head);

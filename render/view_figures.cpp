@@ -5,11 +5,6 @@
 namespace ta::render {
 namespace {
 
-// A title centred at the top of a figure.
-void title_at_top(ImDrawList* dl, const Style& st, ImVec2 size, const std::string& title) {
-  draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, kInk, title, 0.5f);
-}
-
 // Figures with one drawing on the left and the colour bar on the right: the drawing's area.
 std::pair<ImVec2, ImVec2> area_left_of_bar(const Style& st, ImVec2 size) {
   return {{st.size(12), st.size(44)}, {size.x - st.size(120), size.y - st.size(12)}};
@@ -54,7 +49,7 @@ Figure message_figure(const std::string& name, const std::string& text) {
   f.name = name;
   f.width = 800;
   f.height = 200;
-  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(10)}, st.title, kInk, text, 0.5f); };
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(10)}, st.title, kInk, text, 0.5f, size.x - st.size(16)); };
   return f;
 }
 
@@ -78,7 +73,7 @@ Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale&
   f.width = std::clamp(300 * data.panel_cols + 160, 700, 1600);
   f.height = std::clamp(300 * data.panel_rows + 100, 500, 1100);
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    title_at_top(dl, st, size, title);
+    draw_title(dl, st, size, title);
     const auto [lo, hi] = area_left_of_bar(st, size);
     draw_evf_grid(dl, st, lo, hi, data, scale);
     bar_at_right(dl, st, size, scale, "V̄(s, g)");
@@ -94,7 +89,7 @@ Figure evf_set_figure(const std::string& name, const std::string& title, const s
   f.width = width;
   f.height = height;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    title_at_top(dl, st, size, title);
+    draw_title(dl, st, size, title);
     const auto [lo, hi] = area_left_of_bar(st, size);
     draw_evf_set(dl, st, lo, hi, evfs, scale, cols);
     bar_at_right(dl, st, size, scale, "V̄(s, g)");
@@ -115,7 +110,7 @@ Figure actions_figure(const ActionValueData& data, const std::string& task, cons
     return layout_grid(lo, hi, rows, cols);
   };
   f.draw = [=, grid = f.grid](ImDrawList* dl, const Style& st, ImVec2 size) {
-    title_at_top(dl, st, size, title);
+    draw_title(dl, st, size, title);
     draw_action_values(dl, st, grid(st, size), data, scale);
     bar_at_right(dl, st, size, scale, "Q(s, a)");
   };
@@ -165,7 +160,7 @@ Figure table_figure(const LatticeData& data, const std::string& title, const std
   const float top = note.empty() ? 44 : 66;
   auto area = [top](const Style& st, ImVec2 size) { return std::pair<ImVec2, ImVec2>{{st.size(20), st.size(top)}, {size.x - st.size(20), size.y - st.size(12)}}; };
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    title_at_top(dl, st, size, title);
+    draw_title(dl, st, size, title);
     if (!note.empty()) draw_text(dl, st, {size.x / 2, st.size(32)}, st.text * 0.85f, kInk, note, 0.5f);
     const auto [lo, hi] = area(st, size);
     draw_boolean_table(dl, st, lo, hi, data);
@@ -186,7 +181,7 @@ Figure hasse_figure(const LatticeData& data, const std::string& title, const Sca
   f.colors = scale;
   auto area = [](const Style& st, ImVec2 size) { return std::pair<ImVec2, ImVec2>{{st.size(12), st.size(40)}, {size.x - st.size(110), size.y - st.size(8)}}; };
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    title_at_top(dl, st, size, title);
+    draw_title(dl, st, size, title);
     const auto [lo, hi] = area(st, size);
     draw_hasse(dl, st, lo, hi, data, scale);
     draw_colorbar(dl, st, {size.x - st.size(95), st.size(60)}, {size.x - st.size(8), st.size(420)}, scale, bar_label);

@@ -59,7 +59,7 @@ render::Figure task_rows(const std::string& title, const std::vector<TaskRow>& r
   f.width = 1300;
   f.height = 80 + 400 * static_cast<int>(rows.size());
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
+    render::draw_title(dl, st, size, title);
     render::draw_text(dl, st, {size.x / 2, st.size(30)}, st.text * 0.85f, render::kInk, kObjectKey, 0.5f);
     const float top = st.size(50), h = (size.y - top) / static_cast<float>(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i)
@@ -79,7 +79,7 @@ render::Figure game_board() {
   f.width = 1100;
   f.height = 560;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "The object game as the agent sees it (84 x 84 RGB) and its six goal images", 0.5f);
+    render::draw_title(dl, st, size, "The object game as the agent sees it (84 x 84 RGB) and its six goal images");
     const float px = std::floor(st.size(5.5f));
     render::draw_frame(dl, {st.size(20), st.size(50)}, px, board);
     const float gp = std::floor(st.size(2.0f)), x0 = st.size(20) + px * 84 + st.size(40);

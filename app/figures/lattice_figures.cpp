@@ -47,7 +47,7 @@ render::Figure hasse_neighbourhood() {
   f.width = 1800;
   f.height = 620;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Around B0 in the lattice of the 40-goal map", 0.5f);
+    render::draw_title(dl, st, size, "Around B0 in the lattice of the 40-goal map");
     render::draw_hasse(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), size.y - st.size(8)}, data, scale);
   };
   return f;
@@ -104,7 +104,7 @@ render::Figure lattice_examples() {
   f.width = 1500;
   f.height = 900;
   f.draw = [examples](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Hasse diagrams: a ≤ b is drawn with a below b, edges are covers", 0.5f);
+    render::draw_title(dl, st, size, "Hasse diagrams: a ≤ b is drawn with a below b, edges are covers");
     const float top = st.size(40);
     for (const Example& e : examples) {
       const ImVec2 lo{size.x * e.min.x + st.size(10), top + (size.y - top) * e.min.y};

@@ -42,7 +42,7 @@ render::Figure four_rooms_layout() {
   f.width = 520;
   f.height = 560;
   f.draw = [g, hallways](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Four Rooms", 0.5f);
+    render::draw_title(dl, st, size, "Four Rooms");
     const render::GridLayout l = render::layout_grid({st.size(16), st.size(40)}, {size.x - st.size(16), size.y - st.size(16)}, g.rows, g.cols);
     render::draw_grid(dl, st, l, g, render::Scale{});
     for (const Cell h : hallways) {

@@ -102,7 +102,7 @@ render::Figure evf_compose_xy_boolean() {
   f.colors = set.scale;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     const float split = size.y * 0.72f;
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Boolean EVFs of left (L) and down (D) on the xy-plane and their compositions (dsp)", 0.5f);
+    render::draw_title(dl, st, size, "Boolean EVFs of left (L) and down (D) on the xy-plane and their compositions (dsp)");
     render::draw_evf_set(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(120), split}, set.evfs, set.scale, 3);
     render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), split}, set.scale, "V̄(s, g)");
     render::draw_panel_row(dl, st, {size.x, size.y - split}, "Their task rewards", rewards, reward_scale, "goal reward", {0, split});
@@ -134,7 +134,7 @@ render::Figure compose_dense() {
   f.height = 640;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     const float split = size.y * 0.5f;
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, "Composed EVFs learned with the dense internal reward (Four Rooms, DSP)", 0.5f);
+    render::draw_title(dl, st, size, "Composed EVFs learned with the dense internal reward (Four Rooms, DSP)");
     render::draw_evf_set(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(120), split}, evfs, evf_scale, 6);
     render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), split}, evf_scale, "V̄(s, g)");
     render::draw_panel_row(dl, st, {size.x, size.y - split}, "Values max_g V̄ and greedy actions", panels, value_scale, "value", {0, split});

@@ -59,7 +59,7 @@ ViewFigure game_board_view(const GameSession& g) {
   const std::string title = "The board as the agent sees it: " + game_title(g);
   const game::Layout layout = g.layout();
   f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
+    render::draw_title(dl, st, size, title);
     const render::GridLayout l = place(st, size);
     render::draw_frame(dl, l.origin, l.cell * static_cast<float>(game::kBoardSize) / 84.0f, board);
     // the task's objects framed: click an object to add or remove it
@@ -93,7 +93,7 @@ ViewFigure game_evf_view(const GameViewData& d) {
   f.height = 820;
   f.colors = values;
   f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, title, 0.5f);
+    render::draw_title(dl, st, size, title);
     const float split = st.size(40) + (size.y - st.size(40)) * 0.64f;
     render::draw_evf_set(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(120), split}, {{"networks (top), exact (bottom)", evf}}, values, 1);
     render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), split}, values, "V̄(s, g)");
@@ -151,8 +151,8 @@ ViewFigure game_laws_view(const GameViewData& d) {
     ViewFigure f = message_figure("laws", laws.current);
     f.width = 1100;
     f.draw = [current = laws.current, ceiling = *laws.ceiling](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-      render::draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(22)}, st.title, render::kInk, current, 0.5f);
-      render::draw_text(dl, st, {size.x / 2, size.y / 2 + st.size(4)}, st.title, render::kInk, ceiling, 0.5f);
+      render::draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(22)}, st.title, render::kInk, current, 0.5f, size.x - st.size(16));
+      render::draw_text(dl, st, {size.x / 2, size.y / 2 + st.size(4)}, st.title, render::kInk, ceiling, 0.5f, size.x - st.size(16));
     };
     return f;
   }
@@ -163,7 +163,7 @@ ViewFigure game_laws_view(const GameViewData& d) {
   f.width = 1500;
   f.height = 900;
   f.draw = [=](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-    render::draw_text(dl, st, {size.x / 2, st.size(8)}, st.title, render::kInk, current, 0.5f);
+    render::draw_title(dl, st, size, current);
     const float split = st.size(40) + (size.y - st.size(40)) * 0.55f;
     render::draw_boxplot(dl, st, {st.size(8), st.size(40)}, {size.x - st.size(8), split}, gaps.plot, 0.0, gaps.top);
     render::draw_boxplot(dl, st, {st.size(8), split + st.size(8)}, {size.x - st.size(8), size.y - st.size(8)}, errors.plot, 0.0, errors.top);
