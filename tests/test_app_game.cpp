@@ -264,8 +264,7 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
     click(app, app.rect("new-layout")->centre());
     run(app, 3, std::chrono::seconds(600));
   }
-  // relaxed Laws: the networks' score and, beside it, the exact EVFs composed the same way (for
-  // Blue ^ Square the two differ: 90% and 93% with the shipped networks)
+  // relaxed Laws: the networks' score and, beside it, the exact EVFs composed the same way
   app.game()->compose("Blue ^ Square");
   app.game_panels().select(GameView::Laws);
   run(app, 3, std::chrono::seconds(600));
@@ -275,10 +274,12 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   REQUIRE(laws.ceiling);
   dqn::NetworkSet relaxed(game::Setting::Relaxed, app.game()->named_networks(), app.game()->network_set().value_spec());
   auto success = [&](dqn::ComposedValues values) {
-    char text[32];
-    std::snprintf(text, sizeof text, "success %.1f%%", 100 * dqn::evaluate_composed_relaxed(relaxed, {"Blue ^ Square"}, 100, 1, {}, values).scores[0].success_rate());
+    const dqn::RelaxedScore s = dqn::evaluate_composed_relaxed(relaxed, {"Blue ^ Square"}, 100, 1, {}, values).scores[0];
+    char text[64];
+    std::snprintf(text, sizeof text, "success %.1f%%, optimal %.1f%%", 100 * s.success_rate(), 100 * s.optimal_fraction());
     return std::string(text);
   };
+  CHECK(success(dqn::ComposedValues::Networks) != success(dqn::ComposedValues::Exact));  // else the checks below could not tell them apart
   CHECK(laws.current.find(success(dqn::ComposedValues::Networks)) != std::string::npos);
   CHECK(laws.ceiling->find("ceiling") != std::string::npos);
   CHECK(laws.ceiling->find(success(dqn::ComposedValues::Exact)) != std::string::npos);

@@ -73,16 +73,13 @@ TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as t
   // composed zero-shot, the issue's three target tasks play the 1000 layouts of the committed
   // `dqn eval --setting relaxed --all --layouts 1000 --seed 1 --json` (eval.jsonl) as it recorded
   dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
-  // the targets (>= 95% success, mean return gap <= 0.1), which Blue | Purple and Blue & Square meet
-  // and must keep meeting; Blue ^ Square, through SUP's values, does not yet (README)
-  const std::vector<std::pair<std::string, bool>> targets = {{"Blue | Purple", true}, {"Blue & Square", true}, {"Blue ^ Square", false}};
-  std::vector<std::string> tasks;
-  for (const auto& t : targets) tasks.push_back(t.first);
+  // and meet the issue's targets there: >= 95% success, mean return gap <= 0.1
+  const std::vector<std::string> tasks = {"Blue | Purple", "Blue & Square", "Blue ^ Square"};
   const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, tasks, 1000, 1);
   const std::vector<nlohmann::json> recorded = json_lines(dir + "eval.jsonl");
   REQUIRE(recorded.size() == 65);
-  REQUIRE(r.scores.size() == targets.size());
-  for (std::size_t i = 0; i < targets.size(); ++i) {
+  REQUIRE(r.scores.size() == tasks.size());
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
     CAPTURE(r.tasks[i]);
     std::vector<std::string> objects;
     for (std::size_t o : r.goals[i].members()) objects.push_back(game::object_name(o));
@@ -91,9 +88,7 @@ TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as t
     CHECK(r.scores[i].layouts == 1000);
     CHECK(r.scores[i].success_rate() == doctest::Approx((*line)["success_rate"].get<double>()).epsilon(1e-12));
     CHECK(r.scores[i].mean_return_gap == doctest::Approx((*line)["mean_return_gap"].get<double>()).epsilon(1e-9));
-    if (targets[i].second) {
-      CHECK(r.scores[i].success_rate() >= 0.95);
-      CHECK(r.scores[i].mean_return_gap <= 0.1);
-    }
+    CHECK(r.scores[i].success_rate() >= 0.95);
+    CHECK(r.scores[i].mean_return_gap <= 0.1);
   }
 }
