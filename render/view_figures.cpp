@@ -49,7 +49,15 @@ Figure message_figure(const std::string& name, const std::string& text) {
   f.name = name;
   f.width = 800;
   f.height = 200;
-  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(10)}, st.title, kInk, text, 0.5f, size.x - st.size(16)); };
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    std::vector<std::string> lines;  // one centred line each
+    std::size_t start = 0;
+    for (std::size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) lines.push_back(text.substr(start, end - start));
+    lines.push_back(text.substr(start));
+    const float line = st.size(st.title) * 1.6f, top = size.y / 2 - st.size(10) - line * static_cast<float>(lines.size() - 1) / 2;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      draw_text(dl, st, {size.x / 2, top + line * static_cast<float>(i)}, st.title, kInk, lines[i], 0.5f, size.x - st.size(16));
+  };
   return f;
 }
 

@@ -22,7 +22,7 @@ Scale actions_scale(const ActionValueData& data, std::optional<ColorMap> map = s
 // The colour of the i-th trajectory.
 Rgba path_color(std::size_t i);
 
-// A figure that only says something (no EVFs yet, nothing run yet).
+// A figure that only says something (no EVFs yet, nothing run yet), a centred line per '\n'.
 Figure message_figure(const std::string& name, const std::string& text);
 // One grid under a title with its colour bar; its cells are clickable.
 Figure panel_figure(const std::string& name, const std::string& title, Panel panel, const Scale& scale, const std::string& bar_label);

@@ -146,16 +146,7 @@ ViewFigure game_trajectories_view(const GameViewData& d, std::size_t shown, std:
 ViewFigure game_laws_view(const GameViewData& d) {
   if (!d.laws) return message_figure("laws", "computing the composed networks' scores ...");
   const GameLaws& laws = *d.laws;
-  if (!laws.gaps && !laws.ceiling) return message_figure("laws", laws.current);
-  if (!laws.gaps) {
-    ViewFigure f = message_figure("laws", laws.current);
-    f.width = 1100;
-    f.draw = [current = laws.current, ceiling = *laws.ceiling](ImDrawList* dl, const render::Style& st, ImVec2 size) {
-      render::draw_text(dl, st, {size.x / 2, size.y / 2 - st.size(22)}, st.title, render::kInk, current, 0.5f, size.x - st.size(16));
-      render::draw_text(dl, st, {size.x / 2, size.y / 2 + st.size(4)}, st.title, render::kInk, ceiling, 0.5f, size.x - st.size(16));
-    };
-    return f;
-  }
+  if (!laws.gaps) return message_figure("laws", laws.ceiling ? laws.current + "\n" + *laws.ceiling : laws.current);
   const std::string current = laws.current;
   const figures::RangedBoxPlot gaps = *laws.gaps, errors = *laws.evf_errors;
   ViewFigure f;

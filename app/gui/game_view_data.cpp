@@ -25,10 +25,10 @@ GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
                     shown_gap(s.mean_return_gap, 1e-3));
       return std::string(line);
     };
-    GameLaws laws{in.title + " on " + std::to_string(kLawLayouts) + " seeded layouts, the networks composed: " + score(dqn::ComposedValues::Networks), std::nullopt, std::nullopt, {}};
+    GameLaws laws{in.title + " on " + std::to_string(kLawLayouts) + " seeded layouts\nthe networks composed: " + score(dqn::ComposedValues::Networks), std::nullopt, std::nullopt, {}};
     // the game's own ceiling (5.5.2: each task its own absorbing set): exact EVFs through the same
     // algebra; undefined for undiscounted values, where an unreachable goal is worth -inf
-    if (set.value_spec().gamma < 1.0) laws.ceiling = "the exact EVFs composed the same way (the game's own ceiling, 5.5.2): " + score(dqn::ComposedValues::Exact);
+    if (set.value_spec().gamma < 1.0) laws.ceiling = "exact EVFs composed (the game's own ceiling, 5.5.2): " + score(dqn::ComposedValues::Exact);
     return laws;
   }
   const dqn::ComposedResult r = dqn::evaluate_composed(set, {in.task});
