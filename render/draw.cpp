@@ -30,12 +30,15 @@ GridLayout layout_grid(ImVec2 min, ImVec2 max, int rows, int cols) {
 void draw_text(ImDrawList* dl, const Style& st, ImVec2 pos, float size, Rgba color, const std::string& text, float align_x, float max_width) {
   ImFont* font = st.font ? st.font : ImGui::GetFont();
   float px = st.size(size);
-  float width = font->CalcTextSizeA(px, FLT_MAX, 0.0f, text.c_str()).x;
-  if (max_width > 0 && width > max_width) {
-    px *= max_width / width;
-    width = max_width;
+  // measured only when it matters: most texts (cell letters) are drawn every frame, left-aligned
+  if (align_x != 0.0f || max_width > 0) {
+    float width = font->CalcTextSizeA(px, FLT_MAX, 0.0f, text.c_str()).x;
+    if (max_width > 0 && width > max_width) {
+      px *= max_width / width;
+      width = max_width;
+    }
+    pos.x -= width * align_x;
   }
-  pos.x -= width * align_x;
   dl->AddText(font, px, {std::floor(pos.x), std::floor(pos.y)}, col(color), text.c_str());
 }
 
