@@ -1,6 +1,7 @@
 #include "file_access.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 
 #include "utf8.hpp"
 
@@ -54,6 +56,25 @@ void guard_signals() {
   }
 }
 
+// SIGINT and SIGTERM held back (delivered when the scope ends) while a temporary file and its slot
+// change together: a signal between mkstemp and the slot's registration would leave the file behind.
+class SignalsHeld {
+ public:
+  SignalsHeld() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~SignalsHeld() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+ private:
+  sigset_t old_{};
+};
+
 // A registered temporary file: unlinked by the destructor unless it was renamed.
 class Temporary {
  public:
@@ -70,6 +91,7 @@ class Temporary {
     }
   }
   ~Temporary() {
+    const SignalsHeld held;
     if (slot_ >= 0) slot_state[static_cast<std::size_t>(slot_)].store(kClaimed);  // no longer the handler's
     if (!renamed_) ::unlink(path_.c_str());
     if (slot_ >= 0) slot_state[static_cast<std::size_t>(slot_)].store(kFree);
@@ -148,9 +170,11 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
   }
   guard_signals();
   std::string tmp = (dir / ("." + target.filename().string() + ".XXXXXX")).string();
+  std::optional<SignalsHeld> held(std::in_place);
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) throw std::runtime_error(path + ": cannot create a temporary file beside it: " + std::strerror(errno));
   Temporary guard(tmp);
+  held.reset();  // a signal that came meanwhile is delivered now, the file registered
   if (!keep_mode) {
     const mode_t mask = ::umask(0);
     ::umask(mask);
@@ -171,6 +195,7 @@ void write_file_atomically(const std::string& path, const std::vector<std::uint8
   if (!failure && ::fsync(fd) != 0) failure = errno;
   if (::close(fd) != 0 && !failure) failure = errno;
   if (failure) throw std::runtime_error(path + ": cannot write: " + std::strerror(failure));
+  const SignalsHeld held_while_renaming;  // the handler must not unlink a path that is the target's now
   if (::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot replace it: " + std::strerror(errno));
   guard.renamed();
 }

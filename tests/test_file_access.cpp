@@ -94,13 +94,14 @@ TEST_CASE("atomic writes refuse what they must not replace, keep permissions and
 TEST_CASE("SIGTERM during a save removes its temporary file and leaves the target as it was") {
   const fs::path d = fresh_dir("signal");
   const fs::path target = d / "big.npz";
+  constexpr std::size_t kBytes = std::size_t{1} << 28;
   int ready[2];
   REQUIRE(::pipe(ready) == 0);
   const pid_t child = ::fork();
   REQUIRE(child >= 0);
   if (child == 0) {
     std::signal(SIGTERM, SIG_DFL);  // as in the CLI (doctest's crash reporter handles it in the tests)
-    const std::vector<std::uint8_t> bytes(std::size_t{1} << 28, 7);  // long enough to be caught mid-write
+    const std::vector<std::uint8_t> bytes(kBytes, 7);  // long enough to be caught mid-write
     (void)!::write(ready[1], "x", 1);
     write_file_atomically(target.string(), bytes);
     ::_exit(0);
@@ -119,7 +120,8 @@ TEST_CASE("SIGTERM during a save removes its temporary file and leaves the targe
   CHECK(seen);
   if (WIFSIGNALED(status)) {  // caught during the save (else it had finished)
     CHECK(WTERMSIG(status) == SIGTERM);
-    CHECK_FALSE(fs::exists(target));
+    // the target is absent, or whole when the signal came in the instant after the rename
+    CHECK((!fs::exists(target) || fs::file_size(target) == kBytes));
   }
   std::size_t left = 0;
   for (const auto& e : fs::directory_iterator(d)) left += e.path().filename().string().rfind(".big.npz.", 0) == 0;
