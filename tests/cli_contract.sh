@@ -3,6 +3,7 @@
 set -u
 cli=$1
 data=$2
+assets=${TASKALGEBRA_ASSETS:-$(cd "$data/../.." && pwd)/assets}  # what the CLI loads by default
 failures=0
 pass() { :; }
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
@@ -238,9 +239,9 @@ import numpy as np, json
 d = np.load('$tmp/blue.npz', allow_pickle=False)
 m = json.loads(str(d['meta']))
 assert m['learner'] == 'dqn' and m['task'] == 'Blue' and m['setting'] == 'dsp' and m['steps'] == 400
-assert m['input'] == {'channels': 6, 'height': 42, 'width': 42, 'scale': 1 / 255}
-assert [l['type'] for l in m['architecture']][:2] == ['conv2d', 'relu']
-assert d['conv1.weight'].shape == (8, 6, 4, 4) and d['conv1.weight'].dtype == np.float32 and d['linear2.bias'].shape == (5,)
+assert m['input'] == {'channels': 6, 'height': 40, 'width': 40, 'scale': 1 / 255}
+assert m['architecture_name'] == 'compact' and [l['type'] for l in m['architecture']][:2] == ['conv2d', 'relu']
+assert d['conv1.weight'].shape == (32, 6, 4, 4) and d['conv1.weight'].dtype == np.float32 and d['linear4.bias'].shape == (5,)
 " || fail "dqn network file"
 expect 2 "$cli" dqn train --task Red --out "$tmp/x.npz"
 contains "$err" "known tasks: Blue, Purple, Beige, Square, Circle"
@@ -257,6 +258,24 @@ f = s['optimal_fraction'] * 20
 assert abs(f - round(f)) < 1e-9 and s['optimal_fraction'] == first['optimal_fraction'], (first, s)
 " "$(echo "$out" | head -1)" "$(echo "$out" | tail -1)" || fail "relaxed dqn train's judge: 20 layouts, the summary as the last report"
 expect 2 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 0 --out "$tmp/x.npz"
+# --preset relaxed: the flags the shipped relaxed Blue was trained with (its meta's command), the
+# same weights bit for bit over 1,000 steps; for the other settings it is refused
+shipped=$(/usr/bin/python3 -c "
+import json, re, numpy as np
+c = json.loads(str(np.load('$assets/networks/relaxed/Blue.npz')['meta']))['command']
+c = re.sub(r'--steps [0-9]+', '--steps 1000', c)
+print(re.sub(r'--out [^ ]+', '--judge-layouts 20 --out $tmp/relaxed-shipped-flags.npz', c).replace('taskalgebra-cli ', '', 1))")
+expect 0 "$cli" $shipped
+expect 0 "$cli" dqn train --task Blue --setting relaxed --preset relaxed --lr-decay-steps 480000 --steps 1000 --judge-layouts 20 --out "$tmp/relaxed-preset.npz"
+/usr/bin/python3 -c "
+import numpy as np
+a, b = np.load('$tmp/relaxed-shipped-flags.npz'), np.load('$tmp/relaxed-preset.npz')
+names = [n for n in a.files if n != 'meta']
+assert names and sorted(names) == sorted(n for n in b.files if n != 'meta')
+assert all(a[n].tobytes() == b[n].tobytes() for n in names)
+" || fail "--preset relaxed trains as the shipped relaxed Blue's flags"
+expect 2 "$cli" dqn train --task Blue --setting dsp --preset relaxed --out "$tmp/x.npz"
+contains "$err" "--preset relaxed is the relaxed game's recipe"
 expect 0 "$cli" dqn train --task SUP --setting relaxed --judge-layouts 20 --steps 200 --report 200 --out "$tmp/relaxed-sup.npz"
 expect 0 "$cli" dqn eval --setting relaxed --load "$tmp/relaxed-blue.npz" "$tmp/relaxed-sup.npz" --expr 'Blue | !Blue' --layouts 20 --json
 json_check "$(echo "$out" | head -1)" "assert list(d) == ['task', 'objects', 'optimal_fraction', 'mean_return_gap', 'success_rate', 'layouts'] and d['layouts'] == 20 and len(d['objects']) == 6"

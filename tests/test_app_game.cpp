@@ -8,6 +8,7 @@
 #include "app_harness.hpp"
 #include "gif.hpp"
 #include "dqn_eval.hpp"
+#include "extended_dqn.hpp"
 #include "network_file.hpp"
 
 using namespace ta;
@@ -123,6 +124,46 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
   }
 }
 
+namespace {
+
+std::string temp_path(const std::string& name) { return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/" + name; }
+
+// Trains Blue from the Train button until the job is done and its last snapshot applied; returns
+// the set's Blue network, now the one trained in the app.
+const dqn::NamedNetwork& train_blue_live(App& app, int steps, int seed, const char* shot_name) {
+  app.game_panels().train_task = 0;  // Blue
+  app.game_panels().train_steps = steps;
+  app.game_panels().train_seed = seed;
+  click(app, app.rect("game-train")->centre());
+  // a few seconds here, minutes under ASan
+  shot(shot_name, run(app, 3, std::chrono::seconds(900), std::chrono::milliseconds(100)));
+  CHECK(app.game_training_status().state == JobState::Finished);
+  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(),
+                    [&](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == steps; }));
+  const auto& nets = app.game()->named_networks();
+  const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
+  REQUIRE(blue != nets.end());
+  return *blue;
+}
+
+// The rewards the CPU preset's values are in (γ 0.95, r̄_MIN -2 in dsp and relaxed).
+RewardSpec cpu_preset_values(game::Setting s) {
+  return dqn::ExtendedDqn(s, GoalSet(game::kObjects, true), nn::compact_architecture(static_cast<int>(game::action_count(s))), dqn::DqnOptions::cpu(s)).value_spec();
+}
+
+// `dqn train ARGS --out out` gives the same weights as `live`, bit for bit.
+void check_cli_trains_the_same(const nn::Network<float>& live, const std::string& args, const std::string& out) {
+  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train " + args + " --out " + out + " > /dev/null 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  io::SavedNetwork cli = io::load_network(out);
+  nn::Network<float> copy = live;
+  const auto a = copy.parameters(), b = cli.network.parameters();
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
+}
+
+}  // namespace
+
 TEST_CASE("the object game: a network trained live in the app has the weights dqn train gives, and joins the set") {
   AppOptions opt;
   opt.game = "dsp";
@@ -131,26 +172,10 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   App app(opt, platform().font());
   run(app, 3);
   REQUIRE(app.game());
-  app.game_panels().train_task = 0;  // Blue
-  app.game_panels().train_steps = 1200;
-  app.game_panels().train_seed = 2;
-  click(app, app.rect("game-train")->centre());
-  // until the job is done and its last snapshot applied (1,200 steps: 5 s here, minutes under ASan)
-  shot("game-training", run(app, 3, std::chrono::seconds(900), std::chrono::milliseconds(100)));
-  CHECK(app.game_training_status().state == JobState::Finished);
-  const auto& nets = app.game()->named_networks();
-  const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
-  REQUIRE(blue != nets.end());
-  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == 1200; }));
+  const dqn::NamedNetwork& blue = train_blue_live(app, 1200, 2, "game-training");
   // the command line, same setting, task, seed and steps: the same weights, bit for bit
-  const std::string out = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-live-blue.npz";
-  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train --setting dsp --task Blue --steps 1200 --seed 2 --out " + out + " > /dev/null 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  io::SavedNetwork cli = io::load_network(out);
-  nn::Network<float> live = blue->network;
-  const auto a = live.parameters(), b = cli.network.parameters();
-  REQUIRE(a.size() == b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
+  const std::string out = temp_path("taskalgebra-live-blue.npz");
+  check_cli_trains_the_same(blue.network, "--setting dsp --task Blue --steps 1200 --seed 2", out);
   // the CLI's file loaded into the app (Base tasks > Load network...) takes Blue's place, and the
   // views are computed again for it
   const auto before = app.game_view_data();
@@ -162,6 +187,25 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   CHECK(app.game_view_data() != before);
   CHECK(app.game_view_data()->views_key == app.game()->views_key());
   std::remove(out.c_str());
+}
+
+TEST_CASE("the object game, relaxed: a live training follows the shipped networks' recipe, so it joins their set") {
+  AppOptions opt;
+  opt.game = "relaxed";
+  opt.view = "evf";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(app.game());
+  const dqn::NamedNetwork& blue = train_blue_live(app, 1000, 2, "game-training-relaxed");
+  const std::string out = temp_path("taskalgebra-live-relaxed-blue.npz");
+  check_cli_trains_the_same(blue.network, "--setting relaxed --task Blue --preset relaxed --steps 1000 --seed 2", out);
+  std::remove(out.c_str());
+  // a network whose values are in other rewards (the CPU preset's) is refused, the set kept
+  const std::uint64_t key = app.game()->views_key();
+  NetworkSnapshot other{game::Setting::Relaxed, "Blue", blue.network, std::vector<bool>(game::kObjects, true), cpu_preset_values(game::Setting::Relaxed), 10, 10, 1, {}, true};
+  const std::string why = app.game()->accept(other);
+  CHECK(why.find("other rewards (gamma 0.95, wrong-goal reward -2) than the set's (0.9, -0.5)") != std::string::npos);
+  CHECK(app.game()->views_key() == key);
 }
 
 TEST_CASE("the object game: network files that do not fit the set are refused with the reason, and the set stays") {
@@ -193,10 +237,11 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
     unchanged();
   }
   // a trained snapshot of another setting, and one whose network has the wrong actions
-  NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz").network, {}, 10, 10, 1, {}, true};
+  NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz").network, {}, {}, 10, 10, 1, {}, true};
   CHECK_FALSE(app.game()->accept(other).empty());
   other.setting = game::Setting::Dsp;
   other.goals.assign(game::kObjects, true);
+  other.values = cpu_preset_values(game::Setting::Dsp);  // the shipped dsp set's
   const std::string why = app.game()->accept(other);
   CHECK(why.find("action") != std::string::npos);
   unchanged();

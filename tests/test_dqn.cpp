@@ -62,7 +62,7 @@ TEST_CASE("a saved network loads back with the same architecture, weights, meta 
   const auto b = back.network.parameters();
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(a[i]->value.data == b[i]->value.data);
-  const dqn::GameInputs inputs(42);
+  const dqn::GameInputs inputs(net.architecture().input[1]);
   const Evf x = dqn::network_evf(net, inputs), y = dqn::network_evf(back.network, inputs);
   CHECK(x.q == y.q);
   CHECK(x.states == 58);
@@ -90,7 +90,7 @@ TEST_CASE("a broken network file is refused with the problem named") {
     a["linear2.bias"] = io::NpyArray::f4({v.size()}, v);
   }, "NaN");
   expect_refused([](io::NpzArchive& a) { a["extra"] = io::NpyArray::f4({1}, {1}); }, "unexpected entry 'extra'");
-  expect_refused([](io::NpzArchive& a) { a["conv1.weight"] = io::NpyArray::f8({8, 6, 4, 4}, std::vector<double>(8 * 6 * 16)); }, "float32");
+  expect_refused([](io::NpzArchive& a) { a["conv1.weight"] = io::NpyArray::f8({32, 6, 4, 4}, std::vector<double>(32 * 6 * 16)); }, "float32");
   expect_refused([](io::NpzArchive& a) {
     std::string m = a["meta"].as_unicode();
     m.replace(m.find("\"relu\""), 6, "\"tanh\"");
@@ -100,7 +100,7 @@ TEST_CASE("a broken network file is refused with the problem named") {
   expect_refused([](io::NpzArchive& a) { a.erase("meta"); }, "no 'meta'");
   expect_refused([](io::NpzArchive& a) {  // a hostile architecture: refused before 4 G weights are allocated
     std::string m = a["meta"].as_unicode();
-    const std::string small = "\"in\":784,\"out\":64";
+    const std::string small = "\"in\":1600,\"out\":256";
     m.replace(m.find(small), small.size(), "\"in\":65536,\"out\":65536");
     a["meta"] = io::NpyArray::unicode(m);
   }, "more than the limit of 50000000");
@@ -302,7 +302,7 @@ TEST_CASE("relaxed_outcomes: the exact EVF satisfies the Bellman equation throug
   Rng rng(17);
   for (const char* task : {"Blue", "Square", "Purple | Circle", "1"}) {
     const GoalSet desired = game::desired_objects(game::parse_game_task(task));
-    const RewardSpec values = dqn::ExtendedDqn(game::Setting::Relaxed, desired, nn::cells_architecture(4)).value_spec();
+    const RewardSpec values = dqn::ExtendedDqn(game::Setting::Relaxed, desired, nn::compact_architecture(4)).value_spec();
     int endings = 0, collections = 0;
     for (int k = 0; k < 30; ++k) {
       dqn::BoardState s{game::random_layout(rng), {}, -1};
@@ -340,7 +340,7 @@ TEST_CASE("near draws: the near ring holds transitions that start next to an obj
   const GoalSet blue = game::desired_objects(game::parse_game_task("Blue"));
   dqn::DqnOptions o = dqn::DqnOptions::cpu(game::Setting::Relaxed);
   o.epsilon_end = 1, o.learning_starts = 200, o.train_every = 8, o.batch = 8, o.near_share = 0.5, o.terminal_share = 0, o.all_moves = true;
-  dqn::ExtendedDqn learner(game::Setting::Relaxed, blue, nn::cells_architecture(4), o);
+  dqn::ExtendedDqn learner(game::Setting::Relaxed, blue, nn::compact_architecture(4), o);
   learner.step(2000);
   CHECK(learner.progress().updates == (2000 - 200) / 8 + 1);
   CHECK(!learner.progress().diverged);
@@ -355,7 +355,7 @@ TEST_CASE("near draws: the near ring holds transitions that start next to an obj
   }
   // without near_share the ring stays empty; the default path is untouched
   o.near_share = 0, o.all_moves = false;
-  dqn::ExtendedDqn plain(game::Setting::Relaxed, blue, nn::cells_architecture(4), o);
+  dqn::ExtendedDqn plain(game::Setting::Relaxed, blue, nn::compact_architecture(4), o);
   plain.step(500);
   CHECK(plain.near_replay().items.empty());
   // refused: all-move targets outside the relaxed game or with n-step returns; shares over 1
@@ -363,8 +363,8 @@ TEST_CASE("near draws: the near ring holds transitions that start next to an obj
   bad.all_moves = true;
   CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Dsp, blue, nn::compact_architecture(5), bad), std::invalid_argument);
   bad.n_step = 3;
-  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::cells_architecture(4), bad), std::invalid_argument);
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::compact_architecture(4), bad), std::invalid_argument);
   bad = o;
   bad.near_share = 0.8, bad.terminal_share = 0.25;
-  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::cells_architecture(4), bad), std::invalid_argument);
+  CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::compact_architecture(4), bad), std::invalid_argument);
 }

@@ -95,7 +95,7 @@ TEST_CASE("a network set composes the predicates it has no network for, and refu
   for (const char* t : {"Blue", "Purple", "Square", "1"}) nets.push_back(net(t, nets.size() + 1));
   dqn::NetworkSet set(game::Setting::Dsp, std::move(nets), spec);
   CHECK(set.learned_tasks() == std::vector<std::string>{"Blue", "Purple", "Square"});
-  const dqn::QueryBatch q = dqn::fixed_layout_queries(dqn::GameInputs(42), game::Setting::Dsp);
+  const dqn::QueryBatch q = dqn::fixed_layout_queries(dqn::GameInputs(40), game::Setting::Dsp);
   const dqn::NetworkValues v = set.predicate_values(q);
   REQUIRE(v.bases.size() == 5);  // Blue, Purple, Beige, Square, Circle
   // Beige is made by its minimal expression Blue ^ !Purple and Circle as !Square, by the same algebra
@@ -178,7 +178,7 @@ TEST_CASE("a network without some goals is read as the constant there, and refus
   nets.push_back(net("Square", 2, all));
   nets.push_back(net("1", 3, all));
   dqn::NetworkSet set(game::Setting::Dsp, std::move(nets), cpu);
-  const dqn::QueryBatch q = dqn::fixed_layout_queries(dqn::GameInputs(42), game::Setting::Dsp);
+  const dqn::QueryBatch q = dqn::fixed_layout_queries(dqn::GameInputs(40), game::Setting::Dsp);
   const dqn::NetworkValues v = set.predicate_values(q);
   std::size_t constant = 0, other = 0;
   for (std::size_t i = 0; i < v.bases[0].size(); ++i) {

@@ -233,13 +233,15 @@ TEST_CASE("the thesis and compact architectures chain and give one value per act
   // 6*32*64+32 + 32*64*16+64 + 64*64*9+64 + 3136*512+512 + 512*5+5
   CHECK(weights == 12320 + 32832 + 36928 + 1606144 + 2565);
   Architecture broken = compact_architecture(4);
-  broken.layers[7].in = 1000;  // linear1 no longer fits conv3's output
+  broken.layers[5].in = 1000;  // linear1 no longer fits conv2's output
   CHECK_THROWS_AS(Network<float>{broken}, std::invalid_argument);
+  // compact: 4 pixels a cell, one feature vector per cell after conv1 (10 x 10), 16 x 10 x 10 into linear1
   Network<float> net(compact_architecture(4));
+  CHECK(net.forward(Tensor<float>({3, 6, 40, 40})).shape == std::vector<int>{3, 4});
   CHECK_THROWS_AS(net.forward(Tensor<float>({1, 6, 84, 84})), std::invalid_argument);
-  // the trial design: 4 pixels a cell, one feature vector per cell after conv1 (10 x 10), then 8 x 8 and 6 x 6
-  Network<float> cells(cells_architecture(4));
-  CHECK(cells.forward(Tensor<float>({3, 6, 40, 40})).shape == std::vector<int>{3, 4});
+  // strided: 42 x 42 in, 20 x 20, 9 x 9 and 7 x 7 after its convolutions
+  Network<float> strided(strided_architecture(4));
+  CHECK(strided.forward(Tensor<float>({3, 6, 42, 42})).shape == std::vector<int>{3, 4});
   // grid: padded 3x3 convolutions keep the 10 x 10 cell grid, so linear1 reads 16 x 10 x 10
   Network<float> grid(grid_architecture(4));
   CHECK(grid.forward(Tensor<float>({2, 6, 40, 40})).shape == std::vector<int>{2, 4});

@@ -31,6 +31,17 @@ std::unique_ptr<dqn::ExtendedDqn> filled_learner(const nn::Architecture& arch, l
   return learner;
 }
 
+// Median milliseconds of one train_batch of `learner`.
+double update_ms(dqn::ExtendedDqn& learner, int runs) {
+  std::vector<double> update;
+  for (int r = 0; r < runs; ++r) {
+    const auto t = Clock::now();
+    learner.train_batch();
+    update.push_back(seconds_since(t) * 1e3);
+  }
+  return median(update);
+}
+
 }  // namespace
 
 nlohmann::ordered_json bench_dqn(int runs, int threads) {
@@ -70,13 +81,13 @@ nlohmann::ordered_json bench_dqn(int runs, int threads) {
       rate.push_back(static_cast<double>(chunk) / seconds_since(t));
     }
     j["dqn_env_steps_per_sec"] = median(rate);
-    std::vector<double> update;
-    for (int r = 0; r < runs; ++r) {
-      const auto t = Clock::now();
-      learner.train_batch();
-      update.push_back(seconds_since(t) * 1e3);
-    }
-    j["compact_update_ms"] = median(update);
+    j["compact_update_ms"] = update_ms(learner, runs);
+  }
+  {
+    // the first compact design (now strided), batch 32, for the README's comparison
+    const auto owner = filled_learner(nn::strided_architecture(actions), 2000);
+    owner->train_batch();  // warm
+    j["strided_update_ms"] = update_ms(*owner, runs);
   }
   j["threads"] = threads;
   j["runs"] = runs;

@@ -38,7 +38,11 @@ struct TrainArgs {
 
 // The preset's options with the given ones in their place.
 dqn::DqnOptions options_of(const TrainArgs& a, game::Setting setting) {
-  dqn::DqnOptions o = a.preset == "thesis" ? dqn::DqnOptions::thesis() : dqn::DqnOptions::cpu(setting);
+  if (a.preset == "relaxed" && setting != game::Setting::Relaxed)
+    throw UsageError("--preset relaxed is the relaxed game's recipe; for " + a.setting + " use cpu or thesis");
+  dqn::DqnOptions o = a.preset == "thesis"    ? dqn::DqnOptions::thesis()
+                      : a.preset == "relaxed" ? dqn::DqnOptions::relaxed(a.lr_decay_steps.value_or(a.steps))  // its decay: the whole run
+                                              : dqn::DqnOptions::cpu(setting);
   o.seed = a.seed;
   auto set = [](auto& field, const auto& given) {
     if (given) field = *given;
@@ -104,9 +108,9 @@ int train(const TrainArgs& a) {
   nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
   const int actions = static_cast<int>(game::action_count(setting));
-  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "cells" ? nn::cells_architecture(actions)
+  const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "strided" ? nn::strided_architecture(actions)
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
-                                                    : nn::compact_architecture(actions);
+                                                    : nn::compact_architecture(actions);  // "cells": compact's former name
   const dqn::DqnOptions opt = options_of(a, setting);
   dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report, a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts));
   dqn::ExtendedDqn& learner = run.learner();
@@ -146,8 +150,8 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
   t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
   t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
-  t->add_option("--net", args->net, "compact, thesis, cells or grid")->check(CLI::IsMember({"compact", "thesis", "cells", "grid"}))->capture_default_str();
-  t->add_option("--preset", args->preset, "cpu (the default schedule) or thesis (4.4.2's hyper-parameters)")->check(CLI::IsMember({"cpu", "thesis"}))->capture_default_str();
+  t->add_option("--net", args->net, "compact, thesis, strided or grid (cells: compact's former name)")->check(CLI::IsMember({"compact", "thesis", "strided", "grid", "cells"}))->capture_default_str();
+  t->add_option("--preset", args->preset, "cpu (the default schedule), thesis (4.4.2's hyper-parameters) or relaxed (the shipped relaxed networks' recipe; relaxed only)")->check(CLI::IsMember({"cpu", "thesis", "relaxed"}))->capture_default_str();
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();

@@ -30,7 +30,7 @@ void App::apply_cell_edit(Cell c, bool drag) {
 }
 
 void App::train_game(const std::string& task, long steps, std::uint64_t seed) {
-  if (game_) game_trainer_.start("train " + task, network_training_job(game_->setting(), task, steps, seed, 1000, game_trained_));
+  if (game_) game_trainer_.start("train " + task, network_training_job(game_->setting(), task, steps, seed, judge_every(game_->setting()), game_trained_));
 }
 
 bool App::open_game(game::Setting s) {

@@ -47,7 +47,7 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
     ui.remember("game-load-network");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("a .npz of this setting (from taskalgebra-cli dqn train) takes the place of its task's network");
     ImGui::Separator();
-    // train one again, live, as `dqn train` would (compact, the CPU preset)
+    // train one again, live, as `dqn train` would (compact, the CPU preset; relaxed: its recipe)
     static const char* const kTasks[] = {"Blue", "Purple", "Square", "SUP"};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
     ImGui::Combo("##train-task", &train_task, kTasks, 4);
@@ -83,7 +83,7 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
       if (n.file.find("in the app") != std::string::npos && !n.log.empty()) {
         std::vector<float> y;
         for (const auto& [steps, f] : n.log) y.push_back(static_cast<float>(f));
-        ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, (n.task + " (judged every 1,000 steps)").c_str(), 0.0f, 1.0f,
+        ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, (n.task + " (judged every " + std::to_string(judge_every(g.setting())) + " steps)").c_str(), 0.0f, 1.0f,
                          {-1, ImGui::GetFontSize() * 2.5f});
         ui.remember("game-curve");
       }

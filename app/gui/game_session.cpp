@@ -6,6 +6,7 @@
 #include "network_set_file.hpp"
 #include "rng.hpp"
 
+#include <sstream>
 #include <utility>
 
 namespace ta::app {
@@ -17,6 +18,11 @@ std::uint64_t next_key() {
   return ++counter;
 }
 std::string shown_task(const std::string& task) { return task == "1" ? "SUP" : task; }
+std::string format_number(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 }  // namespace
 
 GameSession::GameSession(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
@@ -33,7 +39,10 @@ GameSession::GameSession(game::Setting setting, std::vector<std::string> files) 
   compose(set_->learned_tasks().empty() ? "Blue" : set_->learned_tasks().front());
 }
 
-std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
+std::string GameSession::replace(dqn::NamedNetwork net, const RewardSpec& values, NetworkInfo info) {
+  if (values.gamma != values_.gamma || values.rbar_min != values_.rbar_min)
+    return "its values are in other rewards (gamma " + format_number(values.gamma) + ", wrong-goal reward " + format_number(values.rbar_min) +
+           ") than the set's (" + format_number(values_.gamma) + ", " + format_number(values_.rbar_min) + "): they do not compose";
   std::size_t i = 0;
   while (i < nets_.size() && nets_[i].task != net.task) ++i;
   // in place, the old network kept aside should the set refuse the new one: no copy of the others
@@ -65,10 +74,8 @@ std::string GameSession::replace(dqn::NamedNetwork net, NetworkInfo info) {
 std::string GameSession::load(const std::string& file) {
   try {
     io::LoadedNetworks loaded = io::load_networks(setting_, {file});
-    if (loaded.values.gamma != values_.gamma || loaded.values.rbar_min != values_.rbar_min)
-      return file + ": its values are in other rewards (gamma, wrong-goal reward) than the set's: they do not compose";
     const io::NetworkMeta& m = loaded.metas[0];
-    const std::string error = replace(std::move(loaded.nets[0]), {shown_task(m.task), file, m.steps, m.log});
+    const std::string error = replace(std::move(loaded.nets[0]), loaded.values, {shown_task(m.task), file, m.steps, m.log});
     return error.empty() ? error : file + ": " + error;
   } catch (const io::NetworkFileError& e) {
     return e.what();
@@ -78,7 +85,7 @@ std::string GameSession::load(const std::string& file) {
 std::string GameSession::accept(const NetworkSnapshot& trained) {
   if (trained.setting != setting_) return "a network of the " + std::string(game::setting_name(trained.setting)) + " setting does not fit this one";
   const std::string task = trained.task == "SUP" ? "1" : trained.task;
-  return replace({task, trained.network, trained.goals},
+  return replace({task, trained.network, trained.goals}, trained.values,
                  {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log});
 }
 

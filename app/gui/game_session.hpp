@@ -64,7 +64,7 @@ class GameSession {
   std::uint64_t starts_key() const { return starts_key_; }
 
  private:
-  std::string replace(dqn::NamedNetwork net, NetworkInfo info);
+  std::string replace(dqn::NamedNetwork net, const RewardSpec& values, NetworkInfo info);  // refuses values in other rewards
   void changed();
   void starts_changed();
   game::Setting setting_;

@@ -9,12 +9,13 @@ namespace ta::app {
 Worker::Job network_training_job(game::Setting setting, std::string task, long steps, std::uint64_t seed, long report, Latest<NetworkSnapshot>& out) {
   return [=, &out](JobControl& control) {
     const GoalSet goals = task == "SUP" ? GoalSet(game::kObjects, true) : game::desired_objects(game::parse_game_task(task));
-    dqn::DqnOptions opt = dqn::DqnOptions::cpu(setting);
+    // relaxed: the shipped networks' recipe, so that a network trained here composes with theirs
+    dqn::DqnOptions opt = setting == game::Setting::Relaxed ? dqn::DqnOptions::relaxed(steps) : dqn::DqnOptions::cpu(setting);
     opt.seed = seed;
     dqn::DqnTraining run(setting, goals, nn::compact_architecture(static_cast<int>(game::action_count(setting))), opt, steps, report);
     const auto start = std::chrono::steady_clock::now();
     auto publish = [&] {
-      auto snap = std::make_shared<NetworkSnapshot>(NetworkSnapshot{setting, task, run.learner().network(), run.learner().goals_seen(), run.steps_done(), steps,
+      auto snap = std::make_shared<NetworkSnapshot>(NetworkSnapshot{setting, task, run.learner().network(), run.learner().goals_seen(), run.learner().value_spec(), run.steps_done(), steps,
                                                                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), run.log(),
                                                                     run.finished()});
       out.publish(std::move(snap));

@@ -14,6 +14,26 @@ DqnOptions DqnOptions::cpu(game::Setting setting) {
   return o;
 }
 
+DqnOptions DqnOptions::relaxed(long lr_decay_steps) {
+  DqnOptions o = cpu(game::Setting::Relaxed);
+  o.batch = 64;
+  o.clip_values = true;
+  o.double_dqn = true;
+  o.gamma = 0.9;
+  o.wrong_goal_reward = -0.5;  // the exact ceiling of composition: -1 caps Blue ^ Square at a 0.24 gap, -0.5 at 0.07
+  o.replay = 200'000;
+  o.lr = 1e-3;
+  o.lr_end = 1e-4;
+  o.lr_decay_steps = lr_decay_steps;
+  o.epsilon_end = 1;  // the behaviour stays random: the all-move targets value the moves not taken
+  o.train_every = 16;
+  o.target_every = 8000;
+  o.near_share = 0.25;
+  o.terminal_share = 0;
+  o.all_moves = true;
+  return o;
+}
+
 DqnOptions DqnOptions::thesis() {
   DqnOptions o;
   o.lr = 1e-4;

@@ -36,7 +36,7 @@ struct DqnOptions {
   long epsilon_steps = 20'000;  // linear annealing
   int step_limit = 50;          // per episode
   // The bootstrap's discount and the reward for ending at an object other than g (NaN: the
-  // setting's γ and the oracle's r̄_MIN, the exact EVF's). Measured on dsp Blue, compact, seed 1:
+  // setting's γ and the oracle's r̄_MIN, the exact EVF's). Measured on dsp Blue, strided (then compact), seed 1:
   // with γ = 1 and r̄_MIN = -29.4 optimal from 43% of starts after 18,000 steps; with 0.95 and -2
   // (near the authors' 0.99 and -2) 98%, and all 58 from 21,000 steps on. The greedy policies of
   // the two agree: a shorter path to a desired object is worth more under both. Discounted Blue
@@ -46,7 +46,7 @@ struct DqnOptions {
   bool double_dqn = false;
   // Bootstrapped values clamped to the range every return lies in (value_range). Without it the
   // relaxed game's values ran away: max_b over noisy Q' adds a bias that 1 / (1 - γ) = 20 steps of
-  // bootstrapping multiply (compact, Blue, 10,000 steps: Q̄ 4.2-4.5 where no return exceeds 2).
+  // bootstrapping multiply (strided, then compact, Blue, 10,000 steps: Q̄ 4.2-4.5 where no return exceeds 2).
   bool clip_values = false;
   // The share of each minibatch drawn from the terminal transitions alone (they hold every reward
   // that differs between tasks; uniform draws found one that ended at a given object about once in
@@ -76,10 +76,14 @@ struct DqnOptions {
   // Q' (fewer when the episode ends first), so a goal's value travels n cells per target copy.
   int n_step = 1;
   // The CPU defaults for a setting: discounted bootstraps with its own γ = 0.9; relaxed knows all goals. Measured (dsp,
-  // compact, seed 1, 40,000 steps): with lr 1e-3 throughout Blue's greedy policy was optimal from
+  // strided, then compact, seed 1, 40,000 steps): with lr 1e-3 throughout Blue's greedy policy was optimal from
   // 98% of starts at 39,000 steps and 79% at 40,000; decaying to 1e-4 kept it at 100% from 27,000.
   static DqnOptions cpu(game::Setting setting);
   static DqnOptions thesis();
+  // The relaxed game's recipe, the shipped relaxed networks' (README, relaxed): all-move targets,
+  // near draws, double DQN with clipped values, γ 0.9, r̄_MIN -0.5, batch 64 every 16 steps, ε = 1
+  // throughout, the learning rate decaying from 1e-3 to 1e-4 over lr_decay_steps.
+  static DqnOptions relaxed(long lr_decay_steps);
 };
 
 // The smallest and largest return an episode can earn under `r` (Q̄ of every state, goal and

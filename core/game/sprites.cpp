@@ -18,7 +18,7 @@ const Rgb kColours[] = {{150, 70, 200}, {230, 205, 150}, {40, 110, 235}};  // pu
 Rgb colour_rgb(std::size_t object) { return kColours[static_cast<int>(colour_of(object))]; }
 
 // Whether (u, v) in [0, 1)^2 of a cell lies on the object's shape: a square of side 0.8, a disc of
-// radius 0.3. The square covers 0.64 of its cell and the disc 0.28: on the compact network's 42 x 42
+// radius 0.3. The square covers 0.64 of its cell and the disc 0.28: on the strided network's 42 x 42
 // pictures (4.2 pixels a cell) the two blur into blobs that still differ in mass; with equal areas
 // (side 0.68, radius 0.38) Square learned to 59% of starts where Blue reached all.
 bool on_shape(Shape s, float u, float v) {

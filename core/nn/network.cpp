@@ -23,15 +23,15 @@ Architecture thesis_architecture(int actions) {
 }
 
 Architecture compact_architecture(int actions) {
-  return {"compact", {6, 42, 42},
-          {conv("conv1", 6, 8, 4, 2), relu(), conv("conv2", 8, 16, 4, 2), relu(), conv("conv3", 16, 16, 3, 1), relu(), flatten(),
-           linear("linear1", 784, 64), relu(), linear("linear2", 64, actions)}};
-}
-
-Architecture cells_architecture(int actions) {
-  return {"cells", {6, 40, 40},
+  return {"compact", {6, 40, 40},
           {conv("conv1", 6, 32, 4, 4), relu(), conv("conv2", 32, 16, 1, 1), relu(), flatten(), linear("linear1", 1600, 256), relu(),
            linear("linear2", 256, 256), relu(), linear("linear3", 256, 256), relu(), linear("linear4", 256, actions)}};
+}
+
+Architecture strided_architecture(int actions) {
+  return {"strided", {6, 42, 42},
+          {conv("conv1", 6, 8, 4, 2), relu(), conv("conv2", 8, 16, 4, 2), relu(), conv("conv3", 16, 16, 3, 1), relu(), flatten(),
+           linear("linear1", 784, 64), relu(), linear("linear2", 64, actions)}};
 }
 
 Architecture grid_architecture(int actions) {

@@ -19,7 +19,7 @@ struct LayerSpec {
 };
 
 struct Architecture {
-  std::string name;            // "thesis", "compact", or "custom"
+  std::string name;            // "thesis", "compact", "strided", "grid" or "custom"
   std::vector<int> input;      // C, H, W of one sample
   std::vector<LayerSpec> layers;
   bool operator==(const Architecture&) const = default;
@@ -27,15 +27,16 @@ struct Architecture {
 
 // conv 32@8x8/4, 64@4x4/2, 64@3x3/1, FC 3136->512, 512->actions on 6 x 84 x 84 (thesis 4.4.2).
 Architecture thesis_architecture(int actions);
-// conv 8@4x4/2, 16@4x4/2, 16@3x3/1, FC 784->64, 64->actions on 6 x 42 x 42 (a board cell is 4.2
-// pixels, enough to tell the shapes apart): about 0.65 M multiply-adds per sample, a sixtieth of
-// the thesis network's 39 M.
+// The CPU default, for the fixed layout and for random ones (relaxed): 4 pixels a cell on
+// 6 x 40 x 40; conv 32@4x4/4 gives one feature vector per board cell, a 1x1 conv 16@1x1 mixes it
+// per cell (what lies there, against the goal image's patch), and three hidden layers of 256
+// relate the player's cell to the goal's anywhere on the board: about 0.9 M multiply-adds per
+// sample, a fortieth of the thesis network's 39 M. (Called `cells` before it became the default.)
 Architecture compact_architecture(int actions);
-// For random layouts (relaxed): 4 pixels a cell on 6 x 40 x 40; conv 32@4x4/4 gives one feature
-// vector per board cell, a 1x1 conv 16@1x1 mixes it per cell (what lies there, against the goal
-// image's patch), and three hidden layers of 256 relate the player's cell to the goal's anywhere
-// on the board: about 0.9 M multiply-adds per sample.
-Architecture cells_architecture(int actions);
+// The first compact design: conv 8@4x4/2, 16@4x4/2, 16@3x3/1, FC 784->64, 64->actions on
+// 6 x 42 x 42 (a cell is 4.2 pixels): about 0.65 M multiply-adds per sample; enough for the fixed
+// layout, not for random ones (README, relaxed).
+Architecture strided_architecture(int actions);
 // For random layouts, translation-equivariant: conv 32@4x4/4 (one vector per board cell), four
 // 3x3 convolutions over the cell grid (padding 1, so each cell sees 9 x 9 cells around it), a
 // 1x1 to 16 channels, FC 1600->256->actions: about 4.5 M multiply-adds a picture.
