@@ -260,14 +260,14 @@ assert abs(f - round(f)) < 1e-9 and s['optimal_fraction'] == first['optimal_frac
 expect 2 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 0 --out "$tmp/x.npz"
 # --preset relaxed: the flags the shipped relaxed Blue was trained with (its meta's command), the
 # same weights bit for bit over 1,000 steps; for the other settings it is refused
-shipped=$(/usr/bin/python3 -c "
+shipped=$("$py" -c "
 import json, re, numpy as np
 c = json.loads(str(np.load('$assets/networks/relaxed/Blue.npz')['meta']))['command']
 c = re.sub(r'--steps [0-9]+', '--steps 1000', c)
 print(re.sub(r'--out [^ ]+', '--judge-layouts 20 --out $tmp/relaxed-shipped-flags.npz', c).replace('taskalgebra-cli ', '', 1))")
 expect 0 "$cli" $shipped
 expect 0 "$cli" dqn train --task Blue --setting relaxed --preset relaxed --lr-decay-steps 480000 --steps 1000 --judge-layouts 20 --out "$tmp/relaxed-preset.npz"
-/usr/bin/python3 -c "
+"$py" -c "
 import numpy as np
 a, b = np.load('$tmp/relaxed-shipped-flags.npz'), np.load('$tmp/relaxed-preset.npz')
 names = [n for n in a.files if n != 'meta']
@@ -283,7 +283,7 @@ json_check "$(echo "$out" | tail -1)" "t = d['totals']; assert t['tasks'] == 1 a
 # trained on its goal buffer only (--goals seen): the goals it never reached read as the constant
 # r̄_MIN = r / (1 - γ); under rewards where that value is unknown the set is refused
 expect 0 "$cli" dqn train --task Blue --setting relaxed --judge-layouts 20 --goals seen --n-step 3 --steps 300 --report 300 --out "$tmp/relaxed-blue-seen.npz"
-/usr/bin/python3 -c "
+"$py" -c "
 import json, numpy as np
 m = json.loads(str(np.load('$tmp/relaxed-blue-seen.npz')['meta']))
 assert set(m['goals']) <= {'blue-square', 'blue-circle'}, m['goals']
