@@ -11,7 +11,7 @@ namespace ta::render {
 
 void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const BoxPlotData& plot, double y0, double y1) {
   const float text = st.text * 0.75f;
-  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.text, kInk, plot.title, 0.5f);
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.text, kInk, plot.title, 0.5f, max.x - min.x);  // smaller rather than cut off
   const ImVec2 a{min.x + st.size(46), min.y + st.size(st.text) * 1.5f + st.size(12)}, b{max.x - st.size(6), max.y - st.size(46)};
   auto py = [&](double y) { return b.y - static_cast<float>((std::clamp(y, y0, y1) - y0) / (y1 - y0)) * (b.y - a.y); };
   dl->AddRect(a, b, kInk.packed());
@@ -78,7 +78,7 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
   if (!(x1 > x0)) x1 = x0 + 1;
   if (!(y1 > y0)) y1 = y0 + 1;
   if (!plot.log_y && y0 > 0 && y0 < 0.3 * y1) y0 = 0;
-  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.title, kInk, plot.title, 0.5f);
+  draw_text(dl, st, {(min.x + max.x) / 2, min.y}, st.title, kInk, plot.title, 0.5f, max.x - min.x);
   // the legend: rows of entries between the title and the axes, so no line runs through it
   ImFont* font = st.font ? st.font : ImGui::GetFont();
   const float legend_y = min.y + st.size(st.title) * 1.5f, entry_h = st.size(20);

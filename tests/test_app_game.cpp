@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "app_harness.hpp"
@@ -15,6 +16,9 @@ using namespace ta;
 using namespace ta::app;
 using namespace ta::app::test;
 
+namespace {
+std::string temp_path(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+}  // namespace
 
 TEST_CASE("the object game: every view of every setting draws from the shipped networks") {
   App app(AppOptions{}, platform().font());
@@ -105,7 +109,7 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
     run(app, 4);
     const std::vector<ViewFigure> frames = app.animation_frames();
     REQUIRE(frames.size() > 3);
-    const std::string path = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-anim-" + (game ? "game" : "map") + ".gif";
+    const std::string path = temp_path(std::string("taskalgebra-anim-") + (game ? "game" : "map") + ".gif");
     app.export_animation(path);
     CHECK(app.notice().starts_with("exported"));
     std::ifstream in(path, std::ios::binary);
@@ -126,8 +130,6 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
 
 namespace {
 
-std::string temp_path(const std::string& name) { return std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/" + name; }
-
 // Trains Blue from the Train button until the job is done and its last snapshot applied; returns
 // the set's Blue network, now the one trained in the app.
 const dqn::NamedNetwork& train_blue_live(App& app, int steps, int seed, const char* shot_name) {
@@ -147,9 +149,7 @@ const dqn::NamedNetwork& train_blue_live(App& app, int steps, int seed, const ch
 }
 
 // The rewards the CPU preset's values are in (γ 0.95, r̄_MIN -2 in dsp and relaxed).
-RewardSpec cpu_preset_values(game::Setting s) {
-  return dqn::ExtendedDqn(s, GoalSet(game::kObjects, true), nn::compact_architecture(static_cast<int>(game::action_count(s))), dqn::DqnOptions::cpu(s)).value_spec();
-}
+RewardSpec cpu_preset_values(game::Setting s) { return dqn::value_spec_of(s, dqn::DqnOptions::cpu(s)); }
 
 // `dqn train ARGS --out out` gives the same weights as `live`, bit for bit.
 void check_cli_trains_the_same(const nn::Network<float>& live, const std::string& args, const std::string& out) {
@@ -249,7 +249,7 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
   app.open_path(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/dsp/Square.npz");
   CHECK(app.game());
   CHECK(app.notice().ends_with("as the Square network"));
-  const std::string model = std::string(std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp") + "/taskalgebra-tabular-T.npz";
+  const std::string model = temp_path("taskalgebra-tabular-T.npz");
   const std::string cmd = std::string(TASKALGEBRA_CLI) + " learn --map four-rooms --task T --learner exact --out " + model + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   app.open_path(model);

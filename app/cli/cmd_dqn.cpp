@@ -160,7 +160,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--lr", args->lr, "Adam's learning rate (default 1e-3; thesis 1e-4)")->check(CLI::Range(1e-8, 1.0));
   t->add_option("--lr-end", args->lr_end, "the learning rate after its linear decay (default 1e-4)")->check(CLI::Range(0.0, 1.0));
-  t->add_option("--lr-decay-steps", args->lr_decay_steps, "steps of the learning rate's linear decay to --lr-end (default 30000; 0: none)")->check(CLI::Range(0L, 100'000'000L));
+  t->add_option("--lr-decay-steps", args->lr_decay_steps, "steps of the learning rate's linear decay to --lr-end (default 30000, with --preset relaxed the whole run; 0: none)")->check(CLI::Range(0L, 100'000'000L));
   t->add_option("--terminal-share", args->terminal_share, "share of each minibatch drawn from terminal transitions (default 0.25; 0: uniform, as Algorithm 2 is printed)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--batch", args->batch, "(transition, goal) pairs per update (default 32)")->check(CLI::Range(1, 4096));
   t->add_option("--train-every", args->train_every, "environment steps per update (default 1; thesis 4)")->check(CLI::Range(1, 1000));

@@ -95,8 +95,7 @@ RangedBoxPlot game_return_gaps(dqn::NetworkSet& set) {
   std::size_t everywhere = 0;  // tasks optimal from every start: said in the title, since their boxes are flat
   for (const StartReturns& sr : r.returns) everywhere += sr.optimal_starts == sr.returns.size();
   BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + std::string(game::setting_name(set.setting())) +
-                       "): return gap to the optimum from each of the 58 starts; " + std::to_string(everywhere) + " of " + std::to_string(r.tasks.size()) +
-                       " tasks optimal from every start",
+                       "): return gaps over the 58 starts; " + std::to_string(everywhere) + " of " + std::to_string(r.tasks.size()) + " optimal from every start",
                    "V*(s) − return", {}, "off", 0.25};
   for (std::size_t t = 0; t < r.tasks.size(); ++t) {
     const StartReturns& sr = r.returns[t];

@@ -54,6 +54,9 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
     ImGui::InputInt("steps", &train_steps, 1000, 10000);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip(g.setting() == game::Setting::Relaxed ? "the shipped relaxed networks took 480,000 steps (Purple 560,000, SUP 840,000): 17-28 minutes each"
+                                                               : "the shipped networks took 30,000 steps (about 2 minutes each) and were optimal from 99%% of starts by 15,000");
     train_steps = std::clamp(train_steps, 100, 1'000'000);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);

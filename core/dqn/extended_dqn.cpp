@@ -51,17 +51,12 @@ DqnOptions DqnOptions::thesis() {
   return o;
 }
 
-namespace {
-
-// The rewards the values are in: the setting's, with the bootstrap's γ and the wrong-goal reward.
 RewardSpec value_spec_of(game::Setting setting, const DqnOptions& opt) {
   RewardSpec r = game::reward_spec_of(setting);
   if (!std::isnan(opt.wrong_goal_reward)) r.rbar_min = opt.wrong_goal_reward;
   if (!std::isnan(opt.gamma)) r.gamma = opt.gamma;
   return r;
 }
-
-}  // namespace
 
 std::vector<MoveOutcome> relaxed_outcomes(const BoardState& s, std::size_t goal, const GoalSet& task, const RewardSpec& values) {
   std::vector<MoveOutcome> out;

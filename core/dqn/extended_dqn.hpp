@@ -86,6 +86,10 @@ struct DqnOptions {
   static DqnOptions relaxed(long lr_decay_steps);
 };
 
+// The rewards a learner with `opt` learns values in: the setting's, with the bootstrap's γ and the
+// wrong-goal reward (what ExtendedDqn::value_spec returns, without building a learner).
+RewardSpec value_spec_of(game::Setting setting, const DqnOptions& opt);
+
 // The smallest and largest return an episode can earn under `r` (Q̄ of every state, goal and
 // action lies between): Σ_{t<k} γ^t r_step + γ^k r_end = (1 - γ^k) r_step / (1 - γ) + γ^k r_end is
 // a mixture of r_step / (1 - γ) (never ending) and a terminal reward r_end (r_U, r_∅ or r̄_MIN);
