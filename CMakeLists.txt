@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TASKALGEBRA_WERROR "Treat warnings as errors" OFF)
 option(TASKALGEBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASKALGEBRA_TSAN "Build with ThreadSanitizer (for the worker tests)" OFF)
+include(scripts/ccache.cmake)
 option(TASKALGEBRA_NATIVE "Build the neural networks' matrix products (core/nn) for this machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra)

@@ -1,5 +1,6 @@
 # The engine: domains, tasks, the expression language, EVFs, solvers. Standard library and Eigen only.
 add_library(taskalgebra_core STATIC
+  asset_dir.cpp
   task_lattice.cpp
   domain.cpp
   rollouts.cpp
@@ -65,7 +66,7 @@ if(TASKALGEBRA_SANITIZE)
 endif()
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/game ${CMAKE_CURRENT_SOURCE_DIR}/nn ${CMAKE_CURRENT_SOURCE_DIR}/dqn)
 target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-target_compile_definitions(taskalgebra_core PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
+set_source_files_properties(asset_dir.cpp PROPERTIES COMPILE_DEFINITIONS "TASKALGEBRA_ASSET_DIR=\"${TASKALGEBRA_ASSET_DIR}\"")
 
 # File formats that need more than the standard library: saved models (.npz with JSON metadata).
 find_package(ZLIB REQUIRED)

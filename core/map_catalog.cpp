@@ -1,19 +1,9 @@
 #include "map_catalog.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 
-#ifndef TASKALGEBRA_ASSET_DIR
-#define TASKALGEBRA_ASSET_DIR "assets"
-#endif
-
 namespace ta {
-
-std::string asset_dir() {
-  if (const char* env = std::getenv("TASKALGEBRA_ASSETS"); env && *env) return env;
-  return TASKALGEBRA_ASSET_DIR;
-}
 
 std::vector<std::string> shipped_map_names() {
   std::vector<std::string> names;

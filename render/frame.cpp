@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "map_catalog.hpp"
+#include "asset_dir.hpp"
 
 namespace ta::render {
 

@@ -1,6 +1,17 @@
 # doctest unit tests of the core, and command-line contract tests of taskalgebra-cli.
-add_executable(core_tests
-  main.cpp
+# A doctest executable runs as one ctest test per source file (doctest's --source-file filter),
+# so `ctest -j` spreads its files over the cores.
+function(add_doctest_shards target)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LAUNCHER" ${ARGN})
+  foreach(source ${ARG_SOURCES})
+    get_filename_component(stem ${source} NAME_WE)
+    add_test(NAME ${target}/${stem} COMMAND ${ARG_LAUNCHER} $<TARGET_FILE:${target}> --source-file=*/${source})
+    list(APPEND shards ${target}/${stem})
+  endforeach()
+  set(${target}_shards ${shards} PARENT_SCOPE)
+endfunction()
+
+set(core_test_sources
   test_task_lattice.cpp
   test_posets.cpp
   test_dqn.cpp
@@ -20,11 +31,12 @@ add_executable(core_tests
   test_solver.cpp
   test_task_algebra.cpp
 )
+add_executable(core_tests main.cpp ${core_test_sources})
 target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest nlohmann_json::nlohmann_json)
-target_compile_definitions(core_tests PRIVATE TASKALGEBRA_ASSET_DIR="${TASKALGEBRA_ASSET_DIR}")
-
-include(${doctest_DIR}/doctest.cmake OPTIONAL RESULT_VARIABLE doctest_cmake)
-add_test(NAME core_tests COMMAND core_tests)
+target_precompile_headers(core_tests PRIVATE <doctest/doctest.h>)
+set_source_files_properties(main.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)  # doctest's main, built once
+add_doctest_shards(core_tests SOURCES ${core_test_sources})
+set_tests_properties(${core_tests_shards} PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
 # figures, through OSMesa: their own executable (no libGL anywhere near it)
 add_executable(figure_tests test_figures.cpp)
@@ -47,37 +59,41 @@ target_link_libraries(worker_tests PRIVATE taskalgebra_worker doctest::doctest)
 add_test(NAME worker_tests COMMAND worker_tests)
 set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
-# the desktop app in a real window: needs a display, so ctest runs it under xvfb-run
-add_executable(app_tests test_app.cpp test_app_files.cpp test_app_game.cpp test_app_training.cpp test_app_ui.cpp)
+# the desktop app in a real window: needs a display, so ctest runs it under xvfb-run, one
+# X server per file of tests; Mesa's llvmpipe on one thread, as ctest -j gives each test a core
+set(app_test_sources test_app.cpp test_app_every_view.cpp test_app_files.cpp test_app_game.cpp test_app_training.cpp test_app_ui.cpp)
+add_executable(app_tests main.cpp ${app_test_sources} test_paths.cpp)
 target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
-target_compile_definitions(app_tests PRIVATE TASKALGEBRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data" TASKALGEBRA_ASSETS_DIR="${TASKALGEBRA_ASSET_DIR}"
-                           TASKALGEBRA_CLI="$<TARGET_FILE:taskalgebra-cli>")
+# the one file that knows where the data and the CLI are (moving the tree recompiles it alone)
+set_source_files_properties(test_paths.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TASKALGEBRA_TEST_DATA=\"${CMAKE_CURRENT_SOURCE_DIR}/data\";TASKALGEBRA_CLI=\"$<TARGET_FILE:taskalgebra-cli>\"")
 add_dependencies(app_tests taskalgebra-cli)  # models learned by the CLI are loaded by the app
+set(app_environment "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR};LP_NUM_THREADS=1")
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
-  add_test(NAME app_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:app_tests>)
-  add_test(NAME app_contract COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
-           ${CMAKE_CURRENT_SOURCE_DIR}/app_contract.sh $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
-  add_test(NAME app_every_view COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
-           ${CMAKE_CURRENT_SOURCE_DIR}/app_every_view.sh $<TARGET_FILE:taskalgebra>)
+  set(xvfb ${XVFB_RUN} -a -s "-screen 0 1600x1000x24")
+  add_doctest_shards(app_tests SOURCES ${app_test_sources} LAUNCHER ${xvfb})
+  add_test(NAME app_contract COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/app_contract.sh $<TARGET_FILE:taskalgebra> ${CMAKE_CURRENT_SOURCE_DIR}/data)
   # the app's --export and `render` draw with one builder: the same PNG within 1% of pixels
-  add_test(NAME app_export_matches_render COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24"
+  add_test(NAME app_export_matches_render COMMAND ${xvfb}
            ${CMAKE_CURRENT_SOURCE_DIR}/export_matches_render.sh $<TARGET_FILE:taskalgebra> $<TARGET_FILE:taskalgebra-cli>)
+  set_tests_properties(${app_tests_shards} app_contract app_export_matches_render PROPERTIES ENVIRONMENT "${app_environment}")
 else()
   add_test(NAME app_tests COMMAND sh -c "echo 'xvfb-run is missing: scripts/install-deps installs it' >&2; exit 1")
+  set(app_tests_shards app_tests)
 endif()
-set_tests_properties(app_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
-# every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract)
-set_tests_properties(core_tests figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
-# the sanitizer run's long tests: with Eigen's product kernels uninstrumented (core/CMakeLists.txt)
-# core_tests, cli_contract and app_tests took 565, 128 and 323 s in a CI run under ASan (ctest -j2);
+# every test has a time limit and a label: `ctest -L unit` runs the quick ones (-L app, -L contract);
+# `pixels` marks the tests that compare what is drawn, which the sanitizer run leaves out (the
+# code they run is in app_tests and figure_tests too)
+set_tests_properties(${core_tests_shards} figure_tests worker_tests structure PROPERTIES LABELS unit TIMEOUT 600)
+# the sanitizer run's long tests (Eigen's product kernels uninstrumented, core/CMakeLists.txt):
 # the limits leave room for a busy machine (the whole CI has its own)
-set_tests_properties(core_tests PROPERTIES TIMEOUT 2400)
+set_tests_properties(${core_tests_shards} PROPERTIES TIMEOUT 1200)
 set_tests_properties(cli_contract PROPERTIES LABELS contract TIMEOUT 2400)
-set_tests_properties(app_tests PROPERTIES LABELS app TIMEOUT 2400)
+set_tests_properties(${app_tests_shards} PROPERTIES LABELS app TIMEOUT 1800)
 if(XVFB_RUN)
+  set_tests_properties(app_tests/test_app_every_view PROPERTIES LABELS "app;pixels")
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
-  set_tests_properties(app_every_view PROPERTIES LABELS app TIMEOUT 1800)
-  set_tests_properties(app_export_matches_render PROPERTIES LABELS "app;contract" TIMEOUT 600)
+  set_tests_properties(app_export_matches_render PROPERTIES LABELS "app;contract;pixels" TIMEOUT 600)
 endif()

@@ -1,6 +1,5 @@
 // The desktop app in a real GLFW window (under xvfb-run): every view drawn and checked at key
 // pixels, input fed through ImGui's IO as a user would give it, files opened, PNG export.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include "app_harness.hpp"
 
 // views, composing, picking and editing on the map

@@ -1,5 +1,7 @@
 // The app's files: maps and models opened, saved and loaded, also together with the CLI's.
 #include "app_harness.hpp"
+#include "asset_dir.hpp"
+#include "test_paths.hpp"
 
 using namespace ta;
 using namespace ta::app;
@@ -18,11 +20,11 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   CHECK(app.notice().starts_with("error"));
   CHECK(app.notice().find("bad.map:3:") != std::string::npos);  // the line of the problem
   CHECK(app.session().world() == before);
-  app.open_path(TASKALGEBRA_TEST_DATA "/tiny.map");
+  app.open_path((ta::test::test_data_dir() + "/tiny.map"));
   CHECK(app.notice().starts_with("opened"));
   CHECK(app.session().world()->map().name != "four-rooms");
 
-  app.open_path(TASKALGEBRA_ASSETS_DIR "/maps/four-rooms.map");
+  app.open_path((asset_dir() + "/maps/four-rooms.map"));
   run(app, 3);
   REQUIRE(app.session().has_evfs());
   app.save_models((tmp / "models").string());
@@ -144,7 +146,7 @@ TEST_CASE("models saved by the app and learned by the CLI on the same map compos
   std::filesystem::remove_all(tmp);
   app.save_models((tmp / "set").string());
   REQUIRE(app.notice().starts_with("saved 2 EVFs"));
-  const std::string cli = TASKALGEBRA_CLI;
+  const std::string cli = ta::test::cli_path();
   const std::string learned = (tmp / "set" / "Lcli.npz").string(), out = (tmp / "out.json").string();
   REQUIRE(std::system((cli + " learn --map four-rooms --task L --name Lcli --learner exact --out " + learned + " > /dev/null").c_str()) == 0);
   // the CLI composes the app's T with its own L (the two map texts differ; the structure does not)

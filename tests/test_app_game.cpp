@@ -7,6 +7,8 @@
 #include <fstream>
 
 #include "app_harness.hpp"
+#include "asset_dir.hpp"
+#include "test_paths.hpp"
 #include "gif.hpp"
 #include "dqn_eval.hpp"
 #include "extended_dqn.hpp"
@@ -153,7 +155,7 @@ RewardSpec cpu_preset_values(game::Setting s) { return dqn::value_spec_of(s, dqn
 
 // `dqn train ARGS --out out` gives the same weights as `live`, bit for bit.
 void check_cli_trains_the_same(const nn::Network<float>& live, const std::string& args, const std::string& out) {
-  const std::string cmd = std::string(TASKALGEBRA_CLI) + " dqn train " + args + " --out " + out + " > /dev/null 2>&1";
+  const std::string cmd = ta::test::cli_path() + " dqn train " + args + " --out " + out + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   io::SavedNetwork cli = io::load_network(out);
   nn::Network<float> copy = live;
@@ -226,18 +228,18 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
     for (const dqn::NamedNetwork& n : app.game()->named_networks()) CHECK(n.network.outputs() == 5);
   };
   // another setting's network (relaxed: 4 actions)
-  app.load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz");
+  app.load_network(asset_dir() + "/networks/relaxed/Blue.npz");
   CHECK(app.notice().find("a network of the relaxed setting, not dsp") != std::string::npos);
   unchanged();
   // a map, a file that is not there
-  for (const std::string& f : {std::string(TASKALGEBRA_TEST_DATA) + "/tiny.map", std::string("/nonexistent/Blue.npz")}) {
+  for (const std::string& f : {ta::test::test_data_dir() + "/tiny.map", std::string("/nonexistent/Blue.npz")}) {
     CAPTURE(f);
     app.load_network(f);
     CHECK(app.notice().starts_with("error: " + f + ": "));
     unchanged();
   }
   // a trained snapshot of another setting, and one whose network has the wrong actions
-  NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/relaxed/Blue.npz").network, {}, {}, 10, 10, 1, {}, true};
+  NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(asset_dir() + "/networks/relaxed/Blue.npz").network, {}, {}, 10, 10, 1, {}, true};
   CHECK_FALSE(app.game()->accept(other).empty());
   other.setting = game::Setting::Dsp;
   other.goals.assign(game::kObjects, true);
@@ -246,11 +248,11 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
   CHECK(why.find("action") != std::string::npos);
   unchanged();
   // while the game is open, dropping a network file loads it; a tabular EVF model opens as models
-  app.open_path(std::string(TASKALGEBRA_ASSETS_DIR) + "/networks/dsp/Square.npz");
+  app.open_path(asset_dir() + "/networks/dsp/Square.npz");
   CHECK(app.game());
   CHECK(app.notice().ends_with("as the Square network"));
   const std::string model = temp_path("taskalgebra-tabular-T.npz");
-  const std::string cmd = std::string(TASKALGEBRA_CLI) + " learn --map four-rooms --task T --learner exact --out " + model + " > /dev/null 2>&1";
+  const std::string cmd = ta::test::cli_path() + " learn --map four-rooms --task T --learner exact --out " + model + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   app.open_path(model);
   CHECK_FALSE(app.game());

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "dqn_eval.hpp"
-#include "map_catalog.hpp"
+#include "asset_dir.hpp"
 #include "network_set_file.hpp"
 #include "objects.hpp"
 

@@ -222,36 +222,32 @@ TEST_CASE("a slowed training: pause and resume do not jump ahead, a new speed ap
   LearnerOptions opt;
   opt.max_steps = 2'000'000'000;
   const Rate rate = make_rate(1000);
-  const auto began = std::chrono::steady_clock::now();
   worker.start("slow", training_job(w, b.names, b.sets, LearnerKind::Stream, opt, 1, out, rate));
   std::this_thread::sleep_for(300ms);
   worker.pause();
-  const auto paused_at = std::chrono::steady_clock::now();
   REQUIRE(eventually([&] { return worker.parked(); }));
-  const long before = worker.status().samples;
+  const JobStatus at_pause = worker.status();
   std::this_thread::sleep_for(700ms);
-  const double paused_for = std::chrono::duration<double>(std::chrono::steady_clock::now() - paused_at).count();
+  CHECK(worker.status().seconds == doctest::Approx(at_pause.seconds).epsilon(1e-6));  // a pause is not running time
   worker.resume();
   std::this_thread::sleep_for(300ms);
   const JobStatus st = worker.status();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  MESSAGE("1k steps/s: " << before << " steps before the pause, " << st.samples << " after 0.3 s more; " << st.seconds << " s running");
-  // about 600 steps in 0.6 s of running; the pause's 0.7 s would have added 700 at once
+  MESSAGE("1k steps/s: " << at_pause.samples << " steps before the pause, " << st.samples << " after; " << st.seconds << " s running");
+  // the job's own running time bounds its steps (however slowly this machine ran the test):
+  // no jump ahead at the start, and no credit for the pause's 0.7 s after it
   CHECK(st.samples <= static_cast<long>(1000 * st.seconds) + 100);
-  CHECK(st.samples - before < 500);
-  CHECK(st.seconds <= wall - paused_for + 0.01);  // the pause is not counted as running time
-  // faster while it runs
-  rate->store(50'000);
-  const long at_change = worker.status().samples;
-  std::this_thread::sleep_for(300ms);
-  const long faster = worker.status().samples - at_change;
-  MESSAGE("after the change to 50k steps/s: " << faster << " steps in 0.3 s");
-  CHECK(faster > 5000);
-  // Step while paused: exactly one chunk (a second's worth at the rate), then paused again
-  rate->store(1000);
+  CHECK(st.samples - at_pause.samples <= static_cast<long>(1000 * (st.seconds - at_pause.seconds)) + 100);
+  // a new speed while it runs: the next chunk is a second's worth at that speed
   worker.pause();
   REQUIRE(eventually([&] { return worker.parked(); }));
-  const long held = worker.status().samples;
+  rate->store(50'000);
+  long held = worker.status().samples;
+  worker.step_once();
+  REQUIRE(eventually([&] { return worker.parked() && worker.status().samples > held; }));
+  CHECK(worker.status().samples == held + step_chunk(50'000));
+  // Step while paused: exactly one chunk (a second's worth at the rate), then paused again
+  rate->store(1000);
+  held = worker.status().samples;
   worker.step_once();
   REQUIRE(eventually([&] { return worker.parked() && worker.status().samples > held; }));
   CHECK(worker.status().samples == held + step_chunk(1000));

@@ -21,5 +21,10 @@ add_executable(taskalgebra-cli
 )
 # core, io, render and headless only: the app's benchmarks run as taskalgebra-bench-app
 target_link_libraries(taskalgebra-cli PRIVATE taskalgebra_core taskalgebra_io taskalgebra_headless taskalgebra_figures taskalgebra_options nlohmann_json::nlohmann_json)
-target_compile_definitions(taskalgebra-cli PRIVATE TASKALGEBRA_BENCH_APP="$<TARGET_FILE:taskalgebra-bench-app>")
+# the one file that knows where the app's benchmark executable is
+set_source_files_properties(cmd_bench.cpp PROPERTIES COMPILE_DEFINITIONS "TASKALGEBRA_BENCH_APP=\"$<TARGET_FILE:taskalgebra-bench-app>\"")
+# every subcommand registers its options with CLI11, and many speak JSON: both parsed once
+target_precompile_headers(taskalgebra-cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+# GCC 12 at -O3 sees a false overflow in std::string's memcpy in this file when the headers come first
+set_source_files_properties(cmd_table.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 add_dependencies(taskalgebra-cli taskalgebra-bench-app)

@@ -12,7 +12,6 @@
 #include "rng.hpp"
 #include "solvable.hpp"
 #include "learning.hpp"
-#include "map_catalog.hpp"
 #include "model_learner.hpp"
 #include "tabular_learner.hpp"
 

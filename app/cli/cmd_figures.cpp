@@ -6,7 +6,7 @@
 
 #include "cli_common.hpp"
 #include "canonical.hpp"
-#include "map_catalog.hpp"
+#include "asset_dir.hpp"
 #include "npz.hpp"
 #include "figure_output.hpp"
 #include "offscreen.hpp"

@@ -6,7 +6,6 @@
 #include "evf_file.hpp"
 #include "file_access.hpp"
 #include "learning.hpp"
-#include "map_catalog.hpp"
 #include "map_tasks.hpp"
 #include "model_set.hpp"
 #include "network_file.hpp"

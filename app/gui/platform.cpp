@@ -16,7 +16,6 @@
 #include <stdexcept>
 
 #include "frame.hpp"
-#include "map_catalog.hpp"
 #include "npz.hpp"
 
 namespace ta::app {

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "extended_dqn.hpp"
-#include "map_catalog.hpp"
+#include "asset_dir.hpp"
 
 namespace ta::io {
 
