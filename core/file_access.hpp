@@ -45,7 +45,7 @@ std::string printable(const std::string& text, std::size_t max_chars = 80, bool 
 // The message of an error as shown to the user (an allocation failure says what it means).
 inline std::string shown_error(const std::exception& e) {
   if (dynamic_cast<const std::bad_alloc*>(&e))
-    return "out of memory: this work needs more memory than the machine has free (the README's \"Limits and bad input\" lists what is refused up front)";
+    return "out of memory: this work needs more memory than the machine has free (docs/limits.md lists what is refused up front)";
   return printable(e.what(), 4000, true);
 }
 

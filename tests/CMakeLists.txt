@@ -97,3 +97,8 @@ if(XVFB_RUN)
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
   set_tests_properties(app_export_matches_render PROPERTIES LABELS "app;contract;pixels" TIMEOUT 600)
 endif()
+
+# docs/cli.md is what the programs' --help prints today
+add_test(NAME cli_reference COMMAND ${CMAKE_SOURCE_DIR}/scripts/cli-reference $<TARGET_FILE:taskalgebra-cli> $<TARGET_FILE:taskalgebra>
+         --check ${CMAKE_SOURCE_DIR}/docs/cli.md)
+set_tests_properties(cli_reference PROPERTIES LABELS contract TIMEOUT 120)

@@ -125,7 +125,7 @@ inline ImVec2 cell_on_screen(App& app, Cell c) {
 }
 
 // With TASKALGEBRA_SHOTS=DIR (scripts/app-screenshots), a state a test reached by clicking is
-// kept as DIR/app-NAME.png for the README.
+// kept as DIR/app-NAME.png for the docs.
 inline void shot(const std::string& name, const render::Image& img) {
   if (const char* dir = std::getenv("TASKALGEBRA_SHOTS"); dir && *dir) io::write_file_atomically(std::string(dir) + "/app-" + name + ".png", render::encode_png(img));
 }

@@ -1,6 +1,6 @@
 // The oracle's exact EVFs composed in the relaxed game (exact_composition.hpp): a learned task's
 // own exact values play it optimally, and the relaxed game's break with the shared absorbing set
-// shows as a ceiling that depends on the wrong-goal reward (the README's measurements, smaller).
+// shows as a ceiling that depends on the wrong-goal reward (docs/networks.md's measurements, smaller).
 #include <doctest/doctest.h>
 
 #include "dqn_eval.hpp"
@@ -43,7 +43,7 @@ TEST_CASE("a learned task's exact values, through the set's algebra and GPI, pla
 }
 
 TEST_CASE("composed exact values miss Blue ^ Square at r̄_MIN -1 and meet it at -0.3 (the relaxed game's ceiling)") {
-  // 300 layouts of seed 1; the README quotes 1000 (96.4%, gap 0.24 at -1)
+  // 300 layouts of seed 1; docs/networks.md quotes 1000 (96.4%, gap 0.24 at -1)
   dqn::NetworkSet harsh = exact_set(-1.0), mild = exact_set(-0.3);
   const dqn::RelaxedScore at_minus_one = exact_score(harsh, "Blue ^ Square", 300);
   CHECK(at_minus_one.success_rate() < 0.97);

@@ -1,7 +1,7 @@
 // The shipped networks (assets/networks/SETTING/): they load, each solves its own task as its
 // training log's summary says, and their zero-shot compositions score exactly what the committed
-// `dqn eval --all --json` output (eval.jsonl, quoted in the README) says: all 64 tasks for dsp and
-// discounted, the issue's three target tasks on 1000 layouts for relaxed.
+// `dqn eval --all --json` output (eval.jsonl, quoted in docs/networks.md) says: all 64 tasks for dsp and
+// discounted, the three target tasks on 1000 layouts for relaxed.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -42,7 +42,7 @@ TEST_CASE("the shipped dsp and discounted networks score what their logs and eva
       const double fraction = dqn::score_policy(oracle, goals, dqn::network_evf(net.network, inputs).greedy_policy()).optimal_fraction();
       CHECK(fraction == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
       CHECK(net.meta.command.find("dqn train --setting " + std::string(game::setting_name(setting)) + " --task " + task) != std::string::npos);
-      CHECK(net.network.architecture() == nn::compact_architecture(5));  // the issue's targets are compact's
+      CHECK(net.network.architecture() == nn::compact_architecture(5));  // the targets are compact's
     }
     dqn::NetworkSet set = io::load_network_set(setting, io::shipped_network_paths(setting));
     const dqn::ComposedResult r = dqn::evaluate_composed(set, dqn::all_game_tasks());
@@ -55,7 +55,7 @@ TEST_CASE("the shipped dsp and discounted networks score what their logs and eva
     const nlohmann::json& totals = recorded.back()["totals"];
     CHECK(r.optimal_fraction == doctest::Approx(totals["optimal_fraction"].get<double>()).epsilon(1e-12));
     CHECK(r.mean_return_gap == doctest::Approx(totals["mean_return_gap"].get<double>()).epsilon(1e-9));
-    // the issue's targets: optimal from >= 99% of (task, start) pairs, mean return gap <= 0.01
+    // the targets: optimal from >= 99% of (task, start) pairs, mean return gap <= 0.01
     CHECK(r.optimal_fraction >= 0.99);
     CHECK(r.mean_return_gap <= 0.01);
   }
@@ -72,14 +72,14 @@ TEST_CASE("the shipped relaxed networks load, compose, and succeed as often as t
     const double success = dqn::play_relaxed(goals, dqn::network_policy(net.network, inputs, game::Setting::Relaxed, net.meta.goals), 200, 12345).success_rate();
     CHECK(success == doctest::Approx(json_lines(dir + task + ".log.jsonl").back()["summary"]["optimal_fraction"].get<double>()).epsilon(1e-12));
     CHECK(net.meta.command.find("dqn train --setting relaxed --task " + std::string(task)) != std::string::npos);
-    // compact's layers and input; these files were trained when compact was named `cells` (README)
+    // compact's layers and input
     CHECK(net.network.architecture().layers == nn::compact_architecture(4).layers);
     CHECK(net.network.architecture().input == nn::compact_architecture(4).input);
   }
-  // composed zero-shot, the issue's three target tasks play the 1000 layouts of the committed
+  // composed zero-shot, the three target tasks play the 1000 layouts of the committed
   // `dqn eval --setting relaxed --all --layouts 1000 --seed 1 --json` (eval.jsonl) as it recorded
   dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
-  // and meet the issue's targets there: >= 95% success, mean return gap <= 0.1
+  // and meet the targets there: >= 95% success, mean return gap <= 0.1
   const std::vector<std::string> tasks = {"Blue | Purple", "Blue & Square", "Blue ^ Square"};
   const dqn::ComposedRelaxedResult r = dqn::evaluate_composed_relaxed(set, tasks, 1000, 1);
   const std::vector<nlohmann::json> recorded = json_lines(dir + "eval.jsonl");

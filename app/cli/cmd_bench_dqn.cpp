@@ -84,7 +84,7 @@ nlohmann::ordered_json bench_dqn(int runs, int threads) {
     j["compact_update_ms"] = update_ms(learner, runs);
   }
   {
-    // the first compact design (now strided), batch 32, for the README's comparison
+    // the strided design, batch 32, for docs/benchmarks.md's comparison
     const auto owner = filled_learner(nn::strided_architecture(actions), 2000);
     owner->train_batch();  // warm
     j["strided_update_ms"] = update_ms(*owner, runs);

@@ -110,7 +110,7 @@ int train(const TrainArgs& a) {
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "strided" ? nn::strided_architecture(actions)
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
-                                                    : nn::compact_architecture(actions);  // "cells": compact's former name
+                                                    : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
   dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report, a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts));
   dqn::ExtendedDqn& learner = run.learner();
@@ -150,7 +150,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
   t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
   t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
-  t->add_option("--net", args->net, "compact, thesis, strided or grid (cells: compact's former name)")->check(CLI::IsMember({"compact", "thesis", "strided", "grid", "cells"}))->capture_default_str();
+  t->add_option("--net", args->net, "compact, thesis, strided or grid")->check(CLI::IsMember({"compact", "thesis", "strided", "grid"}))->capture_default_str();
   t->add_option("--preset", args->preset, "cpu (the default schedule), thesis (4.4.2's hyper-parameters) or relaxed (the shipped relaxed networks' recipe; relaxed only)")->check(CLI::IsMember({"cpu", "thesis", "relaxed"}))->capture_default_str();
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();

@@ -42,7 +42,7 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
     for (const auto& n : shipped_map_names()) s += (s.empty() ? "" : ", ") + n;
     return s;
   }())->capture_default_str();
-  cli.add_option("--map-file", opt.map_file, "a map file (see the README's map format)")->excludes(map);
+  cli.add_option("--map-file", opt.map_file, "a map file (docs/formats.md: the map format)")->excludes(map);
   cli.add_option("--game", opt.game, "open the object game in a setting instead of a map: dsp, discounted or relaxed (views: board, evf, policy, trajectories, laws)")
       ->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->excludes(map);
   cli.add_option("--networks", opt.networks, "with --game: network files (.npz from taskalgebra-cli dqn train), each in place of its task's shipped one")

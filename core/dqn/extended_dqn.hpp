@@ -60,10 +60,10 @@ struct DqnOptions {
   // Blue's and Purple's values at the purple goals). Knowing the six goals (they are the same images
   // in every layout) trains those values too: ending at a desired object other than g pays r̄_MIN.
   bool all_goals = false;
-  // Relaxed game, measured on Blue (`cells`, gamma 0.9, r̄_MIN -1, batch 64, ε = 1, an update every
+  // Relaxed game, measured on Blue (compact, gamma 0.9, r̄_MIN -1, batch 64, ε = 1, an update every
   // 16 steps, seed 1): Algorithm 2's one move a transition stayed at the fixed-direction level
   // (about 10% success) through 10,000 to 17,500 updates with or without near_share; with all_moves and
-  // near_share 0.25 (terminal_share 0) 95% after 15,000 updates (13 minutes). See the README's relaxed section.
+  // near_share 0.25 (terminal_share 0) 95% after 15,000 updates (13 minutes). See docs/notes/relaxed-record.md.
   // The share of each minibatch drawn from transitions that start next to an object an episode
   // ended at, with that object as the goal: TD values nothing until it has valued the step onto
   // the goal, and uniform draws rarely show it beside the other moves from the same cell.
@@ -80,7 +80,7 @@ struct DqnOptions {
   // 98% of starts at 39,000 steps and 79% at 40,000; decaying to 1e-4 kept it at 100% from 27,000.
   static DqnOptions cpu(game::Setting setting);
   static DqnOptions thesis();
-  // The relaxed game's recipe, the shipped relaxed networks' (README, relaxed): all-move targets,
+  // The relaxed game's recipe, the shipped relaxed networks' (docs/networks.md): all-move targets,
   // near draws, double DQN with clipped values, γ 0.9, r̄_MIN -0.5, batch 64 every 16 steps, ε = 1
   // throughout, the learning rate decaying from 1e-3 to 1e-4 over lr_decay_steps.
   static DqnOptions relaxed(long lr_decay_steps);

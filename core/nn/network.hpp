@@ -31,11 +31,11 @@ Architecture thesis_architecture(int actions);
 // 6 x 40 x 40; conv 32@4x4/4 gives one feature vector per board cell, a 1x1 conv 16@1x1 mixes it
 // per cell (what lies there, against the goal image's patch), and three hidden layers of 256
 // relate the player's cell to the goal's anywhere on the board: about 0.9 M multiply-adds per
-// sample, a twelfth of the thesis network's 11 M. (Called `cells` before it became the default.)
+// sample, a twelfth of the thesis network's 11 M.
 Architecture compact_architecture(int actions);
-// The first compact design: conv 8@4x4/2, 16@4x4/2, 16@3x3/1, FC 784->64, 64->actions on
+// A smaller design whose strides cut board cells in halves: conv 8@4x4/2, 16@4x4/2, 16@3x3/1, FC 784->64, 64->actions on
 // 6 x 42 x 42 (a cell is 4.2 pixels): about 0.65 M multiply-adds per sample; enough for the fixed
-// layout, not for random ones (README, relaxed).
+// layout, not for random ones (docs/networks.md).
 Architecture strided_architecture(int actions);
 // For random layouts, translation-equivariant: conv 32@4x4/4 (one vector per board cell), four
 // 3x3 convolutions over the cell grid (padding 1, so each cell sees 9 x 9 cells around it), a
