@@ -8,6 +8,7 @@ add_library(taskalgebra_core STATIC
   solvable.cpp
   evf.cpp
   evf_algebra.cpp
+  evf_kernels.cpp
   file_access.cpp
   exact_solver.cpp
   experiments.cpp

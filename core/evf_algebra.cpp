@@ -9,25 +9,6 @@
 
 namespace ta {
 
-// ifunc resolvers run before a sanitizer runtime is ready: no clones in sanitizer builds
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define TA_MULTIVERSION __attribute__((target_clones("avx2", "default")))
-#else
-#define TA_MULTIVERSION
-#endif
-
-namespace kernels {
-TA_MULTIVERSION void max(const double* a, const double* b, double* out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] > b[i] ? a[i] : b[i];
-}
-TA_MULTIVERSION void min(const double* a, const double* b, double* out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] < b[i] ? a[i] : b[i];
-}
-TA_MULTIVERSION void negate(const double* sup, const double* inf, const double* a, double* out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = (sup[i] + inf[i]) - a[i];
-}
-}  // namespace kernels
-
 namespace {
 void check_shapes(const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf) {
   auto same = [&](const Evf& e) { return e.states == sup.states && e.goals == sup.goals && e.q.size() == sup.q.size(); };

@@ -7,18 +7,11 @@
 
 #include "algebra.hpp"
 #include "evf.hpp"
+#include "evf_kernels.hpp"
 
 namespace ta {
 
 inline constexpr std::size_t kEvfBlock = 256;
-
-// The elementwise loops, built for AVX2 and for the baseline and picked at load time.
-namespace kernels {
-void max(const double* a, const double* b, double* out, std::size_t n);
-void min(const double* a, const double* b, double* out, std::size_t n);
-// out = (sup + inf) - a
-void negate(const double* sup, const double* inf, const double* a, double* out, std::size_t n);
-}  // namespace kernels
 
 // The EVF algebra restricted to one block [offset, offset + count) of every tensor. A value is
 // a pointer to `count` doubles: leaves point into the tensors themselves (no copy), results
@@ -53,7 +46,7 @@ struct EvfBlockAlgebra {
   }
   Value complement(Value a) const {
     double* r = fresh();
-    kernels::negate(sup->q.data() + offset, inf->q.data() + offset, a.x, r, count);
+    kernels::complement(sup->q.data() + offset, inf->q.data() + offset, a.x, r, count);
     return {r};
   }
 

@@ -44,6 +44,14 @@ target_link_libraries(figure_tests PRIVATE taskalgebra_headless taskalgebra_figu
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
+# every figure byte for byte the same from two processes
+add_test(NAME figures_reproducible COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/figures_reproducible.sh $<TARGET_FILE:taskalgebra-cli>)
+set_tests_properties(figures_reproducible PROPERTIES LABELS "contract;pixels" TIMEOUT 600 ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
+
+# scripts/run runs what scripts/build built ($BUILD_DIR), with stand-ins for both
+add_test(NAME scripts_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts_contract.sh)
+set_tests_properties(scripts_contract PROPERTIES LABELS contract TIMEOUT 60)
+
 # the code's shape: includes one way (render/ never learns), no file over 400 lines, no function over 80
 add_test(NAME structure COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure.py ${CMAKE_SOURCE_DIR})
 

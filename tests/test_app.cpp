@@ -10,13 +10,13 @@ using namespace ta::app::test;
 
 TEST_CASE("every view of Four Rooms draws, fills its area and is not blank") {
   App app(AppOptions{}, platform().font());
+  std::set<std::uint64_t> drawn;  // each view's figure area, hashed: every view draws its own picture
   for (View v : kViews) {
     CAPTURE(std::string(view_name(v)));
     app.select_view(v);
     const render::Image img = run(app, 4);
     CHECK(img.width == 1600);
     CHECK(img.height == 1000);
-    CHECK(app.view() == v);
     REQUIRE(app.rect("figure"));
     // the figure itself: wide enough to fill the view (half of it beside the Laws table), and
     // more in it than a blank page (its own colours, not the panels')
@@ -35,7 +35,12 @@ TEST_CASE("every view of Four Rooms draws, fills its area and is not blank") {
       }
     CHECK(inside.size() > 8);
     CHECK(white < seen);  // something is drawn on the white page
+    std::uint64_t hash = 1469598103934665603ULL;  // FNV-1a over the figure area's pixels
+    for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); ++y)
+      for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); ++x) hash = (hash ^ img.at(x, y).packed()) * 1099511628211ULL;
+    CHECK(drawn.insert(hash).second);
   }
+  CHECK(drawn.size() == std::size(kViews));
 }
 
 TEST_CASE("the Map view: walls in the wall colour, desired goals in the top colour of the scale, others at the bottom") {

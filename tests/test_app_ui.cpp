@@ -291,3 +291,22 @@ TEST_CASE("removing a goal that base tasks hold is an edit like any other: the t
   REQUIRE(s.undo());
   CHECK(s.bases().sets[0].count() == 2);
 }
+
+TEST_CASE("undo keeps the last 200 steps: the 201st undo finds nothing, and the map is as the 50th edit left it") {
+  AppOptions opt;
+  opt.view = "map";
+  App app(opt, platform().font());
+  run(app, 3);
+  Session& s = app.session();
+  // 250 edits, each recorded: the wall at (0, c) for c = 1..5 in turn, opened or closed
+  std::vector<std::vector<char>> after;  // the grid after each edit
+  for (int i = 0; i < 250; ++i) {
+    REQUIRE(s.toggle_wall({0, 1 + i % 5}));
+    after.push_back(s.world()->map().cells);
+  }
+  int undone = 0;
+  while (s.undo()) ++undone;
+  CHECK(undone == 200);
+  CHECK(s.world()->map().cells == after[49]);
+  CHECK(s.world()->map().cells != after[48]);
+}

@@ -368,3 +368,19 @@ TEST_CASE("near draws: the near ring holds transitions that start next to an obj
   bad.near_share = 0.8, bad.terminal_share = 0.25;
   CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Relaxed, blue, nn::compact_architecture(4), bad), std::invalid_argument);
 }
+
+TEST_CASE("the replay ring keeps the last `capacity` transitions, overwriting the oldest first") {
+  dqn::Ring ring;
+  auto with_action = [](int a) {
+    dqn::Transition t{};
+    t.action = static_cast<std::uint8_t>(a);
+    return t;
+  };
+  for (int a = 0; a < 5; ++a) ring.add(with_action(a), 3);
+  REQUIRE(ring.items.size() == 3);
+  // 0, 1, 2 filled it; 3 and 4 replaced 0 and 1
+  CHECK(ring.items[0].action == 3);
+  CHECK(ring.items[1].action == 4);
+  CHECK(ring.items[2].action == 2);
+  CHECK(ring.next == 2);
+}

@@ -1,5 +1,11 @@
 #include <doctest/doctest.h>
 
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <random>
+
+
 #include "task_lattice.hpp"
 #include "rollouts.hpp"
 #include "evf_algebra.hpp"
@@ -168,4 +174,38 @@ TEST_CASE("composition refuses mismatched shapes") {
   std::vector<std::string> names{"a", "b"};
   const std::vector<const Evf*> ptrs{&a, &b};
   CHECK_THROWS_AS(compose(parse_expr("a | b", names), ptrs, sup, inf), std::invalid_argument);
+}
+
+TEST_CASE("the composition loops' builds agree bit for bit: the baseline, and AVX2 where this CPU has it") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-50, 50);
+  const double special[] = {0.0, -0.0, std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::quiet_NaN(), 1e-310, -42.0};
+  std::vector<const kernels::Build*> builds{&kernels::baseline_build()};
+  if (kernels::avx2_build()) builds.push_back(kernels::avx2_build());
+  MESSAGE("builds checked: " << builds.size() << "; chosen: " << kernels::chosen_build().name);
+  auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  for (std::size_t n : {0, 1, 3, 4, 7, 8, 17, 256, 1001}) {
+    std::vector<double> a(n), b(n), c(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      a[i] = i % 5 == 0 ? special[i % 7] : u(rng);
+      b[i] = i % 3 == 0 ? special[(i + 2) % 7] : u(rng);
+      c[i] = u(rng);
+    }
+    for (const kernels::Build* k : builds) {
+      CAPTURE(k->name);
+      CAPTURE(n);
+      std::vector<double> mx(n), mn(n), cm(n);
+      k->max(a.data(), b.data(), mx.data(), n);
+      k->min(a.data(), b.data(), mn.data(), n);
+      k->complement(a.data(), b.data(), c.data(), cm.data(), n);
+      // against the definitions, written here once more
+      for (std::size_t i = 0; i < n; ++i) {
+        CHECK(bits(mx[i]) == bits(a[i] > b[i] ? a[i] : b[i]));
+        CHECK(bits(mn[i]) == bits(a[i] < b[i] ? a[i] : b[i]));
+        const double want = (a[i] + b[i]) - c[i];
+        CHECK((bits(cm[i]) == bits(want) || (std::isnan(cm[i]) && std::isnan(want))));
+      }
+    }
+  }
 }

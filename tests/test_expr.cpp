@@ -144,9 +144,15 @@ TEST_CASE("nesting is bounded with a clear error; chains of any length cost no s
   bases[1].insert(1);
   CHECK(evaluate(e, GoalSetAlgebra{2, &bases}) == GoalSet(2, true));
   // built by hand, far longer than the parser would take: evaluation, comparison, release
-  TaskExpr built = TaskExpr::var(0);
-  for (int i = 0; i < 300'000; ++i) built = TaskExpr::binary(i % 2 ? Op::Or : Op::Xor, std::move(built), TaskExpr::var(1));
+  const auto chain = [](int n, Op last) {
+    TaskExpr t = TaskExpr::var(0);
+    for (int i = 0; i < n; ++i) t = TaskExpr::binary(i + 1 == n ? last : i % 2 ? Op::Or : Op::Xor, std::move(t), TaskExpr::var(1));
+    return t;
+  };
+  const TaskExpr built = chain(300'000, Op::Or);
   CHECK(built.operators() == 300'000);
-  CHECK(built == built);
+  // compared with a second tree built apart: equal when every node is, unequal at the root's operator
+  CHECK(built == chain(300'000, Op::Or));
+  CHECK_FALSE(built == chain(300'000, Op::And));
   CHECK(evaluate(built, GoalSetAlgebra{2, &bases}) == GoalSet(2, true));  // ... ^ T | T: both goals
 }

@@ -2,6 +2,8 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <regex>
 #include <set>
 
 #include "exact_solver.hpp"
@@ -49,21 +51,20 @@ TEST_CASE("every canonical figure renders to a PNG of its size that is not blank
   }
 }
 
-TEST_CASE("the figures the headless program promises are all there") {
-  std::set<std::string> names;
-  for (const auto& c : figures::canonical_figures()) names.insert(c.name);
-  for (const char* n : {"four-rooms-layout", "rewards-boolean", "rewards-dense", "boolean-table", "hasse-tasks", "hasse-evfs", "avg-vs-min",
-                        "evf-dsp", "evf-discounted", "action-values", "policy", "compose-dsp", "compose-discounted", "samples", "solvable",
-                        "forty-goals", "relaxed", "lattice-examples", "rewards-boolean-xy", "evf-compose-xy-dsp", "evf-compose-xy-discounted",
-                        "evf-compose-xy-boolean", "hasse-evfs-discounted", "compose-dense", "game-board", "game-evf-dsp", "game-evf-discounted",
-                        "game-base-dsp", "game-compose-dsp", "game-base-discounted", "game-compose-discounted", "game-base-relaxed",
-                        "game-compose-relaxed", "game-returns", "game-learning"})
-    CHECK(names.count(n) == 1);
-}
-
-TEST_CASE("two renders of a figure are byte-identical") {
-  const Figure f = figures::canonical_figures()[3].build();
-  CHECK(encode_png(renderer().render(f.width, f.height, f.draw)) == encode_png(renderer().render(f.width, f.height, f.draw)));
+TEST_CASE("the figure catalogue (docs/figures.md) and the figures built are the same names") {
+  // the catalogue's table: | thesis figure | `name`, `name` | what it shows |
+  std::ifstream in(asset_dir() + "/../docs/figures.md");
+  REQUIRE(in);
+  std::set<std::string> listed, built;
+  const std::regex row(R"(^\| [^|]+ \| ([^|]*) \|)"), name("`([a-z0-9-]+)`");
+  for (std::string line; std::getline(in, line);)
+    if (std::smatch m; std::regex_search(line, m, row)) {
+      const std::string cell = m[1];
+      for (auto it = std::sregex_iterator(cell.begin(), cell.end(), name); it != std::sregex_iterator(); ++it) listed.insert((*it)[1]);
+    }
+  for (const auto& c : figures::canonical_figures()) built.insert(c.name);
+  CHECK(listed.size() >= 30);
+  CHECK(listed == built);
 }
 
 TEST_CASE("evf-dsp: each goal cell shows the colour map's colour for its exact value") {
