@@ -183,7 +183,7 @@ TEST_CASE("the composition loops' builds agree bit for bit: the baseline, and AV
                             std::numeric_limits<double>::quiet_NaN(), 1e-310, -42.0};
   std::vector<const kernels::Build*> builds{&kernels::baseline_build()};
   if (kernels::avx2_build()) builds.push_back(kernels::avx2_build());
-  MESSAGE("builds checked: " << builds.size() << "; chosen: " << kernels::chosen_build().name);
+  MESSAGE("builds checked: " << builds.size() << "; chosen: " << std::string(kernels::chosen_build().name));
   auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
   for (std::size_t n : {0, 1, 3, 4, 7, 8, 17, 256, 1001}) {
     std::vector<double> a(n), b(n), c(n);
