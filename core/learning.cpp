@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "exact_solver.hpp"
+#include "inf_from_sup.hpp"
 #include "learning_run.hpp"
 #include "tabular_learner.hpp"
 
@@ -65,8 +66,7 @@ Evf inf_from_sup(const TaskFamily& f, const Evf& sup) {
         // a goal out of reach ends every path at another goal: r̄_MIN in both bounds
         if (d.distance_to_goal(s, g) < 0) continue;
         if (d.is_terminal(s, a) && static_cast<std::size_t>(d.goal_of(s)) != g) x = spec.rbar_min;
-        else if (spec.task_class == TaskClass::Dsp) x -= spec.r_full - spec.r_empty;
-        else x *= spec.r_empty / spec.r_full;
+        else x = inf_value_from_sup(x, spec);
       }
   return inf;
 }

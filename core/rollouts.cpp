@@ -101,7 +101,7 @@ StartReturns returns_from_every_start(const TaskFamily& f, const Task& task, con
     // never stopping is optimal only when nothing can be earned (discounted, V* = 0); in DSP it is
     // an improper policy, worth -inf
     const bool proper = t.terminated || f.spec().gamma < 1.0;
-    if (proper && r >= optimal[s] - kReturnTolerance * std::max(1.0, std::abs(optimal[s]))) ++e.optimal_starts;
+    if (proper && is_optimal_return(r, optimal[s])) ++e.optimal_starts;
     e.mean_return += r / static_cast<double>(f.states());
     e.optimal_mean_return += optimal[s] / static_cast<double>(f.states());
   }

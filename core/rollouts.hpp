@@ -1,5 +1,7 @@
 #pragma once
 // Greedy rollouts and their returns, judged against the optimal values of the exact solver.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "evf.hpp"
@@ -54,5 +56,8 @@ StartReturns returns_from_every_start(const TaskFamily& family, const Task& task
 
 // Tolerance for "as good as optimal" when comparing returns summed in different orders.
 inline constexpr double kReturnTolerance = 1e-9;
+// A return is optimal when it is within kReturnTolerance (relative, at least absolute) of V*:
+// the one test of "optimal from a start" for tables, networks and the relaxed game.
+inline bool is_optimal_return(double ret, double optimal) { return ret >= optimal - kReturnTolerance * std::max(1.0, std::abs(optimal)); }
 
 }  // namespace ta

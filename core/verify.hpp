@@ -7,10 +7,32 @@
 #include <string>
 #include <vector>
 
+#include "evf.hpp"
 #include "grid_map.hpp"
+#include "rollouts.hpp"
 #include "task.hpp"
+#include "task_expr.hpp"
+#include "task_family.hpp"
+#include "task_lattice.hpp"
 
 namespace ta {
+
+// One task composed zero-shot from the generators' EVFs by its minimal expression, judged
+// against the task solved directly.
+struct ComposedTaskCheck {
+  GoalSet goals;
+  MinimalExpr expression;
+  double max_abs_error = 0.0;          // composed vs directly solved EVF (NaN for standard Q functions)
+  double isomorphism_error = 0.0;      // section 5.3: EVF of the goal set from Q̄_SUP/Q̄_INF vs direct (likewise)
+  StartReturns returns;                // the composed greedy policy from every start, against V*
+  bool optimal_everywhere(std::size_t states) const { return returns.optimal_starts == states; }
+};
+
+// The check loop of every caller (verify, demo, compose --all): `bases` are the generators' EVFs,
+// exact or learned, in the lattice's base order; `progress` (optional) after each task.
+std::vector<ComposedTaskCheck> check_composed_tasks(const TaskFamily& family, const TaskLattice& lattice, const std::vector<const Evf*>& bases,
+                                                    const Evf& sup, const Evf& inf, const std::vector<GoalSet>& tasks,
+                                                    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 
 struct VerifyOptions {
   TaskClass task_class = TaskClass::Dsp;

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "figure_data.hpp"
-#include "game_views.hpp"
+#include "game_episode.hpp"
 #include "panel_row.hpp"
 #include "sprites.hpp"
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Checks the code's shape: includes run one way (core <- render <- app; render includes nothing
-that learns, solves or runs experiments), no source file over 400 lines and no function over 80.
+that learns, solves or runs experiments, directly or through another header), no source file over
+400 lines and no function over 80.
 
 usage: structure.py ROOT     Prints each breach and exits 1 if there is any.
 Functions are found as the code is written here: a definition starts at column 0 and ends at
@@ -14,7 +15,10 @@ MAX_FILE_LINES = 400
 MAX_FUNCTION_LINES = 80
 # headers of core/ that learn, solve, evaluate or run experiments: not for render/
 LEARNING = {"exact_solver.hpp", "experiments.hpp", "learning.hpp", "learning_run.hpp", "tabular_learner.hpp", "model_learner.hpp",
-            "law_check.hpp", "rollouts.hpp", "verify.hpp", "scenarios.hpp", "solvable.hpp", "grid_env.hpp"}
+            "law_check.hpp", "rollouts.hpp", "verify.hpp", "scenarios.hpp", "solvable.hpp", "grid_env.hpp",
+            # the networks: trained, composed, evaluated and played
+            "dqn_eval.hpp", "dqn_training.hpp", "exact_composition.hpp", "extended_dqn.hpp", "game_views.hpp", "network_algebra.hpp",
+            "network_probe.hpp", "network_set.hpp", "replay.hpp", "game_oracle.hpp", "game_env.hpp", "optim.hpp"}
 DEFINITION = re.compile(r"^[A-Za-z_][\w:<>,\s\*&~\[\]]*\([^;]*$")
 
 
@@ -27,6 +31,26 @@ def sources(root, folder):
 
 def headers_of(root, folder):
     return {os.path.basename(p) for p in sources(root, folder) if p.endswith(".hpp")}
+
+
+def quoted_includes(path):
+    with open(path, encoding="utf-8") as f:
+        return [m.group(1) for m in re.finditer(r'^#include "([^"]+)"', f.read(), re.M)]
+
+
+def reached_through(path, headers, forbidden):
+    """The include chain from path to the first forbidden header it reaches, or None."""
+    seen, queue = set(), [(path, [])]
+    while queue:
+        current, chain = queue.pop(0)
+        for inc in quoted_includes(current):
+            name = os.path.basename(inc)
+            if name in forbidden:
+                return chain + [name]
+            if name not in seen and name in headers:
+                seen.add(name)
+                queue.append((headers[name], chain + [name]))
+    return None
 
 
 def long_functions(lines):
@@ -59,6 +83,11 @@ def main():
                 m = re.match(r'#include "([^"]+)"', line)
                 if m and os.path.basename(m.group(1)) in forbidden.get(folder, set()):
                     breaches.append(f"{rel}:{number}: {folder}/ must not include {m.group(1)}")
+    headers = {os.path.basename(p): p for folder in ("core", "render", "app") for p in sources(root, folder) if p.endswith(".hpp")}
+    for path in sources(root, "render"):
+        chain = reached_through(path, headers, forbidden["render"])
+        if chain and len(chain) > 1:  # one step is a direct include, reported above
+            breaches.append(f"{os.path.relpath(path, root)}: render/ reaches {chain[-1]} through " + " -> ".join(chain[:-1]))
     for b in breaches:
         print(b)
     print(f"{len(breaches)} breaches" if breaches else "the includes run one way; no file or function too long")

@@ -13,6 +13,7 @@
 #include "exact_solver.hpp"
 #include "learning.hpp"
 #include "map_tasks.hpp"
+#include "verify.hpp"
 
 namespace ta::cli {
 
@@ -20,10 +21,8 @@ LearnerKind learner_from(const std::string& value);
 
 namespace {
 
-// The composed greedy policy's return from every start against the task's optimum.
-nlohmann::ordered_json judge(const TaskFamily& family, const Task& task, const Evf& composed, const std::string& expr) {
-  const auto optimal = values_of_q(solve_q(family, task));
-  const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), optimal);
+// The composed greedy policy's returns from every start against the task's optimum, as JSON.
+nlohmann::ordered_json judged(const TaskFamily& family, const StartReturns& ev, const std::string& expr) {
   nlohmann::ordered_json j;
   j["expr"] = expr;
   j["starts"] = family.states();
@@ -55,11 +54,10 @@ int compose_all(const GridMap& map, TaskClass c, LearnerKind kind, std::uint64_t
   std::vector<const Evf*> bases;
   for (std::size_t i = 0; i < k; ++i) bases.push_back(&learned.evfs[i]);
   std::size_t all_optimal = 0, count = 0;
-  for (const GoalSet& goals : goal_sets_to_check(lattice, seed)) {
-    const auto ex = lattice.express(goals);
-    const std::string text = print_expr(ex.expression->expr, lattice.bases().names);
-    const auto j = judge(family, boolean_task(goals, spec), compose(ex.expression->expr, bases, sup, inf), text);
-    all_optimal += j["optimal_starts"] == family.states();
+  for (const ComposedTaskCheck& c : check_composed_tasks(family, lattice, bases, sup, inf, goal_sets_to_check(lattice, seed))) {
+    const std::string text = print_expr(c.expression.expr, lattice.bases().names);
+    const auto j = judged(family, c.returns, text);
+    all_optimal += c.optimal_everywhere(family.states());
     ++count;
     if (json) std::cout << j.dump() << "\n";
     else std::cout << text << ": " << j["optimal_starts"] << "/" << family.states() << " optimal starts, mean return "
@@ -102,7 +100,8 @@ int compose_loaded(const std::vector<std::string>& files, const std::string& tex
   const Evf composed = compose(expr, bases, sup, inf);
   // the composed task itself: the same expression over the loaded tasks' rewards
   const Task task = evaluate(expr, TaskRewardAlgebra{domain.goal_count(), family.spec(), &set.tasks});
-  auto j = judge(family, task, composed, print_expr(expr, names));
+  const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), values_of_q(solve_q(family, task)));
+  auto j = judged(family, ev, print_expr(expr, names));
   j["max_abs_error"] = max_abs_difference(composed.q, solve_evf(family, task).q);
   if (!out.empty()) {
     io::EvfModel m = first;

@@ -4,10 +4,9 @@
 
 #include "task_lattice.hpp"
 #include "cli_common.hpp"
-#include "rollouts.hpp"
-#include "evf_algebra.hpp"
 #include "exact_solver.hpp"
 #include "map_catalog.hpp"
+#include "verify.hpp"
 
 namespace ta::cli {
 
@@ -38,27 +37,23 @@ int demo(const GridMap& map, TaskClass task_class) {
   std::printf("%-6s %-22s %-10s %12s %12s %10s %10s\n", "goals", "expression", "desired", "optimal V*", "composed",
               "optimal", "max|dQ|");
   std::printf("%-6s %-22s %-10s %12s %12s %10s %10s\n", "", "", "", "mean return", "mean return", "starts", "");
+  std::vector<GoalSet> tasks;
+  for (const auto& t : lattice.enumerate(8)) tasks.push_back(t.goals);
   int all_good = 0;
-  const auto tasks = lattice.enumerate(8);
-  for (const auto& t : tasks) {
-    const Task task = boolean_task(t.goals, spec);
-    const Evf composed = compose(t.expression.expr, ptrs, sup, inf);
-    const Evf direct = solve_evf(family, task);
-    const StartReturns ev = returns_from_every_start(family, task, composed.greedy_policy(), direct.values());
+  for (const ComposedTaskCheck& c : check_composed_tasks(family, lattice, ptrs, sup, inf, tasks)) {
     std::string bits, desired;
     for (std::size_t g = 0; g < n; ++g) {
-      bits += t.goals.contains(g) ? '1' : '0';
-      if (t.goals.contains(g)) desired += map.goal_label(g);
+      bits += c.goals.contains(g) ? '1' : '0';
+      if (c.goals.contains(g)) desired += map.goal_label(g);
     }
-    const std::string expr = print_expr(t.expression.expr, names, Notation::Unicode);
+    const std::string expr = print_expr(c.expression.expr, names, Notation::Unicode);
     // pad by characters, not bytes: the symbols are multi-byte
     std::size_t chars = 0;
-    for (unsigned char c : expr) chars += (c & 0xC0) != 0x80;
+    for (unsigned char ch : expr) chars += (ch & 0xC0) != 0x80;
     std::printf("%-6s %s%*s %-10s %12.4f %12.4f %6zu/%-3zu %10.2e\n", bits.c_str(), expr.c_str(),
                 static_cast<int>(chars < 22 ? 22 - chars : 0), "", desired.empty() ? "-" : desired.c_str(),
-                ev.optimal_mean_return, ev.mean_return, ev.optimal_starts, domain.state_count(),
-                max_abs_difference(composed.q, direct.q));
-    all_good += ev.optimal_starts == domain.state_count();
+                c.returns.optimal_mean_return, c.returns.mean_return, c.returns.optimal_starts, domain.state_count(), c.max_abs_error);
+    all_good += c.optimal_everywhere(domain.state_count());
   }
   std::printf("\n%d of %zu composed tasks act optimally from every start.\n", all_good, tasks.size());
   return all_good == static_cast<int>(tasks.size()) ? kOk : kRuntimeFailure;

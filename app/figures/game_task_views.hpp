@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "game_data.hpp"
+#include "game_views.hpp"
 
 namespace ta::figures {
 

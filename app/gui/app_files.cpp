@@ -191,12 +191,7 @@ void App::load_models(const std::string& path) {
     auto rank = [&](std::size_t i) { return static_cast<std::size_t>(std::find(order.begin(), order.end(), set.models[i].task_name) - order.begin()); };
     std::stable_sort(by.begin(), by.end(), [&](std::size_t x, std::size_t y) { return rank(x) != rank(y) ? rank(x) < rank(y) : set.models[x].task_name < set.models[y].task_name; });
     if (!set.bounds) throw std::runtime_error(path + ": no file of the set has Q_sup / Q_inf, which composition needs");
-    WorldSettings ws = session_.world()->settings;
-    ws.task_class = set.spec.task_class;
-    ws.r_full = set.spec.r_full;
-    ws.r_empty = set.spec.r_empty;
-    ws.step = set.spec.step_reward;
-    if (set.spec.task_class == TaskClass::Discounted) ws.gamma = set.spec.gamma;
+    WorldSettings ws = with_rewards_of(session_.world()->settings, set.spec);
     ws.dense_internal = false;
     ws.slip = 0;
     Session next;
@@ -209,7 +204,7 @@ void App::load_models(const std::string& path) {
     for (std::size_t i : by) {
       const io::EvfModel& m = set.models[i];
       if (m.q.states != w->domain.state_count() || m.q.goals != w->domain.goal_count()) throw std::runtime_error(set.paths[i] + ": the EVF does not fit the map");
-      const auto goals = io::goals_of(set.tasks[i], set.spec);
+      const auto goals = desired_goals(set.tasks[i], set.spec);
       if (!goals) throw std::runtime_error(set.paths[i] + ": task '" + m.task + "' is dense; base tasks in the app are Boolean");
       if (!next.add_base_task(m.task_name, &problem)) throw std::runtime_error(problem);
       for (std::size_t g : goals->members()) next.toggle_goal_of_base(next.bases().names.size() - 1, g);

@@ -4,14 +4,20 @@
 #include <stdexcept>
 
 namespace ta::app {
-namespace {
 
-RewardSpec spec_of(const WorldSettings& s, int diameter) {
+RewardSpec reward_spec_of(const WorldSettings& s, int diameter) {
   if (s.task_class == TaskClass::Discounted) return RewardSpec::discounted(s.gamma, s.r_full);
   return RewardSpec::dsp(diameter, s.step, s.r_empty, s.r_full);
 }
 
-}  // namespace
+WorldSettings with_rewards_of(WorldSettings s, const RewardSpec& spec) {
+  s.task_class = spec.task_class;
+  s.r_full = spec.r_full;
+  s.r_empty = spec.r_empty;
+  s.step = spec.step_reward;
+  if (spec.task_class == TaskClass::Discounted) s.gamma = spec.gamma;
+  return s;
+}
 
 std::string settings_problem(const WorldSettings& s) {
   if (const std::string why = slip_problem(s.slip); !why.empty()) return why;
@@ -28,7 +34,7 @@ std::string settings_problem(const WorldSettings& s) {
 
 World::World(GridMap map, const WorldSettings& s)
     : settings(s), domain(std::move(map), s.slip),
-      family(domain, spec_of(s, domain.diameter()), s.dense_internal ? dense_internal_bonus(domain) : std::vector<double>{}) {
+      family(domain, reward_spec_of(s, domain.diameter()), s.dense_internal ? dense_internal_bonus(domain) : std::vector<double>{}) {
   const std::string problem = settings_problem(s);
   if (!problem.empty()) throw std::invalid_argument(problem);
 }

@@ -22,6 +22,10 @@ struct WorldSettings {
 
 // Checks the settings; the message says what is wrong, empty when fine.
 std::string settings_problem(const WorldSettings& s);
+// The reward constants of the settings on a map of that diameter, and back: the settings with
+// another task's reward constants (task class, r_U, r_∅, step reward, γ), the rest kept.
+RewardSpec reward_spec_of(const WorldSettings& s, int diameter);
+WorldSettings with_rewards_of(WorldSettings s, const RewardSpec& spec);
 
 class World {
  public:

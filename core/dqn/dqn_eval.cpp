@@ -37,7 +37,7 @@ PolicyScore score_policy(const game::GameOracle& oracle, const GoalSet& task, co
   out.starts = r.returns.size();
   for (std::size_t s = 0; s < out.starts; ++s) {
     const double gap = best[s] - r.returns[s];
-    out.optimal_starts += std::abs(gap) <= 1e-6;
+    out.optimal_starts += is_optimal_return(r.returns[s], best[s]);
     out.mean_return_gap += gap / static_cast<double>(out.starts);
   }
   return out;
@@ -136,7 +136,7 @@ RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::s
     }
     for (std::size_t i = 0; i < n; ++i) {
       out.successes += envs[i]->state().collected >= 0;
-      out.optimal += std::abs(best[i] - ret[i]) <= 1e-6;
+      out.optimal += is_optimal_return(ret[i], best[i]);
       out.mean_return_gap += (best[i] - ret[i]) / static_cast<double>(layouts);
     }
   }

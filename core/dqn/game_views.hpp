@@ -6,19 +6,12 @@
 
 #include "dqn_eval.hpp"
 #include "evf.hpp"
+#include "game_episode.hpp"
 #include "game_oracle.hpp"
 #include "network_set.hpp"
 #include "rollouts.hpp"
 
 namespace ta::dqn {
-
-// One greedy episode: the player's cells from the start (the last where it ended) and, per
-// step, the objects still on the board; collected: the object that ended it, or -1.
-struct GameEpisode {
-  std::vector<Cell> cells;
-  std::vector<game::ObjectMask> present;  // per cell above
-  int collected = -1;
-};
 
 // dsp and discounted, on the fixed layout.
 struct FixedLayoutView {
@@ -49,8 +42,5 @@ struct ComposedReturns {
   std::vector<StartReturns> returns;
 };
 ComposedReturns composed_returns(NetworkSet& set, const std::vector<std::string>& tasks);
-
-// V̄(p, g) = max_a Q̄(p, g, a) of a relaxed view's table, per cell (row-major, NaN where none).
-std::vector<double> relaxed_goal_values(const std::vector<double>& q, std::size_t goal);
 
 }  // namespace ta::dqn

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "inf_from_sup.hpp"
+
 namespace ta::dqn {
 namespace {
 
@@ -80,17 +82,7 @@ QueryBatch states_queries(game::Setting setting, const std::vector<game::GameSta
 
 std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std::vector<std::uint8_t>& ends_elsewhere, const RewardSpec& r) {
   std::vector<float> inf(sup.size());
-  const double spread = r.r_full - r.r_empty;
-  const bool undiscounted = r.gamma >= 1.0;
-  const double c = undiscounted ? 0.0 : -r.step_reward / (1.0 - r.gamma);
-  for (std::size_t i = 0; i < sup.size(); ++i) {
-    if (ends_elsewhere[i]) {
-      inf[i] = static_cast<float>(r.rbar_min);
-      continue;
-    }
-    const double x = sup[i];
-    inf[i] = static_cast<float>(undiscounted ? x - spread : x - spread * (x + c) / (r.r_full + c));
-  }
+  for (std::size_t i = 0; i < sup.size(); ++i) inf[i] = static_cast<float>(ends_elsewhere[i] ? r.rbar_min : inf_value_from_sup(sup[i], r));
   return inf;
 }
 

@@ -65,11 +65,8 @@ struct NetworkValues {
 };
 NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch);
 
-// Q̄_INF from Q̄_SUP: the two tasks share every path and differ only in the goal's reward at its
-// end, r_U against r_∅. With a step reward r and discount γ < 1 a path of T steps is worth
-// Q̄_SUP = -c + γ^T (r_U + c), c = -r / (1 - γ), so Q̄_INF = Q̄_SUP - (r_U - r_∅) (Q̄_SUP + c) / (r_U + c);
-// γ = 1 gives Q̄_SUP - (r_U - r_∅) (the authors' q_max - 2.1). Where an action ends at another
-// object both are the wrong-goal reward r̄_MIN.
+// Q̄_INF from Q̄_SUP (inf_value_from_sup) over a batch; where an action ends at another object
+// (ends_elsewhere) both are the wrong-goal reward r̄_MIN.
 std::vector<float> inf_values_from_sup(const std::vector<float>& sup, const std::vector<std::uint8_t>& ends_elsewhere, const RewardSpec& r);
 
 // The EVF algebra on a batch's values.

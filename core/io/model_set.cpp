@@ -31,15 +31,6 @@ std::string structural_difference(const GridMap& a, const RewardSpec& sa, const 
   return "";
 }
 
-std::optional<GoalSet> goals_of(const Task& task, const RewardSpec& spec) {
-  GoalSet s(task.goal_reward.size());
-  for (std::size_t g = 0; g < task.goal_reward.size(); ++g) {
-    if (task.goal_reward[g] == spec.r_full) s.insert(g);
-    else if (task.goal_reward[g] != spec.r_empty) return std::nullopt;  // a dense task
-  }
-  return s;
-}
-
 void ModelSet::add(const std::string& path) {
   EvfModel m = load_evf_model(path);
   GridMap own;

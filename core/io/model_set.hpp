@@ -32,7 +32,4 @@ std::string structural_difference(const GridMap& a, const RewardSpec& sa, const 
 // Loads and checks the files (ModelSet::add on each); throws on the first that does not compose.
 ModelSet load_model_set(const std::vector<std::string>& paths);
 
-// The desired goals of a Boolean task (its goals paying r_U), or nothing for a dense task.
-std::optional<GoalSet> goals_of(const Task& task, const RewardSpec& spec);
-
 }  // namespace ta::io
