@@ -3,7 +3,6 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
-#include <regex>
 #include <set>
 
 #include "exact_solver.hpp"
@@ -52,16 +51,23 @@ TEST_CASE("every canonical figure renders to a PNG of its size that is not blank
 }
 
 TEST_CASE("the figure catalogue (docs/figures.md) and the figures built are the same names") {
-  // the catalogue's table: | thesis figure | `name`, `name` | what it shows |
+  // the catalogue's table: | thesis figure | `name`, `name` | what it shows |; its second column's
+  // `quoted` names (read by hand: GCC 12 warns falsely inside <regex> under the sanitizers)
   std::ifstream in(asset_dir() + "/../docs/figures.md");
   REQUIRE(in);
   std::set<std::string> listed, built;
-  const std::regex row(R"(^\| [^|]+ \| ([^|]*) \|)"), name("`([a-z0-9-]+)`");
-  for (std::string line; std::getline(in, line);)
-    if (std::smatch m; std::regex_search(line, m, row)) {
-      const std::string cell = m[1];
-      for (auto it = std::sregex_iterator(cell.begin(), cell.end(), name); it != std::sregex_iterator(); ++it) listed.insert((*it)[1]);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.starts_with("| ")) continue;
+    const std::size_t first = line.find(" | "), second = first == std::string::npos ? first : line.find(" | ", first + 3);
+    if (second == std::string::npos) continue;
+    const std::string cell = line.substr(first + 3, second - first - 3);
+    for (std::size_t open = cell.find('`'); open != std::string::npos; open = cell.find('`', open)) {
+      const std::size_t close = cell.find('`', open + 1);
+      if (close == std::string::npos) break;
+      listed.insert(cell.substr(open + 1, close - open - 1));
+      open = close + 1;
     }
+  }
   for (const auto& c : figures::canonical_figures()) built.insert(c.name);
   CHECK(listed.size() >= 30);
   CHECK(listed == built);
