@@ -32,7 +32,7 @@ add_library(taskalgebra_core STATIC
   dqn/exact_composition.cpp
   dqn/dqn_training.cpp
   dqn/network_probe.cpp
-  dqn/game_views.cpp
+  dqn/game_values.cpp
   dqn/network_algebra.cpp
   dqn/network_set.cpp
   dqn/extended_dqn.cpp

@@ -24,7 +24,7 @@ EvfGridData game_evf_grid(const GridDomain& board, const std::vector<std::vector
 
 // V̄(cell, o) per object of a fixed-layout table (the oracle's states, goals in object order).
 std::vector<std::vector<double>> object_values(const GridDomain& board, const Evf& table);
-// Of a relaxed view's table (dqn::RelaxedView::learned or exact).
+// Of a relaxed view's table (dqn::RelaxedValues::learned or exact).
 std::vector<std::vector<double>> object_values(const std::vector<double>& relaxed_q);
 // max over objects, per cell
 std::vector<double> max_over_objects(const std::vector<std::vector<double>>& per_object);

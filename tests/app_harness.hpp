@@ -14,6 +14,8 @@
 #include <imgui_internal.h>
 
 #include "app.hpp"
+#include "game_document.hpp"
+#include "map_document.hpp"
 #include "evf_file.hpp"
 #include "npz.hpp"
 #include "learning.hpp"
@@ -21,6 +23,18 @@
 #include "platform.hpp"
 
 namespace ta::app::test {
+
+// The document shown, as the kind a test expects.
+inline MapDocument& map_doc(App& app) {
+  MapDocument* d = app.document_as<MapDocument>();
+  REQUIRE(d);
+  return *d;
+}
+inline GameDocument* game_doc(App& app) { return app.document_as<GameDocument>(); }
+inline GameContent* game_content(App& app) {
+  GameDocument* g = game_doc(app);
+  return g ? &g->content() : nullptr;
+}
 
 inline Platform& platform() {
   static Platform p(PlatformOptions{1600, 1000, 1.0f, "", true});
@@ -114,10 +128,10 @@ inline void type(App& app, const std::string& text) {
 
 // Where a cell of the current single-grid view is on screen.
 inline ImVec2 cell_on_screen(App& app, Cell c) {
-  const ViewFigure& f = app.current_figure();
+  const ViewFigure& f = app.document().figure();
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  const render::Style st = app.figure_style();
+  const render::Style st = app.document().figure_style();
   REQUIRE(f.grid);
   const render::GridLayout g = f.grid(st, size);
   const ImVec2 local = g.cell_centre(c.row, c.col);

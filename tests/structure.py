@@ -17,7 +17,7 @@ MAX_FUNCTION_LINES = 80
 LEARNING = {"exact_solver.hpp", "experiments.hpp", "learning.hpp", "learning_run.hpp", "tabular_learner.hpp", "model_learner.hpp",
             "law_check.hpp", "rollouts.hpp", "verify.hpp", "scenarios.hpp", "solvable.hpp", "grid_env.hpp",
             # the networks: trained, composed, evaluated and played
-            "dqn_eval.hpp", "dqn_training.hpp", "exact_composition.hpp", "extended_dqn.hpp", "game_views.hpp", "network_algebra.hpp",
+            "dqn_eval.hpp", "dqn_training.hpp", "exact_composition.hpp", "extended_dqn.hpp", "game_values.hpp", "network_algebra.hpp",
             "network_probe.hpp", "network_set.hpp", "replay.hpp", "game_oracle.hpp", "game_env.hpp", "optim.hpp"}
 DEFINITION = re.compile(r"^[A-Za-z_][\w:<>,\s\*&~\[\]]*\([^;]*$")
 

@@ -13,7 +13,7 @@ TEST_CASE("every view of Four Rooms draws, fills its area and is not blank") {
   std::set<std::uint64_t> drawn;  // each view's figure area, hashed: every view draws its own picture
   for (View v : kViews) {
     CAPTURE(std::string(view_name(v)));
-    app.select_view(v);
+    map_doc(app).select_view(v);
     const render::Image img = run(app, 4);
     CHECK(img.width == 1600);
     CHECK(img.height == 1000);
@@ -49,7 +49,7 @@ TEST_CASE("the Map view: walls in the wall colour, desired goals in the top colo
   opt.expr = "T";
   App app(opt, platform().font());
   const render::Image img = run(app, 4);
-  const GridMap& m = app.session().world()->map();
+  const GridMap& m = map_doc(app).content().world()->map();
   CHECK(same(pixel(img, cell_on_screen(app, {0, 0})), render::kWall));
   // T holds goals a and b (the top room goals); c and d are not desired
   const render::Rgba top = render::sample(render::ColorMap::Viridis, 1.0), bottom = render::sample(render::ColorMap::Viridis, 0.0);
@@ -70,15 +70,15 @@ TEST_CASE("typing an expression and pressing Compose changes the result and the 
   opt.view = "policy";
   App app(opt, platform().font());
   const render::Image before = run(app, 4);
-  CHECK(app.session().composed_title() == "T");
+  CHECK(map_doc(app).content().composed_title() == "T");
   click(app, app.rect("expr-input")->centre());
   type(app, "(T | L) & !(T & L)");
   click(app, app.rect("compose-button")->centre());
   const render::Image after = run(app, 3);
-  CHECK(app.session().expression().text == "(T | L) & !(T & L)");
-  CHECK(app.session().expression().error.empty());
-  CHECK(app.session().composed_title() == "(T ∨ L) ∧ ¬(T ∧ L)");
-  CHECK(app.session().history().front() == "(T | L) & !(T & L)");
+  CHECK(map_doc(app).content().expression().text == "(T | L) & !(T & L)");
+  CHECK(map_doc(app).content().expression().error.empty());
+  CHECK(map_doc(app).content().composed_title() == "(T ∨ L) ∧ ¬(T ∧ L)");
+  CHECK(map_doc(app).content().history().front() == "(T | L) & !(T & L)");
   // the policy of T xor L differs from the policy of T in the figure
   const Rect r = *app.rect("figure");
   std::size_t changed = 0;
@@ -94,11 +94,11 @@ TEST_CASE("a bad expression shows its error under the field and keeps the last r
   type(app, "T & (L |");
   click(app, app.rect("compose-button")->centre());
   run(app, 2);
-  CHECK_FALSE(app.session().expression().error.empty());
-  CHECK(app.session().expression().error.column == 9);
+  CHECK_FALSE(map_doc(app).content().expression().error.empty());
+  CHECK(map_doc(app).content().expression().error.column == 9);
   CHECK(app.rect("expr-error"));
-  CHECK(app.session().composed_title() == "T");
-  CHECK(app.session().composed() != nullptr);
+  CHECK(map_doc(app).content().composed_title() == "T");
+  CHECK(map_doc(app).content().composed() != nullptr);
 }
 
 TEST_CASE("a bad --expr or an unknown task does not crash: the error is in the Compose panel") {
@@ -108,7 +108,7 @@ TEST_CASE("a bad --expr or an unknown task does not crash: the error is in the C
     opt.expr = bad;
     App app(opt, platform().font());
     run(app, 3);
-    CHECK_FALSE(app.session().expression().error.empty());
+    CHECK_FALSE(map_doc(app).content().expression().error.empty());
     CHECK(app.rect("expr-error"));
   }
 }
@@ -118,17 +118,17 @@ TEST_CASE("clicking a node of the Hasse diagram composes that task") {
   opt.view = "hasse";
   App app(opt, platform().font());
   run(app, 4);
-  const ViewFigure& f = app.current_figure();
+  const ViewFigure& f = app.document().figure();
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  const render::Style st = app.figure_style();
+  const render::Style st = app.document().figure_style();
   const render::HasseLayout h = f.hasse(st, size);
   const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "¬T ∧ L");
   REQUIRE(it != f.node_expressions.end());
   const ImVec2 c = h.centre[static_cast<std::size_t>(it - f.node_expressions.begin())];
   click(app, {r.min.x + c.x, r.min.y + c.y});
   run(app, 2);
-  CHECK(app.session().composed_title() == "¬T ∧ L");
+  CHECK(map_doc(app).content().composed_title() == "¬T ∧ L");
 }
 
 TEST_CASE("picking goals on the Map gives their minimal expression, or says which goals no base task separates") {
@@ -136,19 +136,19 @@ TEST_CASE("picking goals on the Map gives their minimal expression, or says whic
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  const GridMap& m = app.session().world()->map();
+  const GridMap& m = map_doc(app).content().world()->map();
   auto goal = [&](char g) { return m.goals[static_cast<std::size_t>(m.goal_by_letter(g))]; };
   click(app, cell_on_screen(app, goal('b')));
   click(app, cell_on_screen(app, goal('c')));
   bool ok = false;
-  CHECK(app.session().picked().count() == 2);
-  CHECK(app.session().picked_expression(&ok) == "T ^ L");
+  CHECK(map_doc(app).content().picked().count() == 2);
+  CHECK(map_doc(app).content().picked_expression(&ok) == "T ^ L");
   CHECK(ok);
   // with T alone, b and a look alike: {a} cannot be expressed
-  app.session().remove_base_task(1);
+  map_doc(app).content().remove_base_task(1);
   run(app, 2);
   click(app, cell_on_screen(app, goal('a')));
-  CHECK(app.session().picked_expression(&ok) == "not expressible with these base tasks: no base task separates a and b");
+  CHECK(map_doc(app).content().picked_expression(&ok) == "not expressible with these base tasks: no base task separates a and b");
   CHECK_FALSE(ok);
 }
 
@@ -157,23 +157,23 @@ TEST_CASE("editing the map by clicking: a wall opens and closes, goals appear an
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  app.session().tool = EditTool::Wall;
+  map_doc(app).editing().tool = EditTool::Wall;
   run(app, 1);
-  const std::uint64_t g0 = app.session().generation();
+  const std::uint64_t g0 = map_doc(app).content().generation();
   click(app, cell_on_screen(app, {0, 3}));
-  CHECK(app.session().world()->map().at(0, 3) == '.');
-  CHECK(app.session().generation() > g0);
+  CHECK(map_doc(app).content().world()->map().at(0, 3) == '.');
+  CHECK(map_doc(app).content().generation() > g0);
   click(app, cell_on_screen(app, {0, 3}));
-  CHECK(app.session().world()->map().at(0, 3) == '#');
-  app.session().tool = EditTool::Goal;
+  CHECK(map_doc(app).content().world()->map().at(0, 3) == '#');
+  map_doc(app).editing().tool = EditTool::Goal;
   click(app, cell_on_screen(app, {1, 1}));
-  CHECK(app.session().world()->domain.goal_count() == 5);
-  CHECK(app.session().bases().names.size() == 2);  // T and L keep their goals
-  CHECK(app.session().bases().sets[0].count() == 2);
+  CHECK(map_doc(app).content().world()->domain.goal_count() == 5);
+  CHECK(map_doc(app).content().bases().names.size() == 2);  // T and L keep their goals
+  CHECK(map_doc(app).content().bases().sets[0].count() == 2);
   click(app, cell_on_screen(app, {1, 1}));
-  CHECK(app.session().world()->domain.goal_count() == 4);
+  CHECK(map_doc(app).content().world()->domain.goal_count() == 4);
   run(app, 3);
-  CHECK(app.session().has_evfs());  // new exact EVFs for the edited map
+  CHECK(map_doc(app).content().has_evfs());  // new exact EVFs for the edited map
 }
 
 TEST_CASE("clicking a row of the Boolean table composes that task") {
@@ -181,11 +181,11 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   opt.view = "table";
   App app(opt, platform().font());
   run(app, 4);
-  const ViewFigure& f = app.current_figure();
+  const ViewFigure& f = app.document().figure();
   REQUIRE(f.table_row);
   const Rect r = *app.rect("figure");
   const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  const render::Style st = app.figure_style();
+  const render::Style st = app.document().figure_style();
   const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "T ⊻ L");
   REQUIRE(it != f.node_expressions.end());
   // find the row's height by asking the layout, then click in its middle
@@ -195,6 +195,6 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   REQUIRE(y >= 0);
   click(app, {r.min.x + size.x * 0.3f, r.min.y + y + st.size(10)});
   run(app, 2);
-  CHECK(app.session().composed_title() == "T ⊻ L");
+  CHECK(map_doc(app).content().composed_title() == "T ⊻ L");
   CHECK(app.notice() == "composed T ⊻ L from the table");
 }

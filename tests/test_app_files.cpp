@@ -15,24 +15,24 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   std::filesystem::remove_all(tmp);
   std::filesystem::create_directories(tmp);
   std::ofstream(tmp / "bad.map") << "name bad\n#####\n#a.x\n#####\n";
-  const auto before = app.session().world();
+  const auto before = map_doc(app).content().world();
   app.open_path((tmp / "bad.map").string());
   CHECK(app.notice().starts_with("error"));
   CHECK(app.notice().find("bad.map:3:") != std::string::npos);  // the line of the problem
-  CHECK(app.session().world() == before);
+  CHECK(map_doc(app).content().world() == before);
   app.open_path((ta::test::test_data_dir() + "/tiny.map"));
   CHECK(app.notice().starts_with("opened"));
-  CHECK(app.session().world()->map().name != "four-rooms");
+  CHECK(map_doc(app).content().world()->map().name != "four-rooms");
 
   app.open_path((asset_dir() + "/maps/four-rooms.map"));
   run(app, 3);
-  REQUIRE(app.session().has_evfs());
-  app.save_models((tmp / "models").string());
+  REQUIRE(map_doc(app).content().has_evfs());
+  map_doc(app).save_models((tmp / "models").string());
   CHECK(app.notice().starts_with("saved 2 EVFs"));
   CHECK(std::filesystem::exists(tmp / "models" / "T.npz"));
   CHECK(std::filesystem::exists(tmp / "models" / "L.npz"));
-  app.session().compose("T ^ L");
-  const Evf composed = *app.session().composed();
+  map_doc(app).content().compose("T ^ L");
+  const Evf composed = *map_doc(app).content().composed();
 
   AppOptions other_opt;
   other_opt.map = "four-rooms-40";
@@ -41,34 +41,34 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   other.open_path((tmp / "models" / "L.npz").string());
   CHECK(other.notice().starts_with("loaded 2 EVFs"));
   run(other, 2);
-  CHECK(other.session().world()->domain.goal_count() == 4);
-  REQUIRE(other.session().bases().names.size() == 2);
+  CHECK(map_doc(other).content().world()->domain.goal_count() == 4);
+  REQUIRE(map_doc(other).content().bases().names.size() == 2);
   for (std::size_t i = 0; i < 2; ++i) {
-    const auto& name = other.session().bases().names[i];
-    const auto j = static_cast<std::size_t>(std::find(app.session().bases().names.begin(), app.session().bases().names.end(), name) - app.session().bases().names.begin());
+    const auto& name = map_doc(other).content().bases().names[i];
+    const auto j = static_cast<std::size_t>(std::find(map_doc(app).content().bases().names.begin(), map_doc(app).content().bases().names.end(), name) - map_doc(app).content().bases().names.begin());
     REQUIRE(j < 2);
-    CHECK(other.session().bases().sets[i] == app.session().bases().sets[j]);
+    CHECK(map_doc(other).content().bases().sets[i] == map_doc(app).content().bases().sets[j]);
   }
-  REQUIRE(other.session().compose("T ^ L"));
-  CHECK(other.session().composed()->q == composed.q);
-  CHECK(other.session().trained()->source.starts_with("loaded from"));
+  REQUIRE(map_doc(other).content().compose("T ^ L"));
+  CHECK(map_doc(other).content().composed()->q == composed.q);
+  CHECK(map_doc(other).content().trained()->source.starts_with("loaded from"));
   // a file that is not a model is refused and changes nothing
   std::ofstream(tmp / "junk.npz") << "not a zip";
-  const auto w = other.session().world();
+  const auto w = map_doc(other).content().world();
   other.open_path((tmp / "junk.npz").string());
   CHECK(other.notice().starts_with("error"));
-  CHECK(other.session().world() == w);
+  CHECK(map_doc(other).content().world() == w);
 
   // export: the view's own figure at its natural size
-  app.select_view(View::Evf);
+  map_doc(app).select_view(View::Evf);
   run(app, 2);
   app.export_view((tmp / "view.png").string());
   CHECK(app.notice().starts_with("exported"));
   std::ifstream in(tmp / "view.png", std::ios::binary);
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
   const render::Image img = render::decode_png(bytes);
-  CHECK(img.width == app.current_figure().width);
-  CHECK(img.height == app.current_figure().height);
+  CHECK(img.width == app.document().figure().width);
+  CHECK(img.height == app.document().figure().height);
   CHECK(distinct_colours(img) > 20);
   // the white page of the headless figures
   CHECK(same(img.at(2, 2), render::Rgba{255, 255, 255, 255}, 0));
@@ -76,7 +76,7 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   CHECK(app.notice().starts_with("error"));
 
   // the composed EVF as a model file: its expression, its values and the bounds
-  app.export_evf((tmp / "xor.npz").string());
+  map_doc(app).export_evf((tmp / "xor.npz").string());
   CHECK(app.notice().starts_with("exported"));
   const io::EvfModel m = io::load_evf_model((tmp / "xor.npz").string());
   CHECK(m.task == "T ^ L");
@@ -88,9 +88,8 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
 TEST_CASE("Save map as .map round-trips through parse_map with the edits and the base tasks") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
-  Session& s = app.session();
+  MapContent& s = map_doc(app).content();
   REQUIRE(s.toggle_wall({0, 3}));
-  s.tool = EditTool::None;
   REQUIRE(s.toggle_goal({1, 1}));  // a fifth goal
   std::string problem;
   REQUIRE(s.add_base_task("Corner", &problem));
@@ -98,7 +97,7 @@ TEST_CASE("Save map as .map round-trips through parse_map with the edits and the
   const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-save-map";
   std::filesystem::remove_all(tmp);
   std::filesystem::create_directories(tmp);
-  app.save_map((tmp / "edited.map").string());
+  map_doc(app).save_map((tmp / "edited.map").string());
   CHECK(app.notice().starts_with("saved the map"));
   const GridMap back = load_map_file((tmp / "edited.map").string());
   const GridMap& now = s.world()->map();
@@ -110,8 +109,9 @@ TEST_CASE("Save map as .map round-trips through parse_map with the edits and the
   // the file opens as the same map, its name shown in the selector's place
   App other(AppOptions{}, platform().font());
   other.open_path((tmp / "edited.map").string());
-  CHECK(other.session().world()->map().cells == now.cells);
-  CHECK(other.session().bases().names == s.bases().names);
+  run(other, 3);  // its exact EVFs, which Save saves
+  CHECK(map_doc(other).content().world()->map().cells == now.cells);
+  CHECK(map_doc(other).content().bases().names == s.bases().names);
   // and a folder that does not exist yet is no error for Save (it is created)
   other.open_dialog(cmd::Dialog::SaveModels);
   other.browser().go_to((tmp / "new-folder").string());
@@ -125,18 +125,18 @@ TEST_CASE("Load keeps the saved order and names of the base tasks") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
   std::string problem;
-  REQUIRE(app.session().add_base_task("Alpha", &problem));  // after T and L: not alphabetical
-  app.session().toggle_goal_of_base(2, 3);
+  REQUIRE(map_doc(app).content().add_base_task("Alpha", &problem));  // after T and L: not alphabetical
+  map_doc(app).content().toggle_goal_of_base(2, 3);
   run(app, 3);
   const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-load-order";
   std::filesystem::remove_all(tmp);
-  app.save_models((tmp / "set").string());
+  map_doc(app).save_models((tmp / "set").string());
   REQUIRE(app.notice().starts_with("saved 3 EVFs"));
   App other(AppOptions{}, platform().font());
-  other.load_models((tmp / "set" / "Alpha.npz").string());
+  map_doc(other).load_models((tmp / "set" / "Alpha.npz").string());
   REQUIRE(other.notice().starts_with("loaded 3 EVFs"));
-  CHECK(other.session().bases().names == std::vector<std::string>{"T", "L", "Alpha"});
-  CHECK(other.session().bases().sets == app.session().bases().sets);
+  CHECK(map_doc(other).content().bases().names == std::vector<std::string>{"T", "L", "Alpha"});
+  CHECK(map_doc(other).content().bases().sets == map_doc(app).content().bases().sets);
 }
 
 TEST_CASE("models saved by the app and learned by the CLI on the same map compose together, in the CLI and in the app") {
@@ -144,7 +144,7 @@ TEST_CASE("models saved by the app and learned by the CLI on the same map compos
   run(app, 3);
   const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-mixed-models";
   std::filesystem::remove_all(tmp);
-  app.save_models((tmp / "set").string());
+  map_doc(app).save_models((tmp / "set").string());
   REQUIRE(app.notice().starts_with("saved 2 EVFs"));
   const std::string cli = ta::test::cli_path();
   const std::string learned = (tmp / "set" / "Lcli.npz").string(), out = (tmp / "out.json").string();
@@ -156,13 +156,13 @@ TEST_CASE("models saved by the app and learned by the CLI on the same map compos
   CHECK(json.find("\"optimal_starts\":104") != std::string::npos);
   // the app loads the mixed folder: its two tasks in the saved order, the CLI's after them
   App other(AppOptions{}, platform().font());
-  other.load_models((tmp / "set" / "T.npz").string());
+  map_doc(other).load_models((tmp / "set" / "T.npz").string());
   REQUIRE(other.notice().starts_with("loaded 3 EVFs"));
-  CHECK(other.session().bases().names == std::vector<std::string>{"T", "L", "Lcli"});
-  CHECK(other.session().bases().sets[2] == other.session().bases().sets[1]);  // L's goals, read from "L" over its map
+  CHECK(map_doc(other).content().bases().names == std::vector<std::string>{"T", "L", "Lcli"});
+  CHECK(map_doc(other).content().bases().sets[2] == map_doc(other).content().bases().sets[1]);  // L's goals, read from "L" over its map
   // a model of another map beside them is skipped, and said so
   REQUIRE(std::system((cli + " learn --map four-rooms-40 --task B0 --learner exact --out " + (tmp / "set" / "B0.npz").string() + " > /dev/null").c_str()) == 0);
-  other.load_models((tmp / "set" / "T.npz").string());
+  map_doc(other).load_models((tmp / "set" / "T.npz").string());
   CHECK(other.notice().find("loaded 3 EVFs") == 0);
   CHECK(other.notice().find("1 other files skipped") != std::string::npos);
 }

@@ -27,20 +27,20 @@ TEST_CASE("the object game: every view of every setting draws from the shipped n
   run(app, 3);
   click(app, app.rect("open-game")->centre());
   run(app, 3);
-  REQUIRE(app.game());
-  CHECK(app.game()->setting() == game::Setting::Dsp);
+  REQUIRE(game_content(app));
+  CHECK(game_content(app)->setting() == game::Setting::Dsp);
   for (const char* setting : {"dsp", "discounted", "relaxed"}) {
     CAPTURE(setting);
     click(app, app.rect(std::string("game-") + setting)->centre());
     run(app, 3);
-    REQUIRE(app.game());
-    CHECK(std::string(game::setting_name(app.game()->setting())) == setting);
+    REQUIRE(game_content(app));
+    CHECK(std::string(game::setting_name(game_content(app)->setting())) == setting);
     for (GameView v : kGameViews) {
       CAPTURE(game_view_name(v));
-      app.game_panels().select(v);
+      game_doc(app)->panels().select(v);
       const render::Image img = run(app, 3);
       REQUIRE(app.rect("figure"));
-      CHECK(app.current_figure().name == game_view_name(v));
+      CHECK(app.document().figure().name == game_view_name(v));
       std::set<std::uint32_t> inside;
       const Rect r = *app.rect("figure");
       for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); y += 4)
@@ -50,7 +50,7 @@ TEST_CASE("the object game: every view of every setting draws from the shipped n
   }
   click(app, app.rect("close-game")->centre());
   run(app, 3);
-  CHECK_FALSE(app.game());
+  CHECK_FALSE(game_content(app));
 }
 
 TEST_CASE("the object game: clicking objects on the board composes their minimal expression") {
@@ -60,20 +60,20 @@ TEST_CASE("the object game: clicking objects on the board composes their minimal
   opt.view = "board";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
-  CHECK(app.game()->objects().members() == std::vector<std::size_t>{4, 5});
+  REQUIRE(game_content(app));
+  CHECK(game_content(app)->objects().members() == std::vector<std::size_t>{4, 5});
   // add the purple square: Blue or the purple square, which the networks make as one expression
   click(app, cell_on_screen(app, game::fixed_layout().objects[0]));
   run(app, 3);
-  CHECK(app.game()->objects().members() == std::vector<std::size_t>{0, 4, 5});
-  CHECK(app.game()->expression().error.empty());
+  CHECK(game_content(app)->objects().members() == std::vector<std::size_t>{0, 4, 5});
+  CHECK(game_content(app)->expression().error.empty());
   // and remove both blue ones: the purple square alone
   click(app, cell_on_screen(app, game::fixed_layout().objects[4]));
   run(app, 3);
   click(app, cell_on_screen(app, game::fixed_layout().objects[5]));
   run(app, 3);
-  CHECK(app.game()->objects().members() == std::vector<std::size_t>{0});
-  CHECK(app.game()->network_set().goals_of(app.game()->network_set().parse(app.game()->expression().text)).members() == std::vector<std::size_t>{0});
+  CHECK(game_content(app)->objects().members() == std::vector<std::size_t>{0});
+  CHECK(game_content(app)->network_set().goals_of(game_content(app)->network_set().parse(game_content(app)->expression().text)).members() == std::vector<std::size_t>{0});
 }
 
 TEST_CASE("the object game: a click on the trajectories view adds a start and plays its episode") {
@@ -83,15 +83,15 @@ TEST_CASE("the object game: a click on the trajectories view adds a start and pl
   opt.view = "trajectories";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
-  const std::size_t before = app.game()->starts().size();
+  REQUIRE(game_content(app));
+  const std::size_t before = game_content(app)->starts().size();
   click(app, cell_on_screen(app, {4, 1}));
   run(app, 3);
-  REQUIRE(app.game()->starts().size() == before + 1);
-  CHECK(app.game()->starts().back() == Cell{4, 1});
+  REQUIRE(game_content(app)->starts().size() == before + 1);
+  CHECK(game_content(app)->starts().back() == Cell{4, 1});
   // the new episode ends at a square (collected), as the composed networks play it
-  REQUIRE(app.game_view_data());
-  const auto& paths = app.game_view_data()->paths;
+  REQUIRE(game_doc(app)->figure_data());
+  const auto& paths = game_doc(app)->figure_data()->paths;
   REQUIRE(paths.size() == before + 1);
   CHECK(paths.back().cells.front() == Cell{4, 1});
   CHECK(paths.back().stopped);
@@ -109,7 +109,7 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
       return platform().export_gif(frames, delay, path, error);
     };
     run(app, 4);
-    const std::vector<ViewFigure> frames = app.animation_frames();
+    const std::vector<ViewFigure> frames = app.document().animation_frames();
     REQUIRE(frames.size() > 3);
     const std::string path = temp_path(std::string("taskalgebra-anim-") + (game ? "game" : "map") + ".gif");
     app.export_animation(path);
@@ -121,10 +121,10 @@ TEST_CASE("File > Export animation: the trajectories view as a GIF, one frame pe
     CHECK(decoded.front().width == frames.front().width);
     std::remove(path.c_str());
     // on another view there is nothing to animate, and the app says so
-    if (game) app.game_panels().select(GameView::Board);
-    else app.select_view(View::Evf);
+    if (game) game_doc(app)->panels().select(GameView::Board);
+    else map_doc(app).select_view(View::Evf);
     run(app, 2);
-    CHECK(app.animation_frames().empty());
+    CHECK(app.document().animation_frames().empty());
     app.export_animation(path);
     CHECK(app.notice().starts_with("error"));
   }
@@ -135,16 +135,16 @@ namespace {
 // Trains Blue from the Train button until the job is done and its last snapshot applied; returns
 // the set's Blue network, now the one trained in the app.
 const dqn::NamedNetwork& train_blue_live(App& app, int steps, int seed, const char* shot_name) {
-  app.game_panels().train_task = 0;  // Blue
-  app.game_panels().train_steps = steps;
-  app.game_panels().train_seed = seed;
+  game_doc(app)->panels().train_task = 0;  // Blue
+  game_doc(app)->panels().train_steps = steps;
+  game_doc(app)->panels().train_seed = seed;
   click(app, app.rect("game-train")->centre());
   // a few seconds here, minutes under ASan
   shot(shot_name, run(app, 3, std::chrono::seconds(900), std::chrono::milliseconds(100)));
-  CHECK(app.game_training_status().state == JobState::Finished);
-  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(),
+  CHECK(game_doc(app)->training_status().state == JobState::Finished);
+  CHECK(std::any_of(game_content(app)->networks().begin(), game_content(app)->networks().end(),
                     [&](const NetworkInfo& n) { return n.file == "trained in the app" && n.steps == steps; }));
-  const auto& nets = app.game()->named_networks();
+  const auto& nets = game_content(app)->named_networks();
   const auto blue = std::find_if(nets.begin(), nets.end(), [](const dqn::NamedNetwork& n) { return n.task == "Blue"; });
   REQUIRE(blue != nets.end());
   return *blue;
@@ -173,21 +173,21 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   opt.view = "policy";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
+  REQUIRE(game_content(app));
   const dqn::NamedNetwork& blue = train_blue_live(app, 1200, 2, "game-training");
   // the command line, same setting, task, seed and steps: the same weights, bit for bit
   const std::string out = temp_path("taskalgebra-live-blue.npz");
   check_cli_trains_the_same(blue.network, "--setting dsp --task Blue --steps 1200 --seed 2", out);
   // the CLI's file loaded into the app (Base tasks > Load network...) takes Blue's place, and the
   // views are computed again for it
-  const auto before = app.game_view_data();
-  app.load_network(out);
+  const auto before = game_doc(app)->figure_data();
+  game_doc(app)->load_network(out);
   CHECK(app.notice() == "loaded " + out + " as the Blue network");
-  CHECK(std::any_of(app.game()->networks().begin(), app.game()->networks().end(), [&](const NetworkInfo& n) { return n.file == out && n.steps == 1200; }));
+  CHECK(std::any_of(game_content(app)->networks().begin(), game_content(app)->networks().end(), [&](const NetworkInfo& n) { return n.file == out && n.steps == 1200; }));
   run(app, 3);
-  REQUIRE(app.game_view_data());
-  CHECK(app.game_view_data() != before);
-  CHECK(app.game_view_data()->views_key == app.game()->views_key());
+  REQUIRE(game_doc(app)->figure_data());
+  CHECK(game_doc(app)->figure_data() != before);
+  CHECK(game_doc(app)->figure_data()->views_key == game_content(app)->views_key());
   std::remove(out.c_str());
 }
 
@@ -197,17 +197,17 @@ TEST_CASE("the object game, relaxed: a live training follows the shipped network
   opt.view = "evf";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
+  REQUIRE(game_content(app));
   const dqn::NamedNetwork& blue = train_blue_live(app, 1000, 2, "game-training-relaxed");
   const std::string out = temp_path("taskalgebra-live-relaxed-blue.npz");
   check_cli_trains_the_same(blue.network, "--setting relaxed --task Blue --preset relaxed --steps 1000 --seed 2", out);
   std::remove(out.c_str());
   // a network whose values are in other rewards (the CPU preset's) is refused, the set kept
-  const std::uint64_t key = app.game()->views_key();
+  const std::uint64_t key = game_content(app)->views_key();
   NetworkSnapshot other{game::Setting::Relaxed, "Blue", blue.network, std::vector<bool>(game::kObjects, true), cpu_preset_values(game::Setting::Relaxed), 10, 10, 1, {}, true};
-  const std::string why = app.game()->accept(other);
+  const std::string why = game_content(app)->accept(other);
   CHECK(why.find("other rewards (gamma 0.95, wrong-goal reward -2) than the set's (0.9, -0.5)") != std::string::npos);
-  CHECK(app.game()->views_key() == key);
+  CHECK(game_content(app)->views_key() == key);
 }
 
 TEST_CASE("the object game: network files that do not fit the set are refused with the reason, and the set stays") {
@@ -216,46 +216,46 @@ TEST_CASE("the object game: network files that do not fit the set are refused wi
   opt.view = "evf";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
-  const std::uint64_t key = app.game()->views_key();
-  const std::vector<NetworkInfo> nets = app.game()->networks();
+  REQUIRE(game_content(app));
+  const std::uint64_t key = game_content(app)->views_key();
+  const std::vector<NetworkInfo> nets = game_content(app)->networks();
   auto unchanged = [&] {
-    CHECK(app.game()->views_key() == key);
-    CHECK(app.game()->networks().size() == nets.size());
-    for (std::size_t i = 0; i < nets.size(); ++i) CHECK(app.game()->networks()[i].file == nets[i].file);
+    CHECK(game_content(app)->views_key() == key);
+    CHECK(game_content(app)->networks().size() == nets.size());
+    for (std::size_t i = 0; i < nets.size(); ++i) CHECK(game_content(app)->networks()[i].file == nets[i].file);
     // the refused network was put back out of the set's networks, which the views are drawn from
-    REQUIRE(app.game()->named_networks().size() == nets.size());
-    for (const dqn::NamedNetwork& n : app.game()->named_networks()) CHECK(n.network.outputs() == 5);
+    REQUIRE(game_content(app)->named_networks().size() == nets.size());
+    for (const dqn::NamedNetwork& n : game_content(app)->named_networks()) CHECK(n.network.outputs() == 5);
   };
   // another setting's network (relaxed: 4 actions)
-  app.load_network(asset_dir() + "/networks/relaxed/Blue.npz");
+  game_doc(app)->load_network(asset_dir() + "/networks/relaxed/Blue.npz");
   CHECK(app.notice().find("a network of the relaxed setting, not dsp") != std::string::npos);
   unchanged();
   // a map, a file that is not there
   for (const std::string& f : {ta::test::test_data_dir() + "/tiny.map", std::string("/nonexistent/Blue.npz")}) {
     CAPTURE(f);
-    app.load_network(f);
+    game_doc(app)->load_network(f);
     CHECK(app.notice().starts_with("error: " + f + ": "));
     unchanged();
   }
   // a trained snapshot of another setting, and one whose network has the wrong actions
   NetworkSnapshot other{game::Setting::Relaxed, "Blue", io::load_network(asset_dir() + "/networks/relaxed/Blue.npz").network, {}, {}, 10, 10, 1, {}, true};
-  CHECK_FALSE(app.game()->accept(other).empty());
+  CHECK_FALSE(game_content(app)->accept(other).empty());
   other.setting = game::Setting::Dsp;
   other.goals.assign(game::kObjects, true);
   other.values = cpu_preset_values(game::Setting::Dsp);  // the shipped dsp set's
-  const std::string why = app.game()->accept(other);
+  const std::string why = game_content(app)->accept(other);
   CHECK(why.find("action") != std::string::npos);
   unchanged();
   // while the game is open, dropping a network file loads it; a tabular EVF model opens as models
   app.open_path(asset_dir() + "/networks/dsp/Square.npz");
-  CHECK(app.game());
+  CHECK(game_content(app));
   CHECK(app.notice().ends_with("as the Square network"));
   const std::string model = temp_path("taskalgebra-tabular-T.npz");
   const std::string cmd = ta::test::cli_path() + " learn --map four-rooms --task T --learner exact --out " + model + " > /dev/null 2>&1";
   REQUIRE(std::system(cmd.c_str()) == 0);
   app.open_path(model);
-  CHECK_FALSE(app.game());
+  CHECK_FALSE(game_content(app));
   CHECK(app.notice().find("error") == std::string::npos);
   std::remove(model.c_str());
 }
@@ -267,8 +267,8 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   opt.view = "laws";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.game());
-  const auto first = app.game_view_data();
+  REQUIRE(game_content(app));
+  const auto first = game_doc(app)->figure_data();
   REQUIRE(first);
   REQUIRE(first->laws);
   REQUIRE(first->laws->gaps);
@@ -276,7 +276,7 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   // all 64 tasks in both plots, in the same order; Blue's bar is Blue's own EVF error
   REQUIRE(first->laws->evf_errors->plot.boxes.size() == 64);
   REQUIRE(first->laws->gaps->plot.boxes.size() == 64);
-  dqn::NetworkSet set(game::Setting::Dsp, app.game()->named_networks(), app.game()->network_set().value_spec());
+  dqn::NetworkSet set(game::Setting::Dsp, game_content(app)->named_networks(), game_content(app)->network_set().value_spec());
   const double blue = dqn::evaluate_composed(set, {"Blue"}).scores[0].evf_error_max();
   for (std::size_t t = 0; t < 64; ++t) {
     const render::Box& e = first->laws->evf_errors->plot.boxes[t];
@@ -287,39 +287,39 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   }
   // a new expression: the Laws view's 64 tasks take seconds, so the frame right after it draws
   // the previous data, marked as updating, and the app is not idle until the new data arrives
-  app.game()->compose("Blue & Square");
+  game_content(app)->compose("Blue & Square");
   frames(app, 1);
-  CHECK(app.game_view_data() == first);
+  CHECK(game_doc(app)->figure_data() == first);
   CHECK(app.rect("game-updating"));
   CHECK_FALSE(app.idle());
   run(app, 3, std::chrono::seconds(600));
-  REQUIRE(app.game_view_data() != first);
-  CHECK(app.game_view_data()->views_key == app.game()->views_key());
-  CHECK(app.current_figure().name == "laws");
+  REQUIRE(game_doc(app)->figure_data() != first);
+  CHECK(game_doc(app)->figure_data()->views_key == game_content(app)->views_key());
+  CHECK(app.document().figure().name == "laws");
   frames(app, 1);
   CHECK_FALSE(app.rect("game-updating"));
   // relaxed: the views are of the layout on screen, after New layout too
   click(app, app.rect("game-relaxed")->centre());
-  app.game_panels().select(GameView::Trajectories);
+  game_doc(app)->panels().select(GameView::Trajectories);
   run(app, 3, std::chrono::seconds(600));
-  REQUIRE(app.game()->setting() == game::Setting::Relaxed);
+  REQUIRE(game_content(app)->setting() == game::Setting::Relaxed);
   for (int i = 0; i < 2; ++i) {
-    REQUIRE(app.game_view_data());
-    CHECK(app.game_view_data()->setting == game::Setting::Relaxed);
-    CHECK(app.game_view_data()->layout.objects == app.game()->layout().objects);
-    CHECK(app.game_view_data()->paths.front().cells.front() == app.game()->layout().player);
+    REQUIRE(game_doc(app)->figure_data());
+    CHECK(game_doc(app)->figure_data()->setting == game::Setting::Relaxed);
+    CHECK(game_doc(app)->figure_data()->layout.objects == game_content(app)->layout().objects);
+    CHECK(game_doc(app)->figure_data()->paths.front().cells.front() == game_content(app)->layout().player);
     click(app, app.rect("new-layout")->centre());
     run(app, 3, std::chrono::seconds(600));
   }
   // relaxed Laws: the networks' score and, beside it, the exact EVFs composed the same way
-  app.game()->compose("Blue ^ Square");
-  app.game_panels().select(GameView::Laws);
+  game_content(app)->compose("Blue ^ Square");
+  game_doc(app)->panels().select(GameView::Laws);
   run(app, 3, std::chrono::seconds(600));
-  REQUIRE(app.game_view_data()->laws);
-  const GameLaws& laws = *app.game_view_data()->laws;
+  REQUIRE(game_doc(app)->figure_data()->laws);
+  const GameLaws& laws = *game_doc(app)->figure_data()->laws;
   CHECK_FALSE(laws.gaps);
   REQUIRE(laws.ceiling);
-  dqn::NetworkSet relaxed(game::Setting::Relaxed, app.game()->named_networks(), app.game()->network_set().value_spec());
+  dqn::NetworkSet relaxed(game::Setting::Relaxed, game_content(app)->named_networks(), game_content(app)->network_set().value_spec());
   auto success = [&](dqn::ComposedValues values) {
     const dqn::RelaxedScore s = dqn::evaluate_composed_relaxed(relaxed, {"Blue ^ Square"}, 100, 1, {}, values).scores[0];
     char text[64];
@@ -330,5 +330,5 @@ TEST_CASE("the object game: the views are computed on a worker; the window draws
   CHECK(laws.current.find(success(dqn::ComposedValues::Networks)) != std::string::npos);
   CHECK(laws.ceiling->find("ceiling") != std::string::npos);
   CHECK(laws.ceiling->find(success(dqn::ComposedValues::Exact)) != std::string::npos);
-  CHECK(app.current_figure().name == "laws");
+  CHECK(app.document().figure().name == "laws");
 }

@@ -10,11 +10,11 @@ TEST_CASE("the tour steps forward and back, each step with its own figure") {
   opt.view = "tour";
   App app(opt, platform().font());
   run(app, 3);
-  CHECK(app.tour_step() == 0);
+  CHECK(map_doc(app).tour_step() == 0);
   std::vector<render::Image> shots{run(app, 1)};
   for (int i = 1; i < 7; ++i) {
     click(app, app.rect("tour-next")->centre());
-    CHECK(app.tour_step() == i);
+    CHECK(map_doc(app).tour_step() == i);
     shots.push_back(run(app, 2));
     const Rect r = *app.rect("figure");
     std::size_t changed = 0;
@@ -24,9 +24,9 @@ TEST_CASE("the tour steps forward and back, each step with its own figure") {
     CHECK(changed > 100);
   }
   click(app, app.rect("tour-next")->centre());
-  CHECK(app.tour_step() == 6);  // the last step stays
+  CHECK(map_doc(app).tour_step() == 6);  // the last step stays
   click(app, app.rect("tour-back")->centre());
-  CHECK(app.tour_step() == 5);
+  CHECK(map_doc(app).tour_step() == 5);
 }
 
 TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space plays trajectories") {
@@ -39,9 +39,9 @@ TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space
   CHECK(app.rect("help-window"));
   press(app, 290);
   CHECK_FALSE(app.rect("help-window"));
-  const bool was = app.playing();
+  const bool was = app.document().playing();
   press(app, 32);  // GLFW_KEY_SPACE
-  CHECK(app.playing() != was);
+  CHECK(app.document().playing() != was);
   press(app, 69, true);  // Ctrl+E
   CHECK(app.browsing());
 }
@@ -49,21 +49,21 @@ TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space
 TEST_CASE("without any base task the app still runs: only the bounds compose, names are errors") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
-  while (!app.session().bases().names.empty()) app.session().remove_base_task(0);
+  while (!map_doc(app).content().bases().names.empty()) map_doc(app).content().remove_base_task(0);
   for (View v : kViews) {
-    app.select_view(v);
+    map_doc(app).select_view(v);
     run(app, 2);
   }
-  CHECK(app.session().compose("1"));
+  CHECK(map_doc(app).content().compose("1"));
   run(app, 3);
-  CHECK(app.session().composed() != nullptr);
-  CHECK_FALSE(app.session().compose("T"));
-  CHECK(app.session().expression().error.message.find("unknown task") != std::string::npos);
+  CHECK(map_doc(app).content().composed() != nullptr);
+  CHECK_FALSE(map_doc(app).content().compose("T"));
+  CHECK(map_doc(app).content().expression().error.message.find("unknown task") != std::string::npos);
   std::string problem;
-  CHECK_FALSE(app.session().add_base_task("not", &problem));  // a keyword
+  CHECK_FALSE(map_doc(app).content().add_base_task("not", &problem));  // a keyword
   CHECK_FALSE(problem.empty());
-  CHECK(app.session().add_base_task("Top", &problem));
-  CHECK_FALSE(app.session().add_base_task("Top", &problem));  // twice
+  CHECK(map_doc(app).content().add_base_task("Top", &problem));
+  CHECK_FALSE(map_doc(app).content().add_base_task("Top", &problem));  // twice
 }
 
 TEST_CASE("shrinking the window to 800x500 and enlarging it again re-fits every panel; a dragged layout resets") {
@@ -100,33 +100,33 @@ TEST_CASE("Space plays trajectories even when a button has the keyboard focus; S
   // Step clicked, then the Left arrow: keyboard navigation moves the focus onto Play, which
   // Space must not press as well (Play pressed plus the play key would cancel out)
   click(app, app.rect("step-button")->centre());
-  CHECK(app.shown_steps() == 1);  // the corner starts drawn whole, then stepped from the start
-  CHECK_FALSE(app.playing());
+  CHECK(map_doc(app).shown_steps() == 0);  // the corner starts' episodes drawn whole, then stepped: the starts alone
+  CHECK_FALSE(app.document().playing());
   press(app, 263);  // GLFW_KEY_LEFT
   CHECK(ImGui::GetCurrentContext()->NavId != 0);
   CHECK_FALSE(ImGui::GetCurrentContext()->NavDisableHighlight);  // a visibly focused button
   press(app, 32);  // GLFW_KEY_SPACE
-  CHECK(app.playing());
+  CHECK(app.document().playing());
   press(app, 32);
-  CHECK_FALSE(app.playing());
+  CHECK_FALSE(app.document().playing());
   // with the Train button focused, Space still plays and trains nothing
-  const JobStatus before = app.training_status();
+  const JobStatus before = map_doc(app).training_status();
   click(app, app.rect("train-button")->centre());
   run(app, 3);
-  const std::uint64_t trained = app.training_status().serial;
+  const std::uint64_t trained = map_doc(app).training_status().serial;
   CHECK(trained == before.serial + 1);
   while (!app.idle()) run(app, 1);
-  app.select_view(View::Trajectories);
+  map_doc(app).select_view(View::Trajectories);
   run(app, 2);
   press(app, 32);
-  CHECK(app.playing());
-  CHECK(app.training_status().serial == trained);
+  CHECK(app.document().playing());
+  CHECK(map_doc(app).training_status().serial == trained);
   // played to the end, Step starts from the first step again
-  for (int i = 0; i < 400 && app.playing(); ++i) run(app, 1);
-  CHECK_FALSE(app.playing());
-  CHECK(app.shown_steps() > 1);
+  for (int i = 0; i < 400 && app.document().playing(); ++i) run(app, 1);
+  CHECK_FALSE(app.document().playing());
+  CHECK(map_doc(app).shown_steps() > 0);
   click(app, app.rect("step-button")->centre());
-  CHECK(app.shown_steps() == 1);
+  CHECK(map_doc(app).shown_steps() == 0);
 }
 
 TEST_CASE("Esc closes the file dialog and the help window") {
@@ -146,13 +146,13 @@ TEST_CASE("Esc closes the file dialog and the help window") {
 TEST_CASE("a history entry clicked is composed where it is: the list does not move under the cursor") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
-  for (const char* e : {"T | L", "T & L", "!T"}) app.session().compose(e);
+  for (const char* e : {"T | L", "T & L", "!T"}) map_doc(app).content().compose(e);
   run(app, 2);
-  const std::vector<std::string> before = app.session().history();
+  const std::vector<std::string> before = map_doc(app).content().history();
   REQUIRE(before.size() >= 3);
   click(app, app.rect("history-T & L")->centre());
-  CHECK(app.session().expression().text == "T & L");
-  CHECK(app.session().history() == before);
+  CHECK(map_doc(app).content().expression().text == "T & L");
+  CHECK(map_doc(app).content().history() == before);
 }
 
 TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches; Ctrl+Z outside text fields; re-picking a map keeps it") {
@@ -160,7 +160,7 @@ TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches;
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  Session& s = app.session();
+  MapContent& s = map_doc(app).content();
   CHECK_FALSE(s.can_undo());
   REQUIRE(s.toggle_wall({0, 3}));
   CHECK(s.world()->map().at(0, 3) == '.');
@@ -172,7 +172,7 @@ TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches;
   WorldSettings ws = s.world()->settings;
   ws.slip = 0.2;
   REQUIRE(s.apply_settings(ws));
-  app.open_shipped("four-rooms-40");
+  map_doc(app).open_shipped("four-rooms-40");
   CHECK(s.world()->domain.goal_count() == 40);
   CHECK(app.notice().find("Ctrl+Z") != std::string::npos);
   run(app, 2);
@@ -181,17 +181,17 @@ TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches;
   CHECK(s.world()->domain.goal_count() == 4);
   CHECK(s.world()->settings.slip == doctest::Approx(0.2));
   CHECK(s.map_source() == "four-rooms (edited)");
-  app.undo();
+  map_doc(app).undo();
   CHECK(s.world()->settings.slip == 0.0);
-  app.undo();
+  map_doc(app).undo();
   CHECK(s.bases().sets[0].count() == 2);
-  app.undo();
+  map_doc(app).undo();
   CHECK(s.world()->map().at(5, 1) == cell51);
   CHECK(s.world()->map().at(0, 3) == '.');
-  app.redo();
+  map_doc(app).redo();
   CHECK(s.world()->map().at(5, 1) != cell51);
-  app.undo();
-  app.undo();
+  map_doc(app).undo();
+  map_doc(app).undo();
   CHECK(s.world()->map().at(0, 3) == '#');
   CHECK_FALSE(s.can_undo());
   CHECK(s.map_source() == "four-rooms");
@@ -203,7 +203,7 @@ TEST_CASE("undo and redo: walls, goals of base tasks, settings and map switches;
   CHECK_FALSE(s.can_redo());
   // re-picking the map that is open changes nothing
   const auto w = s.world();
-  app.open_shipped("four-rooms-40");
+  map_doc(app).open_shipped("four-rooms-40");
   CHECK(s.world() == w);
   run(app, 2);
   CHECK(s.has_evfs());
@@ -214,17 +214,17 @@ TEST_CASE("a refused edit frames its cell, names it by (row, column), and the me
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  app.session().tool = EditTool::Wall;
+  map_doc(app).editing().tool = EditTool::Wall;
   const render::Image before = run(app, 2);
   // opening the corner (0, 0) makes a free cell no goal can be reached from: refused
   click(app, cell_on_screen(app, {0, 0}));
-  const Problem& p = app.session().map_problem();
+  const Problem& p = map_doc(app).content().map_problem();
   CHECK(p.message.starts_with("cell (0, 0): this free cell is in a region with no goal"));
   CHECK(p.message.find("edited map") == std::string::npos);
   REQUIRE(p.cell);
   CHECK(*p.cell == Cell{0, 0});
   CHECK(app.notice().starts_with("error: cell (0, 0)"));
-  CHECK(app.session().world()->map().at(0, 0) == '#');  // the map is unchanged
+  CHECK(map_doc(app).content().world()->map().at(0, 0) == '#');  // the map is unchanged
   const render::Image framed = run(app, 2);
   shot("refused-edit", framed);
   // the red frame: on the cell's border, where the wall colour was
@@ -236,7 +236,7 @@ TEST_CASE("a refused edit frames its cell, names it by (row, column), and the me
   CHECK(same(pixel(before, {c.x + half + 1, c.y}), render::kWall));
   // a good edit: the message and the frame go
   click(app, cell_on_screen(app, {0, 3}));
-  CHECK(app.session().map_problem().empty());
+  CHECK(map_doc(app).content().map_problem().empty());
   CHECK(app.notice().empty());
   const render::Image after = run(app, 2);
   CHECK(same(pixel(after, {c.x + half + 1, c.y}), render::kWall));
@@ -247,7 +247,7 @@ TEST_CASE("the Edit and View menus: Undo and Redo follow what can be undone; Res
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  REQUIRE(app.session().toggle_wall({0, 3}));
+  REQUIRE(map_doc(app).content().toggle_wall({0, 3}));
   run(app, 2);
   click(app, app.rect("menu-edit")->centre());
   const render::Image open = frames(app, 2);
@@ -257,8 +257,8 @@ TEST_CASE("the Edit and View menus: Undo and Redo follow what can be undone; Res
   const Rect edit = *app.rect("menu-edit");
   click(app, {edit.min.x + 20, edit.max.y + ImGui::GetFrameHeight() * 0.6f});
   run(app, 2);
-  CHECK(app.session().world()->map().at(0, 3) == '#');
-  CHECK(app.session().can_redo());
+  CHECK(map_doc(app).content().world()->map().at(0, 3) == '#');
+  CHECK(map_doc(app).content().can_redo());
   click(app, app.rect("menu-view")->centre());
   shot("menu-view", frames(app, 2));
   press(app, 256);
@@ -270,9 +270,9 @@ TEST_CASE("figure text grows with --ui-scale (the panels grow too, the figures' 
   large.ui_scale = 1.5f;
   App a(small, platform().font()), b(large, platform().font());
   run(a, 3);
-  const float at_1 = a.figure_style().scale;
+  const float at_1 = a.document().figure_style().scale;
   run(b, 3);
-  const float at_15 = b.figure_style().scale;
+  const float at_15 = b.document().figure_style().scale;
   MESSAGE("figure text scale at 1600x1000: " << at_1 << " at --ui-scale 1, " << at_15 << " at 1.5");
   CHECK(at_15 > 1.15f * at_1);
   CHECK(at_1 >= 1.0f);  // at 1600x1000 the figures' text is at least its natural size
@@ -281,7 +281,7 @@ TEST_CASE("figure text grows with --ui-scale (the panels grow too, the figures' 
 TEST_CASE("removing a goal that base tasks hold is an edit like any other: the tasks lose it") {
   App app(AppOptions{}, platform().font());
   run(app, 3);
-  Session& s = app.session();
+  MapContent& s = map_doc(app).content();
   const Cell a = s.world()->map().goals[0];  // a: in T and in L
   REQUIRE(s.toggle_goal(a));
   CHECK(s.map_problem().empty());
@@ -297,7 +297,7 @@ TEST_CASE("undo keeps the last 200 steps: the 201st undo finds nothing, and the 
   opt.view = "map";
   App app(opt, platform().font());
   run(app, 3);
-  Session& s = app.session();
+  MapContent& s = map_doc(app).content();
   // 250 edits, each recorded: the wall at (0, c) for c = 1..5 in turn, opened or closed
   std::vector<std::vector<char>> after;  // the grid after each edit
   for (int i = 0; i < 250; ++i) {

@@ -10,7 +10,7 @@
 #include "rollouts.hpp"
 #include "view_figures.hpp"
 #include "draw_game.hpp"
-#include "game_task_views.hpp"
+#include "game_task_grids.hpp"
 #include "network_set_file.hpp"
 #include "sprites.hpp"
 #include "canonical.hpp"
@@ -278,7 +278,7 @@ TEST_CASE("a GIF that is not one is refused with a message") {
 
 TEST_CASE("the game's views: the difference row is the networks' values less the exact ones; episodes drawn on the board's own picture") {
   dqn::NetworkSet set = io::load_network_set(game::Setting::Dsp, io::shipped_network_paths(game::Setting::Dsp));
-  const figures::GameTaskViews v = figures::game_task_views(set, set.parse("Blue ^ Square"), game::fixed_layout());
+  const figures::GameTaskGrids v = figures::game_task_grids(set, set.parse("Blue ^ Square"), game::fixed_layout());
   REQUIRE(v.evf.panels.size() == 14);
   REQUIRE(v.difference.panels.size() == 7);
   int checked = 0;

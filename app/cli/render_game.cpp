@@ -3,7 +3,7 @@
 #include "board.hpp"
 #include "cli_common.hpp"
 #include "game_args.hpp"
-#include "game_task_views.hpp"
+#include "game_task_grids.hpp"
 #include "render_views.hpp"
 #include "rng.hpp"
 #include "task_expr.hpp"
@@ -27,7 +27,7 @@ Loaded load(const GameViewArgs& a) {
   return {std::move(set), expr, layout, print_expr(expr, game::predicate_names(), Notation::Unicode) + " (" + a.setting + ")"};
 }
 
-std::vector<Cell> starts_of(const GameViewArgs& a, const figures::GameTaskViews& v, const game::Layout& layout, bool relaxed) {
+std::vector<Cell> starts_of(const GameViewArgs& a, const figures::GameTaskGrids& v, const game::Layout& layout, bool relaxed) {
   std::vector<Cell> out;
   for (const std::string& s : a.starts) {
     const Cell c = parse_cell(s, "--start");
@@ -45,7 +45,7 @@ std::vector<Cell> starts_of(const GameViewArgs& a, const figures::GameTaskViews&
 
 TrajectoryView game_trajectory_view(const GameViewArgs& a) {
   Loaded l = load(a);
-  const figures::GameTaskViews v = figures::game_task_views(l.set, l.expr, l.layout);
+  const figures::GameTaskGrids v = figures::game_task_grids(l.set, l.expr, l.layout);
   const bool relaxed = l.set.setting() == game::Setting::Relaxed;
   std::vector<render::Path> paths = figures::game_paths(l.set, l.expr, l.layout, starts_of(a, v, l.layout, relaxed));
   return {{v.learned, v.learned_arrows}, std::move(paths), l.title, render::value_scale({&v.learned}, a.colors)};
@@ -58,7 +58,7 @@ render::Figure game_view_figure(const GameViewArgs& a) {
   }
   if (a.view != "evf" && a.view != "policy") throw UsageError("--game draws the views evf, policy and trajectories, not '" + a.view + "'");
   Loaded l = load(a);
-  const figures::GameTaskViews v = figures::game_task_views(l.set, l.expr, l.layout);
+  const figures::GameTaskGrids v = figures::game_task_grids(l.set, l.expr, l.layout);
   if (a.view == "policy") return render::policy_figure({v.learned, v.learned_arrows}, l.title, render::value_scale({&v.learned}, a.colors));
   render::Figure f = render::evf_set_figure("evf", "EVF of " + l.title + ": the networks (top) and the exact values under their rewards (bottom)", {{"", v.evf}},
                                             render::value_scale(render::grids_of(v.evf), a.colors), 1, 1500, 560);

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "draw_game.hpp"
-#include "game_task_views.hpp"
+#include "game_task_grids.hpp"
 #include "network_file.hpp"
 #include "network_set_file.hpp"
 #include "parts.hpp"
@@ -37,7 +37,7 @@ struct TaskRow {
 
 TaskRow task_row(dqn::NetworkSet& set, const std::string& task, const game::Layout& relaxed_layout) {
   const TaskExpr expr = set.parse(task);
-  GameTaskViews v = game_task_views(set, expr, relaxed_layout);
+  GameTaskGrids v = game_task_grids(set, expr, relaxed_layout);
   const std::vector<Cell> starts = set.setting() == game::Setting::Relaxed ? std::vector<Cell>{relaxed_layout.player} : [&] {
     std::vector<Cell> cells;
     for (std::size_t s : v.board.corner_starts()) cells.push_back(v.board.cell_of(s));
@@ -96,7 +96,7 @@ render::Figure game_board() {
 
 render::Figure game_evf(game::Setting s) {
   dqn::NetworkSet set = shipped(s);
-  const GameTaskViews v = game_task_views(set, set.parse("Blue"), relaxed_figure_layout());
+  const GameTaskGrids v = game_task_grids(set, set.parse("Blue"), relaxed_figure_layout());
   const render::Scale scale = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
   return render::evf_set_figure("", "The Blue network's values V̄(s, g) over the board (" + setting_title(s) + "): top the network, bottom the exact EVF under its rewards",
                                 {{"", v.evf}}, scale, 1, 1500, 560);

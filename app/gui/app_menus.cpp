@@ -7,13 +7,13 @@ void App::shortcuts(Commands& out) {
   const ImGuiIO& io = ImGui::GetIO();
   if (browser_.is_open()) return;  // the dialog takes its own keys (Esc closes it)
   if (io.KeyCtrl && ImGui::IsKeyPressed('O', false)) out.push(cmd::OpenDialog{cmd::Dialog::Open});
-  if (io.KeyCtrl && ImGui::IsKeyPressed('S', false)) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
+  if (io.KeyCtrl && ImGui::IsKeyPressed('S', false) && document().offers(cmd::Dialog::SaveModels)) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
   if (io.KeyCtrl && ImGui::IsKeyPressed('E', false)) out.push(cmd::OpenDialog{cmd::Dialog::Export});
   // undo and redo of the document; a text field keeps Ctrl+Z for its own text
   if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Z', false)) io.KeyShift ? out.push(cmd::Redo{}) : out.push(cmd::Undo{});
   if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Y', false)) out.push(cmd::Redo{});
   // Space plays whatever has focus, except a text field (GLFW_KEY_SPACE; not a navigation key)
-  if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput && view_.view == View::Trajectories) view_.player.toggle();
+  if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput) out.push(cmd::TogglePlay{});
   if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) && show_help_) out.push(cmd::ShowHelp{false});
   // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
   if (ImGui::IsKeyPressed(290, false)) out.push(cmd::ShowHelp{!show_help_});
@@ -23,12 +23,12 @@ void App::menu_bar(Commands& out) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("Open map or models...", "Ctrl+O")) out.push(cmd::OpenDialog{cmd::Dialog::Open});
-    if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, session_.has_evfs())) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
+    const Document& doc = document();
+    if (ImGui::MenuItem("Save base EVFs...", "Ctrl+S", false, doc.offers(cmd::Dialog::SaveModels))) out.push(cmd::OpenDialog{cmd::Dialog::SaveModels});
     if (ImGui::MenuItem("Export view as PNG...", "Ctrl+E")) out.push(cmd::OpenDialog{cmd::Dialog::Export});
-    const bool trajectories = game_ ? game_panels_.view == GameView::Trajectories : view_.view == View::Trajectories;
-    if (ImGui::MenuItem("Export animation (GIF)...", nullptr, false, trajectories)) out.push(cmd::OpenDialog{cmd::Dialog::ExportAnimation});
-    if (ImGui::MenuItem("Save map as .map...")) out.push(cmd::OpenDialog{cmd::Dialog::SaveMap});
-    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, !game_ && session_.composed() != nullptr)) out.push(cmd::OpenDialog{cmd::Dialog::ExportEvf});
+    if (ImGui::MenuItem("Export animation (GIF)...", nullptr, false, doc.offers(cmd::Dialog::ExportAnimation))) out.push(cmd::OpenDialog{cmd::Dialog::ExportAnimation});
+    if (ImGui::MenuItem("Save map as .map...", nullptr, false, doc.offers(cmd::Dialog::SaveMap))) out.push(cmd::OpenDialog{cmd::Dialog::SaveMap});
+    if (ImGui::MenuItem("Export composed EVF as .npz...", nullptr, false, doc.offers(cmd::Dialog::ExportEvf))) out.push(cmd::OpenDialog{cmd::Dialog::ExportEvf});
     ImGui::Separator();
     if (ImGui::MenuItem("Quit")) out.push(cmd::Quit{});
     ImGui::EndMenu();
@@ -36,8 +36,8 @@ void App::menu_bar(Commands& out) {
   const bool edit_open = ImGui::BeginMenu("Edit");
   rects_["menu-edit"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (edit_open) {
-    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, session_.can_undo())) out.push(cmd::Undo{});
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, session_.can_redo())) out.push(cmd::Redo{});
+    if (ImGui::MenuItem("Undo", "Ctrl+Z", false, document().can_undo())) out.push(cmd::Undo{});
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, document().can_redo())) out.push(cmd::Redo{});
     ImGui::EndMenu();
   }
   const bool view_open = ImGui::BeginMenu("View");
@@ -45,8 +45,7 @@ void App::menu_bar(Commands& out) {
   if (view_open) {
     if (ImGui::MenuItem("Reset layout")) out.push(cmd::ResetLayout{});
     ImGui::Separator();
-    for (View v : kViews)
-      if (ImGui::MenuItem(view_label(v), nullptr, view_.view == v)) out.push(cmd::SelectView{v});
+    document().view_menu(out);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -63,13 +62,7 @@ void App::status_bar() {
   ImGui::SetNextWindowPos({0, vp->Size.y - h});
   ImGui::SetNextWindowSize({vp->Size.x, h});
   ImGui::Begin("##status", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing);
-  const JobStatus st = trainer_.status();
-  const auto t = session_.trained();
-  std::string evfs = !t ? "no EVFs" : "EVFs: " + t->source + (t->finished ? "" : st.active() ? " (learning)" : " (partly learned)");
-  if (st.active()) evfs += "  |  " + st.title + ": " + job_state_name(st.state) + ", " + std::to_string(static_cast<int>(100 * std::max(0.0, st.fraction))) + "% converged";
-  else if (st.state == JobState::Failed) evfs += "  |  " + st.title + " failed: " + st.detail;
-  if (game_) ImGui::Text("object game (%s)  |  %zu base networks", game::setting_name(game_->setting()), game_->networks().size());
-  else ImGui::Text("%s  |  %s", session_.map_source().c_str(), evfs.c_str());
+  ImGui::TextUnformatted(document().status().c_str());
   if (!notice_.empty()) {
     ImGui::SameLine();
     ImGui::TextColored(notice_.starts_with("error") ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.45f, 0.1f, 1}, "  |  %s", notice_.c_str());

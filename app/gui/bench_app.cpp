@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "app.hpp"
+#include "game_document.hpp"
+#include "map_document.hpp"
 #include "finite_options.hpp"
 #include "frame.hpp"
 #include "jobs.hpp"
@@ -67,7 +69,7 @@ nlohmann::ordered_json bench_frame(int runs) {
     // the same with the view rebuilt every frame: a new expression composed and its figure data made
     std::vector<double> rebuild;
     for (int i = 0; i < runs; ++i) {
-      a.session().compose(i % 2 ? "B0 | B3" : "B1 & !B2");
+      a.document_as<MapDocument>()->content().compose(i % 2 ? "B0 | B3" : "B1 & !B2");
       rebuild.push_back(frame_seconds(a));
     }
     j["name"] = "frame";
@@ -88,16 +90,17 @@ nlohmann::ordered_json bench_frame(int runs) {
     opt.expr = "Blue ^ Square";
     App a(opt, font);
     for (int i = 0; i < 5; ++i) frame_seconds(a);
-    a.train_game("Blue", 30000, 1);
+    GameDocument& game = *a.document_as<GameDocument>();
+    game.train("Blue", 30000, 1);
     std::vector<double> t;
     std::size_t updates = 0;  // new view data drawn: the views followed the training
     const auto end = Clock::now() + std::chrono::seconds(20);
-    for (auto seen = a.game_view_data(); Clock::now() < end;) {
+    for (auto seen = game.figure_data(); Clock::now() < end;) {
       t.push_back(frame_seconds(a));
-      if (a.game_view_data() != seen) ++updates, seen = a.game_view_data();
+      if (game.figure_data() != seen) ++updates, seen = game.figure_data();
       std::this_thread::sleep_for(std::chrono::milliseconds(16));
     }
-    const JobStatus st = a.game_training_status();
+    const JobStatus st = game.training_status();
     j["game_view"] = "evf";
     j["game_frame_ms"] = median(t) * 1e3;
     j["game_frame_max_ms"] = *std::max_element(t.begin(), t.end()) * 1e3;

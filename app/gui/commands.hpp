@@ -1,7 +1,9 @@
 #pragma once
-// What the panels ask for. A panel reads the session and its own state while it draws and never
-// changes the document or starts a job; its requests queue here and the app applies them after
-// every panel has drawn, at one sync point (as MuJoCo's viewer does).
+// What the panels and menus ask for. A panel reads its document's content and its own state
+// while it draws and never changes the content or starts a job; its requests queue here and are
+// applied after every panel has drawn, at one sync point (as MuJoCo's viewer does). One family:
+// each command names what it acts on; App applies the window's own, the document the rest (a
+// document ignores what is not of its kind).
 #include <optional>
 #include <string>
 #include <variant>
@@ -9,23 +11,34 @@
 
 #include "game_env.hpp"
 #include "learning.hpp"
-#include "session.hpp"
+#include "map_editing.hpp"
 #include "views.hpp"
 #include "world.hpp"
 
 namespace ta::app::cmd {
 
+// --- learning the base tasks: a map's EVFs (by a learner) or one of the game's networks
 struct Train { std::optional<LearnerKind> learner; bool paused = false; };  // nullopt: the learner chosen in Base tasks
+struct TrainNetwork { std::string task; long steps; std::uint64_t seed; };
 struct StepTraining {};  // one chunk while paused (or a paused start)
 struct PauseTraining {};
 struct ResumeTraining {};
 struct CancelTraining {};
 struct SetSpeed { int index; };
+// --- the expression and what the views show
 struct Compose { std::string text; bool to_history = true; std::string notice = ""; };
 struct SelectView { View view; };
+struct SelectGameView { GameView view; };
+struct SetPicked { GoalSet goals; };           // goals picked on a map view
+struct ToggleObject { std::size_t object; };   // an object of the game picked on its board
+struct AddStart { Cell cell; };                // a trajectory start
+struct ResetStarts {};
+struct TogglePlay {};                          // the trajectories' Play / Pause (Space)
+// --- a map's analyses
 struct CheckLaws {};
 struct RunExperiment { std::string name; int runs; };
 struct CancelAnalysis {};
+// --- the domain: a map and its edits, the game's setting and layout
 struct OpenShipped { std::string name; };
 struct ApplySettings { WorldSettings settings; };
 struct SetTool { EditTool tool; std::size_t base = 0; };
@@ -33,35 +46,27 @@ struct AddTask { std::string name; };
 struct RemoveTask { std::size_t index; };
 struct UseGenerators {};
 struct EditCell { Cell cell; bool drag; };  // what the current tool does to a cell of the map view
-struct SetPicked { GoalSet goals; };
-enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, ExportAnimation, LoadNetwork };
-struct OpenDialog { Dialog dialog; };
 struct Undo {};
 struct Redo {};
+struct OpenGame { game::Setting setting; };
+struct CloseGame {};
+struct NewLayout {};
+// --- the window
+enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, ExportAnimation, LoadNetwork };
+struct OpenDialog { Dialog dialog; };
 struct ResetLayout {};
 struct ShowHelp { bool shown; };
 struct Quit {};
-// the object game
-struct OpenGame { game::Setting setting; };
-struct CloseGame {};
-struct GameCompose { std::string text; };
-struct GameToggleObject { std::size_t object; };
-struct GameNewLayout {};
-struct GameAddStart { Cell cell; };
-struct GameResetStarts {};
-struct GameTrain { std::string task; long steps; std::uint64_t seed; };
-enum class GameTraining { Pause, Resume, Cancel };
-struct GameTrainingControl { GameTraining what; };
 
 }  // namespace ta::app::cmd
 
 namespace ta::app {
 
-using Command = std::variant<cmd::Train, cmd::StepTraining, cmd::PauseTraining, cmd::ResumeTraining, cmd::CancelTraining, cmd::SetSpeed,
-                             cmd::Compose, cmd::SelectView, cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings,
-                             cmd::SetTool, cmd::AddTask, cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::SetPicked, cmd::OpenDialog, cmd::Undo,
-                             cmd::Redo, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit, cmd::OpenGame, cmd::CloseGame, cmd::GameCompose,
-                             cmd::GameToggleObject, cmd::GameNewLayout, cmd::GameAddStart, cmd::GameResetStarts, cmd::GameTrain, cmd::GameTrainingControl>;
+using Command = std::variant<cmd::Train, cmd::TrainNetwork, cmd::StepTraining, cmd::PauseTraining, cmd::ResumeTraining, cmd::CancelTraining, cmd::SetSpeed,
+                             cmd::Compose, cmd::SelectView, cmd::SelectGameView, cmd::SetPicked, cmd::ToggleObject, cmd::AddStart, cmd::ResetStarts, cmd::TogglePlay,
+                             cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings, cmd::SetTool, cmd::AddTask,
+                             cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::Undo, cmd::Redo, cmd::OpenGame, cmd::CloseGame, cmd::NewLayout,
+                             cmd::OpenDialog, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit>;
 
 class Commands {
  public:
@@ -71,5 +76,12 @@ class Commands {
  private:
   std::vector<Command> queue_;
 };
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
 
 }  // namespace ta::app

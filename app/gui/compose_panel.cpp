@@ -23,7 +23,7 @@ void expression_error(const ExpressionState& e, ImVec2 input_min, const UiContex
 }
 
 // Goals picked on a view: their minimal expression, or why there is none.
-void picked_goals(const Session& s, Commands& out) {
+void picked_goals(const MapContent& s, Commands& out) {
   if (s.picked().empty()) {
     wrapped_disabled("Click goals on the Map view (no tool) to pick a goal set: Compose then shows its minimal expression.");
     return;
@@ -47,7 +47,7 @@ void picked_goals(const Session& s, Commands& out) {
 
 }  // namespace
 
-void ComposePanel::draw(const Session& s, const UiContext& ui, Commands& out) {
+void ComposePanel::draw(const MapContent& s, const UiContext& ui, Commands& out) {
   if (!ImGui::Begin("Compose")) {
     ImGui::End();
     return;

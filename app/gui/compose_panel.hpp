@@ -11,7 +11,7 @@ namespace ta::app {
 struct ComposePanel {
   std::string text;  // the field; composed on Enter or Compose
 
-  void draw(const Session& s, const UiContext& ui, Commands& out);
+  void draw(const MapContent& s, const UiContext& ui, Commands& out);
 };
 
 }  // namespace ta::app

@@ -9,7 +9,7 @@
 namespace ta::app {
 namespace {
 
-void map_chooser(const Session& s, const UiContext& ui, Commands& out) {
+void map_chooser(const MapContent& s, const UiContext& ui, Commands& out) {
   const auto names = shipped_map_names();
   ImGui::SetNextItemWidth(200 * ui.ui_scale);
   // a shipped map by its name, a map file by its file name
@@ -30,15 +30,15 @@ void map_chooser(const Session& s, const UiContext& ui, Commands& out) {
   problem_text(s.map_problem());
 }
 
-void edit_tools(const Session& s, Commands& out) {
+void edit_tools(const MapEditing& e, Commands& out) {
   ImGui::TextUnformatted("Edit on the Map view:");
-  int tool = static_cast<int>(s.tool);
+  int tool = static_cast<int>(e.tool);
   ImGui::RadioButton("no tool (pick goals)", &tool, static_cast<int>(EditTool::None));
   ImGui::SameLine();
   ImGui::RadioButton("walls", &tool, static_cast<int>(EditTool::Wall));
   ImGui::SameLine();
   ImGui::RadioButton("goals", &tool, static_cast<int>(EditTool::Goal));
-  if (tool != static_cast<int>(s.tool)) out.push(cmd::SetTool{static_cast<EditTool>(tool)});
+  if (tool != static_cast<int>(e.tool)) out.push(cmd::SetTool{static_cast<EditTool>(tool)});
 }
 
 // The reward settings of the task class being edited.
@@ -67,7 +67,7 @@ void reward_fields(WorldSettings& w, float ui_scale) {
 
 }  // namespace
 
-void DomainPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
+void DomainPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out) {
   if (!ImGui::Begin("Domain")) {
     ImGui::End();
     return;
@@ -76,7 +76,7 @@ void DomainPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
   // the second domain: pictures and networks (thesis 4.4.2)
   if (ImGui::Button("Object game (pixels, networks)")) out.push(cmd::OpenGame{game::Setting::Dsp});
   ui.remember("open-game");
-  edit_tools(s, out);
+  edit_tools(e, out);
   reward_fields(edit, ui.ui_scale);
   const std::string problem = settings_problem(edit);
   if (!problem.empty()) problem_text({problem});

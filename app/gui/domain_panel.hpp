@@ -8,7 +8,7 @@ namespace ta::app {
 struct DomainPanel {
   WorldSettings edit;  // applied with Apply settings
 
-  void draw(const Session& s, const UiContext& ui, Commands& out);
+  void draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out);
 };
 
 }  // namespace ta::app

@@ -62,7 +62,7 @@ FigureInput FigureArea::input(const ViewFigure& f, ImVec2 origin, ImVec2 size, c
   return out;
 }
 
-FigureArea::CellTip value_tip(const Session& s) {
+FigureArea::CellTip value_tip(const MapContent& s) {
   return [&s](Cell c) -> std::string {
     const int state = s.world()->domain.state_at(c);
     const Evf* e = s.composed();

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "session.hpp"
+#include "map_content.hpp"
 #include "ui_context.hpp"
 #include "views.hpp"
 
@@ -33,6 +33,6 @@ class FigureArea {
 };
 
 // The map views' tooltip: the composed task's value at the cell.
-FigureArea::CellTip value_tip(const Session& s);
+FigureArea::CellTip value_tip(const MapContent& s);
 
 }  // namespace ta::app

@@ -41,7 +41,7 @@ std::string game_view_names() {
   return s;
 }
 
-ViewFigure game_board_view(const GameSession& g) {
+ViewFigure game_board_view(const GameContent& g) {
   game::ObjectMask all;
   all.fill(true);
   const game::Frame board = game::render_board(g.layout(), all, 84);
@@ -81,8 +81,8 @@ ViewFigure game_board_view(const GameSession& g) {
   return f;
 }
 
-ViewFigure game_evf_view(const GameViewData& d) {
-  const figures::GameTaskViews& v = d.views;
+ViewFigure game_evf_view(const GameFigureData& d) {
+  const figures::GameTaskGrids& v = d.views;
   const render::Scale values = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
   const render::Scale diff = render::value_scale(render::grids_of(v.difference), render::ColorMap::Diverging);
   const std::string title = "EVF of " + d.title + ": the networks, the exact values under their rewards, and their difference";
@@ -120,12 +120,12 @@ ViewFigure with_object_legend(ViewFigure f) {
 
 }  // namespace
 
-ViewFigure game_policy_view(const GameViewData& d) {
-  const figures::GameTaskViews& v = d.views;
+ViewFigure game_policy_view(const GameFigureData& d) {
+  const figures::GameTaskGrids& v = d.views;
   return with_object_legend(render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis)));
 }
 
-ViewFigure game_trajectories_view(const GameViewData& d, std::size_t shown, std::size_t* longest) {
+ViewFigure game_trajectories_view(const GameFigureData& d, std::size_t shown, std::size_t* longest) {
   std::size_t most = 0;
   for (const auto& p : d.paths) most = std::max(most, p.cells.size() - 1);
   if (longest) *longest = most;
@@ -143,7 +143,7 @@ ViewFigure game_trajectories_view(const GameViewData& d, std::size_t shown, std:
                                     game::render_board(layout, present, 84), render::paths_after(d.paths, shown));
 }
 
-ViewFigure game_laws_view(const GameViewData& d) {
+ViewFigure game_laws_view(const GameFigureData& d) {
   if (!d.laws) return message_figure("laws", "computing the composed networks' scores ...");
   const GameLaws& laws = *d.laws;
   if (!laws.gaps) return message_figure("laws", laws.ceiling ? laws.current + "\n" + *laws.ceiling : laws.current);

@@ -9,7 +9,7 @@
 
 namespace ta::app {
 
-void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands& out) {
+void GamePanels::draw_domain(const GameContent& g, const UiContext& ui, Commands& out) {
   if (ImGui::Begin("Domain")) {
     // the thesis's pictures are 84 x 84; the shipped networks see smaller ones (42, or 40 in relaxed)
     const int side = g.network_set().image_size();
@@ -22,7 +22,7 @@ void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands
     ImGui::NewLine();
     if (g.setting() == game::Setting::Relaxed) {
       ImGui::TextWrapped("relaxed (5.5.2): objects collected on entering, random layouts; layout %llu", static_cast<unsigned long long>(g.layout_seed()));
-      if (ImGui::Button("New layout")) out.push(cmd::GameNewLayout{});
+      if (ImGui::Button("New layout")) out.push(cmd::NewLayout{});
       ui.remember("new-layout");
     } else {
       ImGui::TextWrapped(g.setting() == game::Setting::Dsp ? "dsp: the fixed layout, PICKUP ends an episode, -0.1 a step"
@@ -34,7 +34,7 @@ void GamePanels::draw_domain(const GameSession& g, const UiContext& ui, Commands
   ImGui::End();
 }
 
-void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const JobStatus& training, Commands& out) {
+void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const JobStatus& training, Commands& out) {
   if (ImGui::Begin("Base tasks")) {
     ImGui::TextWrapped("Base networks (extended DQN, thesis Algorithm 2); every other task is composed from them zero-shot.");
     for (const NetworkInfo& n : g.networks()) {
@@ -64,16 +64,16 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
     train_seed = std::max(train_seed, 0);
     const bool active = training.active();
     ImGui::BeginDisabled(active);
-    if (ImGui::Button("Train")) out.push(cmd::GameTrain{kTasks[train_task], train_steps, static_cast<std::uint64_t>(train_seed)});
+    if (ImGui::Button("Train")) out.push(cmd::TrainNetwork{kTasks[train_task], train_steps, static_cast<std::uint64_t>(train_seed)});
     ImGui::EndDisabled();
     ui.remember("game-train");
     ImGui::SameLine();
     ImGui::BeginDisabled(!active);
     const bool paused = training.state == JobState::Paused;
-    if (ImGui::Button(paused ? "Resume" : "Pause")) out.push(cmd::GameTrainingControl{paused ? cmd::GameTraining::Resume : cmd::GameTraining::Pause});
+    if (ImGui::Button(paused ? "Resume" : "Pause")) paused ? out.push(cmd::ResumeTraining{}) : out.push(cmd::PauseTraining{});
     ui.remember("game-pause");
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) out.push(cmd::GameTrainingControl{cmd::GameTraining::Cancel});
+    if (ImGui::Button("Cancel")) out.push(cmd::CancelTraining{});
     ui.remember("game-cancel");
     ImGui::EndDisabled();
     if (training.state != JobState::Idle) {
@@ -94,7 +94,7 @@ void GamePanels::draw_networks(const GameSession& g, const UiContext& ui, const 
   ImGui::End();
 }
 
-void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Commands& out) {
+void GamePanels::draw_compose(const GameContent& g, const UiContext& ui, Commands& out) {
   if (ImGui::Begin("Compose")) {
     bool go = false;
     ImGui::SetNextItemWidth(-(ImGui::CalcTextSize("Compose").x + 2 * ImGui::GetStyle().FramePadding.x + ImGui::GetStyle().ItemSpacing.x));
@@ -102,7 +102,7 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
     ui.remember("game-expr-input");
     ImGui::SameLine();
     if (ImGui::Button("Compose")) go = true;
-    if (go) out.push(cmd::GameCompose{text});
+    if (go) out.push(cmd::Compose{text});
     const ExpressionState& e = g.expression();
     if (!e.error.empty() && e.text == text) {
       wrapped(kErrorColour, e.error.message);
@@ -123,18 +123,18 @@ void GamePanels::draw_compose(const GameSession& g, const UiContext& ui, Command
   ImGui::End();
 }
 
-const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const GameViewData> data) {
+const ViewFigure& GamePanels::figure(const GameContent& g, std::shared_ptr<const GameFigureData> data) {
   if (data && data->setting != g.setting()) data.reset();  // another setting's views: not drawn meanwhile
-  // the board is the session's; the other views are the data's (a new computation, a new pointer)
-  auto k = view == GameView::Board ? std::make_tuple(view, std::shared_ptr<const GameViewData>{}, g.views_key(), std::size_t{0})
-                                   : std::make_tuple(view, data, g.starts_key(), view == GameView::Trajectories ? shown : std::size_t{0});
+  // the board is the content's; the other views are the data's (a new computation, a new pointer)
+  auto k = view == GameView::Board ? std::make_tuple(view, std::shared_ptr<const GameFigureData>{}, g.views_key(), std::size_t{0})
+                                   : std::make_tuple(view, data, g.starts_key(), view == GameView::Trajectories ? player.shown : std::size_t{0});
   if (!figure_ || key_ != k) {
     if (view != GameView::Board && !data) figure_ = message_figure(game_view_name(view), "computing the networks' values over the board ...");
     else switch (view) {
       case GameView::Board: figure_ = game_board_view(g); break;
       case GameView::Evf: figure_ = game_evf_view(*data); break;
       case GameView::Policy: figure_ = game_policy_view(*data); break;
-      case GameView::Trajectories: figure_ = game_trajectories_view(*data, shown, &longest); break;
+      case GameView::Trajectories: figure_ = game_trajectories_view(*data, player.shown, &player.longest); break;
       case GameView::Laws: figure_ = game_laws_view(*data); break;
     }
     key_ = std::move(k);
@@ -142,31 +142,7 @@ const ViewFigure& GamePanels::figure(const GameSession& g, std::shared_ptr<const
   return *figure_;
 }
 
-void GamePanels::player_controls(const UiContext& ui, Commands& out) {
-  if (ImGui::Button(playing ? "Pause" : "Play")) {
-    playing = !playing;
-    if (playing && shown >= longest) shown = 0;
-  }
-  ui.remember("game-play");
-  ImGui::SameLine();
-  if (ImGui::Button("Step")) {
-    playing = false;
-    shown = shown >= longest ? 0 : shown + 1;
-  }
-  ui.remember("game-step");
-  ImGui::SameLine();
-  if (ImGui::Button("Reset starts")) out.push(cmd::GameResetStarts{});
-  ImGui::SameLine();
-  ImGui::TextDisabled("click cells to add starts");
-  clock_ += ImGui::GetIO().DeltaTime;
-  if (playing && clock_ > 0.15) {
-    clock_ = 0;
-    if (shown < longest) ++shown;
-    else playing = false;
-  }
-}
-
-void GamePanels::draw_view(const GameSession& g, std::shared_ptr<const GameViewData> data, bool fresh, const std::string& error, const UiContext& ui, Commands& out) {
+void GamePanels::draw_view(const GameContent& g, std::shared_ptr<const GameFigureData> data, bool fresh, const std::string& error, const UiContext& ui, Commands& out) {
   ImGui::Begin("View");
   if (ImGui::BeginTabBar("game-views", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (GameView v : kGameViews) {
@@ -180,7 +156,7 @@ void GamePanels::draw_view(const GameSession& g, std::shared_ptr<const GameViewD
     select_tab = false;
     ImGui::EndTabBar();
   }
-  if (view == GameView::Trajectories) player_controls(ui, out);
+  if (view == GameView::Trajectories) player.draw_controls(ui, out, "click cells to add starts (up to 6); Space plays / pauses");
   if (!error.empty()) wrapped(kErrorColour, "the views could not be computed: " + error);
   const ViewFigure& f = figure(g, std::move(data));
   const ImVec2 top_left = ImGui::GetCursorScreenPos(), avail = ImGui::GetContentRegionAvail();
@@ -199,14 +175,12 @@ void GamePanels::draw_view(const GameSession& g, std::shared_ptr<const GameViewD
   ImGui::End();
   if (!in.cell || in.drag) return;
   if (view == GameView::Trajectories) {
-    out.push(cmd::GameAddStart{*in.cell});
-    shown = 0;
-    playing = true;
+    out.push(cmd::AddStart{*in.cell});
     return;
   }
   const auto& objects = g.layout().objects;
   for (std::size_t o = 0; o < objects.size(); ++o)
-    if (objects[o] == *in.cell) out.push(cmd::GameToggleObject{o});
+    if (objects[o] == *in.cell) out.push(cmd::ToggleObject{o});
 }
 
 }  // namespace ta::app

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app.hpp"
+#include "game_app_views.hpp"
 #include "finite_options.hpp"
 #include "map_catalog.hpp"
 #include "network_set_file.hpp"
@@ -117,7 +118,7 @@ void capture(const Launch& l, Platform& platform, App& app, const std::function<
     std::cerr << "wrote " << l.screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
   }
   if (!l.exported.empty()) {
-    const ViewFigure& f = app.current_figure();
+    const ViewFigure& f = app.document().figure();
     std::string error;
     if (!platform.export_png(f, l.exported, &error)) throw std::runtime_error("cannot export " + l.exported + ": " + error);
     std::cerr << "wrote " << l.exported << " (the " << f.name << " view, " << f.width << "x" << f.height << ")\n";
@@ -165,7 +166,7 @@ int run(Launch& l) {
     }
     // while animating: 60 frames a second for playing trajectories, 20 for training (its live
     // EVFs arrive 20 times a second); swap intervals are not honoured everywhere
-    if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.playing() || settle > 0 ? 16'600 : 50'000));
+    if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.document().playing() || settle > 0 ? 16'600 : 50'000));
     last_frame = std::chrono::steady_clock::now();
     platform.frame([&] { app.frame(); }, inject);
     ++drawn;

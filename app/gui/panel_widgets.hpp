@@ -6,7 +6,7 @@
 
 #include "grid_map.hpp"
 #include "goal_set.hpp"
-#include "session.hpp"
+#include "map_content.hpp"
 
 namespace ta::app {
 

@@ -15,7 +15,7 @@ const char* const kTrainableLabels[] = {"exact (solver)", "eql (extended Q-learn
 
 std::string speed_label(double steps_per_second) { return steps_per_second <= 0 ? "full speed" : thousands(static_cast<long>(steps_per_second)) + " steps/s"; }
 
-void base_task_table(const Session& s, Commands& out) {
+void base_task_table(const MapContent& s, const MapEditing& e, Commands& out) {
   const GridMap& m = s.world()->map();
   const BaseTasks& b = s.bases();
   if (!ImGui::BeginTable("bases", 3, ImGuiTableFlags_RowBg)) return;
@@ -26,7 +26,7 @@ void base_task_table(const Session& s, Commands& out) {
     ImGui::PushID(static_cast<int>(i));
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    const bool editing = s.tool == EditTool::AssignGoals && s.assign_base == i;
+    const bool editing = e.tool == EditTool::AssignGoals && e.base == i;
     if (ImGui::Selectable(b.names[i].c_str(), editing)) out.push(cmd::SetTool{editing ? EditTool::None : EditTool::AssignGoals, i});
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("click, then click goals on the Map view to add or remove them");
     ImGui::TableNextColumn();
@@ -44,7 +44,7 @@ void base_task_table(const Session& s, Commands& out) {
 }
 
 // The bar: the share of EVF entries already within 1e-5 of the exact ones, over every table.
-void training_progress(const Session& s, const UiContext& ui) {
+void training_progress(const MapContent& s, const UiContext& ui) {
   const JobStatus& st = ui.training;
   const auto t = s.trained();
   const bool exact = st.title == "train exact" || (t && t->learner == LearnerKind::Exact);
@@ -77,7 +77,7 @@ int trainable_index(LearnerKind k) {
   return 0;
 }
 
-void TrainingControls::draw(const Session& s, const UiContext& ui, Commands& out) {
+void TrainingControls::draw(const MapContent& s, const UiContext& ui, Commands& out) {
   ImGui::SetNextItemWidth(230 * ui.ui_scale);
   ImGui::Combo("learner", &learner, kTrainableLabels, 4);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the learner for Train; it shows the one that made the EVFs on screen");
@@ -123,13 +123,13 @@ void TrainingControls::draw(const Session& s, const UiContext& ui, Commands& out
   training_progress(s, ui);
 }
 
-void TasksPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
+void TasksPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out) {
   if (!ImGui::Begin("Base tasks")) {
     ImGui::End();
     return;
   }
   const GridMap& m = s.world()->map();
-  base_task_table(s, out);
+  base_task_table(s, e, out);
   ImGui::SetNextItemWidth(90 * ui.ui_scale);
   ImGui::InputText("##newname", &new_name);
   ImGui::SameLine();

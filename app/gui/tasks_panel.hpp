@@ -20,7 +20,7 @@ struct TrainingControls {
   std::vector<double> speeds{0, 100'000, 10'000, 1'000};  // steps/s, 0: as fast as it goes
   int speed = 0;
 
-  void draw(const Session& s, const UiContext& ui, Commands& out);
+  void draw(const MapContent& s, const UiContext& ui, Commands& out);
 };
 
 struct TasksPanel {
@@ -28,7 +28,7 @@ struct TasksPanel {
   std::string problem;  // why the last Add task was refused (set when it is applied)
   TrainingControls training;
 
-  void draw(const Session& s, const UiContext& ui, Commands& out);
+  void draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out);
 };
 
 }  // namespace ta::app

@@ -1,5 +1,5 @@
 #pragma once
-// What a panel may read while it draws besides the session: the workers' states and results,
+// What a panel may read while it draws besides its document's content: the workers' states and results,
 // the sizes the UI is drawn at, and a registry of where items were drawn (for tests).
 #include <imgui.h>
 

@@ -4,18 +4,18 @@
 
 namespace ta::app {
 
-ViewPanel::Key ViewPanel::key(const Session& s, const UiContext& ui) const {
-  return {view, s.result_version(), ui.laws_version, ui.experiment_version, ui.analysis.active() && ui.analysis.title != "laws", s.tool, s.assign_base,
-          laws.row, player.play.shown, s.picked(), player.play.starts, s.map_problem().cell};
+ViewPanel::Key ViewPanel::key(const MapContent& s, const MapEditing& e, const UiContext& ui) const {
+  return {view, s.result_version(), ui.laws_version, ui.experiment_version, ui.analysis.active() && ui.analysis.title != "laws", e,
+          laws.row, player.shown, s.picked(), s.starts(), s.map_problem().cell};
 }
 
-ViewFigure ViewPanel::build(const Session& s, const UiContext& ui, const Key& k) {
+ViewFigure ViewPanel::build(const MapContent& s, const MapEditing& e, const UiContext& ui, const Key& k) {
   switch (view) {
-    case View::Map: return map_view(s);
+    case View::Map: return map_view(s, e);
     case View::Evf: return evf_view(s);
     case View::Actions: return actions_view(s);
     case View::Policy: return policy_view(s);
-    case View::Trajectories: return trajectories_view(s, player.play, &player.longest);
+    case View::Trajectories: return trajectories_view(s, player.shown, &player.longest);
     case View::Rewards: return rewards_view(s);
     case View::Table: return table_view(s);
     case View::Hasse: return hasse_view(s);
@@ -30,11 +30,10 @@ ViewFigure ViewPanel::build(const Session& s, const UiContext& ui, const Key& k)
   return message_figure("tour", "Tour");
 }
 
-const ViewFigure& ViewPanel::figure(const Session& s, const UiContext& ui) {
-  player.follow(s);
-  const Key k = key(s, ui);
+const ViewFigure& ViewPanel::figure(const MapContent& s, const MapEditing& e, const UiContext& ui) {
+  const Key k = key(s, e, ui);
   if (!figure_ || key_ != k) {
-    figure_ = build(s, ui, k);
+    figure_ = build(s, e, ui, k);
     key_ = k;
   }
   return *figure_;
@@ -55,7 +54,7 @@ void ViewPanel::tabs(const UiContext& ui) {
   ImGui::EndTabBar();
 }
 
-void ViewPanel::state_banner(const Session& s, const UiContext& ui, Commands& out) const {
+void ViewPanel::state_banner(const MapContent& s, const UiContext& ui, Commands& out) const {
   // say plainly when what is drawn comes from EVFs that are not (yet) learned
   const auto t = s.trained();
   if (!t || t->finished || view == View::Tour || view == View::Experiments) return;
@@ -75,19 +74,19 @@ void ViewPanel::state_banner(const Session& s, const UiContext& ui, Commands& ou
   if (ImGui::Button("Train again")) out.push(cmd::Train{std::nullopt});
 }
 
-void ViewPanel::clicked(const Session& s, const FigureInput& in, const ViewFigure& f, Commands& out) {
+void ViewPanel::clicked(const MapContent& s, const MapEditing& e, const FigureInput& in, const ViewFigure& f, Commands& out) {
   if (in.node >= 0 && static_cast<std::size_t>(in.node) < f.node_expressions.size()) {
     const std::string& e = f.node_expressions[static_cast<std::size_t>(in.node)];
     out.push(cmd::Compose{e, true, "composed " + e + (f.hasse ? " from the lattice" : " from the table")});
   }
   if (!in.cell) return;
-  if (s.tool != EditTool::None) {
+  if (e.tool != EditTool::None) {
     out.push(cmd::EditCell{*in.cell, in.drag});
     return;
   }
   if (in.drag) return;
   if (view == View::Trajectories) {
-    if (const int state = s.world()->domain.state_at(*in.cell); state >= 0) player.add_start(static_cast<std::size_t>(state));
+    out.push(cmd::AddStart{*in.cell});
   } else if (const int goal = s.world()->map().goal_at(*in.cell); goal >= 0) {
     GoalSet p = s.picked();
     const auto g = static_cast<std::size_t>(goal);
@@ -96,20 +95,20 @@ void ViewPanel::clicked(const Session& s, const FigureInput& in, const ViewFigur
   }
 }
 
-void ViewPanel::draw(const Session& s, const UiContext& ui, Commands& out) {
+void ViewPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out) {
   ImGui::Begin("View");
   tabs(ui);
   state_banner(s, ui, out);
   if (view == View::Laws) {
-    laws.draw(s, ui, out, figure(s, ui), area_);
+    laws.draw(s, ui, out, figure(s, e, ui), area_);
   } else if (view == View::Experiments) {
-    experiments.draw(s, ui, out, figure(s, ui), area_);
+    experiments.draw(s, ui, out, figure(s, e, ui), area_);
   } else if (view == View::Tour) {
     tour.draw(s, ui, area_);
   } else {
-    if (view == View::Trajectories) player.draw_controls(ui);
-    const ViewFigure& f = figure(s, ui);
-    clicked(s, area_.draw(f, ImGui::GetContentRegionAvail(), true, value_tip(s), ui), f, out);
+    if (view == View::Trajectories) player.draw_controls(ui, out, "click cells to add start states (up to 4); Space plays / pauses");
+    const ViewFigure& f = figure(s, e, ui);
+    clicked(s, e, area_.draw(f, ImGui::GetContentRegionAvail(), true, value_tip(s), ui), f, out);
   }
   ImGui::End();
 }

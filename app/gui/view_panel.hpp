@@ -6,6 +6,7 @@
 #include "commands.hpp"
 #include "figure_area.hpp"
 #include "ui_context.hpp"
+#include "trajectory_player.hpp"
 #include "view_tabs.hpp"
 
 namespace ta::app {
@@ -23,9 +24,9 @@ class ViewPanel {
     view = v;
     select_tab = true;
   }
-  void draw(const Session& s, const UiContext& ui, Commands& out);
+  void draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out);
   // The current view's figure (Export writes it).
-  const ViewFigure& figure(const Session& s, const UiContext& ui);
+  const ViewFigure& figure(const MapContent& s, const MapEditing& e, const UiContext& ui);
   const render::Style& figure_style() const { return area_.style(); }
 
  private:
@@ -34,18 +35,18 @@ class ViewPanel {
     View view;
     std::uint64_t result, laws, experiment;
     bool experiment_running;
-    EditTool tool;
-    std::size_t assign_base, law_row, shown;
+    MapEditing editing;
+    std::size_t law_row, shown;
     GoalSet picked;
     std::vector<std::size_t> starts;
     std::optional<Cell> problem;
     bool operator==(const Key&) const = default;
   };
-  Key key(const Session& s, const UiContext& ui) const;
-  ViewFigure build(const Session& s, const UiContext& ui, const Key& k);
+  Key key(const MapContent& s, const MapEditing& e, const UiContext& ui) const;
+  ViewFigure build(const MapContent& s, const MapEditing& e, const UiContext& ui, const Key& k);
   void tabs(const UiContext& ui);
-  void state_banner(const Session& s, const UiContext& ui, Commands& out) const;
-  void clicked(const Session& s, const FigureInput& in, const ViewFigure& f, Commands& out);
+  void state_banner(const MapContent& s, const UiContext& ui, Commands& out) const;
+  void clicked(const MapContent& s, const MapEditing& e, const FigureInput& in, const ViewFigure& f, Commands& out);
 
   FigureArea area_;
   std::optional<ViewFigure> figure_;

@@ -9,50 +9,7 @@
 
 namespace ta::app {
 
-void TrajectoryPlayer::follow(const Session& s) {
-  if (world == s.world().get()) return;
-  world = s.world().get();
-  play = {};
-  play.starts = s.world()->domain.corner_starts();
-}
-
-void TrajectoryPlayer::toggle() {
-  playing = !playing;
-  // played to the end (or never animated): start again from the first step
-  if (playing && play.shown >= longest) play.shown = 1;
-}
-
-void TrajectoryPlayer::add_start(std::size_t state) {
-  if (play.shown > (1u << 29)) play.starts.clear();  // the first click replaces the corner starts
-  if (play.starts.size() >= 4) play.starts.erase(play.starts.begin());
-  play.starts.push_back(state);
-  play.shown = 1;
-  playing = true;
-}
-
-void TrajectoryPlayer::draw_controls(const UiContext& ui) {
-  if (ImGui::Button(playing ? "Pause" : "Play")) toggle();
-  ui.remember("play-button");
-  ImGui::SameLine();
-  if (ImGui::Button("Step")) {
-    playing = false;
-    play.shown = play.shown >= longest ? 1 : play.shown + 1;  // past the end: from the first step again
-  }
-  ui.remember("step-button");
-  ImGui::SameLine();
-  if (ImGui::Button("Clear starts")) play = {};
-  ImGui::SameLine();
-  ImGui::TextDisabled("click cells to add start states (up to 4); Space plays / pauses");
-  // the animation: one step every 0.15 s
-  clock += ImGui::GetIO().DeltaTime;
-  if (playing && clock > 0.15) {
-    clock = 0;
-    if (play.shown < longest) ++play.shown;
-    else playing = false;
-  }
-}
-
-void LawsTab::draw(const Session& s, const UiContext& ui, Commands& out, const ViewFigure& map, FigureArea& area) {
+void LawsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, const ViewFigure& map, FigureArea& area) {
   const auto t = s.trained();
   const auto& l = ui.laws;
   const bool current = l && t && l->world == s.world() && l->generation == t->generation;
@@ -109,7 +66,7 @@ void LawsTab::draw(const Session& s, const UiContext& ui, Commands& out, const V
   ImGui::EndChild();
 }
 
-void ExperimentsTab::draw(const Session& s, const UiContext& ui, Commands& out, const ViewFigure& plot, FigureArea& area) {
+void ExperimentsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, const ViewFigure& plot, FigureArea& area) {
   const char* names[] = {"samples (thesis Fig. 4.5: steps per Four Rooms task)", "forty-goals (thesis Fig. 5.18: steps until all 2^40 tasks)"};
   ImGui::SetNextItemWidth(380 * ui.ui_scale);
   ImGui::Combo("experiment", &choice, names, 2);
@@ -135,11 +92,11 @@ void ExperimentsTab::draw(const Session& s, const UiContext& ui, Commands& out, 
   area.draw(plot, ImGui::GetContentRegionAvail(), false, value_tip(s), ui);
 }
 
-void TourTab::draw(const Session& s, const UiContext& ui, FigureArea& area) {
+void TourTab::draw(const MapContent& s, const UiContext& ui, FigureArea& area) {
   struct Step {
     const char* title;
     const char* text;
-    const char* figure;  // a canonical figure, "" for standard vs EVFs, "live" for the session's policy
+    const char* figure;  // a canonical figure, "" for standard vs EVFs, "live" for the content's policy
   };
   static const Step steps[] = {
       {"1. Tasks are rewards at goals",

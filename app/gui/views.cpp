@@ -19,7 +19,7 @@ const char* const kViewNames[] = {"map", "evf", "actions", "policy", "trajectori
 const char* const kViewLabels[] = {"Map",   "EVF",          "Action values", "Value + policy", "Trajectories", "Rewards",
                                    "Boolean table", "Hasse diagram", "Experiments", "Laws", "Tour"};
 
-double clip_of(const Session& s) {
+double clip_of(const MapContent& s) {
   return s.world()->family.spec().task_class == TaskClass::Dsp ? s.world()->family.spec().rbar_min : render::kNoValue;
 }
 
@@ -28,7 +28,7 @@ ViewFigure needs_evfs(const std::string& name) { return message_figure(name, "No
 // The colours of a value view. While the EVFs are still being learned they keep one range, the
 // values the task class allows (goal rewards down to the longest path's cost), so the heatmap
 // does not re-colour itself at every snapshot; finished EVFs use their own range (`own`).
-Scale live_scale(const Session& s, const Scale& own) {
+Scale live_scale(const MapContent& s, const Scale& own) {
   const auto t = s.trained();
   if (!t || t->finished) return own;
   const RewardSpec& sp = s.world()->family.spec();
@@ -54,15 +54,15 @@ std::string view_names() {
   return out;
 }
 
-ViewFigure map_view(const Session& s) {
+ViewFigure map_view(const MapContent& s, const MapEditing& editing) {
   const GridDomain& d = s.world()->domain;
   CellGrid g = render::empty_grid(d);
   // the goals of what is being edited or picked, else of the current expression
   std::optional<GoalSet> marked;
   std::string what;
-  if (s.tool == EditTool::AssignGoals && s.assign_base < s.bases().sets.size()) {
-    marked = s.bases().sets[s.assign_base];
-    what = "goals of " + s.bases().names[s.assign_base];
+  if (editing.tool == EditTool::AssignGoals && editing.base < s.bases().sets.size()) {
+    marked = s.bases().sets[editing.base];
+    what = "goals of " + s.bases().names[editing.base];
   } else if (!s.picked().empty()) {
     marked = s.picked();
     what = "picked goals";
@@ -95,28 +95,28 @@ ViewFigure map_view(const Session& s) {
   return f;
 }
 
-ViewFigure evf_view(const Session& s) {
+ViewFigure evf_view(const MapContent& s) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs("evf");
   const render::EvfGridData data = render::evf_grid(s.world()->domain, *evf);
   return render::evf_figure(data, s.composed_title(), live_scale(s, render::value_scale(render::grids_of(data), std::nullopt, clip_of(s))));
 }
 
-ViewFigure actions_view(const Session& s) {
+ViewFigure actions_view(const MapContent& s) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs("actions");
   const render::ActionValueData data = render::action_values(s.world()->domain, *evf);
   return render::actions_figure(data, s.composed_title(), live_scale(s, render::actions_scale(data)));
 }
 
-ViewFigure policy_view(const Session& s) {
+ViewFigure policy_view(const MapContent& s) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs("policy");
   const render::PolicyData p = render::policy_of(s.world()->domain, *evf);
   return render::policy_figure(p, s.composed_title(), live_scale(s, render::value_scale({&p.values})));
 }
 
-ViewFigure trajectories_view(const Session& s, const TrajectoryPlay& play, std::size_t* longest) {
+ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs("trajectories");
   const GridDomain& d = s.world()->domain;
@@ -127,18 +127,19 @@ ViewFigure trajectories_view(const Session& s, const TrajectoryPlay& play, std::
   Rng rng(1);  // the same slips at every redraw
   std::vector<render::Path> paths;
   std::size_t most = 0;
-  for (std::size_t i = 0; i < play.starts.size(); ++i) {
-    const Trajectory t = rollout(s.world()->family, task, policy, play.starts[i], static_cast<int>(4 * d.state_count()), &rng);
-    most = std::max(most, t.states.size());
-    render::Path path{{}, t.terminated && play.shown >= t.states.size(), render::path_color(i)};
-    for (std::size_t k = 0; k < t.states.size() && k < play.shown; ++k) path.cells.push_back(d.cell_of(t.states[k]));
+  for (std::size_t i = 0; i < s.starts().size(); ++i) {
+    const Trajectory t = rollout(s.world()->family, task, policy, s.starts()[i], static_cast<int>(4 * d.state_count()), &rng);
+    most = std::max(most, t.states.size() - 1);
+    // shown steps from the start: shown + 1 states
+    render::Path path{{}, t.terminated && shown + 1 >= t.states.size(), render::path_color(i)};
+    for (std::size_t k = 0; k < t.states.size() && k <= shown; ++k) path.cells.push_back(d.cell_of(t.states[k]));
     paths.push_back(std::move(path));
   }
   if (longest) *longest = most;
   return render::trajectories_figure(p, std::move(paths), s.composed_title(), live_scale(s, render::value_scale({&p.values})));
 }
 
-ViewFigure rewards_view(const Session& s) {
+ViewFigure rewards_view(const MapContent& s) {
   const auto goals = s.composed_goals();
   if (!goals) return message_figure("rewards", "No expression yet.");
   const CellGrid g = render::goal_rewards(s.world()->domain, boolean_task(*goals, s.world()->family.spec()));
@@ -147,7 +148,7 @@ ViewFigure rewards_view(const Session& s) {
 
 namespace {
 
-render::LatticeData lattice_for(const Session& s, bool* whole) {
+render::LatticeData lattice_for(const MapContent& s, bool* whole) {
   const GridDomain& d = s.world()->domain;
   *whole = s.lattice().log2_task_count() <= 4;
   const auto current = s.composed_goals();
@@ -164,7 +165,7 @@ render::LatticeData lattice_for(const Session& s, bool* whole) {
 
 }  // namespace
 
-ViewFigure table_view(const Session& s) {
+ViewFigure table_view(const MapContent& s) {
   bool whole = false;
   const render::LatticeData data = lattice_for(s, &whole);
   const std::string title = whole ? "Boolean table of " + s.world()->map().name + ": click a task to compose it"
@@ -175,14 +176,14 @@ ViewFigure table_view(const Session& s) {
   return render::table_figure(data, title, note);
 }
 
-ViewFigure hasse_view(const Session& s) {
+ViewFigure hasse_view(const MapContent& s) {
   bool whole = false;
   const render::LatticeData data = lattice_for(s, &whole);
   const std::string title = whole ? "The lattice of tasks: click a task to compose it" : "Around " + s.composed_title() + " in the lattice: click a task to compose it";
   return render::hasse_figure(data, title, render::scale_of(render::thumbnails(data), render::ColorMap::Viridis), "goal reward");
 }
 
-ViewFigure laws_map_view(const Session& s, const LawReport& report, std::size_t law) {
+ViewFigure laws_map_view(const MapContent& s, const LawReport& report, std::size_t law) {
   if (law >= report.laws.size()) return message_figure("laws", "No law selected.");
   const LawResult& l = report.laws[law];
   const CellGrid g = render::state_values(s.world()->domain, l.per_state);

@@ -1,5 +1,5 @@
 #pragma once
-// Every view of the app as a figure, built from the session by render/'s view builders (the ones
+// Every view of the app as a figure, built from a map's content by render/'s view builders (the ones
 // `render` and `figures` use). The window draws it scaled to fit; Export draws the very same
 // call at its natural size into a PNG.
 #include <functional>
@@ -9,36 +9,38 @@
 
 #include "view_figures.hpp"
 #include "law_check.hpp"
-#include "session.hpp"
+#include "map_content.hpp"
+#include "map_editing.hpp"
 
 namespace ta::app {
 
 enum class View { Map, Evf, Actions, Policy, Trajectories, Rewards, Table, Hasse, Experiments, Laws, Tour };
 inline constexpr View kViews[] = {View::Map,   View::Evf,  View::Actions,     View::Policy, View::Trajectories, View::Rewards,
                                   View::Table, View::Hasse, View::Experiments, View::Laws,   View::Tour};
+// The object game's views (named in game_app_views.hpp).
+enum class GameView { Board, Evf, Policy, Trajectories, Laws };
+inline constexpr GameView kGameViews[] = {GameView::Board, GameView::Evf, GameView::Policy, GameView::Trajectories, GameView::Laws};
 const char* view_name(View v);   // the --view name: map, evf, actions, ...
 const char* view_label(View v);  // the tab's label
 std::optional<View> parse_view(const std::string& name);
 std::string view_names();  // "map, evf, ..." for messages
 
-// A view is a render::Figure, built by render/'s view builders from the session's data.
+// A view is a render::Figure, built by render/'s view builders from the content's data.
 using ViewFigure = render::Figure;
 using render::message_figure;
 
-ViewFigure map_view(const Session& s);
-ViewFigure evf_view(const Session& s);
-ViewFigure actions_view(const Session& s);
-ViewFigure policy_view(const Session& s);
-// starts: the chosen start states; shown: how many steps of each path to draw (animation)
-struct TrajectoryPlay {
-  std::vector<std::size_t> starts;
-  std::size_t shown = 1u << 30;
-};
-ViewFigure trajectories_view(const Session& s, const TrajectoryPlay& play, std::size_t* longest = nullptr);
-ViewFigure rewards_view(const Session& s);
-ViewFigure table_view(const Session& s);
-ViewFigure hasse_view(const Session& s);
-ViewFigure laws_map_view(const Session& s, const LawReport& report, std::size_t law);
+// editing: its base task's goals are marked
+ViewFigure map_view(const MapContent& s, const MapEditing& editing);
+ViewFigure evf_view(const MapContent& s);
+ViewFigure actions_view(const MapContent& s);
+ViewFigure policy_view(const MapContent& s);
+// Episodes from the content's starts; shown: steps of each drawn (the animation); longest: set to
+// the longest episode's steps
+ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest = nullptr);
+ViewFigure rewards_view(const MapContent& s);
+ViewFigure table_view(const MapContent& s);
+ViewFigure hasse_view(const MapContent& s);
+ViewFigure laws_map_view(const MapContent& s, const LawReport& report, std::size_t law);
 ViewFigure experiment_view(const ExperimentSnapshot& e);
 // What an experiment's figure shows and the thesis's point, in a sentence or two.
 std::string experiment_caption(const std::string& name);

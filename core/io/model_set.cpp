@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "map_tasks.hpp"
+#include "task_lattice.hpp"
 
 namespace ta::io {
 namespace {
@@ -66,6 +68,33 @@ ModelSet load_model_set(const std::vector<std::string>& paths) {
   if (paths.empty()) throw ModelFileError("(no file)", "no model to load");
   ModelSet set;
   for (const auto& path : paths) set.add(path);
+  return set;
+}
+
+std::vector<std::size_t> ModelSet::saved_order() const {
+  const std::vector<std::string> order = named_boolean_tasks(map).names;
+  auto rank = [&](std::size_t i) { return static_cast<std::size_t>(std::find(order.begin(), order.end(), models[i].task_name) - order.begin()); };
+  std::vector<std::size_t> by(models.size());
+  for (std::size_t i = 0; i < by.size(); ++i) by[i] = i;
+  std::stable_sort(by.begin(), by.end(), [&](std::size_t x, std::size_t y) { return rank(x) != rank(y) ? rank(x) < rank(y) : models[x].task_name < models[y].task_name; });
+  return by;
+}
+
+ModelSet load_models_beside(const std::string& path, std::size_t* skipped) {
+  namespace fs = std::filesystem;
+  ModelSet set;
+  set.add(path);
+  *skipped = 0;
+  std::error_code ec;
+  const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    if (e.path().extension() != ".npz" || fs::equivalent(e.path(), path, ec)) continue;
+    try {
+      set.add(e.path().string());
+    } catch (const std::exception&) {
+      ++*skipped;  // not one of this set
+    }
+  }
   return set;
 }
 

@@ -24,6 +24,9 @@ struct ModelSet {
   // be read or does not compose with the first: another map, other rewards, a name used twice,
   // a task that does not read.
   void add(const std::string& path);
+  // The models' indices in the order they were saved in: the order of the task lines of the
+  // set's map, then by name.
+  std::vector<std::size_t> saved_order() const;
 };
 
 // "" when a model made on map b with spec sb composes with one made on a with sa; else what differs.
@@ -31,5 +34,9 @@ std::string structural_difference(const GridMap& a, const RewardSpec& sa, const 
 
 // Loads and checks the files (ModelSet::add on each); throws on the first that does not compose.
 ModelSet load_model_set(const std::vector<std::string>& paths);
+
+// The models saved together with `path`: that file (which must load) and every .npz beside it
+// that composes with it, each read once; *skipped: the other .npz files there.
+ModelSet load_models_beside(const std::string& path, std::size_t* skipped);
 
 }  // namespace ta::io

@@ -1,6 +1,6 @@
 #pragma once
 // What the object game's views draw that takes network passes (values over the board, episodes,
-// the Laws view's scores), computed from a self-contained copy of the session's inputs, so the
+// the Laws view's scores), computed from a self-contained copy of the content's inputs, so the
 // app computes it on a worker while the window draws the last result. No threads here.
 #include <cstdint>
 #include <functional>
@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "game_task_views.hpp"
+#include "game_task_grids.hpp"
 #include "network_set.hpp"
 
 namespace ta::app {
 
-// A moment of the session: its networks (copied), the expression, the board and the starts.
+// A moment of the content: its networks (copied), the expression, the board and the starts.
 // views_key changes with the networks, the expression or the layout; starts_key with the starts.
-struct GameViewInput {
+struct GameSnapshot {
   game::Setting setting = game::Setting::Dsp;
   std::vector<dqn::NamedNetwork> nets;
   RewardSpec values;
@@ -35,16 +35,16 @@ struct GameLaws {
   std::optional<std::string> ceiling;
 };
 
-struct GameViewData {
+struct GameFigureData {
   std::uint64_t views_key = 0, starts_key = 0;
   game::Setting setting = game::Setting::Dsp;
   game::Layout layout;  // the board the views are of
   std::string title;
-  figures::GameTaskViews views;
+  figures::GameTaskGrids views;
   std::vector<dqn::GameEpisode> episodes;
   std::vector<render::Path> paths;
   std::optional<GameLaws> laws;
-  // computed for this moment of the session (and with the laws when they are wanted)
+  // computed for this moment of the content (and with the laws when they are wanted)
   bool answers(std::uint64_t views, std::uint64_t starts, bool with_laws) const {
     return views_key == views && starts_key == starts && (!with_laws || laws);
   }
@@ -52,6 +52,6 @@ struct GameViewData {
 
 // `previous`: its parts whose keys still hold are reused, not computed again. `check` is called
 // between the parts (it may throw to stop the computation).
-GameViewData compute_game_view_data(const GameViewInput& in, const GameViewData* previous, const std::function<void()>& check = [] {});
+GameFigureData compute_game_figure_data(const GameSnapshot& in, const GameFigureData* previous, const std::function<void()>& check = [] {});
 
 }  // namespace ta::app

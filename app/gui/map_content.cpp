@@ -1,6 +1,7 @@
-#include "session.hpp"
+#include "map_content.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "algebra.hpp"
 #include "evf_algebra.hpp"
@@ -26,22 +27,22 @@ char next_free_letter(const std::vector<char>& cells) {
 
 }  // namespace
 
-Session::Session() {
+MapContent::MapContent() {
   open_shipped_map("four-rooms");
 }
 
-Session::Document Session::document() const { return {world_->map(), settings_, map_source_, edited_, bases_}; }
+MapContent::UndoStep MapContent::undo_step() const { return {world_->map(), settings_, map_source_, edited_, bases_}; }
 
-void Session::restore(const Document& d) {
+void MapContent::restore(const UndoStep& d) {
   std::vector<std::vector<Cell>> cells;
   for (const auto& set : d.bases.sets) cells.push_back(cells_of(d.map, set));
   if (set_world(d.map, d.settings, d.source, d.bases.names, cells)) edited_ = d.edited;
 }
 
 template <class Edit>
-bool Session::undoable(Edit edit, bool marks_edited) {
+bool MapContent::undoable(Edit edit, bool marks_edited) {
   if (!world_) return edit();  // the first map: nothing to go back to
-  Document before = document();
+  UndoStep before = undo_step();
   if (!edit()) return false;
   undo_.push_back(std::move(before));
   if (undo_.size() > kUndoSteps) undo_.erase(undo_.begin());
@@ -50,19 +51,19 @@ bool Session::undoable(Edit edit, bool marks_edited) {
   return true;
 }
 
-bool Session::travel(std::vector<Document>& from, std::vector<Document>& to) {
+bool MapContent::travel(std::vector<UndoStep>& from, std::vector<UndoStep>& to) {
   if (from.empty()) return false;
-  to.push_back(document());
-  const Document d = std::move(from.back());
+  to.push_back(undo_step());
+  const UndoStep d = std::move(from.back());
   from.pop_back();
   restore(d);
   return true;
 }
 
-bool Session::undo() { return travel(undo_, redo_); }
-bool Session::redo() { return travel(redo_, undo_); }
+bool MapContent::undo() { return travel(undo_, redo_); }
+bool MapContent::redo() { return travel(redo_, undo_); }
 
-bool Session::open_map_text(const std::string& text, const std::string& source) {
+bool MapContent::open_map_text(const std::string& text, const std::string& source) {
   GridMap m;
   try {
     m = parse_map(text, source);
@@ -88,7 +89,7 @@ bool Session::open_map_text(const std::string& text, const std::string& source) 
   return opened;
 }
 
-bool Session::open_map_file(const std::string& path) {
+bool MapContent::open_map_file(const std::string& path) {
   try {
     const GridMap m = load_map_file(path);
     return open_map_text(write_map(m), path);
@@ -98,7 +99,7 @@ bool Session::open_map_file(const std::string& path) {
   }
 }
 
-bool Session::open_shipped_map(const std::string& name) {
+bool MapContent::open_shipped_map(const std::string& name) {
   try {
     return open_map_text(write_map(load_shipped_map(name)), name);
   } catch (const MapError& e) {
@@ -107,7 +108,7 @@ bool Session::open_shipped_map(const std::string& name) {
   }
 }
 
-bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
+bool MapContent::set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
                         const std::vector<std::vector<Cell>>& cells) {
   std::shared_ptr<const World> w;
   try {
@@ -121,6 +122,7 @@ bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& 
   map_source_ = source;
   map_problem_ = {};
   draft_ = world_->map().cells;
+  reset_starts();
   // base tasks keep their goals by cell; goals that are gone are dropped
   BaseTasks b;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -135,7 +137,7 @@ bool Session::set_world(GridMap map, const WorldSettings& s, const std::string& 
   return true;
 }
 
-std::string Session::map_text() const {
+std::string MapContent::map_text() const {
   GridMap m = world_->map();
   // the map's dense tasks stay; its Boolean tasks are the base tasks now
   std::erase_if(m.tasks, [](const NamedTask& t) { return !t.dense; });
@@ -149,7 +151,7 @@ std::string Session::map_text() const {
   return write_map(m);
 }
 
-std::string Session::draft_text() const {
+std::string MapContent::draft_text() const {
   // the grid alone: the base tasks follow their goals by cell (set_world), so a goal removed from
   // the grid leaves the tasks that had it instead of making their lines wrong
   GridMap m = world_->map();
@@ -158,7 +160,7 @@ std::string Session::draft_text() const {
   return write_map(m);
 }
 
-bool Session::rebuild_from_draft() {
+bool MapContent::rebuild_from_draft() {
   const GridMap& old = world_->map();
   std::vector<std::vector<Cell>> cells;
   for (const auto& s : bases_.sets) cells.push_back(cells_of(old, s));
@@ -177,7 +179,7 @@ bool Session::rebuild_from_draft() {
   return set_world(std::move(m), settings_, map_source_, names, cells);
 }
 
-bool Session::toggle_wall(Cell c) {
+bool MapContent::toggle_wall(Cell c) {
   const GridMap& m = world_->map();
   if (c.row < 0 || c.col < 0 || c.row >= m.rows || c.col >= m.cols) return false;
   const auto i = static_cast<std::size_t>(c.row * m.cols + c.col);
@@ -192,7 +194,7 @@ bool Session::toggle_wall(Cell c) {
       true);
 }
 
-bool Session::toggle_goal(Cell c) {
+bool MapContent::toggle_goal(Cell c) {
   const GridMap& m = world_->map();
   if (c.row < 0 || c.col < 0 || c.row >= m.rows || c.col >= m.cols) return false;
   if (m.goals_all) {
@@ -221,7 +223,7 @@ bool Session::toggle_goal(Cell c) {
       true);
 }
 
-bool Session::apply_settings(const WorldSettings& s) {
+bool MapContent::apply_settings(const WorldSettings& s) {
   const std::string problem = settings_problem(s);
   if (!problem.empty()) {
     map_problem_ = {problem, 0, 0};
@@ -239,7 +241,7 @@ bool Session::apply_settings(const WorldSettings& s) {
       false);
 }
 
-bool Session::add_base_task(const std::string& name, std::string* problem) {
+bool MapContent::add_base_task(const std::string& name, std::string* problem) {
   if (!is_valid_task_name(name)) {
     *problem = "'" + name + "' is not a task name (letters, digits, _; not a keyword)";
     return false;
@@ -252,27 +254,25 @@ bool Session::add_base_task(const std::string& name, std::string* problem) {
       [&] {
         bases_.names.push_back(name);
         bases_.sets.emplace_back(world_->domain.goal_count());
-        assign_base = bases_.names.size() - 1;
         bases_changed();
         return true;
       },
       true);
 }
 
-void Session::remove_base_task(std::size_t i) {
+void MapContent::remove_base_task(std::size_t i) {
   if (i >= bases_.names.size()) return;
   undoable(
       [&] {
         bases_.names.erase(bases_.names.begin() + static_cast<std::ptrdiff_t>(i));
         bases_.sets.erase(bases_.sets.begin() + static_cast<std::ptrdiff_t>(i));
-        assign_base = 0;
         bases_changed();
         return true;
       },
       true);
 }
 
-void Session::toggle_goal_of_base(std::size_t base, std::size_t goal) {
+void MapContent::toggle_goal_of_base(std::size_t base, std::size_t goal) {
   if (base >= bases_.sets.size() || goal >= world_->domain.goal_count()) return;
   undoable(
       [&] {
@@ -284,7 +284,7 @@ void Session::toggle_goal_of_base(std::size_t base, std::size_t goal) {
       true);
 }
 
-void Session::use_generators() {
+void MapContent::use_generators() {
   undoable(
       [&] {
         bases_ = generators_from_well_order(world_->domain.goal_count());
@@ -294,7 +294,7 @@ void Session::use_generators() {
       true);
 }
 
-void Session::bases_changed() {
+void MapContent::bases_changed() {
   ++generation_;
   lattice_.emplace(world_->domain.goal_count(), bases_);
   // the history keeps what still reads over these base tasks (another map's names go)
@@ -321,14 +321,14 @@ void Session::bases_changed() {
   recompose();
 }
 
-bool Session::accept(std::shared_ptr<const TrainingSnapshot> s) {
+bool MapContent::accept(std::shared_ptr<const TrainingSnapshot> s) {
   if (!s || s->world != world_ || s->generation != generation_) return false;
   trained_ = std::move(s);
   recompose();
   return true;
 }
 
-bool Session::compose(const std::string& text, bool to_history) {
+bool MapContent::compose(const std::string& text, bool to_history) {
   expr_.text = text;
   try {
     expr_.expr = parse_expr(text, bases_.names);
@@ -349,7 +349,7 @@ bool Session::compose(const std::string& text, bool to_history) {
   return true;
 }
 
-void Session::recompose() {
+void MapContent::recompose() {
   ++result_version_;
   composed_.reset();
   if (!trained_ || !expr_.expr) return;
@@ -358,14 +358,14 @@ void Session::recompose() {
   composed_ = ta::compose(*expr_.expr, ptrs, trained_->sup, trained_->inf);
 }
 
-std::optional<GoalSet> Session::composed_goals() const {
+std::optional<GoalSet> MapContent::composed_goals() const {
   if (!expr_.expr) return std::nullopt;
   return evaluate(*expr_.expr, GoalSetAlgebra{world_->domain.goal_count(), &bases_.sets});
 }
 
-std::string Session::composed_title() const { return expr_.expr ? print_expr(*expr_.expr, bases_.names, Notation::Unicode) : "(none)"; }
+std::string MapContent::composed_title() const { return expr_.expr ? print_expr(*expr_.expr, bases_.names, Notation::Unicode) : "(none)"; }
 
-std::string Session::picked_expression(bool* expressible) const {
+std::string MapContent::picked_expression(bool* expressible) const {
   const Expressibility ex = lattice_->express(picked_);
   *expressible = ex.expressible;
   if (ex.expressible) return print_expr(ex.expression->expr, bases_.names) + (ex.expression->exact ? "" : "   (not proven minimal)");
@@ -373,6 +373,18 @@ std::string Session::picked_expression(bool* expressible) const {
   if (ex.inseparable.empty()) return "not expressible with these base tasks";
   const auto [b, d] = ex.inseparable.front();
   return "not expressible with these base tasks: no base task separates " + m.goal_label(b) + " and " + m.goal_label(d);
+}
+
+void MapContent::add_start(std::size_t state) {
+  if (state >= world_->domain.state_count()) return;
+  if (std::exchange(corner_starts_, false)) starts_.clear();
+  if (starts_.size() >= 4) starts_.erase(starts_.begin());  // the oldest makes room
+  starts_.push_back(state);
+}
+
+void MapContent::reset_starts() {
+  starts_ = world_->domain.corner_starts();
+  corner_starts_ = true;
 }
 
 }  // namespace ta::app

@@ -1,7 +1,7 @@
 #pragma once
-// The document the user works on, without any drawing: the map (and its edits), the reward
-// settings, the base tasks, what training produced, the expression and its zero-shot result.
-// The UI changes it through these calls; each change says what became stale.
+// A map document's content, without drawing or threads: the map (and its edits), the reward
+// settings, the base tasks, what training produced, the expression and its zero-shot result,
+// the trajectories' starts. The UI changes it through these calls; each says what became stale.
 #include <memory>
 #include <optional>
 #include <string>
@@ -31,11 +31,9 @@ struct ExpressionState {
   Problem error;                 // of `text`, when it does not parse
 };
 
-enum class EditTool { None, Wall, Goal, AssignGoals };
-
-class Session {
+class MapContent {
  public:
-  Session();
+  MapContent();
 
   // --- the map and the settings
   // Replaces the map; base tasks become the map's named Boolean tasks (or the Boolean-table
@@ -95,8 +93,10 @@ class Session {
   const GoalSet& picked() const { return picked_; }
   std::string picked_expression(bool* expressible) const;
 
-  EditTool tool = EditTool::None;
-  std::size_t assign_base = 0;  // the base task AssignGoals edits
+  // --- the trajectories' starts (states): one near each corner of a new world, at most 4
+  const std::vector<std::size_t>& starts() const { return starts_; }
+  void add_start(std::size_t state);  // the first one added replaces the corners
+  void reset_starts();
 
  private:
   bool set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
@@ -105,17 +105,17 @@ class Session {
   std::string draft_text() const;  // the draft grid in the map format (through write_map)
 
   // Everything an undo step restores.
-  struct Document {
+  struct UndoStep {
     GridMap map;
     WorldSettings settings;
     std::string source;
     bool edited = false;
     BaseTasks bases;
   };
-  Document document() const;
-  void restore(const Document& d);
+  UndoStep undo_step() const;
+  void restore(const UndoStep& d);
   // One step back or forth: the document now goes onto `to`, the one from `from` is restored.
-  bool travel(std::vector<Document>& from, std::vector<Document>& to);
+  bool travel(std::vector<UndoStep>& from, std::vector<UndoStep>& to);
   // Runs an edit as one undo step: kept when it returns true, forgotten otherwise.
   template <class Edit>
   bool undoable(Edit edit, bool marks_edited);
@@ -127,7 +127,7 @@ class Session {
   std::string map_source_;
   bool edited_ = false;
   Problem map_problem_;
-  std::vector<Document> undo_, redo_;
+  std::vector<UndoStep> undo_, redo_;
   static constexpr std::size_t kUndoSteps = 200;
   std::vector<char> draft_;  // the cells being edited (rows * cols)
   BaseTasks bases_;
@@ -139,6 +139,8 @@ class Session {
   std::optional<Evf> composed_;
   std::uint64_t result_version_ = 0;
   GoalSet picked_;
+  std::vector<std::size_t> starts_;
+  bool corner_starts_ = true;
 };
 
 }  // namespace ta::app

@@ -1,4 +1,4 @@
-#include "game_views.hpp"
+#include "game_values.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,21 +7,21 @@
 
 namespace ta::dqn {
 
-FixedLayoutView fixed_layout_view(NetworkSet& set, const TaskExpr& expr) {
+FixedLayoutValues fixed_layout_values(NetworkSet& set, const TaskExpr& expr) {
   const GameInputs inputs(set.image_size());
   const NetworkValues values = set.predicate_values(fixed_layout_queries(inputs, set.setting()));
   const game::GameOracle exact(set.setting(), set.value_spec());
-  FixedLayoutView out{set.goals_of(expr), evf_of_fixed_layout(compose_values(expr, values), values.actions), {}, {}};
+  FixedLayoutValues out{set.goals_of(expr), evf_of_fixed_layout(compose_values(expr, values), values.actions), {}, {}};
   out.exact = exact.evf(out.goals);
   out.policy = out.learned.greedy_policy();
   return out;
 }
 
-RelaxedView relaxed_view(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout) {
+RelaxedValues relaxed_values(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout) {
   const GameInputs inputs(set.image_size());
   game::ObjectMask all;
   all.fill(true);
-  RelaxedView out{layout, set.goals_of(expr), {}, game::relaxed_evf(layout, all, set.goals_of(expr), set.value_spec())};
+  RelaxedValues out{layout, set.goals_of(expr), {}, game::relaxed_evf(layout, all, set.goals_of(expr), set.value_spec())};
   constexpr std::size_t kA = 4, kCells = game::kBoardSize * game::kBoardSize;
   out.learned.assign(kCells * game::kObjects * kA, NAN);
   std::vector<game::GameState> boards;

@@ -14,21 +14,21 @@
 namespace ta::dqn {
 
 // dsp and discounted, on the fixed layout.
-struct FixedLayoutView {
+struct FixedLayoutValues {
   GoalSet goals;
   Evf learned, exact;       // Q̄(s, o, a) over the oracle's states, goals in object order
   std::vector<int> policy;  // GPI of `learned`, per state
 };
-FixedLayoutView fixed_layout_view(NetworkSet& set, const TaskExpr& expr);
+FixedLayoutValues fixed_layout_values(NetworkSet& set, const TaskExpr& expr);
 
 // relaxed, on one layout (all objects present): per board cell p, goal g and move a at
 // (p * 6 + g) * 4 + a; NaN on walls and on the objects' cells.
-struct RelaxedView {
+struct RelaxedValues {
   game::Layout layout;
   GoalSet goals;
   std::vector<double> learned, exact;
 };
-RelaxedView relaxed_view(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout);
+RelaxedValues relaxed_values(NetworkSet& set, const TaskExpr& expr, const game::Layout& layout);
 
 // The composed task's greedy episode from a layout (the fixed one with the player at `start` for
 // dsp and discounted), played in the game (at most 50 steps).

@@ -1,4 +1,4 @@
-#include "game_session.hpp"
+#include "game_content.hpp"
 
 #include "board.hpp"
 #include "task_expr.hpp"
@@ -12,7 +12,7 @@
 namespace ta::app {
 
 namespace {
-// Keys drawn from one counter: a key of one session never answers for another.
+// Keys drawn from one counter: a key of one document never answers for another.
 std::uint64_t next_key() {
   static std::uint64_t counter = 0;  // the UI thread's alone
   return ++counter;
@@ -25,7 +25,7 @@ std::string format_number(double x) {
 }
 }  // namespace
 
-GameSession::GameSession(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
+GameContent::GameContent(game::Setting setting, std::vector<std::string> files) : setting_(setting) {
   if (files.empty()) files = io::shipped_network_paths(setting);
   io::LoadedNetworks loaded = io::load_networks(setting, files);
   for (std::size_t i = 0; i < files.size(); ++i) info_.push_back({shown_task(loaded.metas[i].task), files[i], loaded.metas[i].steps, loaded.metas[i].log});
@@ -39,7 +39,7 @@ GameSession::GameSession(game::Setting setting, std::vector<std::string> files) 
   compose(set_->learned_tasks().empty() ? "Blue" : set_->learned_tasks().front());
 }
 
-std::string GameSession::replace(dqn::NamedNetwork net, const RewardSpec& values, NetworkInfo info) {
+std::string GameContent::replace(dqn::NamedNetwork net, const RewardSpec& values, NetworkInfo info) {
   if (values.gamma != values_.gamma || values.rbar_min != values_.rbar_min)
     return "its values are in other rewards (gamma " + format_number(values.gamma) + ", wrong-goal reward " + format_number(values.rbar_min) +
            ") than the set's (" + format_number(values_.gamma) + ", " + format_number(values_.rbar_min) + "): they do not compose";
@@ -71,7 +71,7 @@ std::string GameSession::replace(dqn::NamedNetwork net, const RewardSpec& values
   return {};
 }
 
-std::string GameSession::load(const std::string& file) {
+std::string GameContent::load(const std::string& file) {
   try {
     io::LoadedNetworks loaded = io::load_networks(setting_, {file});
     const io::NetworkMeta& m = loaded.metas[0];
@@ -82,14 +82,14 @@ std::string GameSession::load(const std::string& file) {
   }
 }
 
-std::string GameSession::accept(const NetworkSnapshot& trained) {
+std::string GameContent::accept(const NetworkSnapshot& trained) {
   if (trained.setting != setting_) return "a network of the " + std::string(game::setting_name(trained.setting)) + " setting does not fit this one";
   const std::string task = trained.task == "SUP" ? "1" : trained.task;
   return replace({task, trained.network, trained.goals}, trained.values,
                  {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log});
 }
 
-bool GameSession::compose(const std::string& text) {
+bool GameContent::compose(const std::string& text) {
   expr_.text = text;
   try {
     expr_.expr = set_->parse(text);
@@ -105,9 +105,9 @@ bool GameSession::compose(const std::string& text) {
   return true;
 }
 
-GoalSet GameSession::objects() const { return expr_.expr ? set_->goals_of(*expr_.expr) : GoalSet(game::kObjects); }
+GoalSet GameContent::objects() const { return expr_.expr ? set_->goals_of(*expr_.expr) : GoalSet(game::kObjects); }
 
-void GameSession::toggle_object(std::size_t object) {
+void GameContent::toggle_object(std::size_t object) {
   GoalSet want = objects();
   want.contains(object) ? want.erase(object) : want.insert(object);
   for (const std::string& t : generated_)
@@ -117,14 +117,14 @@ void GameSession::toggle_object(std::size_t object) {
     }
 }
 
-void GameSession::new_layout() {
+void GameContent::new_layout() {
   Rng rng(++seed_);
   layout_ = game::random_layout(rng);
   reset_starts();
   changed();
 }
 
-void GameSession::add_start(Cell c) {
+void GameContent::add_start(Cell c) {
   if (game::is_wall(c)) return;
   if (setting_ == game::Setting::Relaxed && std::find(layout_.objects.begin(), layout_.objects.end(), c) != layout_.objects.end()) return;
   if (starts_.size() >= 6) starts_.erase(starts_.begin());  // the oldest makes room: a readable view
@@ -132,7 +132,7 @@ void GameSession::add_start(Cell c) {
   starts_changed();
 }
 
-void GameSession::reset_starts() {
+void GameContent::reset_starts() {
   starts_.clear();
   if (setting_ == game::Setting::Relaxed) {
     starts_.push_back(layout_.player);
@@ -143,19 +143,19 @@ void GameSession::reset_starts() {
   starts_changed();
 }
 
-GameViewInput GameSession::view_input(bool laws) const {
+GameSnapshot GameContent::snapshot(bool laws) const {
   // before any expression parsed (none of the set's names did): the empty task
   const std::string task = expr_.expr ? print_expr(*expr_.expr, game::predicate_names()) : "0";
   return {setting_, nets_, values_, task, game_title(*this), layout_, starts_, laws, views_key_, starts_key_};
 }
 
-std::string game_title(const GameSession& g) {
+std::string game_title(const GameContent& g) {
   const auto& e = g.expression();
   return (e.expr ? print_expr(*e.expr, game::predicate_names(), Notation::Unicode) : std::string("?")) + " (" + game::setting_name(g.setting()) + ")";
 }
 
-void GameSession::changed() { views_key_ = next_key(); }
+void GameContent::changed() { views_key_ = next_key(); }
 
-void GameSession::starts_changed() { starts_key_ = next_key(); }
+void GameContent::starts_changed() { starts_key_ = next_key(); }
 
 }  // namespace ta::app

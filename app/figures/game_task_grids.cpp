@@ -1,4 +1,4 @@
-#include "game_task_views.hpp"
+#include "game_task_grids.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,9 +21,9 @@ std::vector<std::vector<double>> minus(const std::vector<std::vector<double>>& a
   return out;
 }
 
-GameTaskViews views_of(GridDomain board, const std::vector<std::vector<double>>& learned, const std::vector<std::vector<double>>& exact,
+GameTaskGrids views_of(GridDomain board, const std::vector<std::vector<double>>& learned, const std::vector<std::vector<double>>& exact,
                        std::vector<int> learned_arrows, std::vector<int> exact_arrows) {
-  GameTaskViews out{std::move(board), {}, {}, std::move(learned_arrows), std::move(exact_arrows), {}, {}};
+  GameTaskGrids out{std::move(board), {}, {}, std::move(learned_arrows), std::move(exact_arrows), {}, {}};
   out.learned = board_values(out.board, max_over_objects(learned));
   out.exact = board_values(out.board, max_over_objects(exact));
   out.evf = game_evf_grid(out.board, learned, exact);
@@ -57,13 +57,13 @@ RangedBoxPlot with_range(BoxPlotData plot) {
 
 }  // namespace
 
-GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout) {
+GameTaskGrids game_task_grids(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout) {
   if (set.setting() == game::Setting::Relaxed) {
-    const dqn::RelaxedView v = dqn::relaxed_view(set, expr, relaxed_layout);
+    const dqn::RelaxedValues v = dqn::relaxed_values(set, expr, relaxed_layout);
     return views_of(GridDomain(game::board_map(relaxed_layout)), object_values(v.learned), object_values(v.exact), relaxed_arrows(v.learned),
                     relaxed_arrows(v.exact));
   }
-  const dqn::FixedLayoutView v = dqn::fixed_layout_view(set, expr);
+  const dqn::FixedLayoutValues v = dqn::fixed_layout_values(set, expr);
   const GridDomain board(game::board_map(game::fixed_layout()));  // the oracle's board
   return views_of(board, object_values(board, v.learned), object_values(board, v.exact), arrows_of(board, v.policy), arrows_of(board, v.exact.greedy_policy()));
 }

@@ -1,17 +1,17 @@
 #pragma once
-// The object game as the app's document (thesis 4.4.2, 5.4, 5.5.2): a setting, its base networks
+// The object game document's content (thesis 4.4.2, 5.4, 5.5.2): a setting, its base networks
 // (the shipped ones or files), the expression and the views of its zero-shot composition, the
 // random layout shown in relaxed, and the starts of the trajectories. No drawing, no threads:
-// its views' data is computed from view_input() (game_view_data).
+// its views' data is computed from snapshot() (game_figure_data).
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "game_view_data.hpp"
+#include "game_figure_data.hpp"
 #include "network_job.hpp"
-#include "session.hpp"
+#include "map_content.hpp"
 
 namespace ta::app {
 
@@ -22,10 +22,10 @@ struct NetworkInfo {
   std::vector<std::pair<long, double>> log;  // (steps, optimal fraction or success rate)
 };
 
-class GameSession {
+class GameContent {
  public:
   // Loads the setting's shipped networks, or `files`; throws io::NetworkFileError naming a bad file.
-  explicit GameSession(game::Setting setting, std::vector<std::string> files = {});
+  explicit GameContent(game::Setting setting, std::vector<std::string> files = {});
 
   game::Setting setting() const { return setting_; }
   const std::vector<NetworkInfo>& networks() const { return info_; }
@@ -56,9 +56,9 @@ class GameSession {
   void add_start(Cell c);
   void reset_starts();
 
-  // --- what the views draw is computed elsewhere (a worker) from this copy of the session
-  GameViewInput view_input(bool laws) const;
-  // views_key: changes with the networks, the expression or the layout (unique across sessions);
+  // --- what the views draw is computed elsewhere (a worker) from this copy of the content
+  GameSnapshot snapshot(bool laws) const;
+  // views_key: changes with the networks, the expression or the layout (unique across documents);
   // starts_key: with the starts
   std::uint64_t views_key() const { return views_key_; }
   std::uint64_t starts_key() const { return starts_key_; }
@@ -81,6 +81,6 @@ class GameSession {
 };
 
 // The task's name as the views title it.
-std::string game_title(const GameSession& g);
+std::string game_title(const GameContent& g);
 
 }  // namespace ta::app

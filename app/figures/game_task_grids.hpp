@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "game_data.hpp"
-#include "game_views.hpp"
+#include "game_values.hpp"
 
 namespace ta::figures {
 
@@ -17,14 +17,14 @@ using render::Path;
 // Everything the game's views draw of one composed task: on the fixed layout (dsp, discounted)
 // or on `layout` (relaxed), the networks' and the exact values with their GPI arrows, and the
 // per-goal maps (game_evf_grid).
-struct GameTaskViews {
+struct GameTaskGrids {
   GridDomain board;
   CellGrid learned, exact;
   std::vector<int> learned_arrows, exact_arrows;
   EvfGridData evf;
   EvfGridData difference;  // networks - exact, per object and of the max over goals (one row)
 };
-GameTaskViews game_task_views(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout);
+GameTaskGrids game_task_grids(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout);
 // Greedy episodes of the composed task from each start (the fixed layout with the player there;
 // relaxed: `relaxed_layout` with the player there), coloured by path_color.
 std::vector<Path> game_paths(dqn::NetworkSet& set, const TaskExpr& expr, const game::Layout& relaxed_layout, const std::vector<Cell>& starts);

@@ -1,4 +1,4 @@
-#include "game_view_data.hpp"
+#include "game_figure_data.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,7 @@ constexpr std::size_t kLawLayouts = 100;
 // A mean of float32 gaps that are all zero can print as -0.0000: shown as 0 below the last digit.
 double shown_gap(double gap, double digit) { return std::abs(gap) < digit / 2 ? 0.0 : gap; }
 
-GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
+GameLaws laws_of(dqn::NetworkSet& set, const GameSnapshot& in) {
   char line[256];
   if (in.setting == game::Setting::Relaxed) {
     auto score = [&](dqn::ComposedValues values) {
@@ -40,11 +40,11 @@ GameLaws laws_of(dqn::NetworkSet& set, const GameViewInput& in) {
 
 }  // namespace
 
-GameViewData compute_game_view_data(const GameViewInput& in, const GameViewData* previous, const std::function<void()>& check) {
+GameFigureData compute_game_figure_data(const GameSnapshot& in, const GameFigureData* previous, const std::function<void()>& check) {
   dqn::NetworkSet set(in.setting, in.nets, in.values);
   const TaskExpr expr = set.parse(in.task);
   const bool same_views = previous && previous->views_key == in.views_key;
-  GameViewData out{in.views_key, in.starts_key, in.setting, in.layout, in.title, same_views ? previous->views : figures::game_task_views(set, expr, in.layout), {}, {}, {}};
+  GameFigureData out{in.views_key, in.starts_key, in.setting, in.layout, in.title, same_views ? previous->views : figures::game_task_grids(set, expr, in.layout), {}, {}, {}};
   check();
   if (same_views && previous->starts_key == in.starts_key) {
     out.episodes = previous->episodes;
