@@ -53,6 +53,33 @@ TEST_CASE("the object game: every view of every setting draws from the shipped n
   CHECK_FALSE(game_content(app));
 }
 
+TEST_CASE("the game opens over the map it was opened from: closing it shows that map as it was; a map file opened from the game replaces it") {
+  App app(AppOptions{}, platform().font());
+  run(app, 3);
+  REQUIRE(map_doc(app).content().toggle_wall({0, 3}));
+  map_doc(app).content().compose("T & !L");
+  const std::vector<char> edited = map_doc(app).content().world()->map().cells;
+  click(app, app.rect("open-game")->centre());
+  run(app, 3);
+  REQUIRE(game_doc(app));
+  CHECK_FALSE(app.document().can_undo());  // the map's edits are not the game's to undo
+  click(app, app.rect("close-game")->centre());
+  run(app, 3);
+  REQUIRE(app.document_as<MapDocument>());
+  CHECK(map_doc(app).content().world()->map().cells == edited);
+  CHECK(map_doc(app).content().expression().text == "T & !L");
+  CHECK(map_doc(app).content().can_undo());
+  // File > Open of a map while the game is shown: the game closes and the map opens
+  click(app, app.rect("open-game")->centre());
+  run(app, 3);
+  REQUIRE(game_doc(app));
+  app.open_path(asset_dir() + "/maps/xy-plane.map");
+  run(app, 3);
+  REQUIRE(app.document_as<MapDocument>());
+  CHECK(map_doc(app).content().map_source().find("xy-plane.map") != std::string::npos);
+  CHECK(app.notice().starts_with("opened"));
+}
+
 TEST_CASE("the object game: clicking objects on the board composes their minimal expression") {
   AppOptions opt;
   opt.game = "dsp";
