@@ -226,19 +226,24 @@ void ExtendedDqn::train_batch() {
   ++progress_.updates;
 }
 
-std::vector<float> ExtendedDqn::bootstrap(const nn::Tensor<float>& next) {
-  const int n = next.shape[0], actions = online_.outputs();
-  const nn::Tensor<float> q_next = target_.forward(next);
+std::vector<float> bootstrap_values(const nn::Tensor<float>& q_target, const nn::Tensor<float>* chooser, const std::optional<std::pair<double, double>>& clip) {
+  const int n = q_target.shape[0], actions = q_target.shape[1];
+  const nn::Tensor<float>& pick_from = chooser ? *chooser : q_target;
   std::vector<float> out(static_cast<std::size_t>(n));
-  const nn::Tensor<float>* chooser = opt_.double_dqn ? &online_.forward(next) : &q_next;  // double DQN: the online network picks b at s'
   for (int i = 0; i < n; ++i) {
-    const auto row = chooser->data.begin() + i * actions;
+    const auto row = pick_from.data.begin() + i * actions;
     const int pick = static_cast<int>(std::max_element(row, row + actions) - row);
-    float best = q_next.data[static_cast<std::size_t>(i * actions + pick)];
-    if (opt_.clip_values) best = static_cast<float>(std::clamp(static_cast<double>(best), bounds_.first, bounds_.second));
+    float best = q_target.data[static_cast<std::size_t>(i * actions + pick)];
+    if (clip) best = static_cast<float>(std::clamp(static_cast<double>(best), clip->first, clip->second));
     out[static_cast<std::size_t>(i)] = best;
   }
   return out;
+}
+
+std::vector<float> ExtendedDqn::bootstrap(const nn::Tensor<float>& next) {
+  const nn::Tensor<float> q_next = target_.forward(next);
+  // double DQN: the online network picks b at s'
+  return bootstrap_values(q_next, opt_.double_dqn ? &online_.forward(next) : nullptr, opt_.clip_values ? std::optional(bounds_) : std::nullopt);
 }
 
 const nn::Tensor<float>& ExtendedDqn::taken_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target) {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -104,6 +105,11 @@ struct MoveOutcome {
   float ending;
 };
 std::vector<MoveOutcome> relaxed_outcomes(const BoardState& s, std::size_t goal, const GoalSet& task, const RewardSpec& values);
+
+// The bootstrapped values max_b Q'(s', g, b), one per row of q_target (rows: boards, columns:
+// moves): b is picked on `chooser`'s row when given (double DQN: the online network's outputs),
+// else on q_target's own; clamped to `clip` when given (clip_values).
+std::vector<float> bootstrap_values(const nn::Tensor<float>& q_target, const nn::Tensor<float>* chooser, const std::optional<std::pair<double, double>>& clip);
 
 struct DqnProgress {
   long steps = 0, episodes = 0, updates = 0;
