@@ -46,6 +46,7 @@ set(TASKALGEBRA_ASSET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
 add_subdirectory(core)
 add_subdirectory(render)
+add_subdirectory(figures)
 add_subdirectory(app)
 
 enable_testing()

@@ -2,7 +2,6 @@
 add_library(taskalgebra_options INTERFACE)
 target_include_directories(taskalgebra_options INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/options)
 target_link_libraries(taskalgebra_options INTERFACE CLI11::CLI11)
-add_subdirectory(figures)
 add_subdirectory(worker)
 add_subdirectory(gui)
 add_subdirectory(cli)

@@ -3,7 +3,7 @@
 #include "draw.hpp"
 #include "figure.hpp"
 #include "panel_row.hpp"
-#include "sprites.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::render {
 

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "poset_examples.hpp"
-#include "task_lattice.hpp"
+#include "algebra/poset_examples.hpp"
+#include "algebra/task_lattice.hpp"
 #include "colormap.hpp"
-#include "domain.hpp"
-#include "evf.hpp"
-#include "task.hpp"
+#include "problem/domain.hpp"
+#include "evf/evf.hpp"
+#include "problem/task.hpp"
 
 namespace ta::render {
 

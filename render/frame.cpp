@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "asset_dir.hpp"
+#include "support/asset_dir.hpp"
 
 namespace ta::render {
 

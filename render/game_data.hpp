@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "figure_data.hpp"
-#include "game_episode.hpp"
+#include "dqn/game_episode.hpp"
 #include "panel_row.hpp"
-#include "sprites.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::render {
 

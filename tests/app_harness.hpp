@@ -16,10 +16,10 @@
 #include "app.hpp"
 #include "game_document.hpp"
 #include "map_document.hpp"
-#include "evf_file.hpp"
-#include "npz.hpp"
-#include "learning.hpp"
-#include "map_catalog.hpp"
+#include "io/evf_file.hpp"
+#include "io/npz.hpp"
+#include "learn/learning.hpp"
+#include "problem/map_catalog.hpp"
 #include "platform.hpp"
 
 namespace ta::app::test {

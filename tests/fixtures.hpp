@@ -2,11 +2,11 @@
 // Shared scenarios: the shipped maps, their families and the 16 Four Rooms goal sets.
 #include <vector>
 
-#include "domain.hpp"
-#include "goal_set.hpp"
-#include "map_catalog.hpp"
-#include "scenarios.hpp"
-#include "task_family.hpp"
+#include "problem/domain.hpp"
+#include "support/goal_set.hpp"
+#include "problem/map_catalog.hpp"
+#include "experiments/scenarios.hpp"
+#include "problem/task_family.hpp"
 
 namespace ta::test {
 
@@ -21,6 +21,6 @@ inline std::vector<GoalSet> all_goal_sets(std::size_t n) {
   return out;
 }
 
-using ta::Scenario;  // the shipped maps with their families (core/scenarios.hpp)
+using ta::Scenario;  // the shipped maps with their families (core/experiments/scenarios.hpp)
 
 }  // namespace ta::test

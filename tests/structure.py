@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Checks the code's shape: includes run one way (core <- render <- app; render includes nothing
-that learns, solves or runs experiments, directly or through another header), no source file over
-400 lines and no function over 80.
+"""Checks the code's shape: includes run one way (core <- render <- figures <- app; render
+includes nothing that learns, solves or runs experiments, directly or through another header;
+inside core/, each folder includes only the folders beneath it, by their names), no source file
+over 400 lines and no function over 80.
 
 usage: structure.py ROOT     Prints each breach and exits 1 if there is any.
 Functions are found as the code is written here: a definition starts at column 0 and ends at
@@ -19,6 +20,15 @@ LEARNING = {"exact_solver.hpp", "experiments.hpp", "learning.hpp", "learning_run
             # the networks: trained, composed, evaluated and played
             "dqn_eval.hpp", "dqn_training.hpp", "exact_composition.hpp", "extended_dqn.hpp", "game_values.hpp", "network_algebra.hpp",
             "network_probe.hpp", "network_set.hpp", "replay.hpp", "game_oracle.hpp", "game_env.hpp", "optim.hpp"}
+# core/'s folders and the ones each may include (besides itself): the layers of the engine
+BENEATH = {"support": set(), "nn": {"support"}, "problem": {"support"}}
+BENEATH["algebra"] = BENEATH["problem"] | {"problem"}
+BENEATH["evf"] = BENEATH["algebra"] | {"algebra"}
+BENEATH["learn"] = BENEATH["evf"] | {"evf"}
+BENEATH["game"] = BENEATH["evf"] | {"evf"}
+BENEATH["experiments"] = BENEATH["learn"] | {"learn"}
+BENEATH["dqn"] = BENEATH["game"] | {"game", "nn"}
+BENEATH["io"] = BENEATH["dqn"] | {"dqn"}
 DEFINITION = re.compile(r"^[A-Za-z_][\w:<>,\s\*&~\[\]]*\([^;]*$")
 
 
@@ -67,11 +77,25 @@ def long_functions(lines):
             start = None  # a declaration, not a definition
 
 
+def core_layer_breach(rel, number, include):
+    """An include of core/ that names no folder, or a folder above the includer's."""
+    mine = rel.split("/")[1]
+    if mine not in BENEATH:
+        return [f"{rel}: core/ files live in its folders ({', '.join(sorted(BENEATH))})"]
+    target = include.split("/")[0] if "/" in include else None
+    if target is None:
+        return [f"{rel}:{number}: the include \"{include}\" names no folder of core/"]
+    if target != mine and target not in BENEATH[mine]:
+        return [f"{rel}:{number}: core/{mine} must not include core/{target} ({include}): it is not beneath it"]
+    return []
+
+
 def main():
     root = sys.argv[1]
     breaches = []
-    forbidden = {"core": headers_of(root, "render") | headers_of(root, "app"), "render": LEARNING | headers_of(root, "app")}
-    for folder in ("core", "render", "app", "tests"):
+    app, figures = headers_of(root, "app"), headers_of(root, "figures")
+    forbidden = {"core": headers_of(root, "render") | figures | app, "render": LEARNING | figures | app, "figures": app}
+    for folder in ("core", "render", "figures", "app", "tests"):
         for path in sources(root, folder):
             rel = os.path.relpath(path, root)
             lines = open(path, encoding="utf-8").read().split("\n")
@@ -83,7 +107,9 @@ def main():
                 m = re.match(r'#include "([^"]+)"', line)
                 if m and os.path.basename(m.group(1)) in forbidden.get(folder, set()):
                     breaches.append(f"{rel}:{number}: {folder}/ must not include {m.group(1)}")
-    headers = {os.path.basename(p): p for folder in ("core", "render", "app") for p in sources(root, folder) if p.endswith(".hpp")}
+                if m and folder == "core":
+                    breaches += core_layer_breach(rel, number, m.group(1))
+    headers = {os.path.basename(p): p for folder in ("core", "render", "figures", "app") for p in sources(root, folder) if p.endswith(".hpp")}
     for path in sources(root, "render"):
         chain = reached_through(path, headers, forbidden["render"])
         if chain and len(chain) > 1:  # one step is a direct include, reported above

@@ -4,7 +4,7 @@
 #include "app_harness.hpp"
 
 #include "game_app_views.hpp"
-#include "map_catalog.hpp"
+#include "problem/map_catalog.hpp"
 
 using namespace ta;
 using namespace ta::app;

@@ -1,6 +1,6 @@
 // The app's files: maps and models opened, saved and loaded, also together with the CLI's.
 #include "app_harness.hpp"
-#include "asset_dir.hpp"
+#include "support/asset_dir.hpp"
 #include "test_paths.hpp"
 
 using namespace ta;

@@ -7,12 +7,12 @@
 #include <fstream>
 
 #include "app_harness.hpp"
-#include "asset_dir.hpp"
+#include "support/asset_dir.hpp"
 #include "test_paths.hpp"
 #include "gif.hpp"
-#include "dqn_eval.hpp"
-#include "extended_dqn.hpp"
-#include "network_file.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "io/network_file.hpp"
 
 using namespace ta;
 using namespace ta::app;

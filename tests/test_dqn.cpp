@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <functional>
 
-#include "dqn_eval.hpp"
-#include "game_oracle.hpp"
-#include "extended_dqn.hpp"
-#include "network_file.hpp"
-#include "network_probe.hpp"
-#include "npz.hpp"
-#include "objects.hpp"
-#include "threads.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "game/game_oracle.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "io/network_file.hpp"
+#include "dqn/network_probe.hpp"
+#include "io/npz.hpp"
+#include "game/objects.hpp"
+#include "nn/threads.hpp"
 
 using namespace ta;
 

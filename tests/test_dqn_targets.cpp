@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "extended_dqn.hpp"
-#include "objects.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "game/objects.hpp"
 
 using namespace ta;
 

@@ -1,8 +1,8 @@
 #include <doctest/doctest.h>
 
 #include "fixtures.hpp"
-#include "grid_env.hpp"
-#include "rng.hpp"
+#include "problem/grid_env.hpp"
+#include "support/rng.hpp"
 
 using namespace ta;
 using namespace ta::test;

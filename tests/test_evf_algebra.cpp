@@ -6,13 +6,13 @@
 #include <random>
 
 
-#include "task_lattice.hpp"
-#include "rollouts.hpp"
-#include "evf_algebra.hpp"
-#include "exact_solver.hpp"
+#include "algebra/task_lattice.hpp"
+#include "evf/rollouts.hpp"
+#include "evf/evf_algebra.hpp"
+#include "evf/exact_solver.hpp"
 #include "fixtures.hpp"
-#include "boolean_laws.hpp"
-#include "rng.hpp"
+#include "algebra/boolean_laws.hpp"
+#include "support/rng.hpp"
 
 using namespace ta;
 using namespace ta::test;

@@ -3,10 +3,10 @@
 // shows as a ceiling that depends on the wrong-goal reward (docs/networks.md's measurements, smaller).
 #include <doctest/doctest.h>
 
-#include "dqn_eval.hpp"
-#include "exact_composition.hpp"
-#include "game_oracle.hpp"
-#include "objects.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "dqn/exact_composition.hpp"
+#include "game/game_oracle.hpp"
+#include "game/objects.hpp"
 
 using namespace ta;
 

@@ -1,8 +1,8 @@
 #include <doctest/doctest.h>
 
-#include "algebra.hpp"
-#include "rng.hpp"
-#include "task_expr.hpp"
+#include "algebra/algebra.hpp"
+#include "support/rng.hpp"
+#include "algebra/task_expr.hpp"
 
 using namespace ta;
 

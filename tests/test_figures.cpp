@@ -5,16 +5,16 @@
 #include <fstream>
 #include <set>
 
-#include "exact_solver.hpp"
+#include "evf/exact_solver.hpp"
 #include "gif.hpp"
-#include "rollouts.hpp"
+#include "evf/rollouts.hpp"
 #include "view_figures.hpp"
 #include "draw_game.hpp"
 #include "game_task_grids.hpp"
-#include "network_set_file.hpp"
-#include "sprites.hpp"
+#include "io/network_set_file.hpp"
+#include "game/sprites.hpp"
 #include "canonical.hpp"
-#include "map_catalog.hpp"
+#include "problem/map_catalog.hpp"
 #include "offscreen.hpp"
 
 using namespace ta;

@@ -10,7 +10,7 @@
 #include <fstream>
 #include <thread>
 
-#include "file_access.hpp"
+#include "support/file_access.hpp"
 
 using namespace ta;
 namespace fs = std::filesystem;

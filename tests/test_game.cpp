@@ -5,12 +5,12 @@
 #include <cmath>
 #include <set>
 
-#include "board.hpp"
-#include "game_env.hpp"
-#include "game_inputs.hpp"
-#include "game_oracle.hpp"
-#include "objects.hpp"
-#include "sprites.hpp"
+#include "game/board.hpp"
+#include "game/game_env.hpp"
+#include "dqn/game_inputs.hpp"
+#include "game/game_oracle.hpp"
+#include "game/objects.hpp"
+#include "game/sprites.hpp"
 
 using namespace ta;
 using namespace ta::game;

@@ -1,10 +1,10 @@
 #include <doctest/doctest.h>
 
-#include "task_lattice.hpp"
-#include "exact_solver.hpp"
+#include "algebra/task_lattice.hpp"
+#include "evf/exact_solver.hpp"
 #include "fixtures.hpp"
-#include "boolean_laws.hpp"
-#include "law_check.hpp"
+#include "algebra/boolean_laws.hpp"
+#include "evf/law_check.hpp"
 
 using namespace ta;
 using namespace ta::test;

@@ -1,15 +1,15 @@
 #include <doctest/doctest.h>
 
-#include "task_lattice.hpp"
-#include "rollouts.hpp"
-#include "evf_algebra.hpp"
-#include "exact_solver.hpp"
+#include "algebra/task_lattice.hpp"
+#include "evf/rollouts.hpp"
+#include "evf/evf_algebra.hpp"
+#include "evf/exact_solver.hpp"
 #include "fixtures.hpp"
-#include "learning.hpp"
-#include "learning_run.hpp"
-#include "map_tasks.hpp"
-#include "model_learner.hpp"
-#include "tabular_learner.hpp"
+#include "learn/learning.hpp"
+#include "learn/learning_run.hpp"
+#include "algebra/map_tasks.hpp"
+#include "learn/model_learner.hpp"
+#include "learn/tabular_learner.hpp"
 
 using namespace ta;
 using namespace ta::test;

@@ -2,9 +2,9 @@
 
 #include <string>
 
-#include "domain.hpp"
-#include "grid_map.hpp"
-#include "map_catalog.hpp"
+#include "problem/domain.hpp"
+#include "problem/grid_map.hpp"
+#include "problem/map_catalog.hpp"
 
 using namespace ta;
 

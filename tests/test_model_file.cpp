@@ -5,11 +5,11 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "evf_file.hpp"
-#include "exact_solver.hpp"
+#include "io/evf_file.hpp"
+#include "evf/exact_solver.hpp"
 #include "fixtures.hpp"
-#include "learning.hpp"
-#include "npz.hpp"
+#include "learn/learning.hpp"
+#include "io/npz.hpp"
 
 using namespace ta;
 using namespace ta::test;

@@ -4,12 +4,12 @@
 // the predicates it has no network for.
 #include <doctest/doctest.h>
 
-#include "dqn_eval.hpp"
-#include "extended_dqn.hpp"
-#include "game_oracle.hpp"
-#include "network_set.hpp"
-#include "objects.hpp"
-#include "task_lattice.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "game/game_oracle.hpp"
+#include "dqn/network_set.hpp"
+#include "game/objects.hpp"
+#include "algebra/task_lattice.hpp"
 
 using namespace ta;
 

@@ -6,9 +6,9 @@
 #include <array>
 #include <cmath>
 
-#include "matrix_product.hpp"
-#include "network.hpp"
-#include "optim.hpp"
+#include "nn/matrix_product.hpp"
+#include "nn/network.hpp"
+#include "nn/optim.hpp"
 
 using namespace ta;
 using namespace ta::nn;

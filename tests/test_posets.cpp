@@ -1,7 +1,7 @@
 // The order-theory examples of thesis 2.3: their covers, and which of them are (semi-)lattices.
 #include <doctest/doctest.h>
 
-#include "poset_examples.hpp"
+#include "algebra/poset_examples.hpp"
 
 using namespace ta;
 

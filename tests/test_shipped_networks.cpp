@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
-#include "dqn_eval.hpp"
-#include "asset_dir.hpp"
-#include "network_set_file.hpp"
-#include "objects.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "support/asset_dir.hpp"
+#include "io/network_set_file.hpp"
+#include "game/objects.hpp"
 
 using namespace ta;
 

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "rollouts.hpp"
-#include "exact_solver.hpp"
+#include "evf/rollouts.hpp"
+#include "evf/exact_solver.hpp"
 #include "fixtures.hpp"
 
 using namespace ta;

@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "algebra.hpp"
+#include "algebra/algebra.hpp"
 #include "fixtures.hpp"
-#include "boolean_laws.hpp"
+#include "algebra/boolean_laws.hpp"
 
 using namespace ta;
 using namespace ta::test;

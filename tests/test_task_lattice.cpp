@@ -2,12 +2,12 @@
 
 #include <set>
 
-#include "algebra.hpp"
-#include "task_lattice.hpp"
+#include "algebra/algebra.hpp"
+#include "algebra/task_lattice.hpp"
 #include "fixtures.hpp"
-#include "grid_map.hpp"
-#include "minimise.hpp"
-#include "rng.hpp"
+#include "problem/grid_map.hpp"
+#include "algebra/minimise.hpp"
+#include "support/rng.hpp"
 
 using namespace ta;
 using namespace ta::test;

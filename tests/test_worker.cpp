@@ -7,8 +7,8 @@
 
 #include "jobs.hpp"
 #include "rate_limiter.hpp"
-#include "learning.hpp"
-#include "map_catalog.hpp"
+#include "learn/learning.hpp"
+#include "problem/map_catalog.hpp"
 
 using namespace ta;
 using namespace ta::app;

@@ -2,9 +2,9 @@
 
 #include <iostream>
 
-#include "file_access.hpp"
-#include "map_catalog.hpp"
-#include "task_expr.hpp"
+#include "support/file_access.hpp"
+#include "problem/map_catalog.hpp"
+#include "algebra/task_expr.hpp"
 
 namespace ta::cli {
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "grid_map.hpp"
-#include "task.hpp"
+#include "problem/grid_map.hpp"
+#include "problem/task.hpp"
 
 namespace ta::cli {
 

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "evf_algebra.hpp"
-#include "exact_solver.hpp"
-#include "map_catalog.hpp"
-#include "rng.hpp"
-#include "tabular_learner.hpp"
+#include "evf/evf_algebra.hpp"
+#include "evf/exact_solver.hpp"
+#include "problem/map_catalog.hpp"
+#include "support/rng.hpp"
+#include "learn/tabular_learner.hpp"
 
 namespace ta::cli {
 

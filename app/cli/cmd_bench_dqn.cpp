@@ -5,9 +5,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "extended_dqn.hpp"
-#include "objects.hpp"
-#include "threads.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "game/objects.hpp"
+#include "nn/threads.hpp"
 
 namespace ta::cli {
 namespace {

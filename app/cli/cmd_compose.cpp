@@ -4,16 +4,16 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "task_lattice.hpp"
+#include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
-#include "rollouts.hpp"
-#include "evf_algebra.hpp"
-#include "evf_file.hpp"
-#include "model_set.hpp"
-#include "exact_solver.hpp"
-#include "learning.hpp"
-#include "map_tasks.hpp"
-#include "verify.hpp"
+#include "evf/rollouts.hpp"
+#include "evf/evf_algebra.hpp"
+#include "io/evf_file.hpp"
+#include "io/model_set.hpp"
+#include "evf/exact_solver.hpp"
+#include "learn/learning.hpp"
+#include "algebra/map_tasks.hpp"
+#include "evf/verify.hpp"
 
 namespace ta::cli {
 

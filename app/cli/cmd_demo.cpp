@@ -2,11 +2,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "task_lattice.hpp"
+#include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
-#include "exact_solver.hpp"
-#include "map_catalog.hpp"
-#include "verify.hpp"
+#include "evf/exact_solver.hpp"
+#include "problem/map_catalog.hpp"
+#include "evf/verify.hpp"
 
 namespace ta::cli {
 

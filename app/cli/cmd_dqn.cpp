@@ -10,12 +10,12 @@
 
 #include "cli_common.hpp"
 #include "game_args.hpp"
-#include "dqn_eval.hpp"
-#include "dqn_training.hpp"
-#include "network_probe.hpp"
-#include "network_file.hpp"
-#include "objects.hpp"
-#include "threads.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "dqn/dqn_training.hpp"
+#include "dqn/network_probe.hpp"
+#include "io/network_file.hpp"
+#include "game/objects.hpp"
+#include "nn/threads.hpp"
 
 namespace ta::cli {
 namespace {

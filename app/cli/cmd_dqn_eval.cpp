@@ -4,10 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "dqn_eval.hpp"
+#include "dqn/dqn_eval.hpp"
 #include "game_args.hpp"
-#include "network_set_file.hpp"
-#include "objects.hpp"
+#include "io/network_set_file.hpp"
+#include "game/objects.hpp"
 
 namespace ta::cli {
 namespace {

@@ -3,17 +3,17 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "task_lattice.hpp"
+#include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
-#include "rollouts.hpp"
-#include "evf_algebra.hpp"
-#include "exact_solver.hpp"
-#include "experiments.hpp"
-#include "rng.hpp"
-#include "solvable.hpp"
-#include "learning.hpp"
-#include "model_learner.hpp"
-#include "tabular_learner.hpp"
+#include "evf/rollouts.hpp"
+#include "evf/evf_algebra.hpp"
+#include "evf/exact_solver.hpp"
+#include "experiments/experiments.hpp"
+#include "support/rng.hpp"
+#include "algebra/solvable.hpp"
+#include "learn/learning.hpp"
+#include "learn/model_learner.hpp"
+#include "learn/tabular_learner.hpp"
 
 namespace ta::cli {
 

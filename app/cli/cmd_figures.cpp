@@ -1,4 +1,4 @@
-// figures: the canonical thesis figures, built by app/figures and written as PNG through OSMesa.
+// figures: the canonical thesis figures, built by figures/ and written as PNG through OSMesa.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -6,8 +6,8 @@
 
 #include "cli_common.hpp"
 #include "canonical.hpp"
-#include "asset_dir.hpp"
-#include "npz.hpp"
+#include "support/asset_dir.hpp"
+#include "io/npz.hpp"
 #include "figure_output.hpp"
 #include "offscreen.hpp"
 

@@ -1,12 +1,12 @@
 // game: the object-collection game's pictures, as the networks see them.
 #include <iostream>
 
-#include "board.hpp"
+#include "game/board.hpp"
 #include "cli_common.hpp"
 #include "game_args.hpp"
-#include "game_env.hpp"
-#include "npz.hpp"
-#include "sprites.hpp"
+#include "game/game_env.hpp"
+#include "io/npz.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::cli {
 namespace {

@@ -3,10 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "evf_file.hpp"
-#include "exact_solver.hpp"
-#include "learning.hpp"
-#include "map_tasks.hpp"
+#include "io/evf_file.hpp"
+#include "evf/exact_solver.hpp"
+#include "learn/learning.hpp"
+#include "algebra/map_tasks.hpp"
 
 namespace ta::cli {
 

@@ -1,9 +1,9 @@
 // parse: the canonical form of an expression (with a map, unknown task names are errors).
 #include <iostream>
 
-#include "task_lattice.hpp"
+#include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
-#include "task_expr.hpp"
+#include "algebra/task_expr.hpp"
 
 namespace ta::cli {
 

@@ -4,14 +4,14 @@
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "evf_algebra.hpp"
+#include "evf/evf_algebra.hpp"
 #include "figure_output.hpp"
 #include "gif.hpp"
-#include "file_access.hpp"
+#include "support/file_access.hpp"
 #include "render_views.hpp"
-#include "learning.hpp"
-#include "map_tasks.hpp"
-#include "rollouts.hpp"
+#include "learn/learning.hpp"
+#include "algebra/map_tasks.hpp"
+#include "evf/rollouts.hpp"
 #include "view_figures.hpp"
 
 namespace ta::cli {

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "task_lattice.hpp"
+#include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
 
 namespace ta::cli {

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "verify.hpp"
+#include "evf/verify.hpp"
 
 namespace ta::cli {
 

@@ -2,9 +2,9 @@
 
 #include <sstream>
 
-#include "board.hpp"
-#include "network_set_file.hpp"
-#include "objects.hpp"
+#include "game/board.hpp"
+#include "io/network_set_file.hpp"
+#include "game/objects.hpp"
 
 namespace ta::cli {
 

@@ -3,9 +3,9 @@
 #include <string>
 
 #include "cli_common.hpp"
-#include "game_env.hpp"
-#include "network_file.hpp"
-#include "network_set.hpp"
+#include "game/game_env.hpp"
+#include "io/network_file.hpp"
+#include "dqn/network_set.hpp"
 
 namespace ta::cli {
 

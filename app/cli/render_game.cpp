@@ -1,12 +1,12 @@
 // render --game: the object game's views of a task composed from its networks (shipped or
 // --load), drawn by the same builders as the grid maps' views.
-#include "board.hpp"
+#include "game/board.hpp"
 #include "cli_common.hpp"
 #include "game_args.hpp"
 #include "game_task_grids.hpp"
 #include "render_views.hpp"
-#include "rng.hpp"
-#include "task_expr.hpp"
+#include "support/rng.hpp"
+#include "algebra/task_expr.hpp"
 
 namespace ta::cli {
 namespace {

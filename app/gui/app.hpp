@@ -7,8 +7,8 @@
 // the PNG export.
 //
 // The words, one per concept:
-//   World     a grid map with its reward settings and the tasks over it (core/world.hpp)
-//   Scenario  a shipped map solved ahead of time, as the figure builders use it (core/scenarios.hpp)
+//   World     a grid map with its reward settings and the tasks over it (app/worker/world.hpp)
+//   Scenario  a shipped map solved ahead of time, as the figure builders use it (core/experiments/scenarios.hpp)
 //   Content   what a document holds, with no drawing and no threads (MapContent, GameContent)
 //   Document  a content with its four panels, its workers' jobs and their snapshots (MapDocument,
 //             GameDocument); the app shows one

@@ -17,8 +17,8 @@
 #include "finite_options.hpp"
 #include "frame.hpp"
 #include "jobs.hpp"
-#include "learning.hpp"
-#include "map_catalog.hpp"
+#include "learn/learning.hpp"
+#include "problem/map_catalog.hpp"
 
 namespace ta::app {
 

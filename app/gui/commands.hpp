@@ -9,8 +9,8 @@
 #include <variant>
 #include <vector>
 
-#include "game_env.hpp"
-#include "learning.hpp"
+#include "game/game_env.hpp"
+#include "learn/learning.hpp"
 #include "map_editing.hpp"
 #include "views.hpp"
 #include "world.hpp"

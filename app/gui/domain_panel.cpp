@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "map_catalog.hpp"
+#include "problem/map_catalog.hpp"
 #include "panel_widgets.hpp"
 
 namespace ta::app {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "draw_game.hpp"
-#include "sprites.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::app {
 

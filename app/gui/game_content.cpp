@@ -1,10 +1,10 @@
 #include "game_content.hpp"
 
-#include "board.hpp"
-#include "task_expr.hpp"
-#include "network_file.hpp"
-#include "network_set_file.hpp"
-#include "rng.hpp"
+#include "game/board.hpp"
+#include "algebra/task_expr.hpp"
+#include "io/network_file.hpp"
+#include "io/network_set_file.hpp"
+#include "support/rng.hpp"
 
 #include <sstream>
 #include <utility>

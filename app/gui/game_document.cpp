@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "network_file.hpp"
+#include "io/network_file.hpp"
 
 namespace ta::app {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "dqn_eval.hpp"
+#include "dqn/dqn_eval.hpp"
 
 namespace ta::app {
 

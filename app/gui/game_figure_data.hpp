@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "game_task_grids.hpp"
-#include "network_set.hpp"
+#include "dqn/network_set.hpp"
 
 namespace ta::app {
 

@@ -14,9 +14,9 @@
 #include "app.hpp"
 #include "game_app_views.hpp"
 #include "finite_options.hpp"
-#include "map_catalog.hpp"
-#include "network_set_file.hpp"
-#include "npz.hpp"
+#include "problem/map_catalog.hpp"
+#include "io/network_set_file.hpp"
+#include "io/npz.hpp"
 #include "platform.hpp"
 
 namespace {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <utility>
 
-#include "algebra.hpp"
-#include "evf_algebra.hpp"
-#include "file_access.hpp"
-#include "map_catalog.hpp"
+#include "algebra/algebra.hpp"
+#include "evf/evf_algebra.hpp"
+#include "support/file_access.hpp"
+#include "problem/map_catalog.hpp"
 
 namespace ta::app {
 namespace {

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "task_lattice.hpp"
-#include "evf.hpp"
+#include "algebra/task_lattice.hpp"
+#include "evf/evf.hpp"
 #include "jobs.hpp"
-#include "task_expr.hpp"
+#include "algebra/task_expr.hpp"
 #include "world.hpp"
 
 namespace ta::app {

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "game_document.hpp"
-#include "learning.hpp"
+#include "learn/learning.hpp"
 
 namespace ta::app {
 

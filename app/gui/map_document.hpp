@@ -7,7 +7,7 @@
 #include "app_options.hpp"
 #include "compose_panel.hpp"
 #include "document.hpp"
-#include "evf_file.hpp"
+#include "io/evf_file.hpp"
 #include "domain_panel.hpp"
 #include "map_content.hpp"
 #include "map_editing.hpp"

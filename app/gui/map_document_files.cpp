@@ -2,10 +2,10 @@
 // composed EVF, undo and redo, and the trajectories' animation.
 #include <filesystem>
 
-#include "file_access.hpp"
-#include "learning.hpp"
+#include "support/file_access.hpp"
+#include "learn/learning.hpp"
 #include "map_document.hpp"
-#include "model_set.hpp"
+#include "io/model_set.hpp"
 
 namespace fs = std::filesystem;
 

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "grid_map.hpp"
-#include "goal_set.hpp"
+#include "problem/grid_map.hpp"
+#include "support/goal_set.hpp"
 #include "map_content.hpp"
 
 namespace ta::app {

@@ -16,7 +16,7 @@
 #include <stdexcept>
 
 #include "frame.hpp"
-#include "npz.hpp"
+#include "io/npz.hpp"
 
 namespace ta::app {
 namespace {

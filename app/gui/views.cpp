@@ -4,8 +4,8 @@
 #include <cstring>
 
 #include "experiment_plots.hpp"
-#include "rollouts.hpp"
-#include "scenarios.hpp"
+#include "evf/rollouts.hpp"
+#include "experiments/scenarios.hpp"
 
 namespace ta::app {
 namespace {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "view_figures.hpp"
-#include "law_check.hpp"
+#include "evf/law_check.hpp"
 #include "map_content.hpp"
 #include "map_editing.hpp"
 

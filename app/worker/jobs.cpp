@@ -5,7 +5,7 @@
 #include <optional>
 #include <thread>
 
-#include "learning_run.hpp"
+#include "learn/learning_run.hpp"
 #include "rate_limiter.hpp"
 
 namespace ta::app {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "task_lattice.hpp"
-#include "experiments.hpp"
-#include "law_check.hpp"
-#include "learning.hpp"
+#include "algebra/task_lattice.hpp"
+#include "experiments/experiments.hpp"
+#include "evf/law_check.hpp"
+#include "learn/learning.hpp"
 #include "worker.hpp"
 #include "world.hpp"
 

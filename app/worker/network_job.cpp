@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "objects.hpp"
+#include "game/objects.hpp"
 
 namespace ta::app {
 

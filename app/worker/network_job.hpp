@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "dqn_training.hpp"
+#include "dqn/dqn_training.hpp"
 #include "worker.hpp"
 
 namespace ta::app {

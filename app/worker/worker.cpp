@@ -1,6 +1,6 @@
 #include "worker.hpp"
 
-#include "file_access.hpp"
+#include "support/file_access.hpp"
 
 namespace ta::app {
 

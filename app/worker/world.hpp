@@ -3,9 +3,9 @@
 // it through shared_ptr<const World>, so a job keeps its world alive while the user edits a new one.
 #include <memory>
 
-#include "domain.hpp"
-#include "grid_map.hpp"
-#include "task_family.hpp"
+#include "problem/domain.hpp"
+#include "problem/grid_map.hpp"
+#include "problem/task_family.hpp"
 
 namespace ta::app {
 

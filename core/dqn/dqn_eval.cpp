@@ -1,15 +1,15 @@
-#include "dqn_eval.hpp"
+#include "dqn/dqn_eval.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "exact_composition.hpp"
-#include "game_oracle.hpp"
-#include "network_algebra.hpp"
-#include "objects.hpp"
-#include "task_lattice.hpp"
-#include "rollouts.hpp"
+#include "dqn/exact_composition.hpp"
+#include "game/game_oracle.hpp"
+#include "dqn/network_algebra.hpp"
+#include "game/objects.hpp"
+#include "algebra/task_lattice.hpp"
+#include "evf/rollouts.hpp"
 
 namespace ta::dqn {
 

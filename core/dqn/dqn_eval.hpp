@@ -6,10 +6,10 @@
 #include <functional>
 #include <vector>
 
-#include "evf.hpp"
-#include "game_inputs.hpp"
-#include "network.hpp"
-#include "network_set.hpp"
+#include "evf/evf.hpp"
+#include "dqn/game_inputs.hpp"
+#include "nn/network.hpp"
+#include "dqn/network_set.hpp"
 
 namespace ta::dqn {
 

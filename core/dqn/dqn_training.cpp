@@ -1,11 +1,11 @@
-#include "dqn_training.hpp"
+#include "dqn/dqn_training.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "dqn_eval.hpp"
+#include "dqn/dqn_eval.hpp"
 
 namespace ta::dqn {
 namespace {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "extended_dqn.hpp"
-#include "game_oracle.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "game/game_oracle.hpp"
 
 namespace ta::dqn {
 

@@ -1,4 +1,4 @@
-#include "exact_composition.hpp"
+#include "dqn/exact_composition.hpp"
 
 #include <array>
 #include <map>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <utility>
 
-#include "game_oracle.hpp"
-#include "objects.hpp"
+#include "game/game_oracle.hpp"
+#include "game/objects.hpp"
 
 namespace ta::dqn {
 namespace {

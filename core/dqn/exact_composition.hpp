@@ -5,8 +5,8 @@
 // The relaxed game breaks the algebra's assumption that every task shares one absorbing set (thesis
 // 5.5.2: a task's undesired objects are collected in passing, SUP's episodes end at every object),
 // so exact values composed need not be optimal; what this policy misses, no learning recovers.
-#include "dqn_eval.hpp"
-#include "network_set.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "dqn/network_set.hpp"
 
 namespace ta::dqn {
 

@@ -1,9 +1,9 @@
-#include "extended_dqn.hpp"
+#include "dqn/extended_dqn.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "network_algebra.hpp"
+#include "dqn/network_algebra.hpp"
 
 namespace ta::dqn {
 

@@ -12,12 +12,12 @@
 #include <utility>
 #include <vector>
 
-#include "game_env.hpp"
-#include "game_inputs.hpp"
-#include "game_oracle.hpp"
-#include "network.hpp"
-#include "optim.hpp"
-#include "replay.hpp"
+#include "game/game_env.hpp"
+#include "dqn/game_inputs.hpp"
+#include "game/game_oracle.hpp"
+#include "nn/network.hpp"
+#include "nn/optim.hpp"
+#include "dqn/replay.hpp"
 
 namespace ta::dqn {
 

@@ -3,8 +3,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "grid_map.hpp"
-#include "sprites.hpp"
+#include "problem/grid_map.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::dqn {
 

@@ -1,4 +1,4 @@
-#include "game_inputs.hpp"
+#include "dqn/game_inputs.hpp"
 
 #include <algorithm>
 

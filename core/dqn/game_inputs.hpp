@@ -4,8 +4,8 @@
 // boards (the player's cell), converted once; other layouts are painted when asked.
 #include <vector>
 
-#include "game_oracle.hpp"
-#include "tensor.hpp"
+#include "game/game_oracle.hpp"
+#include "nn/tensor.hpp"
 
 namespace ta::dqn {
 

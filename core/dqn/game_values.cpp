@@ -1,9 +1,9 @@
-#include "game_values.hpp"
+#include "dqn/game_values.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "network_algebra.hpp"
+#include "dqn/network_algebra.hpp"
 
 namespace ta::dqn {
 

@@ -4,12 +4,12 @@
 // policy, and greedy episodes played in the game itself. Data only; render/ draws it.
 #include <vector>
 
-#include "dqn_eval.hpp"
-#include "evf.hpp"
-#include "game_episode.hpp"
-#include "game_oracle.hpp"
-#include "network_set.hpp"
-#include "rollouts.hpp"
+#include "dqn/dqn_eval.hpp"
+#include "evf/evf.hpp"
+#include "dqn/game_episode.hpp"
+#include "game/game_oracle.hpp"
+#include "dqn/network_set.hpp"
+#include "evf/rollouts.hpp"
 
 namespace ta::dqn {
 

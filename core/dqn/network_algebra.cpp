@@ -1,9 +1,9 @@
-#include "network_algebra.hpp"
+#include "dqn/network_algebra.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "inf_from_sup.hpp"
+#include "evf/inf_from_sup.hpp"
 
 namespace ta::dqn {
 namespace {

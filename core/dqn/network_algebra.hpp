@@ -7,10 +7,10 @@
 #include <optional>
 #include <vector>
 
-#include "algebra.hpp"
-#include "game_env.hpp"
-#include "game_inputs.hpp"
-#include "network.hpp"
+#include "algebra/algebra.hpp"
+#include "game/game_env.hpp"
+#include "dqn/game_inputs.hpp"
+#include "nn/network.hpp"
 
 namespace ta::dqn {
 

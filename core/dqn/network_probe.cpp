@@ -1,9 +1,9 @@
-#include "network_probe.hpp"
+#include "dqn/network_probe.hpp"
 
 #include <cmath>
 #include <limits>
 
-#include "board.hpp"
+#include "game/board.hpp"
 
 namespace ta::dqn {
 

@@ -3,9 +3,9 @@
 // active (positive) per input, over boards it may see. A network whose units are nearly all off
 // outputs its last bias for most boards, the same values whatever the state and goal (the shipped
 // relaxed networks of 60,000 steps: 0.7 to 5% of 64 units per input).
-#include "game_env.hpp"
-#include "game_inputs.hpp"
-#include "network.hpp"
+#include "game/game_env.hpp"
+#include "dqn/game_inputs.hpp"
+#include "nn/network.hpp"
 
 namespace ta::dqn {
 

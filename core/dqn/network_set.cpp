@@ -1,10 +1,10 @@
-#include "network_set.hpp"
+#include "dqn/network_set.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <functional>
 
-#include "objects.hpp"
+#include "game/objects.hpp"
 
 namespace ta::dqn {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "network_algebra.hpp"
-#include "task_lattice.hpp"
+#include "dqn/network_algebra.hpp"
+#include "algebra/task_lattice.hpp"
 
 namespace ta::dqn {
 

@@ -1,4 +1,4 @@
-#include "replay.hpp"
+#include "dqn/replay.hpp"
 
 namespace ta::dqn {
 

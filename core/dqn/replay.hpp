@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "game_env.hpp"
+#include "game/game_env.hpp"
 
 namespace ta::dqn {
 

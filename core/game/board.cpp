@@ -1,4 +1,4 @@
-#include "board.hpp"
+#include "game/board.hpp"
 
 #include <algorithm>
 

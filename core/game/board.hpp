@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "grid_map.hpp"
-#include "objects.hpp"
-#include "rng.hpp"
+#include "problem/grid_map.hpp"
+#include "game/objects.hpp"
+#include "support/rng.hpp"
 
 namespace ta::game {
 

@@ -1,4 +1,4 @@
-#include "game_env.hpp"
+#include "game/game_env.hpp"
 
 #include <stdexcept>
 

@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "sprites.hpp"
+#include "game/sprites.hpp"
 
 namespace ta::game {
 

@@ -1,10 +1,10 @@
-#include "game_oracle.hpp"
+#include "game/game_oracle.hpp"
 
 #include <cmath>
 #include <queue>
 #include <stdexcept>
 
-#include "exact_solver.hpp"
+#include "evf/exact_solver.hpp"
 
 namespace ta::game {
 namespace {

@@ -6,10 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include "domain.hpp"
-#include "evf.hpp"
-#include "game_env.hpp"
-#include "task_family.hpp"
+#include "problem/domain.hpp"
+#include "evf/evf.hpp"
+#include "game/game_env.hpp"
+#include "problem/task_family.hpp"
 
 namespace ta::game {
 

@@ -1,6 +1,6 @@
-#include "objects.hpp"
+#include "game/objects.hpp"
 
-#include "algebra.hpp"
+#include "algebra/algebra.hpp"
 
 namespace ta::game {
 namespace {

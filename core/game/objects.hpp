@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "goal_set.hpp"
-#include "task_expr.hpp"
+#include "support/goal_set.hpp"
+#include "algebra/task_expr.hpp"
 
 namespace ta::game {
 

@@ -1,4 +1,4 @@
-#include "sprites.hpp"
+#include "game/sprites.hpp"
 
 #include <algorithm>
 #include <cmath>

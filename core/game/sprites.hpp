@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "board.hpp"
+#include "game/board.hpp"
 
 namespace ta::game {
 

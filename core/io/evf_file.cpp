@@ -1,11 +1,11 @@
-#include "evf_file.hpp"
+#include "io/evf_file.hpp"
 
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "json_fields.hpp"
-#include "map_tasks.hpp"
-#include "npz.hpp"
+#include "io/json_fields.hpp"
+#include "algebra/map_tasks.hpp"
+#include "io/npz.hpp"
 
 namespace ta::io {
 

@@ -11,9 +11,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "domain.hpp"
-#include "evf.hpp"
-#include "task.hpp"
+#include "problem/domain.hpp"
+#include "evf/evf.hpp"
+#include "problem/task.hpp"
 
 namespace ta::io {
 

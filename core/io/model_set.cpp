@@ -1,11 +1,11 @@
-#include "model_set.hpp"
+#include "io/model_set.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
-#include "map_tasks.hpp"
-#include "task_lattice.hpp"
+#include "algebra/map_tasks.hpp"
+#include "algebra/task_lattice.hpp"
 
 namespace ta::io {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "evf_file.hpp"
-#include "grid_map.hpp"
+#include "io/evf_file.hpp"
+#include "problem/grid_map.hpp"
 
 namespace ta::io {
 

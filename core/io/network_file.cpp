@@ -1,14 +1,14 @@
-#include "network_file.hpp"
+#include "io/network_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "game_env.hpp"
-#include "json_fields.hpp"
-#include "npz.hpp"
-#include "objects.hpp"
+#include "game/game_env.hpp"
+#include "io/json_fields.hpp"
+#include "io/npz.hpp"
+#include "game/objects.hpp"
 
 namespace ta::io {
 namespace {

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-#include "network.hpp"
+#include "nn/network.hpp"
 
 namespace ta::io {
 

@@ -1,10 +1,10 @@
-#include "network_set_file.hpp"
+#include "io/network_set_file.hpp"
 
 #include <cmath>
 #include <filesystem>
 
-#include "extended_dqn.hpp"
-#include "asset_dir.hpp"
+#include "dqn/extended_dqn.hpp"
+#include "support/asset_dir.hpp"
 
 namespace ta::io {
 

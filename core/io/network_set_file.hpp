@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "network_file.hpp"
-#include "network_set.hpp"
+#include "io/network_file.hpp"
+#include "dqn/network_set.hpp"
 
 namespace ta::io {
 

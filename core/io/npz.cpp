@@ -1,4 +1,4 @@
-#include "npz.hpp"
+#include "io/npz.hpp"
 
 #include <zlib.h>
 
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "utf8.hpp"
+#include "support/utf8.hpp"
 
 namespace ta::io {
 

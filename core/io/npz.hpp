@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "file_access.hpp"
+#include "support/file_access.hpp"
 
 namespace ta::io {
 

@@ -1,9 +1,9 @@
-#include "layers.hpp"
+#include "nn/layers.hpp"
 
 #include <algorithm>
 
-#include "eigen_maps.hpp"
-#include "matrix_product.hpp"
+#include "nn/eigen_maps.hpp"
+#include "nn/matrix_product.hpp"
 
 namespace ta::nn {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "tensor.hpp"
+#include "nn/tensor.hpp"
 
 namespace ta::nn {
 

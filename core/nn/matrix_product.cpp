@@ -1,9 +1,9 @@
-#include "matrix_product.hpp"
+#include "nn/matrix_product.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "eigen_maps.hpp"
+#include "nn/eigen_maps.hpp"
 
 namespace ta::nn {
 namespace {

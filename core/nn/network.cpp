@@ -1,8 +1,8 @@
-#include "network.hpp"
+#include "nn/network.hpp"
 
 #include <cmath>
 
-#include "threads.hpp"
+#include "nn/threads.hpp"
 
 namespace ta::nn {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "layers.hpp"
-#include "rng.hpp"
+#include "nn/layers.hpp"
+#include "support/rng.hpp"
 
 namespace ta::nn {
 

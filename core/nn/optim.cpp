@@ -1,4 +1,4 @@
-#include "optim.hpp"
+#include "nn/optim.hpp"
 
 #include <Eigen/Dense>
 

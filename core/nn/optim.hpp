@@ -2,7 +2,7 @@
 // Losses (mean over the elements, as PyTorch's defaults) with their gradients, and Adam.
 #include <vector>
 
-#include "layers.hpp"
+#include "nn/layers.hpp"
 
 namespace ta::nn {
 

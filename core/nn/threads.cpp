@@ -1,4 +1,4 @@
-#include "threads.hpp"
+#include "nn/threads.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <string>
 
-#include "algebra.hpp"
-#include "task_expr.hpp"
+#include "algebra/algebra.hpp"
+#include "algebra/task_expr.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "evf_file.hpp"
-#include "network_file.hpp"
+#include "io/evf_file.hpp"
+#include "io/network_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::vector<std::uint8_t> bytes(data, data + size);

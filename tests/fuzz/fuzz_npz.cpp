@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "npz.hpp"
+#include "io/npz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::vector<std::uint8_t> bytes(data, data + size);
