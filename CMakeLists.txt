@@ -31,6 +31,15 @@ if(TASKALGEBRA_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Under the sanitizers, the code that only reads options and prints (the command lines' own files,
+# the app's main and frame benchmark) builds at -O0: instrumented the same, it compiled in half the
+# time (CLI11's and JSON's inline code is generated again in every such file)
+function(taskalgebra_light_under_sanitizers target)
+  if(TASKALGEBRA_SANITIZE)
+    target_compile_options(${target} PRIVATE -O0)
+  endif()
+endfunction()
+
 if(TASKALGEBRA_TSAN)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=thread)

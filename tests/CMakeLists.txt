@@ -111,3 +111,16 @@ endif()
 add_test(NAME cli_reference COMMAND ${CMAKE_SOURCE_DIR}/scripts/cli-reference $<TARGET_FILE:taskalgebra-cli> $<TARGET_FILE:taskalgebra>
          --check ${CMAKE_SOURCE_DIR}/docs/cli.md)
 set_tests_properties(cli_reference PROPERTIES LABELS contract TIMEOUT 120)
+
+# the longest tests start first (ctest runs higher COST first; a fresh build directory has no
+# timings of its own), so no long test runs alone at the end while the other core waits: the
+# seconds each took in the sanitizer run
+if(XVFB_RUN)
+  set_tests_properties(app_tests/test_app_game PROPERTIES COST 185)
+endif()
+set_tests_properties(core_tests/test_dqn PROPERTIES COST 178)
+set_tests_properties(cli_contract PROPERTIES COST 114)
+set_tests_properties(core_tests/test_shipped_networks PROPERTIES COST 100)
+set_tests_properties(core_tests/test_game PROPERTIES COST 77)
+set_tests_properties(core_tests/test_exact_composition PROPERTIES COST 67)
+set_tests_properties(figure_tests PROPERTIES COST 53)

@@ -28,3 +28,4 @@ target_precompile_headers(taskalgebra-cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.h
 # GCC 12 at -O3 sees a false overflow in std::string's memcpy in this file when the headers come first
 set_source_files_properties(cmd_table.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 add_dependencies(taskalgebra-cli taskalgebra-bench-app)
+taskalgebra_light_under_sanitizers(taskalgebra-cli)

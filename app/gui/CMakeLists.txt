@@ -19,3 +19,5 @@ target_link_libraries(taskalgebra PRIVATE taskalgebra_platform taskalgebra_optio
 # the app's frame and training benchmarks, run by `taskalgebra-cli bench` (no window, no GL)
 add_executable(taskalgebra-bench-app bench_app.cpp)
 target_link_libraries(taskalgebra-bench-app PRIVATE taskalgebra_gui taskalgebra_options nlohmann_json::nlohmann_json)
+taskalgebra_light_under_sanitizers(taskalgebra)
+taskalgebra_light_under_sanitizers(taskalgebra-bench-app)

@@ -1,6 +1,7 @@
 #pragma once
-// What a panel may read while it draws besides its document's content: the workers' states and results,
-// the sizes the UI is drawn at, and a registry of where items were drawn (for tests).
+// What a panel may read while it draws besides its document's content: the sizes the UI is drawn
+// at, the notice and a registry of where items were drawn (for tests), filled in by App; and the
+// map document's workers' states and results, filled in by it.
 #include <imgui.h>
 
 #include <map>
