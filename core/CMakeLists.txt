@@ -10,6 +10,7 @@ add_library(taskalgebra_core STATIC
   problem/map_text.cpp
   problem/task.cpp
   problem/task_family.cpp
+  algebra/expr_lexer.cpp
   algebra/minimise.cpp
   algebra/poset_examples.cpp
   algebra/solvable.cpp
@@ -28,6 +29,11 @@ add_library(taskalgebra_core STATIC
   learn/tabular_learner.cpp
   experiments/experiments.cpp
   experiments/scenarios.cpp
+  temporal/agents.cpp
+  temporal/automaton.cpp
+  temporal/formula.cpp
+  temporal/product.cpp
+  temporal/temporal_report.cpp
   game/board.cpp
   game/game_env.cpp
   game/game_oracle.cpp

@@ -31,6 +31,8 @@ set(core_test_sources
   test_nn.cpp
   test_solver.cpp
   test_task_algebra.cpp
+  test_temporal.cpp
+  test_temporal_agents.cpp
 )
 add_executable(core_tests main.cpp ${core_test_sources})
 target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest nlohmann_json::nlohmann_json)

@@ -18,7 +18,7 @@ expect() {
 contains() { case "$1" in *"$2"*) ;; *) fail "expected to find '$2' in: $1" ;; esac; }
 json_check() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); $2" "$1" || fail "JSON check '$2' on: $1"; }
 
-for sub in verify table parse bench demo experiment learn compose figures render game dqn; do
+for sub in verify table parse bench demo experiment learn compose figures render game dqn temporal; do
   expect 0 "$cli" "$sub" --help
   contains "$out" "Usage"
 done
@@ -38,7 +38,7 @@ expect 2 "$cli" verify
 contains "$err" "map"
 expect 2 "$cli" verify --map four-rooms --map-file "$data/tiny.map"
 expect 2 "$cli" verify --map five-rooms
-contains "$err" "unknown map; shipped maps: four-rooms, four-rooms-40, xy-plane"
+contains "$err" "unknown map; shipped maps: four-rooms, four-rooms-40, office, xy-plane"
 expect 2 "$cli" verify --map-file "$data/ragged.map"
 contains "$err" "ragged.map:4:4: grid row has 3 cells, expected 5"
 expect 2 "$cli" verify --map-file "$data/unknown-goal.map"
@@ -46,6 +46,23 @@ contains "$err" "unknown-goal.map:5:12: unknown goal 'z'"
 expect 2 "$cli" verify --map-file /nonexistent.map
 contains "$err" "cannot open"
 expect 2 "$cli" verify --map four-rooms --class average
+
+# temporal: one line per agent, the oracle first, then the automaton; refusals exit 2 with the reason
+expect 0 "$cli" temporal --map office --class discounted --task "(coffee then office) & never plant" --json
+json_check "$(echo "$out" | sed -n 1p)" "assert list(d)==['agent','starts','optimal_starts','success_starts','mean_return','optimal_mean_return','mean_return_gap','returns']; assert d['agent']=='oracle' and d['starts']==120 and d['optimal_starts']==120 and len(d['returns'])==120"
+json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['optimal_starts']==120"
+json_check "$(echo "$out" | sed -n 3p)" "assert d['agent']=='skill-machine' and d['success_starts']==120"
+json_check "$(echo "$out" | sed -n 4p)" "a=d['automaton']; assert a['states']==4 and len(a['accepting'])==1 and len(a['rejecting'])==1 and {'from','goal','to'}==set(a['transitions'][0]) and a['skills'][0]['expr']=='coffee'"
+expect 0 "$cli" temporal automaton --game dsp --task "(Blue & Square then Circle) & never Beige" --json
+json_check "$out" "a=d['automaton']; assert a['states']==4 and any(t['goal']=='blue-square' for t in a['transitions'])"
+expect 2 "$cli" temporal --map office --task "never plant"
+contains "$err" "satisfied before any event"
+expect 2 "$cli" temporal --map office --task "F (coffee & !coffee)"
+contains "$err" "no sequence of this domain's goals"
+expect 2 "$cli" temporal --map office --task "coffee then tea"
+contains "$err" "unknown task 'tea' at column 13"
+expect 2 "$cli" temporal --map office --task "coffee until"
+contains "$err" "column 13"
 
 # parse
 expect 0 "$cli" parse "(T or L) and not (T ∧ L)"

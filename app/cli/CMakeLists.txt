@@ -17,6 +17,7 @@ add_executable(taskalgebra-cli
   cmd_learn.cpp
   cmd_parse.cpp
   cmd_table.cpp
+  cmd_temporal.cpp
   cmd_verify.cpp
 )
 # core, io, render and headless only: the app's benchmarks run as taskalgebra-bench-app

@@ -10,6 +10,10 @@
 #include "problem/grid_map.hpp"
 #include "problem/task.hpp"
 
+namespace ta {
+enum class LearnerKind;  // learn/learning.hpp
+}
+
 namespace ta::cli {
 
 enum Exit : int { kOk = 0, kRuntimeFailure = 1, kUsage = 2 };
@@ -49,6 +53,9 @@ TaskClass class_from(const std::string& value);
 int guarded(const std::function<int()>& body);
 
 // Registrations, one per subcommand file.
+// --learner's value as a learner kind; throws UsageError naming the learners.
+LearnerKind learner_from(const std::string& value);
+
 void register_verify(CLI::App& app, std::function<int()>& run);
 void register_table(CLI::App& app, std::function<int()>& run);
 void register_parse(CLI::App& app, std::function<int()>& run);
@@ -61,5 +68,6 @@ void register_figures(CLI::App& app, std::function<int()>& run);
 void register_render(CLI::App& app, std::function<int()>& run);
 void register_game(CLI::App& app, std::function<int()>& run);
 void register_dqn(CLI::App& app, std::function<int()>& run);
+void register_temporal(CLI::App& app, std::function<int()>& run);
 
 }  // namespace ta::cli

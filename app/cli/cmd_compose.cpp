@@ -17,7 +17,6 @@
 
 namespace ta::cli {
 
-LearnerKind learner_from(const std::string& value);
 
 namespace {
 

@@ -16,7 +16,6 @@
 
 namespace ta::cli {
 
-LearnerKind learner_from(const std::string& value);
 
 namespace {
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   register_render(app, run);
   register_game(app, run);
   register_dqn(app, run);
+  register_temporal(app, run);
   ta::options::require_plain_numbers(app);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,125 @@
+#include "temporal/agents.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "evf/evf_algebra.hpp"
+
+namespace ta {
+namespace {
+
+// Values of the planner's (automaton state, goal) plan: w[q * goals + g], the return still to come
+// at g's cell in automaton state q, and the value of aiming for goal g from state s in state q.
+class Plan {
+ public:
+  Plan(const ProductTask& task, const Evf& sup) : task_(task), sup_(sup), goals_(task.family().goals()) {
+    const Automaton& a = task.automaton();
+    const bool dsp = task.family().spec().task_class == TaskClass::Dsp;
+    w_.assign(a.states * goals_, dsp ? -1e9 : 0.0);
+    const std::size_t sweeps = dsp ? a.states * goals_ + 10 : 100'000;
+    for (std::size_t sweep = 0; sweep < sweeps; ++sweep) {
+      double change = 0;
+      for (std::size_t q = 0; q < a.states; ++q) {
+        if (a.terminal(q)) continue;
+        for (std::size_t g = 0; g < goals_; ++g) {
+          const double v = best(task.family().domain().goal_state(g), q).second;
+          change = std::max(change, std::abs(v - w_[q * goals_ + g]));
+          w_[q * goals_ + g] = v;
+        }
+      }
+      if (change < 1e-12) break;
+    }
+  }
+
+  // The goal to aim for from s in automaton state q, and its value.
+  std::pair<std::size_t, double> best(std::size_t s, std::size_t q) const {
+    std::size_t arg = 0;
+    double top = -INFINITY;
+    for (std::size_t g = 0; g < goals_; ++g) {
+      const double v = aim(s, q, g);
+      if (g == 0 || v > top + kTieTolerance * std::max(1.0, std::abs(top))) top = v, arg = g;
+    }
+    return {arg, top};
+  }
+
+ private:
+  double aim(std::size_t s, std::size_t q, std::size_t g) const {
+    const RewardSpec& spec = task_.family().spec();
+    const Automaton& a = task_.automaton();
+    double reach = -INFINITY;  // V̄_SUP(s, g)
+    for (int act = 0; act < static_cast<int>(kActions); ++act) reach = std::max(reach, sup_.at(s, g, act));
+    const std::size_t q2 = a.step(q, g);
+    const bool dsp = spec.task_class == TaskClass::Dsp;
+    const double end = a.accepting[q2] ? spec.r_full : a.rejecting[q2] ? spec.r_empty : (dsp ? spec.step_reward : 0.0) + (dsp ? 1.0 : spec.gamma) * w_[q2 * goals_ + g];
+    // dsp: the moves cost what V̄_SUP says beyond r_U; discounted: they discount by V̄_SUP / r_U
+    return dsp ? reach - spec.r_full + end : reach / spec.r_full * end;
+  }
+
+  const ProductTask& task_;
+  const Evf& sup_;
+  std::size_t goals_;
+  std::vector<double> w_;
+};
+
+}  // namespace
+
+std::vector<int> planner_policy(const ProductTask& task, const Evf& sup) {
+  const Plan plan(task, sup);
+  const Automaton& a = task.automaton();
+  std::vector<int> action(task.size(), kStay);
+  for (std::size_t q = 0; q < a.states; ++q) {
+    if (a.terminal(q)) continue;
+    for (std::size_t s = 0; s < task.family().states(); ++s) {
+      const std::size_t g = plan.best(s, q).first;
+      double values[kActions];
+      for (int act = 0; act < static_cast<int>(kActions); ++act) values[act] = sup.at(s, g, act);
+      action[task.index(s, q)] = greedy_action(values);
+    }
+  }
+  return action;
+}
+
+SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf) {
+  const Automaton& a = task.automaton();
+  // the machine's values: 1 at success, 0 at failure, discount 0.9 per transition
+  std::vector<double> v(a.states, 0.0);
+  for (std::size_t q = 0; q < a.states; ++q) v[q] = a.accepting[q] ? 1.0 : 0.0;
+  for (std::size_t sweep = 0; sweep <= a.states; ++sweep)
+    for (std::size_t q = 0; q < a.states; ++q) {
+      if (a.terminal(q)) continue;
+      for (std::size_t g = 0; g < a.goals; ++g)
+        if (a.step(q, g) != q) v[q] = std::max(v[q], 0.9 * v[a.step(q, g)]);
+    }
+  SkillMachine m;
+  m.action.assign(task.size(), kStay);
+  m.aim.resize(a.states);
+  m.skill.resize(a.states);
+  for (std::size_t q = 0; q < a.states; ++q) {
+    m.aim[q] = q;
+    if (a.terminal(q)) continue;
+    for (std::size_t g = 0; g < a.goals; ++g) {
+      const std::size_t t = a.step(q, g);
+      if (t != q && (m.aim[q] == q || v[t] > v[m.aim[q]] || (v[t] == v[m.aim[q]] && t < m.aim[q]))) m.aim[q] = t;
+    }
+    // the goals that take the chosen transition, as the base tasks compose them
+    const Expressibility e = lattice.express(a.goals_between(q, m.aim[q]));  // not empty: aim is a successor
+    if (!e.expression) throw TemporalTaskError("the skill of automaton state " + std::to_string(q) + " is not expressible with these base tasks");
+    m.skill[q] = e.expression->expr;
+    // GPI over the goals the transition wants: one it does not want would be an event that, in
+    // the composed task, ends it with r_∅ (better than a long way round), but here leaves the
+    // automaton where it is
+    const GoalSet wanted = a.goals_between(q, m.aim[q]);
+    const Evf skill = compose(*m.skill[q], bases, sup, inf);
+    for (std::size_t s = 0; s < task.family().states(); ++s) {
+      double values[kActions];
+      for (int act = 0; act < static_cast<int>(kActions); ++act) {
+        values[act] = -INFINITY;
+        for (std::size_t g : wanted.members()) values[act] = std::max(values[act], skill.at(s, g, act));
+      }
+      m.action[task.index(s, q)] = greedy_action(values);
+    }
+  }
+  return m;
+}
+
+}  // namespace ta

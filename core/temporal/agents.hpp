@@ -1,0 +1,33 @@
+#pragma once
+// Two ways to act on a temporal task from EVFs alone, with no learning (beyond the thesis, its
+// section 6.1):
+//   planner        plans over (automaton state, goal): ending at goal g from state s is worth what
+//                  the upper bound's EVF V̄_SUP(s, g) says, followed by the value of the automaton
+//                  state g's event leads to, from g; it acts greedily on Q̄_SUP towards the goal it
+//                  chose. With exact EVFs on a deterministic map this is the optimum.
+//   skill machine  the authors' later method: value iteration over the automaton alone (discount
+//                  0.9) picks, per state, the transition to aim for; the skill there is the Boolean
+//                  composition of the base EVFs for the goals that take it (its minimal
+//                  expression), followed greedily (GPI over the goals that take the transition)
+//                  until the next event.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "algebra/task_lattice.hpp"
+#include "evf/evf.hpp"
+#include "temporal/product.hpp"
+
+namespace ta {
+
+// An action for every (state, automaton state), at ProductTask::index.
+std::vector<int> planner_policy(const ProductTask& task, const Evf& sup);
+
+struct SkillMachine {
+  std::vector<int> action;  // at ProductTask::index
+  std::vector<std::size_t> aim;  // per automaton state: the state it aims for (itself when terminal)
+  std::vector<std::optional<TaskExpr>> skill;  // per automaton state: the composed task (none when terminal)
+};
+SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf);
+
+}  // namespace ta

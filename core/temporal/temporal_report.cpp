@@ -1,0 +1,70 @@
+#include "temporal/temporal_report.hpp"
+
+#include "evf/rollouts.hpp"
+
+namespace ta {
+
+const char* agent_name(TemporalAgent a) { return a == TemporalAgent::Planner ? "planner" : "skill-machine"; }
+
+TemporalEvfs learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt) {
+  std::vector<Task> tasks;
+  for (const GoalSet& g : bases.sets) tasks.push_back(boolean_task(g, family.spec()));
+  tasks.push_back(task_sup(family.goals(), family.spec()));
+  LearnedTables t = learn_tables(family, tasks, kind, opt);
+  TemporalEvfs e;
+  e.sup = std::move(t.evfs.back());
+  t.evfs.pop_back();
+  e.bases = std::move(t.evfs);
+  e.inf = inf_from_sup(family, e.sup);
+  e.samples = t.samples;
+  return e;
+}
+
+namespace {
+
+AgentScore score(const std::string& name, const ProductTask& task, const ProductTask::Evaluation& e, const std::vector<double>* optimal) {
+  AgentScore s;
+  s.agent = name;
+  const std::size_t q0 = task.automaton().initial;
+  for (std::size_t state = 0; state < task.family().states(); ++state) {
+    const double ret = e.value[task.index(state, q0)];
+    const double best = optimal ? (*optimal)[task.index(state, q0)] : ret;
+    s.returns.push_back(ret);
+    ++s.starts;
+    s.optimal_starts += is_optimal_return(ret, best);
+    s.success_starts += e.success[task.index(state, q0)] >= 1 - 1e-9;
+    s.mean_return += ret;
+    s.optimal_mean_return += best;
+  }
+  const double n = static_cast<double>(s.starts);
+  s.mean_return /= n;
+  s.optimal_mean_return /= n;
+  s.mean_return_gap = s.optimal_mean_return - s.mean_return;
+  return s;
+}
+
+}  // namespace
+
+TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const TemporalEvfs& evfs,
+                              const std::vector<TemporalAgent>& agents) {
+  TemporalReport r{automaton, {}, {}};
+  const ProductTask task(family, r.automaton);
+  const ProductTask::Solution oracle = task.solve();
+  r.scores.push_back(score("oracle", task, task.evaluate(oracle.action), &oracle.value));
+  for (TemporalAgent a : agents) {
+    std::vector<int> policy;
+    if (a == TemporalAgent::Planner) {
+      policy = planner_policy(task, evfs.sup);
+    } else {
+      std::vector<const Evf*> base_ptrs;
+      for (const Evf& e : evfs.bases) base_ptrs.push_back(&e);
+      SkillMachine m = skill_machine(task, TaskLattice(family.goals(), bases), base_ptrs, evfs.sup, evfs.inf);
+      policy = std::move(m.action);
+      r.skills = std::move(m.skill);
+    }
+    r.scores.push_back(score(agent_name(a), task, task.evaluate(policy), &oracle.value));
+  }
+  return r;
+}
+
+}  // namespace ta

@@ -1,0 +1,44 @@
+#pragma once
+// A temporal task on a map judged from every start: the automaton, the oracle (the product solved
+// exactly) and the agents that act from EVFs, exact or learned (planner, skill machine).
+#include <string>
+#include <vector>
+
+#include "algebra/task_lattice.hpp"
+#include "learn/learning.hpp"
+#include "temporal/agents.hpp"
+
+namespace ta {
+
+// The EVFs the agents act from: one per base task, and the bounds.
+struct TemporalEvfs {
+  std::vector<Evf> bases;
+  Evf sup, inf;
+  long samples = 0;
+};
+// Learns them (exact: solved), with Q̄_INF from Q̄_SUP.
+TemporalEvfs learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt);
+
+struct AgentScore {
+  std::string agent;  // oracle, planner, skill-machine
+  std::size_t starts = 0, optimal_starts = 0, success_starts = 0;
+  double mean_return = 0, optimal_mean_return = 0, mean_return_gap = 0;
+  std::vector<double> returns;  // one per start, starts in state order
+};
+
+struct TemporalReport {
+  Automaton automaton;
+  std::vector<AgentScore> scores;  // the oracle first, then the agents asked for
+  std::vector<std::optional<TaskExpr>> skills;  // the skill machine's, per automaton state (when it was asked for)
+};
+
+enum class TemporalAgent { Planner, SkillMachine };
+const char* agent_name(TemporalAgent a);
+
+// Judges the agents from every state of the map (the automaton in its initial state): a start is
+// optimal when its return is the oracle's (is_optimal_return), a success when the episode ends in
+// success with certainty (to 1e-9).
+TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const TemporalEvfs& evfs,
+                              const std::vector<TemporalAgent>& agents);
+
+}  // namespace ta
