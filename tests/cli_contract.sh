@@ -63,6 +63,9 @@ expect 2 "$cli" temporal --map office --task "coffee then tea"
 contains "$err" "unknown task 'tea' at column 13"
 expect 2 "$cli" temporal --map office --task "coffee until"
 contains "$err" "column 13"
+# deep alternations of always and not grow their progressions exponentially: refused within the bound
+expect 2 "$cli" temporal automaton --game dsp --task "$(cat "$(dirname "$0")/fuzz/corpus/formula/alternation")"
+contains "$err" "too large to build"
 
 # parse
 expect 0 "$cli" parse "(T or L) and not (T ∧ L)"

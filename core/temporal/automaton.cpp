@@ -55,8 +55,47 @@ class Progression {
     return id;
   }
 
-  // What is left to satisfy after an event at `goal`.
+  // What is left to satisfy after an event at `goal` (each shared subformula progressed once).
   int progress(int id, std::size_t goal) {
+    std::map<int, int> done;
+    return progress(id, goal, done);
+  }
+
+  // Whether the trace ending now satisfies what is left (each shared subformula read once).
+  bool accepts_end(int id) const {
+    std::map<int, bool> done;
+    return accepts_end(id, done);
+  }
+
+  std::size_t size() const { return nodes_.size(); }
+  static constexpr int kFalse = 0, kTrue = 1;
+
+ private:
+  bool accepts_end(int id, std::map<int, bool>& done) const {
+    if (const auto it = done.find(id); it != done.end()) return it->second;
+    const Node& n = nodes_[static_cast<std::size_t>(id)];
+    bool result = false;
+    switch (n.kind) {
+      case Kind::True:
+      case Kind::WeakNext:
+      case Kind::Weak:
+      case Kind::Always:
+      case Kind::Release: result = true; break;
+      case Kind::And: result = std::all_of(n.kids.begin(), n.kids.end(), [&](int k) { return accepts_end(k, done); }); break;
+      case Kind::Or: result = std::any_of(n.kids.begin(), n.kids.end(), [&](int k) { return accepts_end(k, done); }); break;
+      default: break;
+    }
+    done.emplace(id, result);
+    return result;
+  }
+  int progress(int id, std::size_t goal, std::map<int, int>& done) {
+    if (const auto it = done.find(id); it != done.end()) return it->second;
+    if (++work_ > kMaxProgressionSteps) throw too_large();
+    const int result = progress_once(id, goal, done);
+    done.emplace(id, result);
+    return result;
+  }
+  int progress_once(int id, std::size_t goal, std::map<int, int>& done) {
     const Node n = nodes_[static_cast<std::size_t>(id)];
     switch (n.kind) {
       case Kind::False:
@@ -65,45 +104,25 @@ class Progression {
       case Kind::And:
       case Kind::Or: {
         int acc = n.kind == Kind::And ? kTrue : kFalse;
-        for (int k : n.kids) acc = n.kind == Kind::And ? both(acc, progress(k, goal)) : either(acc, progress(k, goal));
+        for (int k : n.kids) acc = n.kind == Kind::And ? both(acc, progress(k, goal, done)) : either(acc, progress(k, goal, done));
         return acc;
       }
       case Kind::Next: return intern({Kind::Strong, {n.kids[0]}, -1});
       case Kind::WeakNext: return intern({Kind::Weak, {n.kids[0]}, -1});
       case Kind::Strong:
-      case Kind::Weak: return progress(n.kids[0], goal);
-      case Kind::Eventually: return either(progress(n.kids[0], goal), id);
-      case Kind::Always: return both(progress(n.kids[0], goal), id);
-      case Kind::Until: return either(progress(n.kids[1], goal), both(progress(n.kids[0], goal), id));
-      case Kind::Release: return both(progress(n.kids[1], goal), either(progress(n.kids[0], goal), id));
+      case Kind::Weak: return progress(n.kids[0], goal, done);
+      case Kind::Eventually: return either(progress(n.kids[0], goal, done), id);
+      case Kind::Always: return both(progress(n.kids[0], goal, done), id);
+      case Kind::Until: return either(progress(n.kids[1], goal, done), both(progress(n.kids[0], goal, done), id));
+      case Kind::Release: return both(progress(n.kids[1], goal, done), either(progress(n.kids[0], goal, done), id));
     }
     return id;
   }
 
-  // Whether the trace ending now satisfies what is left.
-  bool accepts_end(int id) const {
-    const Node& n = nodes_[static_cast<std::size_t>(id)];
-    switch (n.kind) {
-      case Kind::True:
-      case Kind::WeakNext:
-      case Kind::Weak:
-      case Kind::Always:
-      case Kind::Release: return true;
-      case Kind::And: return std::all_of(n.kids.begin(), n.kids.end(), [&](int k) { return accepts_end(k); });
-      case Kind::Or: return std::any_of(n.kids.begin(), n.kids.end(), [&](int k) { return accepts_end(k); });
-      default: return false;
-    }
-  }
-
-  std::size_t size() const { return nodes_.size(); }
-  static constexpr int kFalse = 0, kTrue = 1;
-
- private:
   int intern(Node n) {
     const auto it = index_.find(n.key());
     if (it != index_.end()) return it->second;
-    if (nodes_.size() >= 4 * kMaxProgressedFormulas)
-      throw TemporalTaskError("the formula's automaton is too large: its progressions passed " + std::to_string(4 * kMaxProgressedFormulas) + " subformulas");
+    if (nodes_.size() >= kMaxSubformulas || n.kids.size() > kMaxOperands) throw too_large();
     nodes_.push_back(n);
     const int id = static_cast<int>(nodes_.size() - 1);
     index_.emplace(nodes_.back().key(), id);
@@ -137,7 +156,17 @@ class Progression {
   int both(int a, int b) { return combine(Kind::And, a, b); }
   int either(int a, int b) { return combine(Kind::Or, a, b); }
 
+  static TemporalTaskError too_large() {
+    return TemporalTaskError("the formula's automaton is too large to build (more than " + std::to_string(kMaxSubformulas) + " subformulas or " +
+                             std::to_string(kMaxProgressionSteps) + " progression steps; at most " + std::to_string(kMaxAutomatonStates) + " states)");
+  }
+  // what building an automaton may take before it is refused: deep alternations of always and
+  // eventually grow their progressions exponentially
+  static constexpr std::size_t kMaxSubformulas = 5'000, kMaxOperands = 512;
+  static constexpr long kMaxProgressionSteps = 200'000;
+
   GoalSetAlgebra algebra_;
+  long work_ = 0;
   std::vector<Node> nodes_;
   std::map<std::tuple<Kind, std::vector<int>, int>, int> index_;
   std::vector<GoalSet> atoms_;

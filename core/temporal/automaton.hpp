@@ -17,7 +17,7 @@ namespace ta {
 
 // The automaton's size bound (its states after merging), and the formulas explored before it.
 inline constexpr std::size_t kMaxAutomatonStates = 256;
-inline constexpr std::size_t kMaxProgressedFormulas = 16'384;
+inline constexpr std::size_t kMaxProgressedFormulas = 4'096;
 
 // A formula refused for what it means on this domain (it parses): satisfied before any event,
 // satisfied by no sequence of the domain's goals, or an automaton over the bound.
