@@ -32,6 +32,7 @@ add_library(taskalgebra_core STATIC
   temporal/agents.cpp
   temporal/automaton.cpp
   temporal/formula.cpp
+  temporal/game_temporal.cpp
   temporal/product.cpp
   temporal/temporal_report.cpp
   game/board.cpp

@@ -33,6 +33,7 @@ set(core_test_sources
   test_task_algebra.cpp
   test_temporal.cpp
   test_temporal_agents.cpp
+  test_temporal_game.cpp
 )
 add_executable(core_tests main.cpp ${core_test_sources})
 target_link_libraries(core_tests PRIVATE taskalgebra_core taskalgebra_io doctest::doctest nlohmann_json::nlohmann_json)

@@ -66,6 +66,17 @@ contains "$err" "column 13"
 # deep alternations of always and not grow their progressions exponentially: refused within the bound
 expect 2 "$cli" temporal automaton --game dsp --task "$(cat "$(dirname "$0")/fuzz/corpus/formula/alternation")"
 contains "$err" "too large to build"
+# the game: the shipped networks (or --exact) from the fixed layout's 58 starts, the same lines
+expect 0 "$cli" dqn temporal --setting dsp --task "(Blue & Square then Circle) & never Beige" --json
+json_check "$(echo "$out" | sed -n 1p)" "assert d['agent']=='oracle' and d['starts']==58 and d['optimal_starts']==58"
+json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['success_starts']>=58*0.99 and d['optimal_starts']>=58*0.95"
+json_check "$(echo "$out" | sed -n 4p)" "a=d['automaton']; assert a['states']==4 and any(t['goal']=='blue-square' for t in a['transitions']) and a['skills'][0]['expr']"
+expect 0 "$cli" dqn temporal --setting discounted --exact --agent planner --task "Purple then Beige then Blue" --json
+json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['optimal_starts']==58"
+expect 2 "$cli" dqn temporal --setting dsp --task "Blue then Red"
+contains "$err" "unknown task 'Red' at column 11"
+expect 2 "$cli" dqn temporal --setting dsp --exact --load x.npz --task "Blue then Square"
+contains "$err" "give one"
 
 # parse
 expect 0 "$cli" parse "(T or L) and not (T ∧ L)"
@@ -121,6 +132,11 @@ json_check "$out" "assert d['converged'] and d['max_abs_error']<=1e-5 and d['sam
 expect 0 "$cli" learn --map four-rooms --task L --learner model --out "$tmp/L.npz"
 expect 0 "$cli" compose --load "$tmp/T.npz" --load "$tmp/L.npz" --expr "T ^ L" --out "$tmp/X.npz" --json
 json_check "$out" "assert d['optimal_starts']==104 and d['max_abs_error']<=1e-5"
+# a temporal formula over saved models' names, from their own map and class
+expect 0 "$cli" temporal --load "$tmp/T.npz" --load "$tmp/L.npz" --task "T then L" --agent planner --json
+json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['starts']==104 and d['optimal_starts']==104"
+expect 2 "$cli" temporal --load "$tmp/T.npz" --map four-rooms --task "T then L"
+contains "$err" "give no --map"
 "$py" -c "
 import numpy as np, json, sys
 d = np.load('$tmp/T.npz', allow_pickle=False)

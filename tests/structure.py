@@ -27,8 +27,8 @@ BENEATH["evf"] = BENEATH["algebra"] | {"algebra"}
 BENEATH["learn"] = BENEATH["evf"] | {"evf"}
 BENEATH["game"] = BENEATH["evf"] | {"evf"}
 BENEATH["experiments"] = BENEATH["learn"] | {"learn"}
-BENEATH["temporal"] = BENEATH["learn"] | {"learn"}
 BENEATH["dqn"] = BENEATH["game"] | {"game", "nn"}
+BENEATH["temporal"] = BENEATH["dqn"] | {"dqn", "learn"}
 BENEATH["io"] = BENEATH["dqn"] | {"dqn"}
 DEFINITION = re.compile(r"^[A-Za-z_][\w:<>,\s\*&~\[\]]*\([^;]*$")
 

@@ -61,8 +61,14 @@ TEST_CASE("the office's coffee task: the skill machine takes the nearest coffee,
   CHECK(r.skills[r.automaton.initial]);
 }
 
-TEST_CASE("learned EVFs (model learner, Four Rooms): the planner is optimal from at least 99% of starts") {
-  const TemporalReport r = judged("four-rooms", TaskClass::Dsp, "(T & !L) then (L & !T)", LearnerKind::Model);
-  const AgentScore& planner = r.scores[1];
-  CHECK(planner.optimal_starts >= 0.99 * static_cast<double>(planner.starts));
+TEST_CASE("learned EVFs (extended Q-learning, the model learner; Four Rooms, office): the planner is optimal from at least 99% of starts") {
+  for (LearnerKind learner : {LearnerKind::Eql, LearnerKind::Model})
+    for (TaskClass c : {TaskClass::Dsp, TaskClass::Discounted})
+      for (const auto& [map, formula] : {std::pair{"four-rooms", "(T & !L) then (L & !T)"}, std::pair{"office", "(coffee then office) & never plant"}}) {
+        CAPTURE(map);
+        CAPTURE(std::string(class_name(c)));
+        const TemporalReport r = judged(map, c, formula, learner);
+        const AgentScore& planner = r.scores[1];
+        CHECK(planner.optimal_starts >= 0.99 * static_cast<double>(planner.starts));
+      }
 }

@@ -142,6 +142,8 @@ int train(const TrainArgs& a) {
 
 // In cmd_dqn_eval.cpp: dqn eval and dqn q.
 void register_dqn_eval(CLI::App& dqn, std::function<int()>& run);
+// In cmd_temporal.cpp: dqn temporal.
+void register_dqn_temporal(CLI::App& dqn, std::function<int()>& run);
 
 void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto* dqn = app.add_subcommand("dqn", "extended DQN on the object game (thesis Algorithm 2): train networks, judged against the exact oracle");
@@ -182,6 +184,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });
   register_dqn_eval(*dqn, run);
+  register_dqn_temporal(*dqn, run);
 }
 
 }  // namespace ta::cli

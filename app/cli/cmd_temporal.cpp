@@ -7,7 +7,9 @@
 #include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
 #include "game/objects.hpp"
-#include "temporal/temporal_report.hpp"
+#include "game_args.hpp"
+#include "io/model_set.hpp"
+#include "temporal/game_temporal.hpp"
 
 namespace ta::cli {
 namespace {
@@ -62,45 +64,30 @@ Vocabulary map_vocabulary(const GridMap& map) {
   return v;
 }
 
-struct TemporalArgs {
-  MapOptions map;
-  std::string task_class = "dsp", task, agent = "all", learner = "exact", game;
-  std::uint64_t seed = 1;
-  bool json = false;
-};
-
-int print_game_or_map_automaton(const TemporalArgs& args) {
-  Vocabulary v;
-  if (!args.game.empty()) {
-    v = {game::predicate_names(), game::predicate_goals(), {}};
-    for (std::size_t o = 0; o < game::kObjects; ++o) v.goal_names.push_back(game::object_name(o));
-  } else {
-    if (!args.map.given()) throw UsageError("temporal automaton: give --map, --map-file or --game");
-    v = map_vocabulary(args.map.load());
-  }
-  const Automaton a = compile_automaton(parse_formula(args.task, v.names), v.sets, v.goal_names.size());
-  if (args.json) std::cout << automaton_json(a, v, {}).dump() << "\n";
-  else print_automaton(a, v);
-  return kOk;
+Vocabulary game_vocabulary() {
+  Vocabulary v{game::predicate_names(), game::predicate_goals(), {}};
+  for (std::size_t o = 0; o < game::kObjects; ++o) v.goal_names.push_back(game::object_name(o));
+  return v;
 }
 
-int judge_on_map(const TemporalArgs& args) {
-  if (!args.map.given()) throw UsageError("temporal: give --map or --map-file (the object game: taskalgebra-cli temporal automaton --game)");
-  if (args.task.empty()) throw UsageError("temporal: give --task FORMULA");
-  const GridMap map = args.map.load();
-  const Vocabulary v = map_vocabulary(map);
-  const GridDomain domain(map);
-  const TaskFamily family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter()));
-  const Automaton a = compile_automaton(parse_formula(args.task, v.names), v.sets, map.goals.size());
-  LearnerOptions opt;
-  opt.seed = args.seed;
-  const TemporalEvfs evfs = learn_temporal_evfs(family, BaseTasks{v.names, v.sets}, learner_from(args.learner), opt);
+struct TemporalArgs {
+  MapOptions map;
+  std::string task_class = "dsp", task, agent = "all", learner = "exact", game, setting = "dsp";
+  std::vector<std::string> load;
+  std::uint64_t seed = 1;
+  bool json = false, exact = false, learner_given = false, class_given = false;
+};
+
+std::vector<TemporalAgent> agents_of(const TemporalArgs& args) {
   std::vector<TemporalAgent> agents;
   if (args.agent != "skill-machine") agents.push_back(TemporalAgent::Planner);
   if (args.agent != "planner") agents.push_back(TemporalAgent::SkillMachine);
-  const TemporalReport r = judge_temporal(family, BaseTasks{v.names, v.sets}, a, evfs, agents);
+  return agents;
+}
+
+void print_report(const TemporalReport& r, const Vocabulary& v, bool json) {
   for (const AgentScore& s : r.scores) {
-    if (args.json) {
+    if (json) {
       nlohmann::ordered_json j;
       j["agent"] = s.agent;
       j["starts"] = s.starts;
@@ -116,12 +103,100 @@ int judge_on_map(const TemporalArgs& args) {
                 << ", mean return " << s.mean_return << " (optimal " << s.optimal_mean_return << ", gap " << s.mean_return_gap << ")\n";
     }
   }
-  if (args.json) std::cout << automaton_json(r.automaton, v, r.skills).dump() << "\n";
+  if (json) std::cout << automaton_json(r.automaton, v, r.skills).dump() << "\n";
   else print_automaton(r.automaton, v);
+}
+
+int print_game_or_map_automaton(const TemporalArgs& args) {
+  Vocabulary v;
+  if (!args.game.empty()) {
+    v = game_vocabulary();
+  } else {
+    if (!args.map.given()) throw UsageError("temporal automaton: give --map, --map-file or --game");
+    v = map_vocabulary(args.map.load());
+  }
+  const Automaton a = compile_automaton(parse_formula(args.task, v.names), v.sets, v.goal_names.size());
+  if (args.json) std::cout << automaton_json(a, v, {}).dump() << "\n";
+  else print_automaton(a, v);
+  return kOk;
+}
+
+// The formula over saved models' names (--load): their own map, class and rewards; Q̄_SUP from
+// the first model that carries the bounds.
+int judge_loaded(const TemporalArgs& args) {
+  if (args.map.given() || args.learner_given || args.class_given)
+    throw UsageError("temporal: --load takes the map, class and learner of its files: give no --map, --class or --learner");
+  io::ModelSet set;
+  try {
+    set = io::load_model_set(args.load);
+  } catch (const io::ModelFileError& e) {
+    throw UsageError(e.what());
+  }
+  if (!set.bounds) throw UsageError("temporal: the planner and the skill machine need Q̄_SUP, and no loaded file carries it (save models with their bounds)");
+  Vocabulary v;
+  std::vector<Evf> bases;
+  for (std::size_t i = 0; i < set.models.size(); ++i) {
+    const std::optional<GoalSet> goals = desired_goals(set.tasks[i], set.spec);
+    if (!goals) throw UsageError(set.paths[i] + ": its task '" + set.models[i].task + "' is not a Boolean task (a temporal formula reads goal sets)");
+    v.names.push_back(set.models[i].task_name);
+    v.sets.push_back(*goals);
+    bases.push_back(set.models[i].q);
+  }
+  for (std::size_t g = 0; g < set.map.goals.size(); ++g) v.goal_names.push_back(set.map.goal_label(g));
+  const GridDomain domain(set.map);
+  const TaskFamily family(domain, set.spec);
+  const Automaton a = compile_automaton(parse_formula(args.task, v.names), v.sets, set.map.goals.size());
+  const EvfSource evfs = table_source(family, std::move(bases), *set.models[*set.bounds].sup);
+  print_report(judge_temporal(family, BaseTasks{v.names, v.sets}, a, evfs, agents_of(args)), v, args.json);
+  return kOk;
+}
+
+int judge_on_map(const TemporalArgs& args) {
+  if (args.task.empty()) throw UsageError("temporal: give --task FORMULA");
+  if (!args.load.empty()) return judge_loaded(args);
+  if (!args.map.given()) throw UsageError("temporal: give --map, --map-file or --load (the object game: taskalgebra-cli dqn temporal)");
+  const GridMap map = args.map.load();
+  const Vocabulary v = map_vocabulary(map);
+  const GridDomain domain(map);
+  const TaskFamily family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter()));
+  const Automaton a = compile_automaton(parse_formula(args.task, v.names), v.sets, map.goals.size());
+  LearnerOptions opt;
+  opt.seed = args.seed;
+  const EvfSource evfs = learn_temporal_evfs(family, BaseTasks{v.names, v.sets}, learner_from(args.learner), opt);
+  print_report(judge_temporal(family, BaseTasks{v.names, v.sets}, a, evfs, agents_of(args)), v, args.json);
+  return kOk;
+}
+
+int judge_in_game(const TemporalArgs& args) {
+  const game::Setting setting = setting_from(args.setting);
+  if (setting == game::Setting::Relaxed)
+    throw UsageError("dqn temporal: the relaxed game is not supported yet (its product is per layout, with the objects left); use --setting dsp or discounted");
+  if (args.exact && !args.load.empty()) throw UsageError("dqn temporal: --exact acts from the oracle's EVFs, --load from networks: give one");
+  const game::GameOracle oracle(setting);
+  compile_game_automaton(args.task);  // a refused formula refused before the networks load
+  std::optional<dqn::NetworkSet> set;
+  if (!args.exact) set.emplace(game_networks(setting, args.load));
+  const EvfSource evfs = args.exact ? exact_game_source(oracle) : network_source(*set, oracle);
+  print_report(judge_game_temporal(oracle, args.task, evfs, agents_of(args)), game_vocabulary(), args.json);
   return kOk;
 }
 
 }  // namespace
+
+void register_dqn_temporal(CLI::App& dqn, std::function<int()>& run) {
+  auto args = std::make_shared<TemporalArgs>();
+  auto* cmd = dqn.add_subcommand("temporal",
+      "a temporal task in the object game (a formula over Blue, Purple, Beige, Square, Circle) solved zero-shot from the "
+      "networks (or the exact EVFs) by the planner and the skill machine, judged from the fixed layout's 58 starts "
+      "against the exact product; the lines of taskalgebra-cli temporal");
+  cmd->add_option("--setting", args->setting, "dsp or discounted")->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->capture_default_str();
+  cmd->add_option("--task", args->task, "the formula, e.g. '(Blue & Square then Circle) & never Beige'")->required();
+  cmd->add_option("--agent", args->agent, "planner, skill-machine or all")->check(CLI::IsMember({"planner", "skill-machine", "all"}))->capture_default_str();
+  cmd->add_option("--load", args->load, "network .npz files (a SUP network and base networks); default: the setting's shipped ones");
+  cmd->add_flag("--exact", args->exact, "act from the oracle's exact EVFs instead of networks");
+  cmd->add_flag("--json", args->json, "JSON lines");
+  cmd->callback([&run, args] { run = [args] { return judge_in_game(*args); }; });
+}
 
 void register_temporal(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<TemporalArgs>();
@@ -136,6 +211,7 @@ void register_temporal(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--agent", args->agent, "planner, skill-machine or all")->check(CLI::IsMember({"planner", "skill-machine", "all"}))->capture_default_str();
   cmd->add_option("--learner", args->learner, "the base EVFs: exact, eql or model")->check(CLI::IsMember({"exact", "eql", "model"}))->capture_default_str();
   cmd->add_option("--seed", args->seed, "the learner's seed")->capture_default_str();
+  cmd->add_option("--load", args->load, "saved models (.npz, one per base task, one with Q_SUP and Q_INF) instead of --map and --learner; the formula reads their names");
   cmd->add_flag("--json", args->json, "JSON lines");
   auto* automaton = cmd->add_subcommand("automaton", "print the formula's automaton: its states and, per goal (a map's goal, a game's object), where each goes");
   auto* on_map = automaton->add_option("--map", args->map.name, "a shipped map");
@@ -146,7 +222,9 @@ void register_temporal(CLI::App& app, std::function<int()>& run) {
   automaton->add_flag("--json", args->json, "one line of JSON");
   cmd->require_subcommand(0, 1);
   automaton->callback([&run, args] { run = [args] { return print_game_or_map_automaton(*args); }; });
-  cmd->callback([&run, args, automaton] {
+  cmd->callback([&run, args, automaton, cmd] {
+    args->learner_given = cmd->count("--learner") > 0;
+    args->class_given = cmd->count("--class") > 0;
     if (!automaton->parsed()) run = [args] { return judge_on_map(*args); };
   });
 }

@@ -36,10 +36,20 @@ std::size_t GameOracle::state_of(Cell player) const {
   return static_cast<std::size_t>(s);
 }
 
-Task GameOracle::grid_task(const GoalSet& desired) const {
+GoalSet GameOracle::grid_goals(const GoalSet& objects) const {
   GoalSet grid(kObjects);
-  for (std::size_t o : desired.members()) grid.insert(goal_of_object_[o]);
-  return boolean_task(grid, family_->spec());
+  for (std::size_t o : objects.members()) grid.insert(goal_of_object_[o]);
+  return grid;
+}
+
+Task GameOracle::grid_task(const GoalSet& desired) const { return boolean_task(grid_goals(desired), family_->spec()); }
+
+Evf GameOracle::in_grid_order(const Evf& object_order) const {
+  Evf out(object_order.states, object_order.goals);
+  for (std::size_t s = 0; s < out.states; ++s)
+    for (std::size_t o = 0; o < kObjects; ++o)
+      for (std::size_t a = 0; a < kActions; ++a) out.q[(s * kObjects + goal_of_object_[o]) * kActions + a] = object_order.q[(s * kObjects + o) * kActions + a];
+  return out;
 }
 
 Evf GameOracle::evf(const GoalSet& desired) const {

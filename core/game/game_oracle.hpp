@@ -39,6 +39,9 @@ class GameOracle {
   std::vector<double> optimal_values(const GoalSet& desired) const;
   // The task in the grid's goal order.
   Task grid_task(const GoalSet& desired) const;
+  // Objects as the grid's goals, and an EVF with goals in object order in the grid's order.
+  GoalSet grid_goals(const GoalSet& objects) const;
+  Evf in_grid_order(const Evf& object_order) const;
 
  private:
   Setting setting_;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "evf/evf_algebra.hpp"
 
 namespace ta {
 namespace {
@@ -12,7 +11,7 @@ namespace {
 // at g's cell in automaton state q, and the value of aiming for goal g from state s in state q.
 class Plan {
  public:
-  Plan(const ProductTask& task, const Evf& sup) : task_(task), sup_(sup), goals_(task.family().goals()) {
+  Plan(const ProductTask& task, const Evf& sup, const RewardSpec& values) : task_(task), sup_(sup), values_(values), goals_(task.family().goals()) {
     const Automaton& a = task.automaton();
     const bool dsp = task.family().spec().task_class == TaskClass::Dsp;
     w_.assign(a.states * goals_, dsp ? -1e9 : 0.0);
@@ -31,13 +30,16 @@ class Plan {
     }
   }
 
-  // The goal to aim for from s in automaton state q, and its value.
+  // The goal to aim for from s in automaton state q, and its value; between equal values, one
+  // whose event does not fail (in dsp a long way to success can be worth an immediate failure).
   std::pair<std::size_t, double> best(std::size_t s, std::size_t q) const {
     std::size_t arg = 0;
     double top = -INFINITY;
     for (std::size_t g = 0; g < goals_; ++g) {
-      const double v = aim(s, q, g);
-      if (g == 0 || v > top + kTieTolerance * std::max(1.0, std::abs(top))) top = v, arg = g;
+      const double v = aim(s, q, g), tolerance = kTieTolerance * std::max(1.0, std::abs(top));
+      const bool fails = task_.automaton().rejecting[task_.automaton().step(q, g)];
+      const bool fails_now = g > 0 && task_.automaton().rejecting[task_.automaton().step(q, arg)];
+      if (g == 0 || v > top + tolerance || (fails_now && !fails && v >= top - tolerance)) top = std::max(top, v), arg = g;
     }
     return {arg, top};
   }
@@ -51,20 +53,32 @@ class Plan {
     const std::size_t q2 = a.step(q, g);
     const bool dsp = spec.task_class == TaskClass::Dsp;
     const double end = a.accepting[q2] ? spec.r_full : a.rejecting[q2] ? spec.r_empty : (dsp ? spec.step_reward : 0.0) + (dsp ? 1.0 : spec.gamma) * w_[q2 * goals_ + g];
-    // dsp: the moves cost what V̄_SUP says beyond r_U; discounted: they discount by V̄_SUP / r_U
-    return dsp ? reach - spec.r_full + end : reach / spec.r_full * end;
+    // the moves in the task's terms: their cost (dsp) or their discount (discounted)
+    const double moves = moves_to_reach(reach, values_);
+    return dsp ? moves * spec.step_reward + end : std::pow(spec.gamma, moves) * end;
+  }
+
+  // The moves k a value V̄_SUP(s, g) stands for under the rewards it is in:
+  // V = Σ_{t<k} γ^t r_step + γ^k r_U (a network's γ may differ from the task's).
+  static double moves_to_reach(double v, const RewardSpec& values) {
+    const double step = values.task_class == TaskClass::Dsp ? values.step_reward : 0.0;
+    if (values.gamma >= 1) return std::max(0.0, (values.r_full - v) / -step);
+    const double never = step / (1 - values.gamma);  // the value of never arriving
+    if (!(v > never)) return INFINITY;
+    return std::max(0.0, std::log((v - never) / (values.r_full - never)) / std::log(values.gamma));
   }
 
   const ProductTask& task_;
   const Evf& sup_;
+  const RewardSpec& values_;
   std::size_t goals_;
   std::vector<double> w_;
 };
 
 }  // namespace
 
-std::vector<int> planner_policy(const ProductTask& task, const Evf& sup) {
-  const Plan plan(task, sup);
+std::vector<int> planner_policy(const ProductTask& task, const Evf& sup, const RewardSpec& values) {
+  const Plan plan(task, sup, values);
   const Automaton& a = task.automaton();
   std::vector<int> action(task.size(), kStay);
   for (std::size_t q = 0; q < a.states; ++q) {
@@ -79,7 +93,7 @@ std::vector<int> planner_policy(const ProductTask& task, const Evf& sup) {
   return action;
 }
 
-SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf) {
+SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::function<Evf(const TaskExpr&)>& compose) {
   const Automaton& a = task.automaton();
   // the machine's values: 1 at success, 0 at failure, discount 0.9 per transition
   std::vector<double> v(a.states, 0.0);
@@ -109,7 +123,7 @@ SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, 
     // the composed task, ends it with r_∅ (better than a long way round), but here leaves the
     // automaton where it is
     const GoalSet wanted = a.goals_between(q, m.aim[q]);
-    const Evf skill = compose(*m.skill[q], bases, sup, inf);
+    const Evf skill = compose(*m.skill[q]);
     for (std::size_t s = 0; s < task.family().states(); ++s) {
       double values[kActions];
       for (int act = 0; act < static_cast<int>(kActions); ++act) {

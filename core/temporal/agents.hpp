@@ -10,6 +10,7 @@
 //                  composition of the base EVFs for the goals that take it (its minimal
 //                  expression), followed greedily (GPI over the goals that take the transition)
 //                  until the next event.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,14 +21,23 @@
 
 namespace ta {
 
+// What the agents act from: the upper bound's EVF, the rewards its values are in (a network's
+// may differ from the task's: another γ or r̄_MIN), and any Boolean task's EVF as the base EVFs
+// compose it (the homomorphism: tables, networks or the oracle's, thesis Theorem 4.3.2).
+struct EvfSource {
+  Evf sup;
+  RewardSpec values;
+  std::function<Evf(const TaskExpr&)> compose;
+};
+
 // An action for every (state, automaton state), at ProductTask::index.
-std::vector<int> planner_policy(const ProductTask& task, const Evf& sup);
+std::vector<int> planner_policy(const ProductTask& task, const Evf& sup, const RewardSpec& values);
 
 struct SkillMachine {
   std::vector<int> action;  // at ProductTask::index
   std::vector<std::size_t> aim;  // per automaton state: the state it aims for (itself when terminal)
   std::vector<std::optional<TaskExpr>> skill;  // per automaton state: the composed task (none when terminal)
 };
-SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::vector<const Evf*>& bases, const Evf& sup, const Evf& inf);
+SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::function<Evf(const TaskExpr&)>& compose);
 
 }  // namespace ta

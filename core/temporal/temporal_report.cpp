@@ -1,23 +1,35 @@
 #include "temporal/temporal_report.hpp"
 
+#include <memory>
+
+#include "evf/evf_algebra.hpp"
 #include "evf/rollouts.hpp"
 
 namespace ta {
 
 const char* agent_name(TemporalAgent a) { return a == TemporalAgent::Planner ? "planner" : "skill-machine"; }
 
-TemporalEvfs learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt) {
+EvfSource table_source(const TaskFamily& family, std::vector<Evf> bases, Evf sup) {
+  struct Tables {
+    std::vector<Evf> bases;
+    Evf sup, inf;
+  };
+  auto t = std::make_shared<Tables>(Tables{std::move(bases), sup, inf_from_sup(family, sup)});
+  return {std::move(sup), family.spec(), [t](const TaskExpr& e) {
+            std::vector<const Evf*> ptrs;
+            for (const Evf& b : t->bases) ptrs.push_back(&b);
+            return compose(e, ptrs, t->sup, t->inf);
+          }};
+}
+
+EvfSource learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt) {
   std::vector<Task> tasks;
   for (const GoalSet& g : bases.sets) tasks.push_back(boolean_task(g, family.spec()));
   tasks.push_back(task_sup(family.goals(), family.spec()));
   LearnedTables t = learn_tables(family, tasks, kind, opt);
-  TemporalEvfs e;
-  e.sup = std::move(t.evfs.back());
+  Evf sup = std::move(t.evfs.back());
   t.evfs.pop_back();
-  e.bases = std::move(t.evfs);
-  e.inf = inf_from_sup(family, e.sup);
-  e.samples = t.samples;
-  return e;
+  return table_source(family, std::move(t.evfs), std::move(sup));
 }
 
 namespace {
@@ -45,7 +57,7 @@ AgentScore score(const std::string& name, const ProductTask& task, const Product
 
 }  // namespace
 
-TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const TemporalEvfs& evfs,
+TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const EvfSource& evfs,
                               const std::vector<TemporalAgent>& agents) {
   TemporalReport r{automaton, {}, {}};
   const ProductTask task(family, r.automaton);
@@ -54,11 +66,9 @@ TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, 
   for (TemporalAgent a : agents) {
     std::vector<int> policy;
     if (a == TemporalAgent::Planner) {
-      policy = planner_policy(task, evfs.sup);
+      policy = planner_policy(task, evfs.sup, evfs.values);
     } else {
-      std::vector<const Evf*> base_ptrs;
-      for (const Evf& e : evfs.bases) base_ptrs.push_back(&e);
-      SkillMachine m = skill_machine(task, TaskLattice(family.goals(), bases), base_ptrs, evfs.sup, evfs.inf);
+      SkillMachine m = skill_machine(task, TaskLattice(family.goals(), bases), evfs.compose);
       policy = std::move(m.action);
       r.skills = std::move(m.skill);
     }

@@ -10,14 +10,11 @@
 
 namespace ta {
 
-// The EVFs the agents act from: one per base task, and the bounds.
-struct TemporalEvfs {
-  std::vector<Evf> bases;
-  Evf sup, inf;
-  long samples = 0;
-};
-// Learns them (exact: solved), with Q̄_INF from Q̄_SUP.
-TemporalEvfs learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt);
+// The agents' EVFs from tables, one per base task (in the order of the names a formula reads)
+// and Q̄_SUP, composed by the tables' algebra with Q̄_INF from Q̄_SUP.
+EvfSource table_source(const TaskFamily& family, std::vector<Evf> bases, Evf sup);
+// The tables learned (exact: solved).
+EvfSource learn_temporal_evfs(const TaskFamily& family, const BaseTasks& bases, LearnerKind kind, const LearnerOptions& opt);
 
 struct AgentScore {
   std::string agent;  // oracle, planner, skill-machine
@@ -38,7 +35,7 @@ const char* agent_name(TemporalAgent a);
 // Judges the agents from every state of the map (the automaton in its initial state): a start is
 // optimal when its return is the oracle's (is_optimal_return), a success when the episode ends in
 // success with certainty (to 1e-9).
-TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const TemporalEvfs& evfs,
+TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const EvfSource& evfs,
                               const std::vector<TemporalAgent>& agents);
 
 }  // namespace ta
