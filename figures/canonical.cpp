@@ -81,6 +81,12 @@ const std::vector<CanonicalFigure>& canonical_figures() {
        relaxed},
       {"hasse-neighbourhood", "Beyond 5 goals the lattice is too large to draw (2^40 tasks here): the neighbourhood of the generator B0 of the 40-goal map, the tasks it covers (below) and those covering it (above).",
        hasse_neighbourhood},
+      {"temporal-office", "Beyond the thesis (its section 6.1): the office world's coffee task, (coffee then office) ∧ never plant, solved zero-shot from the exact base EVFs: the oracle's value from each start, the planner's episodes from the four corners coloured by the automaton state they walk in, and the automaton with the skill machine's composed skill per state.",
+       temporal_office},
+      {"temporal-four-rooms", "Beyond the thesis: Four Rooms' goals b and c in either order, never a, F (T ∧ ¬L) ∧ F (L ∧ ¬T) ∧ G ¬(T ∧ L), solved zero-shot from the exact EVFs of T and L by the planner, beside its automaton.",
+       temporal_four_rooms},
+      {"temporal-game-dsp", "Beyond the thesis: its own example, collect a blue square, then a circle, never a beige object, on the game's board (dsp) from the shipped networks: the planner's episodes from four starts, the automaton, and the returns from all 58 starts against the exact product's oracle.",
+       temporal_game_dsp},
   };
   return all;
 }

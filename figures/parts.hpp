@@ -38,4 +38,9 @@ render::Figure game_tasks(game::Setting s, const std::vector<std::string>& tasks
 render::Figure game_returns();
 render::Figure game_learning();
 
+// temporal tasks, beyond the thesis (temporal_figures.cpp)
+render::Figure temporal_office();
+render::Figure temporal_four_rooms();
+render::Figure temporal_game_dsp();
+
 }  // namespace ta::figures

@@ -56,6 +56,33 @@ ProductTask::Solution ProductTask::solve() const {
   return sol;
 }
 
+ProductTask::Episode ProductTask::play(const std::vector<int>& policy, std::size_t start, std::size_t step_limit, Rng* rng) const {
+  const RewardSpec& spec = family_->spec();
+  const GridDomain& d = family_->domain();
+  Episode e;
+  std::size_t s = start, q = automaton_->initial;
+  double discount = 1;
+  e.states.push_back(s);
+  e.automaton.push_back(q);
+  for (std::size_t step = 0; step < step_limit && !e.success && !e.failure; ++step) {
+    const int a = policy[index(s, q)];
+    if (a == kStay && d.goal_of(s) >= 0) {
+      q = automaton_->step(q, static_cast<std::size_t>(d.goal_of(s)));
+      e.success = automaton_->accepting[q];
+      e.failure = automaton_->rejecting[q];
+      e.ret += discount * (e.success ? spec.r_full : e.failure ? spec.r_empty : spec.task_class == TaskClass::Dsp ? spec.step_reward : 0.0);
+    } else {
+      const Outcome& o = sample_outcome(family_->outcomes(s, a), rng);
+      e.ret += discount * o.reward;
+      s = o.next;
+    }
+    discount *= spec.gamma;
+    e.states.push_back(s);
+    e.automaton.push_back(q);
+  }
+  return e;
+}
+
 ProductTask::Evaluation ProductTask::evaluate(const std::vector<int>& policy) const {
   const std::size_t states = family_->states(), n = size();
   Evaluation e{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};

@@ -38,6 +38,15 @@ class ProductTask {
   };
   Evaluation evaluate(const std::vector<int>& policy) const;
 
+  // One episode of policy from `start` (the automaton initial), at most step_limit steps; rng
+  // samples slip (nullptr: the most likely outcome).
+  struct Episode {
+    std::vector<std::size_t> states, automaton;  // where it stood and in which automaton state, from the start
+    bool success = false, failure = false;
+    double ret = 0;
+  };
+  Episode play(const std::vector<int>& policy, std::size_t start, std::size_t step_limit, Rng* rng = nullptr) const;
+
  private:
   // One Bellman backup of action a at (s, q) over `v`; success: the same for the success chance.
   double backup(std::size_t s, std::size_t q, int a, const std::vector<double>& v, bool success) const;

@@ -59,10 +59,12 @@ AgentScore score(const std::string& name, const ProductTask& task, const Product
 
 TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const EvfSource& evfs,
                               const std::vector<TemporalAgent>& agents) {
-  TemporalReport r{automaton, {}, {}};
+  TemporalReport r;
+  r.automaton = automaton;
   const ProductTask task(family, r.automaton);
   const ProductTask::Solution oracle = task.solve();
   r.scores.push_back(score("oracle", task, task.evaluate(oracle.action), &oracle.value));
+  r.policies.push_back(oracle.action);
   for (TemporalAgent a : agents) {
     std::vector<int> policy;
     if (a == TemporalAgent::Planner) {
@@ -73,6 +75,7 @@ TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, 
       r.skills = std::move(m.skill);
     }
     r.scores.push_back(score(agent_name(a), task, task.evaluate(policy), &oracle.value));
+    r.policies.push_back(std::move(policy));
   }
   return r;
 }

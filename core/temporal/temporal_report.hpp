@@ -27,6 +27,7 @@ struct TemporalReport {
   Automaton automaton;
   std::vector<AgentScore> scores;  // the oracle first, then the agents asked for
   std::vector<std::optional<TaskExpr>> skills;  // the skill machine's, per automaton state (when it was asked for)
+  std::vector<std::vector<int>> policies;       // per score: the policy judged, at ProductTask::index
 };
 
 enum class TemporalAgent { Planner, SkillMachine };

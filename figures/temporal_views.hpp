@@ -1,0 +1,36 @@
+#pragma once
+// What the temporal figures and the app's temporal views draw of one formula (beyond the thesis,
+// its section 6.1): the automaton as a diagram with each edge's goals as their minimal Boolean
+// expression, and the agents' episodes as paths coloured by the automaton state they walk in.
+#include <string>
+#include <vector>
+
+#include "draw_automaton.hpp"
+#include "figure_data.hpp"
+#include "temporal/temporal_report.hpp"
+
+namespace ta::figures {
+
+// bases and goal_names in the automaton's goal order; skills: the skill machine's, if any.
+render::AutomatonData automaton_data(const Automaton& a, const BaseTasks& bases, const std::vector<std::string>& goal_names,
+                                     const std::vector<std::optional<TaskExpr>>& skills);
+// One episode as paths, one per stretch walked in one automaton state, in that state's colour;
+// `shown`: only its first steps (an animation's frame), the agent at the end.
+std::vector<render::Path> temporal_paths(const ProductTask::Episode& e, const GridDomain& d, const render::AutomatonData& colours,
+                                         std::size_t shown = SIZE_MAX);
+
+// A judged formula on a map: the oracle's value from each start (the automaton initial) as the
+// map's colours, one agent's episodes from `starts` over it, and a line per agent of the report.
+struct TemporalScene {
+  render::Panel map;
+  render::Scale scale;
+  render::AutomatonData automaton;
+  std::vector<std::string> notes;
+  std::vector<ProductTask::Episode> episodes;
+};
+// `task`: the product the report judged (its automaton in the grid's goal order); `agent`: the
+// index of the report's score whose episodes are drawn.
+TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& report, const BaseTasks& bases, const std::vector<std::string>& goal_names,
+                             std::size_t agent, const std::vector<std::size_t>& starts);
+
+}  // namespace ta::figures
