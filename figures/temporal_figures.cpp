@@ -9,42 +9,13 @@
 namespace ta::figures {
 namespace {
 
-render::Figure scene_figure(const std::string& name, const std::string& title, const TemporalScene& s) {
-  return render::temporal_figure(name, title, s.map, s.scale, s.automaton, s.notes);
-}
-
-// A formula as typed, with the Boolean operators as the thesis writes them.
-std::string with_symbols(std::string text) {
-  for (const auto& [ascii, symbol] : {std::pair{"&", "∧"}, {"|", "∨"}, {"!", "¬"}, {"^", "⊻"}})
-    for (std::size_t at = text.find(ascii); at != std::string::npos; at = text.find(ascii, at + 1)) text.replace(at, 1, symbol);
-  return text;
-}
-
-// Which goal letters each base task desires ("coffee: g q"), for the map's key.
-std::string goal_key(const GridMap& map, const BaseTasks& bases) {
-  std::string key;
-  for (std::size_t i = 0; i < bases.names.size(); ++i) {
-    key += (i ? "   " : "") + bases.names[i] + ":";
-    for (std::size_t g : bases.sets[i].members()) key += " " + map.goal_label(g);
-  }
-  return key;
-}
-
-// A shipped map's formula in the discounted class (failing costs there, so every optimal episode
+// A shipped map's formula in the discounted class (failure earns nothing there, so every optimal episode
 // succeeds), exact EVFs, the planner's episodes from the four corners.
 render::Figure temporal_on_map(const std::string& name, const std::string& map_name, const std::string& formula) {
-  const GridMap map = load_shipped_map(map_name);
-  const GridDomain domain(map);
+  const GridDomain domain(load_shipped_map(map_name));
   const TaskFamily family(domain, RewardSpec::for_class(TaskClass::Discounted, domain.diameter()));
-  const BaseTasks bases = named_boolean_tasks(map);
-  std::vector<std::string> goal_names;
-  for (std::size_t g = 0; g < map.goals.size(); ++g) goal_names.push_back(map.goal_label(g));
-  const Automaton a = compile_automaton(parse_formula(formula, bases.names), bases.sets, map.goals.size());
-  const TemporalReport r = judge_temporal(family, bases, a, learn_temporal_evfs(family, bases, LearnerKind::Exact, {}), {TemporalAgent::Planner, TemporalAgent::SkillMachine});
-  const ProductTask task(family, a);
-  TemporalScene s = temporal_scene(task, r, bases, goal_names, 1, domain.corner_starts());
-  s.notes.insert(s.notes.begin(), goal_key(map, bases));
-  return scene_figure(name, with_symbols(formula) + " on " + map.name + " (discounted, exact EVFs)", s);
+  const MapTemporalScene s = map_temporal_scene(family, formula, LearnerKind::Exact, TemporalAgent::Planner, domain.corner_starts());
+  return scene_figure(name, s.title, s.scene);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "problem/map_catalog.hpp"
+
 namespace ta::figures {
 
 render::AutomatonData automaton_data(const Automaton& a, const BaseTasks& bases, const std::vector<std::string>& goal_names,
@@ -67,6 +69,64 @@ TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& repo
     s.notes.push_back(line);
   }
   return s;
+}
+
+std::string with_symbols(std::string text) {
+  for (const auto& [ascii, symbol] : {std::pair{"&", "∧"}, {"|", "∨"}, {"!", "¬"}, {"^", "⊻"}})
+    for (std::size_t at = text.find(ascii); at != std::string::npos; at = text.find(ascii, at + 1)) text.replace(at, 1, symbol);
+  return text;
+}
+
+namespace {
+
+// Which goals each base task desires ("coffee: g q"), the key to the map's letters.
+std::string goal_key(const GridMap& map, const BaseTasks& bases) {
+  std::string key;
+  for (std::size_t i = 0; i < bases.names.size(); ++i) {
+    key += (i ? "   " : "") + bases.names[i] + ":";
+    for (std::size_t g : bases.sets[i].members()) key += " " + map.goal_label(g);
+  }
+  return key;
+}
+
+}  // namespace
+
+MapTemporalScene map_temporal_scene(const TaskFamily& family, const std::string& formula, LearnerKind learner, TemporalAgent agent,
+                                    const std::vector<std::size_t>& starts) {
+  const GridMap& map = family.domain().map();
+  const BaseTasks bases = named_boolean_tasks(map);
+  std::vector<std::string> goal_names;
+  for (std::size_t g = 0; g < map.goals.size(); ++g) goal_names.push_back(map.goal_label(g));
+  const Automaton a = compile_automaton(parse_formula(formula, bases.names), bases.sets, map.goals.size());
+  LearnerOptions opt;
+  opt.seed = 1;
+  // the skill machine's skills are drawn in the automaton whichever agent walks
+  const TemporalReport r = judge_temporal(family, bases, a, learn_temporal_evfs(family, bases, learner, opt), {TemporalAgent::Planner, TemporalAgent::SkillMachine});
+  const ProductTask task(family, a);
+  MapTemporalScene out{temporal_scene(task, r, bases, goal_names, agent == TemporalAgent::Planner ? 1 : 2, starts), {}};
+  out.scene.notes.insert(out.scene.notes.begin(), goal_key(map, bases));
+  out.title = with_symbols(formula) + " on " + map.name + " (" + class_name(family.spec().task_class) + ", " + learner_name(learner) + " EVFs)";
+  return out;
+}
+
+render::Figure scene_figure(const std::string& name, const std::string& title, const TemporalScene& s) {
+  return render::temporal_figure(name, title, s.map, s.scale, s.automaton, s.notes);
+}
+
+std::vector<render::Figure> scene_frames(const std::string& name, const std::string& title, const TemporalScene& s, const GridDomain& d) {
+  std::size_t longest = 1;
+  for (const ProductTask::Episode& e : s.episodes) longest = std::max(longest, e.states.size());
+  std::vector<render::Figure> frames;
+  for (std::size_t t = 0; t < longest; ++t) {
+    TemporalScene at = s;
+    at.map.paths.clear();
+    for (const ProductTask::Episode& e : s.episodes) {
+      for (render::Path& p : temporal_paths(e, d, s.automaton, t)) at.map.paths.push_back(std::move(p));
+      at.automaton.lit.push_back(e.automaton[std::min(t, e.automaton.size() - 1)]);
+    }
+    frames.push_back(scene_figure(name, title, at));
+  }
+  return frames;
 }
 
 }  // namespace ta::figures

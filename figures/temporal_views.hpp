@@ -32,5 +32,20 @@ struct TemporalScene {
 // index of the report's score whose episodes are drawn.
 TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& report, const BaseTasks& bases, const std::vector<std::string>& goal_names,
                              std::size_t agent, const std::vector<std::size_t>& starts);
+// A formula over a map's named tasks judged with base EVFs from `learner`, the agent's episodes
+// from `starts`; the title names the formula as typed, with the thesis's symbols.
+struct MapTemporalScene {
+  TemporalScene scene;
+  std::string title;
+};
+MapTemporalScene map_temporal_scene(const TaskFamily& family, const std::string& formula, LearnerKind learner, TemporalAgent agent,
+                                    const std::vector<std::size_t>& starts);
+// The formula as typed, with the Boolean operators as the thesis writes them.
+std::string with_symbols(std::string formula);
+
+// The scene as one figure, and as an animation's frames: frame t shows each episode's first t
+// steps, the automaton lit where its agents stand.
+render::Figure scene_figure(const std::string& name, const std::string& title, const TemporalScene& s);
+std::vector<render::Figure> scene_frames(const std::string& name, const std::string& title, const TemporalScene& s, const GridDomain& d);
 
 }  // namespace ta::figures

@@ -139,7 +139,7 @@ void draw_automaton(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, con
   arrow_head(dl, {q0.x - radius, q0.y}, {1, 0}, st.size(10), kInk);
   for (std::size_t q = 0; q < d.states; ++q) {
     const Rgba c = automaton_state_color(d, q);
-    const bool lit = d.lit == static_cast<int>(q);
+    const bool lit = std::find(d.lit.begin(), d.lit.end(), q) != d.lit.end();
     dl->AddCircleFilled(at[q], radius, lit ? c.packed() : Rgba{255, 255, 255, 255}.packed(), 32);
     dl->AddCircle(at[q], radius, c.packed(), 32, st.size(lit ? 4.0f : 2.5f));
     if (d.accepting[q]) dl->AddCircle(at[q], radius * 0.8f, c.packed(), 32, st.size(2));

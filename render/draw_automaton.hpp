@@ -20,7 +20,7 @@ struct AutomatonData {
   std::vector<bool> accepting, rejecting;
   std::vector<AutomatonEdge> edges;  // self loops included
   std::vector<std::string> skills;   // per state: the skill followed there, "" for none
-  int lit = -1;                      // the state an animation stands in, or -1
+  std::vector<std::size_t> lit;      // the states an animation's agents stand in
 };
 
 // The colour of automaton state q: the paths walked in it and its circle share it.

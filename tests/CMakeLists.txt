@@ -43,7 +43,7 @@ add_doctest_shards(core_tests SOURCES ${core_test_sources})
 set_tests_properties(${core_tests_shards} PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")
 
 # figures, through OSMesa: their own executable (no libGL anywhere near it)
-add_executable(figure_tests test_figures.cpp)
+add_executable(figure_tests test_figures.cpp test_temporal_figures.cpp)
 target_link_libraries(figure_tests PRIVATE taskalgebra_headless taskalgebra_figures doctest::doctest)
 add_test(NAME figure_tests COMMAND figure_tests)
 set_tests_properties(figure_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${TASKALGEBRA_ASSET_DIR}")

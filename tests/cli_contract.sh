@@ -233,6 +233,14 @@ expect 0 "$cli" render --game discounted --expr "Blue | Square" --view evf --out
 expect 0 "$cli" render --game relaxed --expr "Blue" --view policy --seed 4 --out "$tmp/gr.png"
 for f in t.gif g.gif; do [ "$(head -c 6 "$tmp/$f")" = GIF89a ] || fail "render --gif wrote no GIF89a ($f)"; done
 [ -s "$tmp/g.png" ] && [ -s "$tmp/ge.png" ] && [ -s "$tmp/gr.png" ] || fail "render --game wrote nothing"
+# a temporal formula: the planner's episodes beside the automaton, animated; the automaton alone
+expect 0 "$cli" render --map office --expr "(coffee then office) & never plant" --view trajectories --start 1,1 --out "$tmp/tt.png" --gif "$tmp/tt.gif"
+expect 0 "$cli" render --map office --expr "coffee then office" --view automaton --out "$tmp/ta.png"
+[ -s "$tmp/tt.png" ] && [ -s "$tmp/ta.png" ] && [ "$(head -c 6 "$tmp/tt.gif")" = GIF89a ] || fail "render of a temporal formula wrote nothing"
+expect 2 "$cli" render --map office --expr "coffee then office" --view evf --out "$tmp/bad.png"
+contains "$err" "views are trajectories and automaton"
+expect 2 "$cli" render --map office --expr "coffee & !plant" --view automaton --out "$tmp/bad.png"
+contains "$err" "is a Boolean task"
 expect 2 "$cli" render --map four-rooms --game dsp --expr T --view policy --out "$tmp/bad.png"
 expect 2 "$cli" render --expr T --view policy --out "$tmp/bad.png"
 expect 2 "$cli" render --map four-rooms --expr T --view policy --gif "$tmp/bad.gif"

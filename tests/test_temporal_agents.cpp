@@ -72,3 +72,21 @@ TEST_CASE("learned EVFs (extended Q-learning, the model learner; Four Rooms, off
         CHECK(planner.optimal_starts >= 0.99 * static_cast<double>(planner.starts));
       }
 }
+
+TEST_CASE("an episode played through the product earns what policy evaluation says, from every start") {
+  const GridMap m = load_shipped_map("office");
+  const GridDomain domain(m);
+  const TaskFamily family(domain, RewardSpec::for_class(TaskClass::Dsp, domain.diameter()));
+  const BaseTasks b = named_boolean_tasks(m);
+  const Automaton a = compile_automaton(parse_formula("(mail then office) & never plant", b.names), b.sets, m.goals.size());
+  const ProductTask task(family, a);
+  const ProductTask::Solution oracle = task.solve();
+  const ProductTask::Evaluation values = task.evaluate(oracle.action);
+  for (std::size_t s = 0; s < family.states(); ++s) {
+    const ProductTask::Episode e = task.play(oracle.action, s, 10'000);
+    CHECK(e.ret == doctest::Approx(values.value[task.index(s, a.initial)]).epsilon(1e-12));
+    CHECK((e.success || e.failure));
+    CHECK(e.success == (values.success[task.index(s, a.initial)] > 0.5));
+    CHECK(e.states.size() == e.automaton.size());
+  }
+}

@@ -12,6 +12,8 @@
 #include "learn/learning.hpp"
 #include "algebra/map_tasks.hpp"
 #include "evf/rollouts.hpp"
+#include "temporal/formula.hpp"
+#include "temporal_views.hpp"
 #include "view_figures.hpp"
 
 namespace ta::cli {
@@ -92,10 +94,42 @@ TrajectoryView map_trajectory_view(const RenderArgs& args) {
   return out;
 }
 
+// A temporal formula over the map's tasks (it has next, eventually, always, until, then or never):
+// its views are the trajectories (the planner's episodes beside the automaton) and the automaton.
+bool is_temporal_task(const RenderArgs& args) {
+  if (!args.game.empty()) {
+    if (args.view == "automaton") throw UsageError("--view automaton is a map's temporal formula's (the game's: taskalgebra-cli temporal automaton --game)");
+    return false;
+  }
+  const GridMap map = args.map.load();
+  try {
+    MapTasks(map, RewardSpec::dsp(1)).parse(args.expr);  // a Boolean task: its own views
+  } catch (const ExprError&) {
+    return is_temporal(parse_formula(args.expr, named_boolean_tasks(map).names));  // else its error names the column
+  }
+  if (args.view == "automaton") throw UsageError("--view automaton is a temporal formula's: '" + args.expr + "' is a Boolean task");
+  return false;
+}
+
+figures::MapTemporalScene temporal_view(const RenderArgs& args, const GridDomain& domain) {
+  if (args.view != "trajectories" && args.view != "automaton")
+    throw UsageError("a temporal formula's views are trajectories and automaton (--view " + args.view + " is of a Boolean task)");
+  const TaskFamily family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter()));
+  return figures::map_temporal_scene(family, args.expr, learner_from(args.learner), TemporalAgent::Planner, start_states(domain, args.starts));
+}
+
+render::Figure temporal_figure(const RenderArgs& args) {
+  const GridDomain domain(args.map.load());
+  const figures::MapTemporalScene s = temporal_view(args, domain);
+  if (args.view == "automaton") return render::automaton_figure(s.scene.automaton, s.title);
+  return figures::scene_figure("trajectories", s.title, s.scene);
+}
+
 TrajectoryView trajectory_view(const RenderArgs& args) { return args.game.empty() ? map_trajectory_view(args) : game_trajectory_view(game_args_of(args)); }
 
 render::Figure view_figure(const RenderArgs& args) {
   if (!args.game.empty()) return game_view_figure(game_args_of(args));
+  if (is_temporal_task(args)) return temporal_figure(args);
   if (args.view == "trajectories") {
     TrajectoryView t = map_trajectory_view(args);
     return render::trajectories_figure(t.policy, std::move(t.paths), t.title, t.scale);
@@ -123,10 +157,18 @@ render::Figure view_figure(const RenderArgs& args) {
 
 // The trajectories view animated, one frame per state of the longest path, written atomically.
 void write_gif(render::OffscreenRenderer& r, const RenderArgs& args) {
-  const TrajectoryView t = trajectory_view(args);
+  std::vector<render::Figure> figures;
+  if (is_temporal_task(args)) {
+    const GridDomain domain(args.map.load());
+    const figures::MapTemporalScene s = temporal_view(args, domain);
+    figures = figures::scene_frames("trajectories", s.title, s.scene, domain);
+  } else {
+    const TrajectoryView t = trajectory_view(args);
+    figures = render::trajectory_frames(t.policy, t.paths, t.title, t.scale);
+  }
   const float scale = r.style().scale;
   std::vector<render::Image> frames;
-  for (const render::Figure& f : render::trajectory_frames(t.policy, t.paths, t.title, t.scale))
+  for (const render::Figure& f : figures)
     frames.push_back(r.render(static_cast<int>(static_cast<float>(f.width) * scale), static_cast<int>(static_cast<float>(f.height) * scale), f.draw));
   write_file_atomically(args.gif, render::encode_gif(frames, args.delay_cs));
 }
@@ -145,9 +187,9 @@ void register_render(CLI::App& app, std::function<int()>& run) {
   what->require_option(1);
   cmd->add_option("--load", args->load, "--game: network files (default: the setting's shipped Blue, Purple, Square and SUP)");
   cmd->add_option("--seed", args->seed, "--game relaxed: the seed of the random layout shown")->capture_default_str();
-  cmd->add_option("--expr", args->expr, "the expression")->required();
-  cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories")->required()
-      ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories"}));
+  cmd->add_option("--expr", args->expr, "the expression, or a temporal formula (views trajectories and automaton; taskalgebra-cli temporal)")->required();
+  cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories; automaton for a temporal formula")->required()
+      ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories", "automaton"}));
   cmd->add_option("--start", args->starts, "trajectories: a start cell 'r,c' (repeat; default: one start per room corner)");
   cmd->add_option("--colormap", args->colormap, "auto (viridis, or diverging for signed values), viridis, diverging or ylorrd")
       ->check(CLI::IsMember({"auto", "viridis", "diverging", "ylorrd"}))->capture_default_str();
