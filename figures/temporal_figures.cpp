@@ -14,7 +14,9 @@ namespace {
 render::Figure temporal_on_map(const std::string& name, const std::string& map_name, const std::string& formula) {
   const GridDomain domain(load_shipped_map(map_name));
   const TaskFamily family(domain, RewardSpec::for_class(TaskClass::Discounted, domain.diameter()));
-  const MapTemporalScene s = map_temporal_scene(family, formula, LearnerKind::Exact, TemporalAgent::Planner, domain.corner_starts());
+  const BaseTasks bases = named_boolean_tasks(domain.map());
+  const EvfSource exact = learn_temporal_evfs(family, bases, LearnerKind::Exact, {});
+  const MapTemporalScene s = map_temporal_scene(family, bases, formula, exact, "exact EVFs", TemporalAgent::Planner, domain.corner_starts());
   return scene_figure(name, s.title, s.scene);
 }
 

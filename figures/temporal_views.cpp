@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "problem/map_catalog.hpp"
+#include "support/rng.hpp"
+
 
 namespace ta::figures {
 
@@ -51,7 +52,7 @@ std::vector<render::Path> temporal_paths(const ProductTask::Episode& e, const Gr
 }
 
 TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& report, const BaseTasks& bases, const std::vector<std::string>& goal_names,
-                             std::size_t agent, const std::vector<std::size_t>& starts) {
+                             std::size_t agent, const std::vector<std::size_t>& starts, Rng* rng) {
   const GridDomain& d = task.family().domain();
   TemporalScene s;
   s.automaton = automaton_data(report.automaton, bases, goal_names, report.skills);
@@ -59,7 +60,7 @@ TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& repo
   s.scale = render::scale_of({&values}, render::ColorMap::Viridis);
   s.map = {"V* from each start (automaton in q" + std::to_string(report.automaton.initial) + ") and the " + report.scores[agent].agent + "'s episodes", values, {}};
   for (std::size_t start : starts) {
-    s.episodes.push_back(task.play(report.policies[agent], start, 4 * task.family().states() * report.automaton.states + 10));
+    s.episodes.push_back(task.play(report.policies[agent], start, 4 * task.family().states() * report.automaton.states + 10, rng));
     for (render::Path& p : temporal_paths(s.episodes.back(), d, s.automaton)) s.map.paths.push_back(std::move(p));
   }
   for (const AgentScore& a : report.scores) {
@@ -91,21 +92,20 @@ std::string goal_key(const GridMap& map, const BaseTasks& bases) {
 
 }  // namespace
 
-MapTemporalScene map_temporal_scene(const TaskFamily& family, const std::string& formula, LearnerKind learner, TemporalAgent agent,
-                                    const std::vector<std::size_t>& starts) {
+MapTemporalScene map_temporal_scene(const TaskFamily& family, const BaseTasks& bases, const std::string& formula, const EvfSource& evfs,
+                                    const std::string& evfs_name, TemporalAgent agent, const std::vector<std::size_t>& starts,
+                                    const std::function<void()>& every_sweep) {
   const GridMap& map = family.domain().map();
-  const BaseTasks bases = named_boolean_tasks(map);
   std::vector<std::string> goal_names;
   for (std::size_t g = 0; g < map.goals.size(); ++g) goal_names.push_back(map.goal_label(g));
   const Automaton a = compile_automaton(parse_formula(formula, bases.names), bases.sets, map.goals.size());
-  LearnerOptions opt;
-  opt.seed = 1;
   // the skill machine's skills are drawn in the automaton whichever agent walks
-  const TemporalReport r = judge_temporal(family, bases, a, learn_temporal_evfs(family, bases, learner, opt), {TemporalAgent::Planner, TemporalAgent::SkillMachine});
+  const TemporalReport r = judge_temporal(family, bases, a, evfs, {TemporalAgent::Planner, TemporalAgent::SkillMachine}, every_sweep);
   const ProductTask task(family, a);
-  MapTemporalScene out{temporal_scene(task, r, bases, goal_names, agent == TemporalAgent::Planner ? 1 : 2, starts), {}};
+  Rng rng(1);  // the same slips at every call
+  MapTemporalScene out{temporal_scene(task, r, bases, goal_names, agent == TemporalAgent::Planner ? 1 : 2, starts, &rng), {}};
   out.scene.notes.insert(out.scene.notes.begin(), goal_key(map, bases));
-  out.title = with_symbols(formula) + " on " + map.name + " (" + class_name(family.spec().task_class) + ", " + learner_name(learner) + " EVFs)";
+  out.title = with_symbols(formula) + " on " + map.name + " (" + class_name(family.spec().task_class) + ", " + evfs_name + ")";
   return out;
 }
 
@@ -113,19 +113,24 @@ render::Figure scene_figure(const std::string& name, const std::string& title, c
   return render::temporal_figure(name, title, s.map, s.scale, s.automaton, s.notes);
 }
 
-std::vector<render::Figure> scene_frames(const std::string& name, const std::string& title, const TemporalScene& s, const GridDomain& d) {
-  std::size_t longest = 1;
-  for (const ProductTask::Episode& e : s.episodes) longest = std::max(longest, e.states.size());
-  std::vector<render::Figure> frames;
-  for (std::size_t t = 0; t < longest; ++t) {
-    TemporalScene at = s;
-    at.map.paths.clear();
-    for (const ProductTask::Episode& e : s.episodes) {
-      for (render::Path& p : temporal_paths(e, d, s.automaton, t)) at.map.paths.push_back(std::move(p));
-      at.automaton.lit.push_back(e.automaton[std::min(t, e.automaton.size() - 1)]);
-    }
-    frames.push_back(scene_figure(name, title, at));
+TemporalScene scene_at(const TemporalScene& s, const GridDomain& d, std::size_t shown, std::size_t* longest) {
+  TemporalScene at = s;
+  at.map.paths.clear();
+  std::size_t most = 0;
+  for (const ProductTask::Episode& e : s.episodes) {
+    for (render::Path& p : temporal_paths(e, d, s.automaton, shown)) at.map.paths.push_back(std::move(p));
+    at.automaton.lit.push_back(e.automaton[std::min(shown, e.automaton.size() - 1)]);
+    most = std::max(most, e.states.size() - 1);
   }
+  if (longest) *longest = most;
+  return at;
+}
+
+std::vector<render::Figure> scene_frames(const std::string& name, const std::string& title, const TemporalScene& s, const GridDomain& d) {
+  std::size_t longest = 0;
+  scene_at(s, d, 0, &longest);
+  std::vector<render::Figure> frames;
+  for (std::size_t t = 0; t <= longest; ++t) frames.push_back(scene_figure(name, title, scene_at(s, d, t)));
   return frames;
 }
 

@@ -30,16 +30,23 @@ struct TemporalScene {
 };
 // `task`: the product the report judged (its automaton in the grid's goal order); `agent`: the
 // index of the report's score whose episodes are drawn.
+// rng: the slips of a map that slips (the same at every call for one seed).
 TemporalScene temporal_scene(const ProductTask& task, const TemporalReport& report, const BaseTasks& bases, const std::vector<std::string>& goal_names,
-                             std::size_t agent, const std::vector<std::size_t>& starts);
-// A formula over a map's named tasks judged with base EVFs from `learner`, the agent's episodes
-// from `starts`; the title names the formula as typed, with the thesis's symbols.
+                             std::size_t agent, const std::vector<std::size_t>& starts, Rng* rng = nullptr);
+// A formula over a map's base tasks judged with `evfs` (the bases' EVFs and Q̄_SUP), the agent's
+// episodes from `starts`; the title names the formula as typed, with the thesis's symbols, and
+// `evfs_name` (e.g. "exact EVFs").
 struct MapTemporalScene {
   TemporalScene scene;
   std::string title;
 };
-MapTemporalScene map_temporal_scene(const TaskFamily& family, const std::string& formula, LearnerKind learner, TemporalAgent agent,
-                                    const std::vector<std::size_t>& starts);
+// every_sweep: as ProductTask's (a cancellation may throw from it).
+MapTemporalScene map_temporal_scene(const TaskFamily& family, const BaseTasks& bases, const std::string& formula, const EvfSource& evfs,
+                                    const std::string& evfs_name, TemporalAgent agent, const std::vector<std::size_t>& starts,
+                                    const std::function<void()>& every_sweep = {});
+// The scene after `shown` steps of each episode (an animation's frame), the automaton lit where
+// its agents stand; the steps of the longest episode in *longest.
+TemporalScene scene_at(const TemporalScene& s, const GridDomain& d, std::size_t shown, std::size_t* longest = nullptr);
 // The formula as typed, with the Boolean operators as the thesis writes them.
 std::string with_symbols(std::string formula);
 

@@ -129,7 +129,8 @@ void draw_colorbar(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   const bool flat = !(scale.hi - scale.lo > 1e-9 * std::max(std::abs(scale.lo), std::abs(scale.hi)));
   for (int k = flat ? 2 : 0; k <= (flat ? 2 : 4); ++k) {
     const float y = bottom - (bottom - top) * static_cast<float>(k) / 4;
-    const double v = scale.lo + (scale.hi - scale.lo) * k / 4;
+    double v = scale.lo + (scale.hi - scale.lo) * k / 4;
+    if (std::abs(v) < 1e-9 * std::max(1.0, scale.hi - scale.lo)) v = 0;  // a tick at zero, not its round-off (-6.7e-16)
     dl->AddLine({min.x + width, y}, {min.x + width + tick, y}, col(kInk));
     draw_text(dl, st, {label_x, y - text / 2}, st.text * 0.85f, kInk, tick_text(v));
   }

@@ -12,7 +12,7 @@ TEST_CASE("the tour steps forward and back, each step with its own figure") {
   run(app, 3);
   CHECK(map_doc(app).tour_step() == 0);
   std::vector<render::Image> shots{run(app, 1)};
-  for (int i = 1; i < 7; ++i) {
+  for (int i = 1; i < 8; ++i) {
     click(app, app.rect("tour-next")->centre());
     CHECK(map_doc(app).tour_step() == i);
     shots.push_back(run(app, 2));
@@ -24,9 +24,9 @@ TEST_CASE("the tour steps forward and back, each step with its own figure") {
     CHECK(changed > 100);
   }
   click(app, app.rect("tour-next")->centre());
-  CHECK(map_doc(app).tour_step() == 6);  // the last step stays
+  CHECK(map_doc(app).tour_step() == 7);  // the last step (beyond the thesis: temporal tasks) stays
   click(app, app.rect("tour-back")->centre());
-  CHECK(map_doc(app).tour_step() == 5);
+  CHECK(map_doc(app).tour_step() == 6);
 }
 
 TEST_CASE("shortcuts: F1 toggles the help, Ctrl+E opens the export dialog, Space plays trajectories") {

@@ -11,7 +11,9 @@ TEST_CASE("a temporal episode: one path per automaton state walked, joined at th
   const GridDomain domain(load_shipped_map("office"));
   const TaskFamily family(domain, RewardSpec::for_class(TaskClass::Discounted, domain.diameter()));
   const std::vector<std::size_t> starts = domain.corner_starts();
-  const figures::MapTemporalScene s = figures::map_temporal_scene(family, "(coffee then office) & never plant", LearnerKind::Exact, TemporalAgent::Planner, starts);
+  const BaseTasks bases = named_boolean_tasks(domain.map());
+  const figures::MapTemporalScene s = figures::map_temporal_scene(family, bases, "(coffee then office) & never plant", learn_temporal_evfs(family, bases, LearnerKind::Exact, {}),
+                                                                  "exact EVFs", TemporalAgent::Planner, starts);
   REQUIRE(s.scene.episodes.size() == starts.size());
   for (const ProductTask::Episode& e : s.scene.episodes) {
     CHECK(e.success);
@@ -30,7 +32,9 @@ TEST_CASE("the animation: a frame per step of the longest episode, each agent's 
   const GridDomain domain(load_shipped_map("four-rooms"));
   const TaskFamily family(domain, RewardSpec::for_class(TaskClass::Dsp, domain.diameter()));
   const std::vector<std::size_t> starts{domain.corner_starts().front()};
-  const figures::MapTemporalScene s = figures::map_temporal_scene(family, "T then L", LearnerKind::Exact, TemporalAgent::Planner, starts);
+  const BaseTasks bases = named_boolean_tasks(domain.map());
+  const figures::MapTemporalScene s =
+      figures::map_temporal_scene(family, bases, "T then L", learn_temporal_evfs(family, bases, LearnerKind::Exact, {}), "exact EVFs", TemporalAgent::Planner, starts);
   const ProductTask::Episode& e = s.scene.episodes.at(0);
   const std::vector<render::Figure> frames = figures::scene_frames("trajectories", s.title, s.scene, domain);
   CHECK(frames.size() == e.states.size());

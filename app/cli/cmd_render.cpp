@@ -115,7 +115,10 @@ figures::MapTemporalScene temporal_view(const RenderArgs& args, const GridDomain
   if (args.view != "trajectories" && args.view != "automaton")
     throw UsageError("a temporal formula's views are trajectories and automaton (--view " + args.view + " is of a Boolean task)");
   const TaskFamily family(domain, RewardSpec::for_class(class_from(args.task_class), domain.diameter()));
-  return figures::map_temporal_scene(family, args.expr, learner_from(args.learner), TemporalAgent::Planner, start_states(domain, args.starts));
+  const BaseTasks bases = named_boolean_tasks(domain.map());
+  const std::vector<std::size_t> starts = start_states(domain, args.starts);
+  const EvfSource evfs = learn_temporal_evfs(family, bases, learner_from(args.learner), LearnerOptions{});  // as a Boolean task's views learn them
+  return figures::map_temporal_scene(family, bases, args.expr, evfs, args.learner + " EVFs", TemporalAgent::Planner, starts);
 }
 
 render::Figure temporal_figure(const RenderArgs& args) {

@@ -90,6 +90,11 @@ void App::help_window() {
         "  not: !  ~  not  ¬      xor: ^  xor  ⊻\n"
         "  1 (⊤, every goal)  0 (⊥, no goal)\n"
         "  precedence ! > & > ^ > |, left to right; parentheses group.\n\n"
+        "Temporal tasks (beyond the thesis): formulas over events, an event being the end of a base task at a goal\n"
+        "  A then B      eventually A, then eventually B (chains: A then B then C)\n"
+        "  never A       no event satisfies A       eventually A, F A     always A, G A\n"
+        "  next A, X A   the next event             A until B, A U B\n"
+        "  e.g. (coffee then office) & never plant on the office map; see Trajectories and Automaton.\n\n"
         "The map view: pick a tool in Domain (walls, goals) or in Base tasks (assign goals), then click or drag on the grid. "
         "With no tool, clicking goals picks a goal set; Compose shows its minimal expression.");
   }

@@ -72,12 +72,19 @@ void ComposePanel::draw(const MapContent& s, const UiContext& ui, Commands& out)
     ImGui::SameLine();
   }
   if (ImGui::SmallButton("clear")) text.clear();
+  // the temporal words (beyond the thesis: a formula over events, judged in Trajectories and Automaton)
+  for (const char* word : {"then", "never", "eventually", "always", "until", "next"}) {
+    if (ImGui::SmallButton(word)) insert(word);
+    ui.remember(std::string("word-") + word);
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
   const auto& names = s.bases().names;
   for (std::size_t i = 0; i < names.size() && i < 24; ++i) {
     if (i % 8 != 0) ImGui::SameLine();
     if (ImGui::SmallButton(names[i].c_str())) insert(names[i]);
   }
-  wrapped_disabled("| or   & and   ! not   ^ xor   1 all goals   0 none   (F1: syntax)");
+  wrapped_disabled("| or   & and   ! not   ^ xor   1 all goals   0 none;   A then B, never A, eventually, always, until, next: a temporal task (F1: syntax)");
   ImGui::Separator();
   picked_goals(s, out);
   ImGui::Separator();

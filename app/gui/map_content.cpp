@@ -7,6 +7,7 @@
 #include "evf/evf_algebra.hpp"
 #include "support/file_access.hpp"
 #include "problem/map_catalog.hpp"
+#include "temporal/formula.hpp"
 
 namespace ta::app {
 namespace {
@@ -300,7 +301,7 @@ void MapContent::bases_changed() {
   // the history keeps what still reads over these base tasks (another map's names go)
   std::erase_if(history_, [&](const std::string& h) {
     try {
-      (void)parse_expr(h, bases_.names);
+      (void)parse_formula(h, bases_.names);  // Boolean expressions and temporal formulas alike
       return false;
     } catch (const ExprError&) {
       return true;
@@ -326,53 +327,6 @@ bool MapContent::accept(std::shared_ptr<const TrainingSnapshot> s) {
   trained_ = std::move(s);
   recompose();
   return true;
-}
-
-bool MapContent::compose(const std::string& text, bool to_history) {
-  expr_.text = text;
-  try {
-    expr_.expr = parse_expr(text, bases_.names);
-    expr_.error = {};
-  } catch (const ExprError& e) {
-    expr_.error = {shown_error(e), 0, e.column()};
-    return false;
-  }
-  const std::string canonical = print_expr(*expr_.expr, bases_.names);
-  if (!to_history) {
-    recompose();
-    return true;
-  }
-  history_.erase(std::remove(history_.begin(), history_.end(), canonical), history_.end());
-  history_.insert(history_.begin(), canonical);
-  if (history_.size() > 30) history_.pop_back();
-  recompose();
-  return true;
-}
-
-void MapContent::recompose() {
-  ++result_version_;
-  composed_.reset();
-  if (!trained_ || !expr_.expr) return;
-  std::vector<const Evf*> ptrs;
-  for (const auto& b : trained_->bases) ptrs.push_back(&b);
-  composed_ = ta::compose(*expr_.expr, ptrs, trained_->sup, trained_->inf);
-}
-
-std::optional<GoalSet> MapContent::composed_goals() const {
-  if (!expr_.expr) return std::nullopt;
-  return evaluate(*expr_.expr, GoalSetAlgebra{world_->domain.goal_count(), &bases_.sets});
-}
-
-std::string MapContent::composed_title() const { return expr_.expr ? print_expr(*expr_.expr, bases_.names, Notation::Unicode) : "(none)"; }
-
-std::string MapContent::picked_expression(bool* expressible) const {
-  const Expressibility ex = lattice_->express(picked_);
-  *expressible = ex.expressible;
-  if (ex.expressible) return print_expr(ex.expression->expr, bases_.names) + (ex.expression->exact ? "" : "   (not proven minimal)");
-  const GridMap& m = world_->map();
-  if (ex.inseparable.empty()) return "not expressible with these base tasks";
-  const auto [b, d] = ex.inseparable.front();
-  return "not expressible with these base tasks: no base task separates " + m.goal_label(b) + " and " + m.goal_label(d);
 }
 
 void MapContent::add_start(std::size_t state) {

@@ -11,6 +11,7 @@
 #include "evf/evf.hpp"
 #include "jobs.hpp"
 #include "algebra/task_expr.hpp"
+#include "temporal/automaton.hpp"
 #include "world.hpp"
 
 namespace ta::app {
@@ -27,8 +28,12 @@ struct Problem {
 
 struct ExpressionState {
   std::string text;
-  std::optional<TaskExpr> expr;  // the last expression that parsed
+  std::optional<TaskExpr> expr;  // the last Boolean expression that parsed
   Problem error;                 // of `text`, when it does not parse
+  // text is a temporal formula (beyond the thesis, its section 6.1): its automaton over the
+  // map's goals; the worker judges it on the EVFs (TemporalSnapshot)
+  std::shared_ptr<const Automaton> automaton;
+  bool temporal() const { return automaton != nullptr; }
 };
 
 class MapContent {
@@ -77,15 +82,16 @@ class MapContent {
   bool has_evfs() const { return trained_ != nullptr; }
 
   // --- the expression and its zero-shot result
-  // Parses; on success it becomes the current expression (and joins the history at its top,
-  // unless it was picked from there: the list does not move under the user's cursor).
+  // Parses a Boolean expression or a temporal formula (compiled to its automaton); on success it
+  // becomes the current expression (and joins the history at its top, unless it was picked from
+  // there: the list does not move under the user's cursor).
   bool compose(const std::string& text, bool to_history = true);
   const ExpressionState& expression() const { return expr_; }
   const std::vector<std::string>& history() const { return history_; }
   // The composed EVF of the current expression with the current EVFs (nullptr without EVFs).
   const Evf* composed() const { return composed_ ? &*composed_ : nullptr; }
   std::optional<GoalSet> composed_goals() const;
-  std::string composed_title() const;  // the expression in unicode
+  std::string composed_title() const;  // the expression (or formula) in unicode
   std::uint64_t result_version() const { return result_version_; }
 
   // --- picking goals in the views: the goal set and its minimal expression
@@ -120,6 +126,7 @@ class MapContent {
   template <class Edit>
   bool undoable(Edit edit, bool marks_edited);
   void bases_changed();
+  bool parse_expression(const std::string& text);  // into expr_, or its error
   void recompose();
 
   std::shared_ptr<const World> world_;

@@ -43,6 +43,7 @@ MapDocument::~MapDocument() {
   // stop the jobs before anything they write into goes away
   trainer_.cancel();
   analyst_.cancel();
+  judge_.cancel();
 }
 
 UiContext MapDocument::context(const UiContext& base) const {
@@ -54,6 +55,8 @@ UiContext MapDocument::context(const UiContext& base) const {
   ui.laws_version = laws_.version();
   ui.experiment = experiment_.get();
   ui.experiment_version = experiment_.version();
+  if (const auto t = temporal_.get(); t && t->current_for(content_)) ui.temporal = t;
+  ui.temporal_version = temporal_.version();
   return ui;
 }
 
@@ -93,6 +96,19 @@ void MapDocument::poll() {
       tasks_.training.learner = trainable_index(snap->learner);
     }
   }
+  // a temporal formula is judged on the worker whenever its EVFs, its text or the starts change
+  if (temporal_wanted()) {
+    auto request = std::make_tuple(content_.trained(), content_.expression().text, content_.starts());
+    if (request != judged_) {
+      judged_ = std::move(request);
+      judge_.start("judging the formula", temporal_job(content_, temporal_));
+    }
+  }
+}
+
+bool MapDocument::temporal_wanted() const {
+  const auto t = temporal_.get();
+  return content_.expression().temporal() && content_.trained() && !(t && t->current_for(content_));
 }
 
 bool MapDocument::idle() const {
@@ -102,13 +118,14 @@ bool MapDocument::idle() const {
   const auto l = laws_.get();
   const bool laws_wanted = view_.view == View::Laws && t && t->finished && !(l && l->world == content_.world() && l->generation == t->generation) &&
                            analyst_.status().state != JobState::Failed;
-  return !trainer_.busy() && !analyst_.busy() && seen_trained_ == trained_.version() && !laws_wanted;
+  const bool judging = temporal_wanted() && judge_.status().state != JobState::Failed;
+  return !trainer_.busy() && !analyst_.busy() && !judge_.busy() && seen_trained_ == trained_.version() && !laws_wanted && !judging;
 }
 
 bool MapDocument::animating() const {
   // a paused job that has parked moves nothing; a snapshot not yet shown, or exact EVFs still to
   // solve for new base tasks, will change the screen
-  return (trainer_.busy() && !trainer_.parked()) || analyst_.busy() || view_.player.playing || seen_trained_ != trained_.version() ||
+  return (trainer_.busy() && !trainer_.parked()) || analyst_.busy() || judge_.busy() || view_.player.playing || seen_trained_ != trained_.version() ||
          trained_generation_ != content_.generation();
 }
 

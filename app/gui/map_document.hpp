@@ -12,6 +12,7 @@
 #include "map_content.hpp"
 #include "map_editing.hpp"
 #include "tasks_panel.hpp"
+#include "temporal_job.hpp"
 #include "view_panel.hpp"
 #include "worker.hpp"
 
@@ -67,6 +68,7 @@ class MapDocument final : public Document {
   UiContext context(const UiContext& base) const;  // the window's, with this document's jobs
   void edit_cell(Cell c, bool drag);
   void content_replaced();  // the map, settings or bases were replaced: the panels follow
+  bool temporal_wanted() const;  // a temporal formula with EVFs whose judgement is not current
   io::EvfModel model_of(const Evf& q, const std::string& name, const std::string& task) const;
 
   MapContent content_;
@@ -76,9 +78,13 @@ class MapDocument final : public Document {
   Latest<TrainingSnapshot> trained_;
   Latest<LawSnapshot> laws_;
   Latest<ExperimentSnapshot> experiment_;
+  Latest<TemporalSnapshot> temporal_;
   Rate rate_ = make_rate(0);  // shared with the training job: a new speed applies at once
   Worker trainer_;  // training (a new training cancels the old one)
   Worker analyst_;  // laws and experiments, alongside training
+  Worker judge_;    // a temporal formula on the EVFs (a newer formula, EVFs or starts cancel it)
+  // what judge_ was last started for: the EVFs, the formula and the starts
+  std::tuple<std::shared_ptr<const TrainingSnapshot>, std::string, std::vector<std::size_t>> judged_;
   std::uint64_t seen_trained_ = 0;
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only

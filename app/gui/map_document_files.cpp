@@ -194,10 +194,11 @@ void MapDocument::load_models(const std::string& path) {
 
 std::vector<ViewFigure> MapDocument::animation_frames() {
   std::vector<ViewFigure> frames;
-  if (view_.view != View::Trajectories || !content_.composed()) return frames;
+  const UiContext ui = context(base_ui_);
+  if (view_.view != View::Trajectories || !(content_.composed() || ui.temporal)) return frames;
   std::size_t longest = 0;
-  trajectories_view(content_, 0, &longest);
-  for (std::size_t shown = 0; shown <= longest; ++shown) frames.push_back(trajectories_view(content_, shown));
+  trajectories_view(content_, 0, &longest, ui.temporal.get());
+  for (std::size_t shown = 0; shown <= longest; ++shown) frames.push_back(trajectories_view(content_, shown, nullptr, ui.temporal.get()));
   return frames;
 }
 

@@ -13,6 +13,8 @@
 
 namespace ta::app {
 
+struct TemporalSnapshot;
+
 struct Rect {
   ImVec2 min, max;
   ImVec2 centre() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
@@ -27,6 +29,8 @@ struct UiContext {
   std::uint64_t laws_version = 0;
   std::shared_ptr<const ExperimentSnapshot> experiment;
   std::uint64_t experiment_version = 0;
+  std::shared_ptr<const TemporalSnapshot> temporal;  // the current temporal formula's judgement, when current
+  std::uint64_t temporal_version = 0;
   std::string notice;
   std::map<std::string, Rect>* rects = nullptr;
 

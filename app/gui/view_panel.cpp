@@ -5,7 +5,7 @@
 namespace ta::app {
 
 ViewPanel::Key ViewPanel::key(const MapContent& s, const MapEditing& e, const UiContext& ui) const {
-  return {view, s.result_version(), ui.laws_version, ui.experiment_version, ui.analysis.active() && ui.analysis.title != "laws", e,
+  return {view, s.result_version(), ui.laws_version, ui.experiment_version, ui.temporal ? ui.temporal_version : 0, ui.analysis.active() && ui.analysis.title != "laws", e,
           laws.row, player.shown, s.picked(), s.starts(), s.map_problem().cell};
 }
 
@@ -15,7 +15,8 @@ ViewFigure ViewPanel::build(const MapContent& s, const MapEditing& e, const UiCo
     case View::Evf: return evf_view(s);
     case View::Actions: return actions_view(s);
     case View::Policy: return policy_view(s);
-    case View::Trajectories: return trajectories_view(s, player.shown, &player.longest);
+    case View::Trajectories: return trajectories_view(s, player.shown, &player.longest, ui.temporal.get());
+    case View::Automaton: return automaton_view(s, ui.temporal.get());
     case View::Rewards: return rewards_view(s);
     case View::Table: return table_view(s);
     case View::Hasse: return hasse_view(s);

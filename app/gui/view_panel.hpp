@@ -33,7 +33,7 @@ class ViewPanel {
   // everything a view is drawn from: the figure is rebuilt when it changes
   struct Key {
     View view;
-    std::uint64_t result, laws, experiment;
+    std::uint64_t result, laws, experiment, temporal;
     bool experiment_running;
     MapEditing editing;
     std::size_t law_row, shown;

@@ -127,6 +127,11 @@ void TourTab::draw(const MapContent& s, const UiContext& ui, FigureArea& area) {
        "Type an expression in Compose - (T | L) & !(T & L) - or click a node of the Hasse diagram; train the base tasks with a learner and "
        "watch the EVFs converge; add slip in Domain and open Laws to see what breaks.",
        "live"},
+      {"8. Beyond the thesis: temporal tasks",
+       "The thesis ends (section 6.1) with tasks in time: coffee, then the office, never a plant. The same EVFs solve them with no learning: "
+       "the formula becomes an automaton, and the planner reads Q̄_SUP to choose each next goal. Open the office map and type "
+       "(coffee then office) & never plant in Compose; Trajectories plays it, Automaton draws the machine.",
+       "temporal-office"},
   };
   const int n = static_cast<int>(sizeof steps / sizeof steps[0]);
   step = std::clamp(step, 0, n - 1);

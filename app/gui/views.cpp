@@ -15,15 +15,19 @@ using render::Panel;
 using render::Scale;
 using render::Style;
 
-const char* const kViewNames[] = {"map", "evf", "actions", "policy", "trajectories", "rewards", "table", "hasse", "experiments", "laws", "tour"};
-const char* const kViewLabels[] = {"Map",   "EVF",          "Action values", "Value + policy", "Trajectories", "Rewards",
-                                   "Boolean table", "Hasse diagram", "Experiments", "Laws", "Tour"};
+const char* const kViewNames[] = {"map", "evf", "actions", "policy", "trajectories", "automaton", "rewards", "table", "hasse", "experiments", "laws", "tour"};
+const char* const kViewLabels[] = {"Map",     "EVF",           "Action values", "Value + policy", "Trajectories", "Automaton",
+                                   "Rewards", "Boolean table", "Hasse diagram", "Experiments",    "Laws",         "Tour"};
 
 double clip_of(const MapContent& s) {
   return s.world()->family.spec().task_class == TaskClass::Dsp ? s.world()->family.spec().rbar_min : render::kNoValue;
 }
 
-ViewFigure needs_evfs(const std::string& name) { return message_figure(name, "No EVFs yet: train the base tasks (Base tasks panel)."); }
+// The composed EVF's views have none for a temporal formula, or none yet.
+ViewFigure needs_evfs(const MapContent& s, const std::string& name) {
+  if (s.expression().temporal()) return message_figure(name, "A temporal formula: the planner's episodes are in Trajectories,\nits automaton in Automaton.");
+  return message_figure(name, "No EVFs yet: train the base tasks (Base tasks panel).");
+}
 
 // The colours of a value view. While the EVFs are still being learned they keep one range, the
 // values the task class allows (goal rewards down to the longest path's cost), so the heatmap
@@ -97,28 +101,34 @@ ViewFigure map_view(const MapContent& s, const MapEditing& editing) {
 
 ViewFigure evf_view(const MapContent& s) {
   const Evf* evf = s.composed();
-  if (!evf) return needs_evfs("evf");
+  if (!evf) return needs_evfs(s, "evf");
   const render::EvfGridData data = render::evf_grid(s.world()->domain, *evf);
   return render::evf_figure(data, s.composed_title(), live_scale(s, render::value_scale(render::grids_of(data), std::nullopt, clip_of(s))));
 }
 
 ViewFigure actions_view(const MapContent& s) {
   const Evf* evf = s.composed();
-  if (!evf) return needs_evfs("actions");
+  if (!evf) return needs_evfs(s, "actions");
   const render::ActionValueData data = render::action_values(s.world()->domain, *evf);
   return render::actions_figure(data, s.composed_title(), live_scale(s, render::actions_scale(data)));
 }
 
 ViewFigure policy_view(const MapContent& s) {
   const Evf* evf = s.composed();
-  if (!evf) return needs_evfs("policy");
+  if (!evf) return needs_evfs(s, "policy");
   const render::PolicyData p = render::policy_of(s.world()->domain, *evf);
   return render::policy_figure(p, s.composed_title(), live_scale(s, render::value_scale({&p.values})));
 }
 
-ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest) {
+ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest, const TemporalSnapshot* temporal) {
+  if (s.expression().temporal() && s.trained()) {
+    if (!temporal) return message_figure("trajectories", "Judging the formula on the EVFs ...");
+    if (!temporal->error.empty()) return message_figure("trajectories", temporal->error);
+    const figures::TemporalScene at = figures::scene_at(temporal->view.scene, s.world()->domain, shown, longest);
+    return figures::scene_figure("trajectories", temporal->view.title, at);
+  }
   const Evf* evf = s.composed();
-  if (!evf) return needs_evfs("trajectories");
+  if (!evf) return needs_evfs(s, "trajectories");
   const GridDomain& d = s.world()->domain;
   const render::PolicyData p = render::policy_of(d, *evf);
   const auto goals = s.composed_goals();
@@ -139,9 +149,22 @@ ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t
   return render::trajectories_figure(p, std::move(paths), s.composed_title(), live_scale(s, render::value_scale({&p.values})));
 }
 
+ViewFigure automaton_view(const MapContent& s, const TemporalSnapshot* temporal) {
+  const auto& automaton = s.expression().automaton;
+  if (!automaton) {
+    const std::string example = s.bases().names.size() >= 2 ? s.bases().names[0] + " then " + s.bases().names[1] : "eventually ... then ...";
+    return message_figure("automaton", "The automaton of a temporal formula: type one in Compose,\ne.g. " + example + ", or never ... (next, eventually, always, until).");
+  }
+  if (temporal && temporal->error.empty()) return render::automaton_figure(temporal->view.scene.automaton, temporal->view.title);
+  // before the worker's judgement: the automaton without its skills
+  std::vector<std::string> goal_names;
+  for (std::size_t g = 0; g < s.world()->map().goals.size(); ++g) goal_names.push_back(s.world()->map().goal_label(g));
+  return render::automaton_figure(figures::automaton_data(*automaton, s.bases(), goal_names, {}), s.composed_title());
+}
+
 ViewFigure rewards_view(const MapContent& s) {
   const auto goals = s.composed_goals();
-  if (!goals) return message_figure("rewards", "No expression yet.");
+  if (!goals) return s.expression().temporal() ? needs_evfs(s, "rewards") : message_figure("rewards", "No expression yet.");
   const CellGrid g = render::goal_rewards(s.world()->domain, boolean_task(*goals, s.world()->family.spec()));
   return render::rewards_figure(g, s.composed_title(), render::value_scale({&g}));
 }

@@ -11,12 +11,13 @@
 #include "evf/law_check.hpp"
 #include "map_content.hpp"
 #include "map_editing.hpp"
+#include "temporal_job.hpp"
 
 namespace ta::app {
 
-enum class View { Map, Evf, Actions, Policy, Trajectories, Rewards, Table, Hasse, Experiments, Laws, Tour };
-inline constexpr View kViews[] = {View::Map,   View::Evf,  View::Actions,     View::Policy, View::Trajectories, View::Rewards,
-                                  View::Table, View::Hasse, View::Experiments, View::Laws,   View::Tour};
+enum class View { Map, Evf, Actions, Policy, Trajectories, Automaton, Rewards, Table, Hasse, Experiments, Laws, Tour };
+inline constexpr View kViews[] = {View::Map,     View::Evf,   View::Actions, View::Policy,      View::Trajectories, View::Automaton,
+                                  View::Rewards, View::Table, View::Hasse,   View::Experiments, View::Laws,         View::Tour};
 // The object game's views (named in game_app_views.hpp).
 enum class GameView { Board, Evf, Policy, Trajectories, Laws };
 inline constexpr GameView kGameViews[] = {GameView::Board, GameView::Evf, GameView::Policy, GameView::Trajectories, GameView::Laws};
@@ -35,8 +36,12 @@ ViewFigure evf_view(const MapContent& s);
 ViewFigure actions_view(const MapContent& s);
 ViewFigure policy_view(const MapContent& s);
 // Episodes from the content's starts; shown: steps of each drawn (the animation); longest: set to
-// the longest episode's steps
-ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest = nullptr);
+// the longest episode's steps. A temporal formula's are the planner's, judged on the worker
+// (`temporal`: its snapshot when current), beside the automaton lit where the agents stand.
+ViewFigure trajectories_view(const MapContent& s, std::size_t shown, std::size_t* longest = nullptr, const TemporalSnapshot* temporal = nullptr);
+// A temporal formula's automaton: each edge's goals as their minimal expression, each state's
+// skill once the worker judged it.
+ViewFigure automaton_view(const MapContent& s, const TemporalSnapshot* temporal);
 ViewFigure rewards_view(const MapContent& s);
 ViewFigure table_view(const MapContent& s);
 ViewFigure hasse_view(const MapContent& s);

@@ -7,7 +7,8 @@
 
 namespace ta {
 
-ProductTask::ProductTask(const TaskFamily& family, const Automaton& automaton) : family_(&family), automaton_(&automaton) {
+ProductTask::ProductTask(const TaskFamily& family, const Automaton& automaton, std::function<void()> every_sweep)
+    : family_(&family), automaton_(&automaton), every_sweep_(std::move(every_sweep)) {
   if (automaton.goals != family.goals()) throw TemporalTaskError("the automaton is of another domain's goals");
   if (family.spec().task_class == TaskClass::Dsp && !(family.spec().step_reward < 0))
     throw TemporalTaskError("a temporal task in the dsp class needs a negative step reward (an episode that wanders would cost nothing)");
@@ -35,6 +36,7 @@ ProductTask::Solution ProductTask::solve() const {
   Solution sol{std::vector<double>(n, 0.0), std::vector<int>(n, kStay)};
   std::vector<double> next(n, 0.0);
   for (std::size_t sweep = 0; sweep < horizon_; ++sweep) {
+    if (every_sweep_) every_sweep_();
     double change = 0;
     for (std::size_t q = 0; q < automaton_->states; ++q) {
       if (automaton_->terminal(q)) continue;
@@ -90,6 +92,7 @@ ProductTask::Evaluation ProductTask::evaluate(const std::vector<int>& policy) co
   for (bool success : {false, true}) {
     std::vector<double>& v = success ? e.success : e.value;
     for (std::size_t sweep = 0; sweep < horizon_; ++sweep) {
+      if (every_sweep_) every_sweep_();
       double change = 0;
       for (std::size_t q = 0; q < automaton_->states; ++q) {
         if (automaton_->terminal(q)) continue;

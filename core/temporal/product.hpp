@@ -6,6 +6,7 @@
 // episode goes on from that cell. Values are of episodes cut at a horizon (horizon()), so one that
 // never ends has a finite, very low value; every episode that ends before it is valued exactly.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "problem/task_family.hpp"
@@ -16,8 +17,9 @@ namespace ta {
 class ProductTask {
  public:
   // Throws TemporalTaskError for a dsp class whose step reward is not negative (a wandering
-  // episode would cost nothing).
-  ProductTask(const TaskFamily& family, const Automaton& automaton);
+  // episode would cost nothing). every_sweep (optional) runs before each sweep of solve and
+  // evaluate: a caller's cancellation may throw from it.
+  ProductTask(const TaskFamily& family, const Automaton& automaton, std::function<void()> every_sweep = {});
 
   const TaskFamily& family() const { return *family_; }
   const Automaton& automaton() const { return *automaton_; }
@@ -54,6 +56,7 @@ class ProductTask {
   const TaskFamily* family_;
   const Automaton* automaton_;
   std::size_t horizon_;
+  std::function<void()> every_sweep_;
 };
 
 }  // namespace ta

@@ -58,10 +58,10 @@ AgentScore score(const std::string& name, const ProductTask& task, const Product
 }  // namespace
 
 TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const EvfSource& evfs,
-                              const std::vector<TemporalAgent>& agents) {
+                              const std::vector<TemporalAgent>& agents, const std::function<void()>& every_sweep) {
   TemporalReport r;
   r.automaton = automaton;
-  const ProductTask task(family, r.automaton);
+  const ProductTask task(family, r.automaton, every_sweep);
   const ProductTask::Solution oracle = task.solve();
   r.scores.push_back(score("oracle", task, task.evaluate(oracle.action), &oracle.value));
   r.policies.push_back(oracle.action);

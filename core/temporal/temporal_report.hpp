@@ -36,7 +36,8 @@ const char* agent_name(TemporalAgent a);
 // Judges the agents from every state of the map (the automaton in its initial state): a start is
 // optimal when its return is the oracle's (is_optimal_return), a success when the episode ends in
 // success with certainty (to 1e-9).
+// every_sweep: as ProductTask's (a cancellation may throw from it).
 TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, const Automaton& automaton, const EvfSource& evfs,
-                              const std::vector<TemporalAgent>& agents);
+                              const std::vector<TemporalAgent>& agents, const std::function<void()>& every_sweep = {});
 
 }  // namespace ta
