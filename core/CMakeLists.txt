@@ -34,6 +34,7 @@ add_library(taskalgebra_core STATIC
   temporal/formula.cpp
   temporal/game_temporal.cpp
   temporal/product.cpp
+  temporal/relaxed_temporal.cpp
   temporal/temporal_report.cpp
   game/board.cpp
   game/game_env.cpp

@@ -73,6 +73,9 @@ json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['suc
 json_check "$(echo "$out" | sed -n 4p)" "a=d['automaton']; assert a['states']==4 and any(t['goal']=='blue-square' for t in a['transitions']) and a['skills'][0]['expr']"
 expect 0 "$cli" dqn temporal --setting discounted --exact --agent planner --task "Purple then Beige then Blue" --json
 json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['optimal_starts']==58"
+expect 0 "$cli" dqn temporal --setting relaxed --layouts 20 --agent planner --task "Purple then Beige then Blue" --json
+json_check "$(echo "$out" | sed -n 1p)" "assert d['agent']=='oracle' and d['starts']==20 and len(d['returns'])==20"
+json_check "$(echo "$out" | sed -n 2p)" "assert d['agent']=='planner' and d['success_starts']>=18"
 expect 2 "$cli" dqn temporal --setting dsp --task "Blue then Red"
 contains "$err" "unknown task 'Red' at column 11"
 expect 2 "$cli" dqn temporal --setting dsp --exact --load x.npz --task "Blue then Square"

@@ -3,8 +3,10 @@
 // more, acted on from the oracle's exact EVFs and from the shipped networks.
 #include <doctest/doctest.h>
 
+#include "game/objects.hpp"
 #include "io/network_set_file.hpp"
 #include "temporal/game_temporal.hpp"
+#include "temporal/relaxed_temporal.hpp"
 
 using namespace ta;
 
@@ -63,4 +65,34 @@ TEST_CASE("game automata read objects in object order; the grid's order is a per
   CHECK(objects.step(objects.initial, 4) != objects.initial);
   CHECK(objects.rejecting[objects.step(objects.initial, 2)]);
   CHECK(objects.rejecting[objects.step(objects.initial, 3)]);
+}
+
+TEST_CASE("relaxed: the product's optimum of 'eventually Blue' is the Blue task's own optimum on every layout (both solvers agree)") {
+  const Automaton a = compile_game_automaton("eventually Blue");
+  const RewardSpec rewards = game::reward_spec_of(game::Setting::Relaxed);
+  Rng rng(5);
+  for (int k = 0; k < 200; ++k) {
+    const game::Layout layout = game::random_layout(rng);
+    const std::optional<RelaxedOptimum> temporal = relaxed_temporal_optimum(layout, a, rewards);
+    const std::optional<double> base = game::relaxed_optimal_return(layout, game::predicate_goals()[0], 1000);
+    REQUIRE(temporal.has_value() == base.has_value());
+    if (!base) continue;
+    CHECK(temporal->success);
+    CHECK(temporal->value == doctest::Approx(*base).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("relaxed: from exact values the planner succeeds on every layout where the oracle does; from the shipped networks on at least 90%") {
+  dqn::NetworkSet set = io::load_network_set(game::Setting::Relaxed, io::shipped_network_paths(game::Setting::Relaxed));
+  for (const std::string& f : kFormulas) {
+    CAPTURE(f);
+    const TemporalReport exact = judge_relaxed_temporal(f, exact_board_values(), kBoth, 30, 1);
+    REQUIRE(exact.scores.size() == 3);
+    CHECK(exact.scores[0].starts >= 25);
+    CHECK(exact.scores[1].success_starts == exact.scores[0].success_starts);
+    CHECK(exact.scores[1].mean_return <= exact.scores[0].mean_return + 1e-9);
+    CHECK(exact.scores[2].mean_return <= exact.scores[0].mean_return + 1e-9);
+    const TemporalReport networks = judge_relaxed_temporal(f, network_board_values(set), {TemporalAgent::Planner}, 30, 1);
+    CHECK(networks.scores[1].success_starts >= 0.9 * static_cast<double>(networks.scores[0].starts));
+  }
 }

@@ -4,6 +4,7 @@ add_executable(taskalgebra-cli
   cli_common.cpp
   cmd_bench.cpp
   cmd_bench_dqn.cpp
+  cmd_bench_temporal.cpp
   cmd_dqn_eval.cpp
   game_args.cpp
   cmd_demo.cpp

@@ -21,6 +21,8 @@ namespace ta::cli {
 std::size_t render_all_figures_for_bench();
 // In cmd_bench_dqn.cpp.
 nlohmann::ordered_json bench_dqn(int runs, int threads);
+// In cmd_bench_temporal.cpp: one line per formula.
+std::vector<nlohmann::ordered_json> bench_temporal(int runs);
 // The desktop app's frame and training costs come from taskalgebra-bench-app (it links the UI,
 // this program does not): its JSON lines are passed on as they are.
 int bench_app(const std::string& name, int runs) {
@@ -155,9 +157,9 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   };
   auto args = std::make_shared<Args>();
-  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training, dqn");
+  auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training, dqn, temporal");
   cmd->add_option("--only", args->only, "run only these benchmarks")
-      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures", "frame", "app-training", "dqn"}));
+      ->check(CLI::IsMember({"solve-four-rooms", "solve-forty-goals", "compose", "eql", "figures", "frame", "app-training", "dqn", "temporal"}));
   cmd->add_flag("--json", args->json, "JSON lines (the default output is JSON as well)");
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
@@ -171,6 +173,8 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       if (wanted("eql")) std::cout << bench_eql(args->runs ? args->runs : 5).dump() << std::endl;
       if (wanted("figures")) std::cout << bench_figures(args->runs ? args->runs : 3).dump() << std::endl;
       if (wanted("compose")) std::cout << bench_compose(args->runs ? args->runs : 9).dump() << std::endl;
+      if (wanted("temporal"))
+        for (const auto& line : bench_temporal(args->runs ? args->runs : 21)) std::cout << line.dump() << std::endl;
       if (wanted("dqn")) std::cout << bench_dqn(args->runs ? args->runs : 21, args->threads).dump() << std::endl;
       if (wanted("frame")) bench_app("frame", args->runs);
       if (wanted("app-training")) bench_app("app-training", args->runs);

@@ -10,6 +10,7 @@
 #include "game_args.hpp"
 #include "io/model_set.hpp"
 #include "temporal/game_temporal.hpp"
+#include "temporal/relaxed_temporal.hpp"
 
 namespace ta::cli {
 namespace {
@@ -76,6 +77,7 @@ struct TemporalArgs {
   std::vector<std::string> load;
   std::uint64_t seed = 1;
   bool json = false, exact = false, learner_given = false, class_given = false;
+  long layouts = 1000;
 };
 
 std::vector<TemporalAgent> agents_of(const TemporalArgs& args) {
@@ -167,11 +169,23 @@ int judge_on_map(const TemporalArgs& args) {
   return kOk;
 }
 
+// The relaxed game: --layouts seeded random layouts, each judged against its own product.
+int judge_relaxed(const TemporalArgs& args) {
+  compile_game_automaton(args.task);  // a refused formula refused before the networks load
+  std::optional<dqn::NetworkSet> set;
+  if (!args.exact) set.emplace(game_networks(game::Setting::Relaxed, args.load));
+  const BoardValueSource values = args.exact ? exact_board_values() : network_board_values(*set);
+  StderrProgress progress("dqn temporal: layouts judged");
+  const TemporalReport r = judge_relaxed_temporal(args.task, values, agents_of(args), static_cast<std::size_t>(args.layouts), args.seed,
+                                                  [&progress](std::size_t done, std::size_t total) { progress(done, total); });
+  print_report(r, game_vocabulary(), args.json);
+  return kOk;
+}
+
 int judge_in_game(const TemporalArgs& args) {
   const game::Setting setting = setting_from(args.setting);
-  if (setting == game::Setting::Relaxed)
-    throw UsageError("dqn temporal: the relaxed game is not supported yet (its product is per layout, with the objects left); use --setting dsp or discounted");
   if (args.exact && !args.load.empty()) throw UsageError("dqn temporal: --exact acts from the oracle's EVFs, --load from networks: give one");
+  if (setting == game::Setting::Relaxed) return judge_relaxed(args);
   const game::GameOracle oracle(setting);
   compile_game_automaton(args.task);  // a refused formula refused before the networks load
   std::optional<dqn::NetworkSet> set;
@@ -188,12 +202,14 @@ void register_dqn_temporal(CLI::App& dqn, std::function<int()>& run) {
   auto* cmd = dqn.add_subcommand("temporal",
       "a temporal task in the object game (a formula over Blue, Purple, Beige, Square, Circle) solved zero-shot from the "
       "networks (or the exact EVFs) by the planner and the skill machine, judged from the fixed layout's 58 starts "
-      "against the exact product; the lines of taskalgebra-cli temporal");
-  cmd->add_option("--setting", args->setting, "dsp or discounted")->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->capture_default_str();
+      "(relaxed: on --layouts random layouts, a start each) against the exact product; the lines of taskalgebra-cli temporal");
+  cmd->add_option("--setting", args->setting, "dsp, discounted or relaxed")->check(CLI::IsMember({"dsp", "discounted", "relaxed"}))->capture_default_str();
   cmd->add_option("--task", args->task, "the formula, e.g. '(Blue & Square then Circle) & never Beige'")->required();
   cmd->add_option("--agent", args->agent, "planner, skill-machine or all")->check(CLI::IsMember({"planner", "skill-machine", "all"}))->capture_default_str();
   cmd->add_option("--load", args->load, "network .npz files (a SUP network and base networks); default: the setting's shipped ones");
   cmd->add_flag("--exact", args->exact, "act from the oracle's exact EVFs instead of networks");
+  cmd->add_option("--layouts", args->layouts, "relaxed: the random layouts judged (each against its own product)")->check(CLI::Range(1L, 100'000L))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "relaxed: the layouts' seed")->capture_default_str();
   cmd->add_flag("--json", args->json, "JSON lines");
   cmd->callback([&run, args] { run = [args] { return judge_in_game(*args); }; });
 }

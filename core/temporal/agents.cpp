@@ -5,6 +5,15 @@
 
 
 namespace ta {
+
+double moves_to_reach(double v, const RewardSpec& values) {
+  const double step = values.task_class == TaskClass::Dsp ? values.step_reward : 0.0;
+  if (values.gamma >= 1) return std::max(0.0, (values.r_full - v) / -step);
+  const double never = step / (1 - values.gamma);  // the value of never arriving
+  if (!(v > never)) return INFINITY;
+  return std::max(0.0, std::log((v - never) / (values.r_full - never)) / std::log(values.gamma));
+}
+
 namespace {
 
 // Values of the planner's (automaton state, goal) plan: w[q * goals + g], the return still to come
@@ -58,16 +67,6 @@ class Plan {
     return dsp ? moves * spec.step_reward + end : std::pow(spec.gamma, moves) * end;
   }
 
-  // The moves k a value V̄_SUP(s, g) stands for under the rewards it is in:
-  // V = Σ_{t<k} γ^t r_step + γ^k r_U (a network's γ may differ from the task's).
-  static double moves_to_reach(double v, const RewardSpec& values) {
-    const double step = values.task_class == TaskClass::Dsp ? values.step_reward : 0.0;
-    if (values.gamma >= 1) return std::max(0.0, (values.r_full - v) / -step);
-    const double never = step / (1 - values.gamma);  // the value of never arriving
-    if (!(v > never)) return INFINITY;
-    return std::max(0.0, std::log((v - never) / (values.r_full - never)) / std::log(values.gamma));
-  }
-
   const ProductTask& task_;
   const Evf& sup_;
   const RewardSpec& values_;
@@ -93,8 +92,7 @@ std::vector<int> planner_policy(const ProductTask& task, const Evf& sup, const R
   return action;
 }
 
-SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::function<Evf(const TaskExpr&)>& compose) {
-  const Automaton& a = task.automaton();
+SkillChoice skill_choice(const Automaton& a, const TaskLattice& lattice) {
   // the machine's values: 1 at success, 0 at failure, discount 0.9 per transition
   std::vector<double> v(a.states, 0.0);
   for (std::size_t q = 0; q < a.states; ++q) v[q] = a.accepting[q] ? 1.0 : 0.0;
@@ -104,8 +102,7 @@ SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, 
       for (std::size_t g = 0; g < a.goals; ++g)
         if (a.step(q, g) != q) v[q] = std::max(v[q], 0.9 * v[a.step(q, g)]);
     }
-  SkillMachine m;
-  m.action.assign(task.size(), kStay);
+  SkillChoice m;
   m.aim.resize(a.states);
   m.skill.resize(a.states);
   for (std::size_t q = 0; q < a.states; ++q) {
@@ -119,11 +116,20 @@ SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, 
     const Expressibility e = lattice.express(a.goals_between(q, m.aim[q]));  // not empty: aim is a successor
     if (!e.expression) throw TemporalTaskError("the skill of automaton state " + std::to_string(q) + " is not expressible with these base tasks");
     m.skill[q] = e.expression->expr;
+  }
+  return m;
+}
+
+SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::function<Evf(const TaskExpr&)>& compose) {
+  const Automaton& a = task.automaton();
+  SkillMachine m{std::vector<int>(task.size(), kStay), skill_choice(a, lattice)};
+  for (std::size_t q = 0; q < a.states; ++q) {
+    if (a.terminal(q)) continue;
     // GPI over the goals the transition wants: one it does not want would be an event that, in
     // the composed task, ends it with r_∅ (better than a long way round), but here leaves the
     // automaton where it is
-    const GoalSet wanted = a.goals_between(q, m.aim[q]);
-    const Evf skill = compose(*m.skill[q]);
+    const GoalSet wanted = a.goals_between(q, m.choice.aim[q]);
+    const Evf skill = compose(*m.choice.skill[q]);
     for (std::size_t s = 0; s < task.family().states(); ++s) {
       double values[kActions];
       for (int act = 0; act < static_cast<int>(kActions); ++act) {

@@ -30,13 +30,24 @@ struct EvfSource {
   std::function<Evf(const TaskExpr&)> compose;
 };
 
+// The moves k a value V̄_SUP(s, g) stands for under the rewards it is in,
+// V = Σ_{t<k} γ^t r_step + γ^k r_U (a network's γ may differ from the task's).
+double moves_to_reach(double v, const RewardSpec& values);
+
 // An action for every (state, automaton state), at ProductTask::index.
 std::vector<int> planner_policy(const ProductTask& task, const Evf& sup, const RewardSpec& values);
 
+// The machine's choice, from the automaton alone: per state the state it aims for (itself when
+// terminal) and the composed task of the goals that take it there (none when terminal).
+struct SkillChoice {
+  std::vector<std::size_t> aim;
+  std::vector<std::optional<TaskExpr>> skill;
+};
+SkillChoice skill_choice(const Automaton& a, const TaskLattice& lattice);
+
 struct SkillMachine {
   std::vector<int> action;  // at ProductTask::index
-  std::vector<std::size_t> aim;  // per automaton state: the state it aims for (itself when terminal)
-  std::vector<std::optional<TaskExpr>> skill;  // per automaton state: the composed task (none when terminal)
+  SkillChoice choice;
 };
 SkillMachine skill_machine(const ProductTask& task, const TaskLattice& lattice, const std::function<Evf(const TaskExpr&)>& compose);
 

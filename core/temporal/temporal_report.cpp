@@ -72,7 +72,7 @@ TemporalReport judge_temporal(const TaskFamily& family, const BaseTasks& bases, 
     } else {
       SkillMachine m = skill_machine(task, TaskLattice(family.goals(), bases), evfs.compose);
       policy = std::move(m.action);
-      r.skills = std::move(m.skill);
+      r.skills = std::move(m.choice.skill);
     }
     r.scores.push_back(score(agent_name(a), task, task.evaluate(policy), &oracle.value));
     r.policies.push_back(std::move(policy));
