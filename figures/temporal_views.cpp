@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "game/game_oracle.hpp"
+#include "game/objects.hpp"
 #include "support/rng.hpp"
+#include "temporal/game_temporal.hpp"
+#include "temporal/relaxed_temporal.hpp"
 
 
 namespace ta::figures {
@@ -132,6 +136,70 @@ std::vector<render::Figure> scene_frames(const std::string& name, const std::str
   std::vector<render::Figure> frames;
   for (std::size_t t = 0; t <= longest; ++t) frames.push_back(scene_figure(name, title, scene_at(s, d, t)));
   return frames;
+}
+
+namespace {
+
+BaseTasks predicates() { return {game::predicate_names(), game::predicate_goals()}; }
+
+std::vector<std::string> object_names() {
+  std::vector<std::string> out;
+  for (std::size_t o = 0; o < game::kObjects; ++o) out.push_back(game::object_name(o));
+  return out;
+}
+
+// relaxed: the planner's episodes on one layout, beside the layout's product's optimum from each cell.
+TemporalScene relaxed_scene(dqn::NetworkSet& set, const Automaton& a, const game::Layout& layout, const std::vector<Cell>& starts, const GridDomain& board) {
+  TemporalScene s;
+  s.automaton = automaton_data(a, predicates(), object_names(), skill_choice(a, TaskLattice(game::kObjects, predicates())).skill);
+  const RewardSpec rewards = game::reward_spec_of(game::Setting::Relaxed);
+  std::vector<double> best(board.state_count(), render::kNoValue);
+  for (std::size_t st = 0; st < board.state_count(); ++st) {
+    game::Layout from = layout;
+    from.player = board.cell_of(st);
+    if (board.goal_of(st) < 0)
+      if (const auto o = relaxed_temporal_optimum(from, a, rewards)) best[st] = o->value;
+  }
+  const render::CellGrid values = render::state_values(board, best);
+  s.scale = render::scale_of({&values}, render::ColorMap::Viridis);
+  s.map = {"best return from each cell (in q" + std::to_string(a.initial) + "); the planner's episodes", values, {}};
+  const BoardValueSource networks = network_board_values(set);
+  for (const Cell c : starts) {
+    game::Layout from = layout;
+    from.player = c;
+    const RelaxedEpisode r = play_relaxed(from, a, predicates(), networks, TemporalAgent::Planner);
+    ProductTask::Episode e;
+    for (std::size_t i = 0; i < r.cells.size(); ++i) e.states.push_back(static_cast<std::size_t>(board.state_at(r.cells[i]))), e.automaton.push_back(r.automaton[i]);
+    e.success = r.success;
+    e.failure = r.failure;
+    e.ret = r.ret;
+    char line[160];
+    const int st = board.state_at(c);
+    std::snprintf(line, sizeof line, "planner from %d,%d: return %.2f, the best %.2f, %s", c.row, c.col, r.ret, best[static_cast<std::size_t>(st)],
+                  r.success ? "success" : r.failure ? "failure" : "not ended");
+    s.notes.push_back(line);
+    for (render::Path& p : temporal_paths(e, board, s.automaton)) s.map.paths.push_back(std::move(p));
+    s.episodes.push_back(std::move(e));
+  }
+  return s;
+}
+
+}  // namespace
+
+GameTemporalScene game_temporal_scene(dqn::NetworkSet& set, const std::string& formula, const game::Layout& layout, const std::vector<Cell>& starts) {
+  const std::string title = with_symbols(formula) + " (" + game::setting_name(set.setting()) + ", networks)";
+  if (set.setting() == game::Setting::Relaxed) {
+    GridDomain board(game::board_map(layout));
+    TemporalScene s = relaxed_scene(set, compile_game_automaton(formula), layout, starts, board);
+    return {std::move(s), std::move(board), title};
+  }
+  const game::GameOracle oracle(set.setting());
+  const TemporalReport r = judge_game_temporal(oracle, formula, network_source(set, oracle), {TemporalAgent::Planner, TemporalAgent::SkillMachine});
+  const Automaton grid = in_grid_order(r.automaton, oracle);
+  const ProductTask task(oracle.family(), grid);
+  std::vector<std::size_t> states;
+  for (const Cell c : starts) states.push_back(oracle.state_of(c));
+  return {temporal_scene(task, r, predicates(), object_names(), 1, states), oracle.domain(), title};
 }
 
 }  // namespace ta::figures

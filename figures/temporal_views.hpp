@@ -7,6 +7,8 @@
 
 #include "draw_automaton.hpp"
 #include "figure_data.hpp"
+#include "dqn/network_set.hpp"
+#include "game/board.hpp"
 #include "temporal/temporal_report.hpp"
 
 namespace ta::figures {
@@ -49,6 +51,17 @@ MapTemporalScene map_temporal_scene(const TaskFamily& family, const BaseTasks& b
 TemporalScene scene_at(const TemporalScene& s, const GridDomain& d, std::size_t shown, std::size_t* longest = nullptr);
 // The formula as typed, with the Boolean operators as the thesis writes them.
 std::string with_symbols(std::string formula);
+
+// A formula in the object game from a set of networks: on the fixed layout (dsp, discounted) the
+// planner's episodes from `starts` judged against the board's product, the oracle's value from
+// each start as colours; relaxed: on `layout`, the planner's episode from each start and the
+// layout's own product searched from every cell. board: the grid the scene is drawn on.
+struct GameTemporalScene {
+  TemporalScene scene;
+  GridDomain board;
+  std::string title;
+};
+GameTemporalScene game_temporal_scene(dqn::NetworkSet& set, const std::string& formula, const game::Layout& layout, const std::vector<Cell>& starts);
 
 // The scene as one figure, and as an animation's frames: frame t shows each episode's first t
 // steps, the automaton lit where its agents stand.

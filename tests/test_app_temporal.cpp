@@ -92,3 +92,44 @@ TEST_CASE("the judgement follows the starts and the EVFs: a new start is judged 
   CHECK(map_doc(app).content().trained()->learner == LearnerKind::Model);
   CHECK(app.document().figure().grid);
 }
+
+TEST_CASE("the object game takes temporal formulas too: dsp and relaxed play the planner's episodes from the networks beside the automaton") {
+  for (const char* setting : {"dsp", "relaxed"}) {
+    CAPTURE(setting);
+    AppOptions opt;
+    opt.game = setting;
+    opt.expr = "(Blue & Square then Circle) & never Beige";
+    opt.view = "trajectories";
+    App app(opt, platform().font());
+    run(app, 3, std::chrono::seconds(120));
+    REQUIRE(game_content(app));
+    CHECK(game_content(app)->expression().temporal());
+    CHECK(app.idle());
+    CHECK(app.document().figure().name == "trajectories");
+    CHECK(app.document().figure().grid);
+    CHECK(app.document().animation_frames().size() > 2);
+    game_doc(app)->panels().select(GameView::Automaton);
+    run(app, 3);
+    CHECK(app.document().figure().name == "automaton");
+    CHECK(app.document().figure().width > 600);
+    game_doc(app)->panels().select(GameView::Evf);
+    run(app, 3);
+    CHECK_FALSE(app.document().figure().grid);  // says where the formula is shown
+  }
+}
+
+TEST_CASE("the object game: a wrong formula names its column; the last task stays") {
+  AppOptions opt;
+  opt.game = "dsp";
+  opt.expr = "Blue";
+  App app(opt, platform().font());
+  run(app, 3, std::chrono::seconds(120));
+  REQUIRE(game_content(app));
+  click(app, app.rect("game-expr-input")->centre());
+  type(app, "Blue then Red");
+  press(app, 257);  // GLFW_KEY_ENTER
+  run(app, 2);
+  CHECK(game_content(app)->expression().error.message.find("column 11") != std::string::npos);
+  CHECK_FALSE(game_content(app)->expression().temporal());
+  CHECK(game_title(*game_content(app)) == "Blue (dsp)");
+}

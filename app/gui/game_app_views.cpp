@@ -13,6 +13,7 @@ const char* game_view_name(GameView v) {
     case GameView::Evf: return "evf";
     case GameView::Policy: return "policy";
     case GameView::Trajectories: return "trajectories";
+    case GameView::Automaton: return "automaton";
     case GameView::Laws: return "laws";
   }
   return "";
@@ -24,6 +25,7 @@ const char* game_view_label(GameView v) {
     case GameView::Evf: return "EVF";
     case GameView::Policy: return "Value + policy";
     case GameView::Trajectories: return "Trajectories";
+    case GameView::Automaton: return "Automaton";
     case GameView::Laws: return "Laws";
   }
   return "";
@@ -81,7 +83,17 @@ ViewFigure game_board_view(const GameContent& g) {
   return f;
 }
 
+namespace {
+
+// The composed task's views have none for a temporal formula.
+ViewFigure temporal_elsewhere(const char* name) {
+  return message_figure(name, "A temporal formula: the planner's episodes are in Trajectories,\nits automaton in Automaton.");
+}
+
+}  // namespace
+
 ViewFigure game_evf_view(const GameFigureData& d) {
+  if (d.temporal) return temporal_elsewhere("evf");
   const figures::GameTaskGrids& v = d.views;
   const render::Scale values = render::value_scale(render::grids_of(v.evf), render::ColorMap::Viridis);
   const render::Scale diff = render::value_scale(render::grids_of(v.difference), render::ColorMap::Diverging);
@@ -121,11 +133,16 @@ ViewFigure with_object_legend(ViewFigure f) {
 }  // namespace
 
 ViewFigure game_policy_view(const GameFigureData& d) {
+  if (d.temporal) return temporal_elsewhere("policy");
   const figures::GameTaskGrids& v = d.views;
   return with_object_legend(render::policy_figure({v.learned, v.learned_arrows}, d.title, render::value_scale({&v.learned}, render::ColorMap::Viridis)));
 }
 
 ViewFigure game_trajectories_view(const GameFigureData& d, std::size_t shown, std::size_t* longest) {
+  if (d.temporal) {
+    const figures::TemporalScene at = figures::scene_at(d.temporal->scene, d.temporal->board, shown, longest);
+    return with_object_legend(figures::scene_figure("trajectories", d.temporal->title, at));
+  }
   std::size_t most = 0;
   for (const auto& p : d.paths) most = std::max(most, p.cells.size() - 1);
   if (longest) *longest = most;
@@ -141,6 +158,17 @@ ViewFigure game_trajectories_view(const GameFigureData& d, std::size_t shown, st
   }
   return render::board_paths_figure("Greedy episodes of " + d.title + " on the board" + (d.paths.empty() ? ": click cells to start them" : ""),
                                     game::render_board(layout, present, 84), render::paths_after(d.paths, shown));
+}
+
+ViewFigure game_automaton_view(const GameContent& g, const GameFigureData* d) {
+  const auto& automaton = g.expression().automaton;
+  if (!automaton)
+    return message_figure("automaton", "The automaton of a temporal formula: type one in Compose,\ne.g. (Blue & Square then Circle) & never Beige.");
+  if (d && d->temporal && d->views_key == g.views_key()) return render::automaton_figure(d->temporal->scene.automaton, d->temporal->title);
+  // before the worker's judgement: the automaton without its skills
+  std::vector<std::string> objects;
+  for (std::size_t o = 0; o < game::kObjects; ++o) objects.push_back(game::object_name(o));
+  return render::automaton_figure(figures::automaton_data(*automaton, {game::predicate_names(), game::predicate_goals()}, objects, {}), game_title(g));
 }
 
 ViewFigure game_laws_view(const GameFigureData& d) {

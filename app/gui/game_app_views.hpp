@@ -23,6 +23,8 @@ ViewFigure game_policy_view(const GameFigureData& d);
 // Episodes drawn on their board; shown: steps of each episode drawn (the animation); longest: set
 // to the longest episode's
 ViewFigure game_trajectories_view(const GameFigureData& d, std::size_t shown, std::size_t* longest);
+// A temporal formula's automaton (its skills once the worker judged it: `d`, when current).
+ViewFigure game_automaton_view(const GameContent& g, const GameFigureData* d);
 // The composed networks against the oracle: the current task's scores, and all 64 tasks' return
 // gaps (dsp, discounted) or the current task on 100 layouts (relaxed).
 ViewFigure game_laws_view(const GameFigureData& d);

@@ -1,5 +1,8 @@
 #include "game_content.hpp"
 
+#include "temporal/formula.hpp"
+#include "temporal_views.hpp"
+
 #include "game/board.hpp"
 #include "algebra/task_expr.hpp"
 #include "io/network_file.hpp"
@@ -93,10 +96,10 @@ bool GameContent::compose(const std::string& text) {
   expr_.text = text;
   try {
     expr_.expr = set_->parse(text);
+    expr_.automaton.reset();
     expr_.error = {};
-  } catch (const ExprError& e) {
-    expr_.error = Problem(e.what(), 1, e.column());
-    return false;
+  } catch (const ExprError& boolean) {
+    if (!compose_temporal(text, boolean)) return false;
   } catch (const std::invalid_argument& e) {
     expr_.error = Problem(e.what());
     return false;
@@ -105,7 +108,24 @@ bool GameContent::compose(const std::string& text) {
   return true;
 }
 
-GoalSet GameContent::objects() const { return expr_.expr ? set_->goals_of(*expr_.expr) : GoalSet(game::kObjects); }
+bool GameContent::compose_temporal(const std::string& text, const ExprError& boolean) {
+  // not a Boolean task: a temporal formula over the predicates? Its parser's error is shown when it read further
+  try {
+    const Formula f = parse_formula(text, game::predicate_names());
+    if (!is_temporal(f)) throw boolean;
+    expr_.automaton = std::make_shared<const Automaton>(compile_automaton(f, game::predicate_goals(), game::kObjects));
+    expr_.error = {};
+    return true;
+  } catch (const ExprError& temporal) {
+    const ExprError& e = temporal.column() > boolean.column() ? temporal : boolean;
+    expr_.error = Problem(e.what(), 1, e.column());
+  } catch (const TemporalTaskError& refused) {
+    expr_.error = Problem(refused.what());
+  }
+  return false;
+}
+
+GoalSet GameContent::objects() const { return expr_.expr && !expr_.temporal() ? set_->goals_of(*expr_.expr) : GoalSet(game::kObjects); }
 
 void GameContent::toggle_object(std::size_t object) {
   GoalSet want = objects();
@@ -146,11 +166,12 @@ void GameContent::reset_starts() {
 GameSnapshot GameContent::snapshot(bool laws) const {
   // before any expression parsed (none of the set's names did): the empty task
   const std::string task = expr_.expr ? print_expr(*expr_.expr, game::predicate_names()) : "0";
-  return {setting_, nets_, values_, task, game_title(*this), layout_, starts_, laws, views_key_, starts_key_};
+  return {setting_, nets_, values_, task, expr_.temporal() ? expr_.text : "", game_title(*this), layout_, starts_, laws, views_key_, starts_key_};
 }
 
 std::string game_title(const GameContent& g) {
   const auto& e = g.expression();
+  if (e.temporal()) return figures::with_symbols(e.text) + " (" + game::setting_name(g.setting()) + ")";
   return (e.expr ? print_expr(*e.expr, game::predicate_names(), Notation::Unicode) : std::string("?")) + " (" + game::setting_name(g.setting()) + ")";
 }
 

@@ -38,7 +38,7 @@ class GameContent {
   // The same for a network trained in the app (at every report): the views follow it.
   std::string accept(const NetworkSnapshot& trained);
 
-  // --- the expression (over Blue, Purple, Beige, Square, Circle)
+  // --- the expression (over Blue, Purple, Beige, Square, Circle), or a temporal formula over them
   bool compose(const std::string& text);
   const ExpressionState& expression() const { return expr_; }
   GoalSet objects() const;  // what the expression desires (empty before one parses)
@@ -65,6 +65,7 @@ class GameContent {
 
  private:
   std::string replace(dqn::NamedNetwork net, const RewardSpec& values, NetworkInfo info);  // refuses values in other rewards
+  bool compose_temporal(const std::string& text, const ExprError& boolean);  // into expr_, or its error
   void changed();
   void starts_changed();
   game::Setting setting_;

@@ -44,17 +44,21 @@ GameFigureData compute_game_figure_data(const GameSnapshot& in, const GameFigure
   dqn::NetworkSet set(in.setting, in.nets, in.values);
   const TaskExpr expr = set.parse(in.task);
   const bool same_views = previous && previous->views_key == in.views_key;
-  GameFigureData out{in.views_key, in.starts_key, in.setting, in.layout, in.title, same_views ? previous->views : figures::game_task_grids(set, expr, in.layout), {}, {}, {}};
+  GameFigureData out{in.views_key, in.starts_key, in.setting, in.layout, in.title, same_views ? previous->views : figures::game_task_grids(set, expr, in.layout), {}, {}, {}, {}};
   check();
   if (same_views && previous->starts_key == in.starts_key) {
     out.episodes = previous->episodes;
     out.paths = previous->paths;
+    out.temporal = previous->temporal;
+  } else if (!in.formula.empty()) {
+    out.temporal = figures::game_temporal_scene(set, in.formula, in.layout, in.starts);
   } else {
     out.episodes = figures::game_episodes(set, expr, in.layout, in.starts);
     out.paths = figures::game_paths(out.episodes);
   }
   check();
   if (same_views && previous->laws) out.laws = previous->laws;
+  else if (in.laws && !in.formula.empty()) out.laws = GameLaws{in.title + ": a temporal formula, judged against the exact product in Trajectories", {}, {}, {}};
   else if (in.laws) out.laws = laws_of(set, in);
   return out;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "game_task_grids.hpp"
+#include "temporal_views.hpp"
 #include "dqn/network_set.hpp"
 
 namespace ta::app {
@@ -19,7 +20,8 @@ struct GameSnapshot {
   game::Setting setting = game::Setting::Dsp;
   std::vector<dqn::NamedNetwork> nets;
   RewardSpec values;
-  std::string task;   // the expression, in the set's language
+  std::string task;     // the expression, in the set's language (a formula's: the last Boolean one)
+  std::string formula;  // a temporal formula, when that is what the content holds
   std::string title;  // the task as the views title it
   game::Layout layout;
   std::vector<Cell> starts;
@@ -44,6 +46,7 @@ struct GameFigureData {
   std::vector<dqn::GameEpisode> episodes;
   std::vector<render::Path> paths;
   std::optional<GameLaws> laws;
+  std::optional<figures::GameTemporalScene> temporal;  // a temporal formula's episodes and automaton
   // computed for this moment of the content (and with the laws when they are wanted)
   bool answers(std::uint64_t views, std::uint64_t starts, bool with_laws) const {
     return views_key == views && starts_key == starts && (!with_laws || laws);

@@ -115,9 +115,16 @@ void GamePanels::draw_compose(const GameContent& g, const UiContext& ui, Command
       ImGui::SameLine();
     }
     if (ImGui::SmallButton("clear")) text.clear();
+    // the temporal words, on a line of their own (beyond the thesis: formulas over events)
+    for (const char* word : {"then", "never", "eventually", "always", "until"}) {
+      if (ImGui::SmallButton(word)) text += (text.empty() ? "" : " ") + std::string(word);
+      ImGui::SameLine();
+    }
+    ImGui::NewLine();
     std::string objects;
     for (std::size_t o : g.objects().members()) objects += (objects.empty() ? "" : ", ") + game::object_name(o);
-    ImGui::TextWrapped("desires: %s", objects.empty() ? "nothing" : objects.c_str());
+    if (e.temporal()) ImGui::TextWrapped("a temporal formula: its episodes in Trajectories, its automaton in Automaton");
+    else ImGui::TextWrapped("desires: %s", objects.empty() ? "nothing" : objects.c_str());
     wrapped_disabled("Click objects on the Board or Value + policy view to add or remove them.");
   }
   ImGui::End();
@@ -126,15 +133,16 @@ void GamePanels::draw_compose(const GameContent& g, const UiContext& ui, Command
 const ViewFigure& GamePanels::figure(const GameContent& g, std::shared_ptr<const GameFigureData> data) {
   if (data && data->setting != g.setting()) data.reset();  // another setting's views: not drawn meanwhile
   // the board is the content's; the other views are the data's (a new computation, a new pointer)
-  auto k = view == GameView::Board ? std::make_tuple(view, std::shared_ptr<const GameFigureData>{}, g.views_key(), std::size_t{0})
+  auto k = view == GameView::Board || (view == GameView::Automaton && !data) ? std::make_tuple(view, std::shared_ptr<const GameFigureData>{}, g.views_key(), std::size_t{0})
                                    : std::make_tuple(view, data, g.starts_key(), view == GameView::Trajectories ? player.shown : std::size_t{0});
   if (!figure_ || key_ != k) {
-    if (view != GameView::Board && !data) figure_ = message_figure(game_view_name(view), "computing the networks' values over the board ...");
+    if (view != GameView::Board && view != GameView::Automaton && !data) figure_ = message_figure(game_view_name(view), "computing the networks' values over the board ...");
     else switch (view) {
       case GameView::Board: figure_ = game_board_view(g); break;
       case GameView::Evf: figure_ = game_evf_view(*data); break;
       case GameView::Policy: figure_ = game_policy_view(*data); break;
       case GameView::Trajectories: figure_ = game_trajectories_view(*data, player.shown, &player.longest); break;
+      case GameView::Automaton: figure_ = game_automaton_view(g, data.get()); break;
       case GameView::Laws: figure_ = game_laws_view(*data); break;
     }
     key_ = std::move(k);

@@ -19,8 +19,8 @@ enum class View { Map, Evf, Actions, Policy, Trajectories, Automaton, Rewards, T
 inline constexpr View kViews[] = {View::Map,     View::Evf,   View::Actions, View::Policy,      View::Trajectories, View::Automaton,
                                   View::Rewards, View::Table, View::Hasse,   View::Experiments, View::Laws,         View::Tour};
 // The object game's views (named in game_app_views.hpp).
-enum class GameView { Board, Evf, Policy, Trajectories, Laws };
-inline constexpr GameView kGameViews[] = {GameView::Board, GameView::Evf, GameView::Policy, GameView::Trajectories, GameView::Laws};
+enum class GameView { Board, Evf, Policy, Trajectories, Automaton, Laws };
+inline constexpr GameView kGameViews[] = {GameView::Board, GameView::Evf, GameView::Policy, GameView::Trajectories, GameView::Automaton, GameView::Laws};
 const char* view_name(View v);   // the --view name: map, evf, actions, ...
 const char* view_label(View v);  // the tab's label
 std::optional<View> parse_view(const std::string& name);
