@@ -29,7 +29,7 @@ TEST_CASE("a temporal formula typed in Compose: its automaton at once, the plann
   CHECK(app.document().figure().width > 600);
   // Trajectories: the judged episodes beside the automaton, on a grid one can click
   map_doc(app).select_view(View::Trajectories);
-  run(app, 3);
+  shot("temporal", run(app, 3));
   CHECK(app.idle());
   const ViewFigure& f = app.document().figure();
   CHECK(f.name == "trajectories");
@@ -101,7 +101,7 @@ TEST_CASE("the object game takes temporal formulas too: dsp and relaxed play the
     opt.expr = "(Blue & Square then Circle) & never Beige";
     opt.view = "trajectories";
     App app(opt, platform().font());
-    run(app, 3, std::chrono::seconds(120));
+    shot(std::string("game-temporal-") + setting, run(app, 3, std::chrono::seconds(120)));
     REQUIRE(game_content(app));
     CHECK(game_content(app)->expression().temporal());
     CHECK(app.idle());

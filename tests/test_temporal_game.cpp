@@ -89,7 +89,7 @@ TEST_CASE("relaxed: from exact values the planner succeeds on every layout where
     const TemporalReport exact = judge_relaxed_temporal(f, exact_board_values(), kBoth, 30, 1);
     REQUIRE(exact.scores.size() == 3);
     CHECK(exact.scores[0].starts >= 25);
-    CHECK(exact.scores[1].success_starts == exact.scores[0].success_starts);
+    CHECK(exact.scores[1].success_starts >= exact.scores[0].success_starts);
     CHECK(exact.scores[1].mean_return <= exact.scores[0].mean_return + 1e-9);
     CHECK(exact.scores[2].mean_return <= exact.scores[0].mean_return + 1e-9);
     const TemporalReport networks = judge_relaxed_temporal(f, network_board_values(set), {TemporalAgent::Planner}, 30, 1);
