@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "io/model_set.hpp"
 #include "support/file_access.hpp"
 #include "problem/map_catalog.hpp"
 #include "algebra/task_expr.hpp"
@@ -68,6 +69,14 @@ int guarded(const std::function<int()>& body) {
     return report(e, kUsage);
   } catch (const std::exception& e) {
     return report(e, kRuntimeFailure);
+  }
+}
+
+io::ModelSet load_models(const std::vector<std::string>& files) {
+  try {
+    return io::load_model_set(files);
+  } catch (const io::ModelFileError& e) {
+    throw UsageError(e.what());
   }
 }
 

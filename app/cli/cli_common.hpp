@@ -6,12 +6,16 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "problem/grid_map.hpp"
 #include "problem/task.hpp"
 
 namespace ta {
 enum class LearnerKind;  // learn/learning.hpp
+}
+namespace ta::io {
+struct ModelSet;  // io/model_set.hpp
 }
 
 namespace ta::cli {
@@ -23,6 +27,9 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Saved models that compose together (io::load_model_set); a file's problem is a UsageError.
+io::ModelSet load_models(const std::vector<std::string>& files);
 
 // Progress of long work on stderr: silent for its first 2 seconds, then a line at most every
 // 5 seconds, "WHAT: DONE of TOTAL, S s".

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "bench_timing.hpp"
 #include "cli_common.hpp"
 #include "evf/evf_algebra.hpp"
 #include "evf/exact_solver.hpp"
@@ -37,20 +38,6 @@ int bench_app(const std::string& name, int runs) {
 }
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-template <class F>
-double median_seconds(int runs, F&& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) {
-    auto start = Clock::now();
-    f();
-    t.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
 
 nlohmann::ordered_json bench_solve(const std::string& map_name, const std::string& key, int runs) {
   const GridMap map = load_shipped_map(map_name);

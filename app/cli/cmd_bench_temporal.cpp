@@ -1,10 +1,10 @@
 // bench --only temporal: what a temporal task costs on office and Four Rooms (beyond the thesis,
 // its section 6.1): compiling the formula, and judging each agent from every start against the
 // product's oracle (the oracle's solve counted in), from EVFs learned once; medians.
-#include <algorithm>
-#include <chrono>
 #include <nlohmann/json.hpp>
+#include <utility>
 
+#include "bench_timing.hpp"
 #include "problem/map_catalog.hpp"
 #include "temporal/temporal_report.hpp"
 
@@ -12,16 +12,7 @@ namespace ta::cli {
 namespace {
 
 template <class F>
-double median_ms(int runs, F&& f) {
-  std::vector<double> t;
-  for (int i = 0; i < runs; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    f();
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-  }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
-}
+double median_ms(int runs, F&& f) { return median_seconds(runs, std::forward<F>(f)) * 1e3; }
 
 nlohmann::ordered_json bench_one(const std::string& map_name, const std::string& formula, int runs) {
   const GridMap map = load_shipped_map(map_name);

@@ -76,12 +76,7 @@ int compose_all(const GridMap& map, TaskClass c, LearnerKind kind, std::uint64_t
 
 int compose_loaded(const std::vector<std::string>& files, const std::string& text, const std::string& out, bool json) {
   // one rule for every caller: the same walls, goal cells (in order), task class and rewards
-  io::ModelSet set;
-  try {
-    set = io::load_model_set(files);
-  } catch (const io::ModelFileError& e) {
-    throw UsageError(e.what());
-  }
+  const io::ModelSet set = load_models(files);
   const std::vector<io::EvfModel>& models = set.models;
   const io::EvfModel& first = models.front();
   std::vector<std::string> names;

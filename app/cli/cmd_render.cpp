@@ -97,10 +97,7 @@ TrajectoryView map_trajectory_view(const RenderArgs& args) {
 // A temporal formula over the map's tasks (it has next, eventually, always, until, then or never):
 // its views are the trajectories (the planner's episodes beside the automaton) and the automaton.
 bool is_temporal_task(const RenderArgs& args) {
-  if (!args.game.empty()) {
-    if (args.view == "automaton") throw UsageError("--view automaton is a map's temporal formula's (the game's: taskalgebra-cli temporal automaton --game)");
-    return false;
-  }
+  if (!args.game.empty()) return false;  // the game's formulas: render_game.cpp
   const GridMap map = args.map.load();
   try {
     MapTasks(map, RewardSpec::dsp(1)).parse(args.expr);  // a Boolean task: its own views
@@ -161,7 +158,10 @@ render::Figure view_figure(const RenderArgs& args) {
 // The trajectories view animated, one frame per state of the longest path, written atomically.
 void write_gif(render::OffscreenRenderer& r, const RenderArgs& args) {
   std::vector<render::Figure> figures;
-  if (is_temporal_task(args)) {
+  if (!args.game.empty() && is_game_formula(game_args_of(args))) {
+    const figures::GameTemporalScene s = game_temporal_view(game_args_of(args));
+    figures = figures::scene_frames("trajectories", s.title, s.scene, s.board);
+  } else if (is_temporal_task(args)) {
     const GridDomain domain(args.map.load());
     const figures::MapTemporalScene s = temporal_view(args, domain);
     figures = figures::scene_frames("trajectories", s.title, s.scene, domain);

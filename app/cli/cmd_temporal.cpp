@@ -128,12 +128,7 @@ int print_game_or_map_automaton(const TemporalArgs& args) {
 int judge_loaded(const TemporalArgs& args) {
   if (args.map.given() || args.learner_given || args.class_given)
     throw UsageError("temporal: --load takes the map, class and learner of its files: give no --map, --class or --learner");
-  io::ModelSet set;
-  try {
-    set = io::load_model_set(args.load);
-  } catch (const io::ModelFileError& e) {
-    throw UsageError(e.what());
-  }
+  const io::ModelSet set = load_models(args.load);
   if (!set.bounds) throw UsageError("temporal: the planner and the skill machine need Q̄_SUP, and no loaded file carries it (save models with their bounds)");
   Vocabulary v;
   std::vector<Evf> bases;

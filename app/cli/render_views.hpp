@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "temporal_views.hpp"
 #include "view_figures.hpp"
 
 namespace ta::cli {
@@ -23,8 +24,11 @@ struct GameViewArgs {
   std::uint64_t seed = 1;                 // relaxed: the random layout shown
   std::optional<render::ColorMap> colors;
 };
-// evf, policy or trajectories of a composed task of the game.
+// evf, policy or trajectories of a composed task of the game; trajectories or automaton of a
+// temporal formula (beyond the thesis: the planner's episodes from the networks).
 render::Figure game_view_figure(const GameViewArgs& a);
 TrajectoryView game_trajectory_view(const GameViewArgs& a);
+bool is_game_formula(const GameViewArgs& a);  // the expression is a temporal formula
+figures::GameTemporalScene game_temporal_view(const GameViewArgs& a);
 
 }  // namespace ta::cli

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace ta {
 
 double moves_to_reach(double v, const RewardSpec& values) {
@@ -46,9 +45,9 @@ class Plan {
     double top = -INFINITY;
     for (std::size_t g = 0; g < goals_; ++g) {
       const double v = aim(s, q, g), tolerance = kTieTolerance * std::max(1.0, std::abs(top));
-      const bool fails = task_.automaton().rejecting[task_.automaton().step(q, g)];
-      const bool fails_now = g > 0 && task_.automaton().rejecting[task_.automaton().step(q, arg)];
-      if (g == 0 || v > top + tolerance || (fails_now && !fails && v >= top - tolerance)) top = std::max(top, v), arg = g;
+      const bool better = v > top + tolerance;
+      const bool as_good_and_safer = v >= top - tolerance && fails(q, arg) && !fails(q, g);
+      if (g == 0 || better || as_good_and_safer) top = std::max(top, v), arg = g;
     }
     return {arg, top};
   }
@@ -66,6 +65,8 @@ class Plan {
     const double moves = moves_to_reach(reach, values_);
     return dsp ? moves * spec.step_reward + end : std::pow(spec.gamma, moves) * end;
   }
+
+  bool fails(std::size_t q, std::size_t g) const { return task_.automaton().rejecting[task_.automaton().step(q, g)]; }
 
   const ProductTask& task_;
   const Evf& sup_;

@@ -41,7 +41,7 @@ class ProductTask {
   Evaluation evaluate(const std::vector<int>& policy) const;
 
   // One episode of policy from `start` (the automaton initial), at most step_limit steps; rng
-  // samples slip (nullptr: the most likely outcome).
+  // samples the slips (it may be nullptr on a map that does not slip).
   struct Episode {
     std::vector<std::size_t> states, automaton;  // where it stood and in which automaton state, from the start
     bool success = false, failure = false;
