@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "draw_game.hpp"
+#include "game/objects.hpp"
 #include "game_task_grids.hpp"
 #include "io/network_file.hpp"
 #include "io/network_set_file.hpp"
@@ -44,7 +45,8 @@ TaskRow task_row(dqn::NetworkSet& set, const std::string& task, const game::Layo
     return cells;
   }();
   const std::vector<render::Path> paths = game_paths(set, expr, relaxed_layout, starts);
-  return {task, {{"networks: value, GPI policy", v.learned, v.learned_arrows},
+  // titled as the thesis writes it (∨ ∧ ¬ ⊻), whatever was typed
+  return {print_expr(expr, game::predicate_names(), Notation::Unicode), {{"networks: value, GPI policy", v.learned, v.learned_arrows},
                  {starts.size() > 1 ? "networks: greedy episodes" : "networks: greedy episode", v.learned, {}, paths},
                  {"exact value (same rewards)", v.exact, v.exact_arrows}}};
 }
