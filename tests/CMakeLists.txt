@@ -89,7 +89,9 @@ if(XVFB_RUN)
   # the app's --export and `render` draw with one builder: the same PNG within 1% of pixels
   add_test(NAME app_export_matches_render COMMAND ${xvfb}
            ${CMAKE_CURRENT_SOURCE_DIR}/export_matches_render.sh $<TARGET_FILE:taskalgebra> $<TARGET_FILE:taskalgebra-cli>)
-  set_tests_properties(${app_tests_shards} app_contract app_export_matches_render PROPERTIES ENVIRONMENT "${app_environment}")
+  # the real event loop, no input: finished work is drawn when it finishes (a worker wakes the window)
+  add_test(NAME app_wakes COMMAND ${xvfb} ${CMAKE_CURRENT_SOURCE_DIR}/app_wakes.sh $<TARGET_FILE:taskalgebra>)
+  set_tests_properties(${app_tests_shards} app_contract app_export_matches_render app_wakes PROPERTIES ENVIRONMENT "${app_environment}")
 else()
   add_test(NAME app_tests COMMAND sh -c "echo 'xvfb-run is missing: scripts/install-deps installs it' >&2; exit 1")
   set(app_tests_shards app_tests)
@@ -107,6 +109,7 @@ set_tests_properties(${app_tests_shards} PROPERTIES LABELS app TIMEOUT 1800)
 if(XVFB_RUN)
   set_tests_properties(app_tests/test_app_every_view PROPERTIES LABELS "app;pixels")
   set_tests_properties(app_contract PROPERTIES LABELS "app;contract" TIMEOUT 600)
+  set_tests_properties(app_wakes PROPERTIES LABELS "app;contract" TIMEOUT 1200)
   set_tests_properties(app_export_matches_render PROPERTIES LABELS "app;contract;pixels" TIMEOUT 600)
 endif()
 

@@ -31,7 +31,35 @@ struct Launch {
   int frames = 0, width = 1600, height = 1000;
   std::string screenshot, exported;
   bool no_wait = false;
+  double check_idle = 0;  // seconds; 0: no check
   bool capturing() const { return !screenshot.empty() || !exported.empty(); }
+};
+
+// --check-idle: the window as last drawn, with no input since, against the window drawn after a
+// mouse move onto the status bar; equal when every finished job woke the window to draw it.
+struct IdleCheck {
+  double after = 0;
+  render::Image last;  // the last frame drawn
+  std::chrono::steady_clock::time_point last_drawn = std::chrono::steady_clock::now();
+
+  bool on() const { return after > 0; }
+  // the time has come, nothing computes, and the window has slept a second since it last drew
+  bool due(App& app, std::chrono::steady_clock::time_point started) const {
+    const auto now = std::chrono::steady_clock::now();
+    return now - started > std::chrono::duration<double>(after) && (app.idle() || now - started > std::chrono::seconds(600)) &&
+           now - last_drawn > std::chrono::seconds(1);
+  }
+  int finish(Platform& platform, App& app) const {
+    if (!app.idle()) return std::cerr << "check-idle: the app never became idle (600 s)\n", 3;
+    render::Image moved;
+    const auto move = [](ImGuiIO& io) { io.MousePos = {io.DisplaySize.x * 0.5f, io.DisplaySize.y - 3}; };
+    for (int i = 0; i < 4; ++i) platform.frame([&] { app.frame(); }, move, &moved);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < moved.rgba.size() && i < last.rgba.size(); ++i) differ += moved.rgba[i] != last.rgba[i];
+    if (differ == 0 && moved.rgba.size() == last.rgba.size()) return std::cerr << "check-idle: the window showed its final state without input\n", 0;
+    std::cerr << "check-idle: " << differ << " bytes of the window changed after a mouse move: finished work was not drawn until input came\n";
+    return 3;
+  }
 };
 
 // The command line; an exit code when the program should stop here (help, a usage error).
@@ -62,6 +90,10 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
   cli.add_option("--screenshot", l.screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--export", l.exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
+  cli.add_option("--check-idle", l.check_idle,
+                 "a check for CI: after SECONDS, once nothing computes and the window has slept a second, the window as drawn must equal "
+                 "the window after a mouse move (finished work is drawn without input); exit 0, or 3 when they differ")
+      ->check(CLI::Range(0.1, 600.0));
   cli.add_option("--width", l.width, "window width")->check(CLI::Range(320, 8192))->capture_default_str();
   cli.add_option("--height", l.height, "window height")->check(CLI::Range(240, 8192))->capture_default_str();
   try {
@@ -132,6 +164,11 @@ int run(Launch& l) {
   po.ui_scale = l.app.ui_scale;
   po.ini_path = l.capturing() ? "" : default_ini_path();  // captures do not depend on a saved layout
   Platform platform(po);
+  // the workers wake the window while it exists (the guard resets it before the window goes)
+  struct WakeHook {
+    WakeHook() { set_wake_hook(&Platform::wake_from_any_thread); }
+    ~WakeHook() { set_wake_hook(nullptr); }
+  } wake_hook;
   l.app.ui_scale = platform.ui_scale();
   l.app.first_launch = !l.capturing() && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
   App app(l.app, platform.font());
@@ -141,7 +178,8 @@ int run(Launch& l) {
   };
   // captures show the app, not wherever the X server's pointer happens to be
   const auto no_pointer = [](ImGuiIO& io) { io.MousePos = {-FLT_MAX, -FLT_MAX}; };
-  const std::function<void(ImGuiIO&)> inject = l.capturing() ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
+  const std::function<void(ImGuiIO&)> inject = l.capturing() || l.check_idle > 0 ? std::function<void(ImGuiIO&)>(no_pointer) : nullptr;
+  IdleCheck check{l.check_idle, {}};
   int drawn = 0;
   const auto started = std::chrono::steady_clock::now();
   std::signal(SIGINT, [](int) { g_stop = 1; });
@@ -150,11 +188,17 @@ int run(Launch& l) {
   // (ImGui settles hover and focus over two or three frames); otherwise sleep until an event
   const bool interactive = !l.capturing() && l.frames == 0;
   int settle = 3;
+  bool was_animating = false;
   auto last_frame = std::chrono::steady_clock::now();
   while (!platform.should_close() && !app.quit_requested() && !g_stop) {
-    if (interactive && settle <= 0 && !app.animating()) {
+    if (check.on() && check.due(app, started)) return check.finish(platform, app);
+    const bool animating = app.animating();
+    if (was_animating && !animating) settle = 3;  // an animation's end is drawn (Play, not Pause)
+    was_animating = animating;
+    if (interactive && settle <= 0 && !animating) {
       platform.wait_events(0.5);
-      if (platform.take_events() == 0 && !app.animating()) continue;
+      // a worker's wake-up (a result published, a job ended) draws as an input event does
+      if (platform.take_events() == 0 && !platform.take_wake() && !app.animating()) continue;
       settle = 3;
     }
     for (const auto& p : platform.take_dropped()) app.open_path(p);
@@ -168,7 +212,8 @@ int run(Launch& l) {
     // EVFs arrive 20 times a second); swap intervals are not honoured everywhere
     if (interactive) std::this_thread::sleep_until(last_frame + std::chrono::microseconds(app.document().playing() || settle > 0 ? 16'600 : 50'000));
     last_frame = std::chrono::steady_clock::now();
-    platform.frame([&] { app.frame(); }, inject);
+    platform.frame([&] { app.frame(); }, inject, check.on() ? &check.last : nullptr);
+    check.last_drawn = std::chrono::steady_clock::now();
     ++drawn;
     settle = platform.take_events() > 0 ? 3 : settle - 1;
     // a layout is saved only when it fits the window (never an off-screen or overlapping one)

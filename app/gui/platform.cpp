@@ -1,5 +1,7 @@
 #include "platform.hpp"
 
+#include <atomic>
+
 #include "gif.hpp"
 
 #define GL_GLEXT_PROTOTYPES
@@ -120,6 +122,17 @@ Platform::~Platform() {
 bool Platform::should_close() const { return glfwWindowShouldClose(window_); }
 
 void Platform::wait_events(double seconds) { glfwWaitEventsTimeout(seconds); }
+
+namespace {
+std::atomic<bool> g_woken{false};  // a worker asked for a frame since the last take_wake
+}  // namespace
+
+void Platform::wake_from_any_thread() {
+  g_woken = true;
+  glfwPostEmptyEvent();  // GLFW: callable from any thread
+}
+
+bool Platform::take_wake() { return g_woken.exchange(false); }
 
 int Platform::take_events() {
   const int n = g_events;

@@ -41,6 +41,9 @@ class Platform {
   void wait_events(double seconds);
   // Input events (keys, mouse, resize, focus, drops) since the last call.
   int take_events();
+  // From any thread: something a worker did wants drawing; wait_events returns, take_wake says so.
+  static void wake_from_any_thread();
+  bool take_wake();
   // Resizes the window (tests); the next frames see the new size.
   void set_size(int width, int height);
   // Writes the window layout to the ini file (atomically); a no-op without one.

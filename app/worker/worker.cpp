@@ -27,15 +27,28 @@ void JobControl::check() {
   if (stop_requested()) throw JobCancelled();
 }
 
+namespace {
+std::atomic<void (*)()> g_wake_hook{nullptr};
+}  // namespace
+
+void set_wake_hook(void (*hook)()) { g_wake_hook = hook; }
+
+void wake_ui() {
+  if (const auto hook = g_wake_hook.load()) hook();
+}
+
 void JobControl::report(double fraction, long samples, const std::string& detail) {
-  Worker& w = *worker_;
-  std::lock_guard lock(w.mutex_);
-  const double secs = w.active_seconds();
-  w.status_.fraction = fraction;
-  w.status_.samples = samples;
-  w.status_.seconds = secs;
-  w.status_.samples_per_second = secs > 0 ? static_cast<double>(samples) / secs : 0;
-  w.status_.detail = detail;
+  {
+    Worker& w = *worker_;
+    std::lock_guard lock(w.mutex_);
+    const double secs = w.active_seconds();
+    w.status_.fraction = fraction;
+    w.status_.samples = samples;
+    w.status_.seconds = secs;
+    w.status_.samples_per_second = secs > 0 ? static_cast<double>(samples) / secs : 0;
+    w.status_.detail = detail;
+  }
+  wake_ui();  // a progress bar moves
 }
 
 Worker::~Worker() { cancel(); }
@@ -77,12 +90,15 @@ void Worker::run(Job job, std::uint64_t serial) {
     end = JobState::Failed;
     error = shown_error(e);
   }
-  std::lock_guard lock(mutex_);
-  if (status_.serial != serial) return;
-  status_.state = end;
-  status_.seconds = active_seconds();
-  if (end == JobState::Finished) status_.fraction = 1;
-  if (!error.empty()) status_.detail = error;
+  {
+    std::lock_guard lock(mutex_);
+    if (status_.serial != serial) return;
+    status_.state = end;
+    status_.seconds = active_seconds();
+    if (end == JobState::Finished) status_.fraction = 1;
+    if (!error.empty()) status_.detail = error;
+  }
+  wake_ui();  // what it finished (or why it failed) is drawn without waiting for input
 }
 
 JobControl::Go Worker::wait_while_paused() {

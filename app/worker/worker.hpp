@@ -14,14 +14,22 @@
 
 namespace ta::app {
 
+// Called from any thread whenever a job reports, publishes or ends, so a window that sleeps until
+// its next event wakes to draw what changed (the app sets glfwPostEmptyEvent; nothing by default).
+void set_wake_hook(void (*hook)());
+void wake_ui();
+
 // The latest value a producer published; readers get a shared, never-changing snapshot.
 template <class T>
 class Latest {
  public:
   void publish(std::shared_ptr<const T> value) {
-    std::lock_guard lock(mutex_);
-    value_ = std::move(value);
-    ++version_;
+    {
+      std::lock_guard lock(mutex_);
+      value_ = std::move(value);
+      ++version_;
+    }
+    wake_ui();
   }
   std::shared_ptr<const T> get() const {
     std::lock_guard lock(mutex_);
