@@ -198,3 +198,19 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   CHECK(map_doc(app).content().composed_title() == "T ⊻ L");
   CHECK(app.notice() == "composed T ⊻ L from the table");
 }
+
+TEST_CASE("Laws: a law that holds to round-off says so instead of drawing a map of its residue; a real violation shows where") {
+  for (const double slip : {0.0, 0.3}) {
+    CAPTURE(slip);
+    AppOptions opt;
+    opt.view = "laws";
+    opt.slip = slip;
+    App app(opt, platform().font());
+    run(app, 3, std::chrono::seconds(300));
+    CHECK(app.idle());
+    const ViewFigure& f = app.document().figure();
+    CHECK(f.name == "laws");
+    // the row shown first is the worst law: with exact EVFs on a map that does not slip it holds
+    CHECK(static_cast<bool>(f.grid) == (slip > 0));
+  }
+}

@@ -101,6 +101,7 @@ void ViewPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& 
   tabs(ui);
   state_banner(s, ui, out);
   if (view == View::Laws) {
+    laws.follow(ui);
     laws.draw(s, ui, out, figure(s, e, ui), area_);
   } else if (view == View::Experiments) {
     experiments.draw(s, ui, out, figure(s, e, ui), area_);

@@ -9,6 +9,16 @@
 
 namespace ta::app {
 
+void LawsTab::follow(const UiContext& ui) {
+  const auto& l = ui.laws;
+  if (!l || shown == ui.laws_version) return;
+  // new results: show the worst law first
+  shown = ui.laws_version;
+  row = 0;
+  for (std::size_t i = 0; i < l->report.laws.size(); ++i)
+    if (l->report.laws[i].max_error > l->report.laws[row].max_error) row = i;
+}
+
 void LawsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, const ViewFigure& map, FigureArea& area) {
   const auto t = s.trained();
   const auto& l = ui.laws;
@@ -25,13 +35,6 @@ void LawsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, cons
   if (!l || !current) {
     ImGui::TextDisabled(ui.analysis.active() ? "checking..." : "waiting for finished EVFs");
     return;
-  }
-  if (shown != ui.laws_version) {
-    // new results: show the worst law first
-    shown = ui.laws_version;
-    row = 0;
-    for (std::size_t i = 0; i < l->report.laws.size(); ++i)
-      if (l->report.laws[i].max_error > l->report.laws[row].max_error) row = i;
   }
   ImGui::BeginChild("lawtable", {ImGui::GetContentRegionAvail().x * 0.52f, 0});
   // columns keep a readable width on every map; the table scrolls sideways instead
@@ -52,7 +55,7 @@ void LawsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, cons
       ImGui::TableNextColumn();
       if (ImGui::Selectable(r.name.c_str(), row == i, ImGuiSelectableFlags_SpanAllColumns)) row = i;
       ImGui::TableNextColumn();
-      const bool broken = r.max_error > 1e-9;
+      const bool broken = !r.holds();
       ImGui::TextColored(broken ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.5f, 0.1f, 1}, "%.3g", r.max_error);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(r.worst.c_str());

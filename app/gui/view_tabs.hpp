@@ -16,6 +16,9 @@ struct LawsTab {
   std::uint64_t shown = 0;     // the laws snapshot the table last showed
   std::uint64_t checked = 0;   // the result version laws were last asked for
 
+  // New results select their worst law: called before the map is built, so the row lit and the
+  // map drawn are the same law in every frame.
+  void follow(const UiContext& ui);
   // the table beside the map of the selected law (drawn by `area`)
   void draw(const MapContent& s, const UiContext& ui, Commands& out, const ViewFigure& map, FigureArea& area);
 };

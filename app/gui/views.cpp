@@ -1,6 +1,7 @@
 #include "views.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include "experiment_plots.hpp"
@@ -209,6 +210,11 @@ ViewFigure hasse_view(const MapContent& s) {
 ViewFigure laws_map_view(const MapContent& s, const LawReport& report, std::size_t law) {
   if (law >= report.laws.size()) return message_figure("laws", "No law selected.");
   const LawResult& l = report.laws[law];
+  if (l.holds()) {  // a round-off residue has no "where": the map is for real violations
+    char line[64];
+    std::snprintf(line, sizeof line, "%.2g", l.max_error);
+    return message_figure("laws", "holds: " + l.name + "\n(largest error " + line + ", round-off)");
+  }
   const CellGrid g = render::state_values(s.world()->domain, l.per_state);
   Scale scale = render::scale_of({&g}, render::ColorMap::YlOrRd);
   scale.lo = 0;

@@ -15,10 +15,15 @@
 
 namespace ta {
 
+// A law's largest error at or below this is the floating point's round-off (1e-15 on exact
+// EVFs), not a violation.
+inline constexpr double kLawRoundOff = 1e-9;
+
 struct LawResult {
   std::string name;         // e.g. "complement  a ∨ ¬a = ⊤"
   bool homomorphism = false;
   double max_error = 0;     // largest absolute difference of Q̄ values
+  bool holds() const { return max_error <= kLawRoundOff; }
   std::string worst;        // the instance (expression) where it is largest
   std::size_t instances = 0;
   std::vector<double> per_state;  // largest error per state, over goals, actions and instances
