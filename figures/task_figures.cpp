@@ -19,6 +19,7 @@ render::Figure reward_row(const std::string& title, std::vector<Panel> panels, i
   render::Figure f;
   f.width = w;
   f.height = h;
+  f.reflows = true;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { render::draw_panel_row(dl, st, size, title, panels, scale, "goal reward"); };
   return f;
 }

@@ -30,6 +30,7 @@ render::Figure compose_six(TaskClass c) {
   render::Figure f;
   f.width = 1400;
   f.height = 330;
+  f.reflows = true;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) { render::draw_panel_row(dl, st, size, title, panels, scale, "value"); };
   return f;
 }

@@ -17,6 +17,7 @@ struct Figure {
   int width = 800, height = 600;        // natural size, at scale 1 (the exported PNG's)
   float min_width = 0, min_height = 0;  // the smallest readable layout at scale 1: smaller views scroll
   bool keep_aspect = false;             // drawn at its natural proportions (the thesis figures)
+  bool reflows = false;                 // a row of panels, which wraps to fill any shape: no proportions to keep
   DrawFn draw;
   // single-grid figures: where the grid lies in figure coordinates, for clicks on cells
   std::function<GridLayout(const Style&, ImVec2 size)> grid;

@@ -20,6 +20,7 @@ struct Panel {
   CellGrid grid;
   std::vector<int> arrows;
   std::vector<Path> paths = {};
+  std::vector<Cell> marked = {};  // cells framed in red (say why in the title)
 };
 // Where panel i of a row of n lies (draw_panel_row's layout), for clicks on its cells.
 GridLayout panel_row_grid(const Style& st, ImVec2 size, std::size_t panels, std::size_t i, int rows, int cols, ImVec2 origin = {0, 0});

@@ -197,6 +197,11 @@ TEST_CASE("clicking a row of the Boolean table composes that task") {
   run(app, 2);
   CHECK(map_doc(app).content().composed_title() == "T ⊻ L");
   CHECK(app.notice() == "composed T ⊻ L from the table");
+  // the notice names that expression only: another one clears it
+  map_doc(app).apply(cmd::Compose{"T & L"});
+  CHECK(app.notice().empty());
+  map_doc(app).apply(cmd::Compose{"T", true, "composed T from the lattice"});
+  CHECK(app.notice() == "composed T from the lattice");
 }
 
 TEST_CASE("Laws: a law that holds to round-off says so instead of drawing a map of its residue; a real violation shows where") {

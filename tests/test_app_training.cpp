@@ -76,9 +76,14 @@ TEST_CASE("training controls in the app: pause holds, Step adds one chunk, Cance
   const long held = map_doc(app).training_status().samples;
   frames(app, 10);
   CHECK(map_doc(app).training_status().samples == held);
-  click(app, app.rect("step-training")->centre());  // 1,000 steps at 1k steps/s
-  for (int i = 0; i < 200 && map_doc(app).training_status().samples == held; ++i) frames(app, 1);
+  const double seconds = map_doc(app).training_status().seconds;
+  click(app, app.rect("step-training")->centre());  // 1,000 steps at 1k steps/s: about a second, live
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (map_doc(app).training_status().samples < held + 1000 && std::chrono::steady_clock::now() < until) frames(app, 1);
   CHECK(map_doc(app).training_status().samples == held + 1000);
+  // the Step's time is running time: the 1,000 steps take at least 0.9 s at 1k steps/s (a limiter's
+  // burst is 0.05 s), so steps/s stays near the speed instead of rising while the clock stands still
+  CHECK(map_doc(app).training_status().seconds >= seconds + 0.5);
   CHECK(map_doc(app).training_status().state == JobState::Paused);
   shot("training-paused", frames(app, 2));
   click(app, app.rect("cancel-button")->centre());

@@ -22,6 +22,12 @@ TEST_CASE("the tour steps forward and back, each step with its own figure") {
       for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); x += 4) changed += !same(shots[i - 1].at(x, y), shots[i].at(x, y), 0);
     CAPTURE(i);
     CHECK(changed > 100);
+    if (i == 2) {  // step 3 frames in red the starts from which min(Q_T, Q_L) is not optimal
+      std::size_t red = 0;
+      for (int y = static_cast<int>(r.min.y); y < static_cast<int>(r.max.y); ++y)
+        for (int x = static_cast<int>(r.min.x); x < static_cast<int>(r.max.x); ++x) red += same(shots[i].at(x, y), {230, 30, 30, 255}, 8);
+      CHECK(red > 22 * 8);
+    }
   }
   click(app, app.rect("tour-next")->centre());
   CHECK(map_doc(app).tour_step() == 7);  // the last step (beyond the thesis: temporal tasks) stays

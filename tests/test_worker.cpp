@@ -248,9 +248,13 @@ TEST_CASE("a slowed training: pause and resume do not jump ahead, a new speed ap
   // Step while paused: exactly one chunk (a second's worth at the rate), then paused again
   rate->store(1000);
   held = worker.status().samples;
+  const double before = worker.status().seconds;
   worker.step_once();
   REQUIRE(eventually([&] { return worker.parked() && worker.status().samples > held; }));
   CHECK(worker.status().samples == held + step_chunk(1000));
+  // the chunk's time counts as running (1,000 steps at 1,000 a second sleep at least 0.9 s), so
+  // steps/s does not rise while the clock stands still
+  CHECK(worker.status().seconds >= before + 0.5);
   CHECK(worker.status().state == JobState::Paused);
   CHECK(out.get()->samples == held + 1000);  // the step's result is published at once
   std::this_thread::sleep_for(100ms);

@@ -9,7 +9,8 @@
 
 namespace ta::app {
 
-App::App(const AppOptions& opt, ImFont* figure_font) : documents_(open_documents(opt, notice_)), font_(figure_font), ui_scale_(opt.ui_scale) {
+App::App(const AppOptions& opt, ImFont* figure_font)
+    : documents_(open_documents(opt, notice_)), font_(figure_font), ui_scale_(opt.ui_scale), presenting_(opt.present) {
   if (opt.first_launch && notice_.empty())
     notice_ = "Welcome! Help > Tour explains the algebra in 7 steps; or type an expression in Compose, e.g. (T | L) & !(T & L).";
 }
@@ -28,6 +29,7 @@ std::optional<Rect> App::rect(const std::string& id) const {
 UiContext App::context() {
   UiContext ui;
   ui.ui_scale = ui_scale_;
+  ui.presenting = presenting_;
   ui.figure_font = font_;
   ui.notice = notice_;
   ui.rects = &rects_;
@@ -55,6 +57,7 @@ void App::apply(const Command& command) {
                  [&](const cmd::OpenDialog& c) { open_dialog(c.dialog); },
                  [&](const cmd::ResetLayout&) { reset_layout(); },
                  [&](const cmd::ShowHelp& c) { show_help_ = c.shown; },
+                 [&](const cmd::Present& c) { presenting_ = c.on; },
                  [&](const cmd::Quit&) { quit_ = true; },
                  [&](const auto&) { follow(document().apply(command)); },
              },
@@ -104,20 +107,26 @@ void App::frame() {
   ++frames_;
   Commands out;
   shortcuts(out);
-  menu_bar(out);
+  // a presenter's arrow keys step the Tour rather than move the keyboard focus
+  ImGuiIO& io = ImGui::GetIO();
+  io.ConfigFlags = presenting_ ? io.ConfigFlags & ~ImGuiConfigFlags_NavEnableKeyboard : io.ConfigFlags | ImGuiConfigFlags_NavEnableKeyboard;
+  if (!presenting_) menu_bar(out);
   const auto layout = default_layout(display);
   const ImGuiCond cond = refit_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+  const bool presenting = presenting_;  // as this frame's shortcuts left it, for every panel alike
   auto place = [&](int i) {
+    if (presenting) return i == 3;  // the View panel places itself over the whole window
     const Rect& r = layout[static_cast<std::size_t>(i)];
     ImGui::SetNextWindowPos(r.min, cond);
     ImGui::SetNextWindowSize({r.max.x - r.min.x, r.max.y - r.min.y}, cond);
     if (refit_) ImGui::SetNextWindowCollapsed(false, cond);
+    return true;
   };
   document().draw(context(), place, out);
-  refit_ = false;
+  if (!presenting) refit_ = false;  // a refit asked for while presenting applies on leaving
   // the sync point: every panel has drawn from the same state; now their requests apply
   for (const Command& c : out.take()) apply(c);
-  status_bar();
+  if (!presenting) status_bar();
   help_window();
   browser_.draw();
 }

@@ -50,6 +50,8 @@ class App {
   // Puts the panels back where a new window has them (View > Reset layout).
   void reset_layout() { refit_ = true; }
   bool quit_requested() const { return quit_; }
+  // Presentation mode: the View panel alone, the whole window, text for a projector.
+  bool presenting() const { return presenting_; }
   // Opens a dropped or chosen file: the document shown opens it, or else the one beneath.
   void open_path(const std::string& path);
 
@@ -91,6 +93,7 @@ class App {
   ImVec2 last_display_{0, 0};
   bool quit_ = false;
   bool show_help_ = false;
+  bool presenting_ = false;
   FileBrowser browser_;
   std::map<std::string, Rect> rects_;
 };

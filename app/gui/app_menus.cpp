@@ -14,9 +14,20 @@ void App::shortcuts(Commands& out) {
   if (io.KeyCtrl && !io.WantTextInput && ImGui::IsKeyPressed('Y', false)) out.push(cmd::Redo{});
   // Space plays whatever has focus, except a text field (GLFW_KEY_SPACE; not a navigation key)
   if (ImGui::IsKeyPressed(32, false) && !io.WantTextInput) out.push(cmd::TogglePlay{});
-  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) && show_help_) out.push(cmd::ShowHelp{false});
-  // 1.86 has no ImGuiKey for F1: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290)
+  // Esc closes the help first, then leaves presentation
+  if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+    if (show_help_) out.push(cmd::ShowHelp{false});
+    else if (presenting_) out.push(cmd::Present{false});
+  }
+  // 1.86 has no ImGuiKey for F1 and F5: KeysDown is indexed by GLFW's key codes (GLFW_KEY_F1 = 290, F5 = 294)
   if (ImGui::IsKeyPressed(290, false)) out.push(cmd::ShowHelp{!show_help_});
+  if (ImGui::IsKeyPressed(294, false)) out.push(cmd::Present{!presenting_});
+  if (!presenting_) return;
+  // a presenter's clicker sends PageDown and PageUp; the arrow keys do the same
+  for (ImGuiKey_ k : {ImGuiKey_PageDown, ImGuiKey_RightArrow, ImGuiKey_DownArrow})
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(k))) out.push(cmd::PresentStep{+1});
+  for (ImGuiKey_ k : {ImGuiKey_PageUp, ImGuiKey_LeftArrow, ImGuiKey_UpArrow})
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(k))) out.push(cmd::PresentStep{-1});
 }
 
 void App::menu_bar(Commands& out) {
@@ -43,6 +54,8 @@ void App::menu_bar(Commands& out) {
   const bool view_open = ImGui::BeginMenu("View");
   rects_["menu-view"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
   if (view_open) {
+    if (ImGui::MenuItem("Present", "F5")) out.push(cmd::Present{true});
+    rects_["menu-present"] = {ImGui::GetItemRectMin(), ImGui::GetItemRectMax()};
     if (ImGui::MenuItem("Reset layout")) out.push(cmd::ResetLayout{});
     ImGui::Separator();
     document().view_menu(out);
@@ -81,9 +94,14 @@ void App::help_window() {
         "  Ctrl+S  save the base EVFs (one .npz per task) to a folder\n"
         "  Ctrl+E  export the current view as PNG\n"
         "  Ctrl+Z  undo a map, base-task or settings edit (Ctrl+Shift+Z or Ctrl+Y: redo)\n"
-        "  Esc     close a dialog or this help\n"
+        "  Esc     close a dialog or this help; leave presentation\n"
         "  Space   play / pause trajectories\n"
         "  F1      this help\n"
+        "  F5      present (View > Present): the view alone, the whole window, text for a projector\n"
+        "Presenting\n"
+        "  PageDown, Right, Down   the Tour's next step (the game: the next view)\n"
+        "  PageUp, Left, Up        the previous one\n"
+        "  Esc                     back to the panels\n"
         "Drop a .map or .npz file on the window to open it.\n\n"
         "Expressions over the base task names\n"
         "  or:  |  ||  or  ∨      and: &  &&  and  ∧\n"

@@ -56,6 +56,8 @@ enum class Dialog { Open, SaveModels, LoadModels, Export, SaveMap, ExportEvf, Ex
 struct OpenDialog { Dialog dialog; };
 struct ResetLayout {};
 struct ShowHelp { bool shown; };
+struct Present { bool on; };             // presentation mode (View > Present, F5; Esc leaves)
+struct PresentStep { int delta; };       // a presenter's clicker: the next (+1) or previous (-1) step
 struct Quit {};
 
 }  // namespace ta::app::cmd
@@ -66,7 +68,7 @@ using Command = std::variant<cmd::Train, cmd::TrainNetwork, cmd::StepTraining, c
                              cmd::Compose, cmd::SelectView, cmd::SelectGameView, cmd::SetPicked, cmd::ToggleObject, cmd::AddStart, cmd::ResetStarts, cmd::TogglePlay,
                              cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings, cmd::SetTool, cmd::AddTask,
                              cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::Undo, cmd::Redo, cmd::OpenGame, cmd::CloseGame, cmd::NewLayout,
-                             cmd::OpenDialog, cmd::ResetLayout, cmd::ShowHelp, cmd::Quit>;
+                             cmd::OpenDialog, cmd::ResetLayout, cmd::ShowHelp, cmd::Present, cmd::PresentStep, cmd::Quit>;
 
 class Commands {
  public:

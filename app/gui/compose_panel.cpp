@@ -67,23 +67,20 @@ void ComposePanel::draw(const MapContent& s, const UiContext& ui, Commands& out)
   else ImGui::TextDisabled("= %s", s.composed_title().c_str());
   // operator and name buttons insert at the end
   auto insert = [&](const std::string& piece) { text += (text.empty() || text.back() == '(' || piece == ")" ? "" : " ") + piece; };
-  for (const char* op : {"|", "&", "!", "^", "(", ")", "1", "0"}) {
-    if (ImGui::SmallButton(op)) insert(op);
-    ImGui::SameLine();
-  }
-  if (ImGui::SmallButton("clear")) text.clear();
+  ButtonFlow ops;
+  for (const char* op : {"|", "&", "!", "^", "(", ")", "1", "0"})
+    if (ops.button(op)) insert(op);
+  if (ops.button("clear")) text.clear();
   // the temporal words (beyond the thesis: a formula over events, judged in Trajectories and Automaton)
+  ButtonFlow words;
   for (const char* word : {"then", "never", "eventually", "always", "until", "next"}) {
-    if (ImGui::SmallButton(word)) insert(word);
+    if (words.button(word)) insert(word);
     ui.remember(std::string("word-") + word);
-    ImGui::SameLine();
   }
-  ImGui::NewLine();
   const auto& names = s.bases().names;
-  for (std::size_t i = 0; i < names.size() && i < 24; ++i) {
-    if (i % 8 != 0) ImGui::SameLine();
-    if (ImGui::SmallButton(names[i].c_str())) insert(names[i]);
-  }
+  ButtonFlow tasks;
+  for (std::size_t i = 0; i < names.size() && i < 24; ++i)
+    if (tasks.button(names[i].c_str())) insert(names[i]);
   wrapped_disabled("| or   & and   ! not   ^ xor   1 all goals   0 none;   A then B, never A, eventually, always, until, next: a temporal task (F1: syntax)");
   ImGui::Separator();
   picked_goals(s, out);

@@ -33,8 +33,9 @@ class Document {
 
   // Takes in what the workers published since the last frame (before any panel draws).
   virtual void poll() = 0;
-  // Draws the four panels, each after place(i) put it in its slot (Domain, Base tasks, Compose, View).
-  virtual void draw(const UiContext& ui, const std::function<void(int)>& place, Commands& out) = 0;
+  // Draws the panels that show, each after place(i) put it in its slot (Domain, Base tasks,
+  // Compose, View) and said it shows (in presentation only the View panel does).
+  virtual void draw(const UiContext& ui, const std::function<bool(int)>& place, Commands& out) = 0;
   // A command of the panels, the menus or the keys; those of other kinds are ignored.
   virtual Next apply(const Command& c) = 0;
   // A file dropped or chosen in File > Open; false when it is not this kind's (the document

@@ -7,8 +7,16 @@
 namespace ta::app {
 namespace {
 
-// Text grows with the view (a projector's full screen) and with --ui-scale, never below 0.8.
-float figure_text_scale(ImVec2 avail, float ui_scale) { return ui_scale * std::clamp(std::min(avail.x / 1100.0f, avail.y / 760.0f), 0.8f, 1.8f); }
+// Text grows with the view, with --ui-scale and in presentation, but not past the size at which
+// the figure would need more room than the view has; never below 0.8 times --ui-scale (a figure
+// that needs more room at that size scrolls).
+float figure_text_scale(const ViewFigure& f, ImVec2 avail, const UiContext& ui) {
+  const float wanted = ui.ui_scale * (ui.presenting ? kPresentTextScale : 1.0f) * std::clamp(std::min(avail.x / 1100.0f, avail.y / 760.0f), 0.8f, 1.8f);
+  float fits = wanted;
+  if (f.min_width > 0) fits = std::min(fits, avail.x / static_cast<float>(f.min_width));
+  if (f.min_height > 0) fits = std::min(fits, avail.y / static_cast<float>(f.min_height));
+  return std::max(fits, 0.8f * ui.ui_scale);
+}
 
 }  // namespace
 
@@ -16,7 +24,7 @@ FigureInput FigureArea::draw(const ViewFigure& f, ImVec2 avail, bool interactive
   if (avail.x < 50 || avail.y < 50) return {};
   render::Style st;
   st.font = ui.figure_font;
-  st.scale = figure_text_scale(avail, ui.ui_scale);
+  st.scale = figure_text_scale(f, avail, ui);
   // laid out for the whole area at that text size (a figure that needs more room scrolls), or at
   // its own proportions as large as fits, its text no smaller than the view's
   ImVec2 size{std::floor(std::max(avail.x, f.min_width * st.scale)), std::floor(std::max(avail.y, f.min_height * st.scale))};
@@ -60,6 +68,19 @@ FigureInput FigureArea::input(const ViewFigure& f, ImVec2 origin, ImVec2 size, c
   if ((f.hasse || f.table_row) && ImGui::IsItemClicked(0))
     out.node = f.hasse ? f.hasse(style_, size).node_at(local, style_.size(style_.text) * 2.4f) : f.table_row(style_, size, local.y);
   return out;
+}
+
+void begin_view_window(const UiContext& ui) {
+  if (!ui.presenting) {
+    ImGui::Begin("View");
+    return;
+  }
+  // a window of its own name, so the View panel's place in the layout is kept for afterwards
+  const ImGuiViewport* vp = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(vp->Pos);
+  ImGui::SetNextWindowSize(vp->Size);
+  ImGui::Begin("Presentation", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::SetWindowFontScale(kPresentTextScale);
 }
 
 FigureArea::CellTip value_tip(const MapContent& s) {

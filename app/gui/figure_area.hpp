@@ -32,6 +32,10 @@ class FigureArea {
   Cell last_drag_{-1, -1};
 };
 
+// Begins the View panel's window: its slot of the layout, or in presentation the whole window,
+// undecorated, its text kPresentTextScale times larger.
+void begin_view_window(const UiContext& ui);
+
 // The map views' tooltip: the composed task's value at the cell.
 FigureArea::CellTip value_tip(const MapContent& s);
 

@@ -26,7 +26,7 @@ const char* game_view_label(GameView v) {
     case GameView::Policy: return "Value + policy";
     case GameView::Trajectories: return "Trajectories";
     case GameView::Automaton: return "Automaton";
-    case GameView::Laws: return "Laws";
+    case GameView::Laws: return "Gaps and errors";
   }
   return "";
 }

@@ -38,14 +38,11 @@ void GameDocument::poll() {
     if (const std::string error = content_.accept(*snap); !error.empty()) notice_ = "error: the trained network cannot join the set: " + error;
 }
 
-void GameDocument::draw(const UiContext& ui, const std::function<void(int)>& place, Commands& out) {
-  place(0);
-  panels_.draw_domain(content_, ui, out);
-  place(1);
-  panels_.draw_networks(content_, ui, trainer_.status(), out);
-  place(2);
-  panels_.draw_compose(content_, ui, out);
-  place(3);
+void GameDocument::draw(const UiContext& ui, const std::function<bool(int)>& place, Commands& out) {
+  if (place(0)) panels_.draw_domain(content_, ui, out);
+  if (place(1)) panels_.draw_networks(content_, ui, trainer_.status(), out);
+  if (place(2)) panels_.draw_compose(content_, ui, out);
+  if (!place(3)) return;
   const bool laws = panels_.view == GameView::Laws;
   const auto data = figures_.get(content_, laws);
   panels_.draw_view(content_, data, data && data->answers(content_.views_key(), content_.starts_key(), laws), figures_.error(content_), ui, out);
@@ -67,6 +64,7 @@ Next GameDocument::apply(const Command& command) {
                    panels_.text = content_.expression().text;
                  },
                  [&](const cmd::SelectGameView& c) { panels_.select(c.view); },
+                 [&](const cmd::PresentStep& c) { panels_.present_step(c.delta); },
                  [&](const cmd::NewLayout&) { content_.new_layout(); },
                  [&](const cmd::AddStart& c) {
                    content_.add_start(c.cell);

@@ -19,7 +19,7 @@ class GameDocument final : public Document {
   ~GameDocument() override;
 
   void poll() override;
-  void draw(const UiContext& ui, const std::function<void(int)>& place, Commands& out) override;
+  void draw(const UiContext& ui, const std::function<bool(int)>& place, Commands& out) override;
   Next apply(const Command& c) override;
   bool open(const std::string& path) override;  // a network file joins the set
   bool offers(cmd::Dialog d) const override;

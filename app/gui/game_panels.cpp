@@ -39,7 +39,10 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     ImGui::TextWrapped("Base networks (extended DQN, thesis Algorithm 2); every other task is composed from them zero-shot.");
     for (const NetworkInfo& n : g.networks()) {
       const double last = n.log.empty() ? NAN : n.log.back().second;
-      ImGui::BulletText("%s: %ld steps, %s %.1f%%", n.task.c_str(), n.steps, g.setting() == game::Setting::Relaxed ? "success" : "optimal from", 100 * last);
+      char line[160];
+      std::snprintf(line, sizeof line, "%s: %ld steps, %s %.1f%%", n.task.c_str(), n.steps, g.setting() == game::Setting::Relaxed ? "success" : "optimal from", 100 * last);
+      ImGui::Bullet();
+      ImGui::TextWrapped("%s", line);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.file.c_str());
     }
     ui.remember("network-list");
@@ -51,14 +54,17 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     static const char* const kTasks[] = {"Blue", "Purple", "Square", "SUP"};
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
     ImGui::Combo("##train-task", &train_task, kTasks, 4);
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+    // room for 1,000,000 beside the field's - and + buttons; beside the task when that fits
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float steps_w = ImGui::CalcTextSize("10000000").x + 2 * style.FramePadding.x + 2 * (ImGui::GetFrameHeight() + style.ItemInnerSpacing.x);
+    same_line_if_fits(steps_w + style.ItemInnerSpacing.x + ImGui::CalcTextSize("steps").x);
+    ImGui::SetNextItemWidth(steps_w);
     ImGui::InputInt("steps", &train_steps, 1000, 10000);
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(g.setting() == game::Setting::Relaxed ? "the shipped relaxed networks took 480,000 steps (Purple 560,000, SUP 840,000): 17-28 minutes each"
                                                                : "the shipped networks took 30,000 steps (about 2 minutes each) and were optimal from 99%% of starts by 15,000");
     train_steps = std::clamp(train_steps, 100, 1'000'000);
-    ImGui::SameLine();
+    same_line_if_fits(ImGui::GetFontSize() * 4 + style.ItemInnerSpacing.x + ImGui::CalcTextSize("seed").x);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 4);
     ImGui::InputInt("seed", &train_seed, 0);
     train_seed = std::max(train_seed, 0);
@@ -77,8 +83,9 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     ui.remember("game-cancel");
     ImGui::EndDisabled();
     if (training.state != JobState::Idle) {
-      ImGui::ProgressBar(static_cast<float>(std::max(0.0, training.fraction)), {-1, 0}, training.detail.c_str());
+      progress_bar(training.fraction, "");
       ui.remember("game-progress");
+      ImGui::TextWrapped("%s", training.detail.c_str());
       ImGui::Text("%s: %.0f steps/s, %.0f s", job_state_name(training.state), training.samples_per_second, training.seconds);
     }
     // the learning curve of the network being trained (or last trained)
@@ -110,17 +117,15 @@ void GamePanels::draw_compose(const GameContent& g, const UiContext& ui, Command
     } else {
       ImGui::TextDisabled("= %s", game_title(g).c_str());
     }
-    for (const char* name : {"Blue", "Purple", "Beige", "Square", "Circle", "|", "&", "!", "^", "(", ")"}) {
-      if (ImGui::SmallButton(name)) text += (text.empty() || text.back() == '(' || std::string(name) == ")" ? "" : " ") + std::string(name);
-      ImGui::SameLine();
-    }
-    if (ImGui::SmallButton("clear")) text.clear();
-    // the temporal words, on a line of their own (beyond the thesis: formulas over events)
-    for (const char* word : {"then", "never", "eventually", "always", "until"}) {
-      if (ImGui::SmallButton(word)) text += (text.empty() ? "" : " ") + std::string(word);
-      ImGui::SameLine();
-    }
-    ImGui::NewLine();
+    ButtonFlow names;
+    for (const char* name : {"Blue", "Purple", "Beige", "Square", "Circle", "|", "&", "!", "^", "(", ")"})
+      if (names.button(name)) text += (text.empty() || text.back() == '(' || std::string(name) == ")" ? "" : " ") + std::string(name);
+    if (names.button("clear")) text.clear();
+    ui.remember("game-clear");
+    // the temporal words, on lines of their own (beyond the thesis: formulas over events)
+    ButtonFlow words;
+    for (const char* word : {"then", "never", "eventually", "always", "until"})
+      if (words.button(word)) text += (text.empty() ? "" : " ") + std::string(word);
     std::string objects;
     for (std::size_t o : g.objects().members()) objects += (objects.empty() ? "" : ", ") + game::object_name(o);
     if (e.temporal()) ImGui::TextWrapped("a temporal formula: its episodes in Trajectories, its automaton in Automaton");
@@ -151,8 +156,8 @@ const ViewFigure& GamePanels::figure(const GameContent& g, std::shared_ptr<const
 }
 
 void GamePanels::draw_view(const GameContent& g, std::shared_ptr<const GameFigureData> data, bool fresh, const std::string& error, const UiContext& ui, Commands& out) {
-  ImGui::Begin("View");
-  if (ImGui::BeginTabBar("game-views", ImGuiTabBarFlags_FittingPolicyScroll)) {
+  begin_view_window(ui);
+  if (!ui.presenting && ImGui::BeginTabBar("game-views", ImGuiTabBarFlags_FittingPolicyScroll)) {
     for (GameView v : kGameViews) {
       const bool force = select_tab && v == view;
       if (ImGui::BeginTabItem(game_view_label(v), nullptr, force ? ImGuiTabItemFlags_SetSelected : 0)) {

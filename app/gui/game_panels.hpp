@@ -1,6 +1,8 @@
 #pragma once
 // The app's panels while the object game is open, in the places of Domain, Base tasks, Compose
 // and View: the setting and layout, the networks, the expression, and the game's views.
+#include <algorithm>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +26,11 @@ class GamePanels {
   void select(GameView v) {
     view = v;
     select_tab = true;
+  }
+  // A presenter's clicker steps through the views, in their tabs' order.
+  void present_step(int delta) {
+    const int n = static_cast<int>(std::size(kGameViews)), at = static_cast<int>(std::find(std::begin(kGameViews), std::end(kGameViews), view) - std::begin(kGameViews));
+    select(kGameViews[std::clamp(at + delta, 0, n - 1)]);
   }
   void draw_domain(const GameContent& g, const UiContext& ui, Commands& out);
   void draw_networks(const GameContent& g, const UiContext& ui, const JobStatus& training, Commands& out);

@@ -89,6 +89,7 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   cli.add_option("--screenshot", l.screenshot, "write the window to FILE.png after --frames frames and exit");
   cli.add_option("--export", l.exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
+  cli.add_flag("--present", opt.present, "start in presentation mode (View > Present, F5): the view alone fills the window; Esc leaves");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--check-idle", l.check_idle,
                  "a check for CI: after SECONDS, once nothing computes and the window has slept a second, the window as drawn must equal "
@@ -144,10 +145,12 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
 // The last frame of a capture: the window and/or the current view's figure as PNG.
 void capture(const Launch& l, Platform& platform, App& app, const std::function<void(ImGuiIO&)>& inject, int drawn) {
   render::Image img;
+  // one frame settles what the last result asked of the layout (a scroll to a row), the next is kept
+  platform.frame([&] { app.frame(); }, inject, nullptr);
   platform.frame([&] { app.frame(); }, inject, l.screenshot.empty() ? nullptr : &img);
   if (!l.screenshot.empty()) {
     io::write_file_atomically(l.screenshot, render::encode_png(img));
-    std::cerr << "wrote " << l.screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 1 << " frames)\n";
+    std::cerr << "wrote " << l.screenshot << " (" << img.width << "x" << img.height << ", " << drawn + 2 << " frames)\n";
   }
   if (!l.exported.empty()) {
     const ViewFigure& f = app.document().figure();

@@ -143,17 +143,13 @@ void MapDocument::view_menu(Commands& out) const {
     if (ImGui::MenuItem(view_label(v), nullptr, view_.view == v)) out.push(cmd::SelectView{v});
 }
 
-void MapDocument::draw(const UiContext& base, const std::function<void(int)>& place, Commands& out) {
+void MapDocument::draw(const UiContext& base, const std::function<bool(int)>& place, Commands& out) {
   base_ui_ = base;
   const UiContext ui = context(base);
-  place(0);
-  domain_.draw(content_, editing_, ui, out);
-  place(1);
-  tasks_.draw(content_, editing_, ui, out);
-  place(2);
-  compose_.draw(content_, ui, out);
-  place(3);
-  view_.draw(content_, editing_, ui, out);
+  if (place(0)) domain_.draw(content_, editing_, ui, out);
+  if (place(1)) tasks_.draw(content_, editing_, ui, out);
+  if (place(2)) compose_.draw(content_, ui, out);
+  if (place(3)) view_.draw(content_, editing_, ui, out);
 }
 
 void MapDocument::edit_cell(Cell c, bool drag) {
@@ -183,9 +179,13 @@ Next MapDocument::apply(const Command& command) {
                  [&](const cmd::Compose& c) {
                    compose_.text = c.text;
                    content_.compose(c.text, c.to_history);
+                   // "composed ... from the table" names this expression only: another clears it
                    if (!c.notice.empty()) notice_ = c.notice;
+                   else if (!compose_notice_.empty() && notice_ == compose_notice_) notice_.clear();
+                   compose_notice_ = c.notice;
                  },
                  [&](const cmd::SelectView& c) { view_.select(c.view); },
+                 [&](const cmd::PresentStep& c) { view_.present_step(c.delta); },
                  [&](const cmd::SetPicked& c) { content_.picked() = c.goals; },
                  [&](const cmd::AddStart& c) {
                    if (const int state = content_.world()->domain.state_at(c.cell); state >= 0) {

@@ -25,7 +25,7 @@ class MapDocument final : public Document {
   ~MapDocument() override;
 
   void poll() override;
-  void draw(const UiContext& ui, const std::function<void(int)>& place, Commands& out) override;
+  void draw(const UiContext& ui, const std::function<bool(int)>& place, Commands& out) override;
   Next apply(const Command& c) override;
   bool open(const std::string& path) override;  // a .map, or a folder's .npz models
   bool offers(cmd::Dialog d) const override;
@@ -89,6 +89,7 @@ class MapDocument final : public Document {
   std::uint64_t trained_generation_ = ~0ULL;  // the generation training was last started for
   std::optional<LearnerKind> first_learner_;  // --learner: used for the first training only
   LearnerKind shown_learner_ = LearnerKind::Exact;  // the learner of the EVFs last shown
+  std::string compose_notice_;  // the notice the last composition set ("composed ... from the table"), if any
   DomainPanel domain_;
   TasksPanel tasks_;
   ComposePanel compose_;

@@ -2,6 +2,7 @@
 // Small ImGui pieces the panels share: inline problems, wrapped coloured text, goal lists.
 #include <imgui.h>
 
+#include <cstdio>
 #include <string>
 
 #include "problem/grid_map.hpp"
@@ -35,6 +36,35 @@ inline std::string goal_list(const GridMap& m, const GoalSet& s, std::size_t mos
     out += (out.empty() ? "" : " ") + m.goal_label(g);
   }
   return out.empty() ? "(no goals)" : out;
+}
+
+// The next item goes beside the last one when `width` more fits in the panel, else below it.
+inline void same_line_if_fits(float width) {
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width <= right) ImGui::SameLine();
+}
+
+// Small buttons in a row that wraps onto as many lines as the panel needs, so none is cut off.
+class ButtonFlow {
+ public:
+  bool button(const char* label) {
+    if (!first_) same_line_if_fits(ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x);
+    first_ = false;
+    return ImGui::SmallButton(label);
+  }
+
+ private:
+  bool first_ = true;
+};
+
+// A progress bar that carries only its percentage (a longer text in it would be cut at both
+// ends), with what it stands for wrapped beneath.
+inline void progress_bar(double fraction, const std::string& text) {
+  const float f = static_cast<float>(fraction < 0 ? 0 : fraction > 1 ? 1 : fraction);
+  char percent[16];
+  std::snprintf(percent, sizeof percent, "%.0f%%", 100.0f * f);
+  ImGui::ProgressBar(f, {-1, 0}, percent);
+  if (!text.empty()) ImGui::TextWrapped("%s", text.c_str());
 }
 
 inline std::string thousands(long n) {

@@ -48,23 +48,24 @@ void training_progress(const MapContent& s, const UiContext& ui) {
   const JobStatus& st = ui.training;
   const auto t = s.trained();
   const bool exact = st.title == "train exact" || (t && t->learner == LearnerKind::Exact);
-  char overlay[200];
-  if (exact && !st.active()) {
-    std::snprintf(overlay, sizeof overlay, "exact EVFs from the solver");
-  } else {
+  std::string text = "exact EVFs from the solver";
+  if (!exact || st.active()) {
     std::string eta;
     if (st.state == JobState::Running && st.fraction > 0.02 && st.fraction < 1 && st.seconds > 0.5)
       eta = ", about " + std::to_string(static_cast<long>(std::ceil(st.seconds * (1 - st.fraction) / st.fraction))) + " s left";
-    std::snprintf(overlay, sizeof overlay, "%s · %.0f%% of entries converged · %s steps%s", job_state_name(st.state), 100 * std::max(0.0, st.fraction),
+    char line[200];
+    std::snprintf(line, sizeof line, "%s · %.0f%% of entries converged · %s steps%s", job_state_name(st.state), 100 * std::max(0.0, st.fraction),
                   thousands(st.samples).c_str(), eta.c_str());
+    text = line;
   }
-  ImGui::ProgressBar(static_cast<float>(std::clamp(st.fraction, 0.0, 1.0)), {-1, 0}, overlay);
+  progress_bar(st.fraction, "");
   ui.remember("progress");
+  ImGui::TextWrapped("%s", text.c_str());
   if (!st.detail.empty() && !(exact && !st.active())) ImGui::TextWrapped("%s", st.detail.c_str());
   if (st.active() && st.samples_per_second > 0) ImGui::TextDisabled("%s steps/s, %.1f s so far (pauses excluded)", thousands(static_cast<long>(st.samples_per_second)).c_str(), st.seconds);
   if (t) {
     const std::string state = t->finished ? (t->converged ? "converged" : "not converged") : st.state == JobState::Cancelled ? "cancelled, partly learned" : "live";
-    ImGui::TextDisabled("EVFs on screen: %s%s (%s)", t->source.c_str(), t->learner == LearnerKind::Exact ? "" : (", " + thousands(t->samples) + " steps").c_str(), state.c_str());
+    wrapped_disabled("EVFs on screen: " + t->source + (t->learner == LearnerKind::Exact ? "" : ", " + thousands(t->samples) + " steps") + " (" + state + ")");
   }
 }
 

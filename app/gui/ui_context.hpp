@@ -20,8 +20,12 @@ struct Rect {
   ImVec2 centre() const { return {(min.x + max.x) / 2, (min.y + max.y) / 2}; }
 };
 
+// Presentation mode's text, for a projector: this many times the window's own.
+inline constexpr float kPresentTextScale = 1.5f;
+
 struct UiContext {
   float ui_scale = 1.0f;
+  bool presenting = false;  // presentation mode: the View panel alone fills the window
   ImFont* figure_font = nullptr;
   JobStatus training, analysis;
   bool training_parked = false;

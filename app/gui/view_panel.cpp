@@ -97,8 +97,8 @@ void ViewPanel::clicked(const MapContent& s, const MapEditing& e, const FigureIn
 }
 
 void ViewPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out) {
-  ImGui::Begin("View");
-  tabs(ui);
+  begin_view_window(ui);
+  if (!ui.presenting) tabs(ui);
   state_banner(s, ui, out);
   if (view == View::Laws) {
     laws.follow(ui);

@@ -24,6 +24,8 @@ class ViewPanel {
     view = v;
     select_tab = true;
   }
+  // A presenter's clicker steps the Tour; from another view it first opens the Tour where it was left.
+  void present_step(int delta) { view == View::Tour ? tour.go(delta) : select(View::Tour); }
   void draw(const MapContent& s, const MapEditing& e, const UiContext& ui, Commands& out);
   // The current view's figure (Export writes it).
   const ViewFigure& figure(const MapContent& s, const MapEditing& e, const UiContext& ui);

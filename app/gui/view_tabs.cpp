@@ -3,9 +3,12 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <iterator>
 
 #include "canonical.hpp"
+#include "panel_widgets.hpp"
 
 namespace ta::app {
 
@@ -14,6 +17,7 @@ void LawsTab::follow(const UiContext& ui) {
   if (!l || shown == ui.laws_version) return;
   // new results: show the worst law first
   shown = ui.laws_version;
+  reveal = true;
   row = 0;
   for (std::size_t i = 0; i < l->report.laws.size(); ++i)
     if (l->report.laws[i].max_error > l->report.laws[row].max_error) row = i;
@@ -36,34 +40,44 @@ void LawsTab::draw(const MapContent& s, const UiContext& ui, Commands& out, cons
     ImGui::TextDisabled(ui.analysis.active() ? "checking..." : "waiting for finished EVFs");
     return;
   }
-  ImGui::BeginChild("lawtable", {ImGui::GetContentRegionAvail().x * 0.52f, 0});
-  // columns keep a readable width on every map; the table scrolls sideways instead
-  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit)) {
-    float law_w = ImGui::CalcTextSize("largest error").x, where_w = ImGui::CalcTextSize("where").x;
-    for (const LawResult& r : l->report.laws) {
-      law_w = std::max(law_w, ImGui::CalcTextSize(r.name.c_str()).x);
-      where_w = std::max(where_w, ImGui::CalcTextSize(r.worst.c_str()).x);
-    }
-    ImGui::TableSetupScrollFreeze(0, 1);  // the header stays; every column can scroll into view
-    ImGui::TableSetupColumn("law", ImGuiTableColumnFlags_WidthFixed, law_w);
-    ImGui::TableSetupColumn("largest error", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("largest error").x);
-    ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthFixed, where_w);
+  // the table beside the map when there is room for both, else above it, the full width
+  const ImVec2 avail = ImGui::GetContentRegionAvail();
+  const bool beside = avail.x >= 1000 * ui.ui_scale;
+  ImGui::BeginChild("lawtable", beside ? ImVec2{avail.x * 0.52f, 0} : ImVec2{0, std::floor(avail.y * 0.55f)});
+  // every column stays in view at any width: the law and where it is worst wrap, the error does not
+  if (ImGui::BeginTable("laws", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingStretchProp)) {
+    const float error_w = ImGui::CalcTextSize("largest error").x;
+    ImGui::TableSetupScrollFreeze(0, 1);  // the header stays
+    ImGui::TableSetupColumn("law", ImGuiTableColumnFlags_WidthStretch, 3.0f);
+    ImGui::TableSetupColumn("largest error", ImGuiTableColumnFlags_WidthFixed, error_w);
+    ImGui::TableSetupColumn("where", ImGuiTableColumnFlags_WidthStretch, 1.5f);
     ImGui::TableHeadersRow();
     for (std::size_t i = 0; i < l->report.laws.size(); ++i) {
       const LawResult& r = l->report.laws[i];
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      if (ImGui::Selectable(r.name.c_str(), row == i, ImGuiSelectableFlags_SpanAllColumns)) row = i;
+      // the row is selectable over its whole (wrapped) height; the law's text is drawn over it
+      const ImVec2 at = ImGui::GetCursorPos();
+      const float law_h = ImGui::CalcTextSize(r.name.c_str(), nullptr, false, ImGui::GetContentRegionAvail().x).y;
+      ImGui::PushID(static_cast<int>(i));
+      if (ImGui::Selectable("##law", row == i, ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowItemOverlap, {0, law_h})) row = i;
+      ImGui::PopID();
+      if (reveal && row == i) {
+        ImGui::SetScrollHereY(0.5f);
+        reveal = false;
+      }
+      ImGui::SetCursorPos(at);
+      ImGui::TextWrapped("%s", r.name.c_str());
       ImGui::TableNextColumn();
       const bool broken = !r.holds();
       ImGui::TextColored(broken ? ImVec4{0.85f, 0.1f, 0.1f, 1} : ImVec4{0.1f, 0.5f, 0.1f, 1}, "%.3g", r.max_error);
       ImGui::TableNextColumn();
-      ImGui::TextUnformatted(r.worst.c_str());
+      ImGui::TextWrapped("%s", r.worst.c_str());
     }
     ImGui::EndTable();
   }
   ImGui::EndChild();
-  ImGui::SameLine();
+  if (beside) ImGui::SameLine();
   ImGui::BeginChild("lawmap");
   area.draw(map, ImGui::GetContentRegionAvail(), false, value_tip(s), ui);
   ImGui::EndChild();
@@ -87,56 +101,61 @@ void ExperimentsTab::draw(const MapContent& s, const UiContext& ui, Commands& ou
   ImGui::BeginDisabled(!running);
   if (ImGui::Button("Cancel")) out.push(cmd::CancelAnalysis{});
   ImGui::EndDisabled();
-  if (running || st.state == JobState::Cancelled) {
-    ImGui::SameLine();
-    ImGui::ProgressBar(static_cast<float>(std::max(0.0, st.fraction)), {-1, 0}, (std::string(job_state_name(st.state)) + "  " + st.detail).c_str());
-  }
+  if (running || st.state == JobState::Cancelled) progress_bar(st.fraction, std::string(job_state_name(st.state)) + "  " + st.detail);
   ImGui::TextWrapped("%s", experiment_caption(running ? st.title : ui.experiment ? ui.experiment->name : chosen()).c_str());
   area.draw(plot, ImGui::GetContentRegionAvail(), false, value_tip(s), ui);
 }
 
+namespace {
+
+struct TourStep {
+  const char* title;
+  const char* text;
+  const char* figure;  // a canonical figure, "" for standard vs EVFs, "live" for the content's policy
+};
+const TourStep kTourSteps[] = {
+    {"1. Tasks are rewards at goals",
+     "In Four Rooms every task shares the walls, the moves and the goals a-d; tasks differ only in what each goal pays. T rewards the top goals, "
+     "L the left ones: a task is its vector of goal rewards.",
+     "rewards-boolean"},
+    {"2. Tasks form a Boolean algebra",
+     "OR is the max of the rewards, AND the min, NOT flips desired and undesired (r_SUP + r_INF - r). With two base tasks the 16 tasks of Four Rooms "
+     "form the lattice below, each with its expression.",
+     "hasse-tasks"},
+    {"3. Standard value functions do not compose",
+     "Take the optimal Q functions of T and L and their min for T AND L: the policy is wrong from many starts, because Q(s, a) forgets which goal "
+     "the value comes from. Counted below against V*.",
+     ""},
+    {"4. Extended value functions",
+     "An EVF Q̄(s, g, a) is the value of reaching goal g specifically, for every goal: one value map per goal. Stopping at another goal costs "
+     "r̄_MIN, which keeps the goals apart.",
+     "evf-dsp"},
+    {"5. Zero-shot composition",
+     "The same operators on EVFs - max, min, Q̄_SUP + Q̄_INF - Q̄ - give the EVF of any Boolean expression with no further learning; acting "
+     "greedily on it is optimal (thesis Theorem 5.2.3; Theorem 4.2.1 for acting).",
+     "compose-dsp"},
+    {"6. The explosion",
+     "n base tasks generate 2^(2^n) tasks; ceil(log2 |G|) base tasks reach all 2^|G| of them. Forty goals: 6 generators and Q̄_SUP, then "
+     "2^40 tasks for free.",
+     "solvable"},
+    {"7. Your turn",
+     "Type an expression in Compose - (T | L) & !(T & L) - or click a node of the Hasse diagram; train the base tasks with a learner and "
+     "watch the EVFs converge; add slip in Domain and open Laws to see what breaks.",
+     "live"},
+    {"8. Beyond the thesis: temporal tasks",
+     "The thesis ends (section 6.1) with tasks in time: coffee, then the office, never a plant. The same EVFs solve them with no learning: "
+     "the formula becomes an automaton, and the planner reads Q̄_SUP to choose each next goal. Open the office map and type "
+     "(coffee then office) & never plant in Compose; Trajectories plays it, Automaton draws the machine.",
+     "temporal-office"},
+};
+}  // namespace
+
+int TourTab::step_count() { return static_cast<int>(std::size(kTourSteps)); }
+
+void TourTab::go(int delta) { step = std::clamp(step + delta, 0, step_count() - 1); }
+
 void TourTab::draw(const MapContent& s, const UiContext& ui, FigureArea& area) {
-  struct Step {
-    const char* title;
-    const char* text;
-    const char* figure;  // a canonical figure, "" for standard vs EVFs, "live" for the content's policy
-  };
-  static const Step steps[] = {
-      {"1. Tasks are rewards at goals",
-       "In Four Rooms every task shares the walls, the moves and the goals a-d; tasks differ only in what each goal pays. T rewards the top goals, "
-       "L the left ones: a task is its vector of goal rewards.",
-       "rewards-boolean"},
-      {"2. Tasks form a Boolean algebra",
-       "OR is the max of the rewards, AND the min, NOT flips desired and undesired (r_SUP + r_INF - r). With two base tasks the 16 tasks of Four Rooms "
-       "form the lattice below, each with its expression.",
-       "hasse-tasks"},
-      {"3. Standard value functions do not compose",
-       "Take the optimal Q functions of T and L and their min for T AND L: the policy is wrong from many starts, because Q(s, a) forgets which goal "
-       "the value comes from. Counted below against V*.",
-       ""},
-      {"4. Extended value functions",
-       "An EVF Q̄(s, g, a) is the value of reaching goal g specifically, for every goal: one value map per goal. Stopping at another goal costs "
-       "r̄_MIN, which keeps the goals apart.",
-       "evf-dsp"},
-      {"5. Zero-shot composition",
-       "The same operators on EVFs - max, min, Q̄_SUP + Q̄_INF - Q̄ - give the EVF of any Boolean expression with no further learning; acting "
-       "greedily on it is optimal (thesis Theorem 5.2.3; Theorem 4.2.1 for acting).",
-       "compose-dsp"},
-      {"6. The explosion",
-       "n base tasks generate 2^(2^n) tasks; ceil(log2 |G|) base tasks reach all 2^|G| of them. Forty goals: 6 generators and Q̄_SUP, then "
-       "2^40 tasks for free.",
-       "solvable"},
-      {"7. Your turn",
-       "Type an expression in Compose - (T | L) & !(T & L) - or click a node of the Hasse diagram; train the base tasks with a learner and "
-       "watch the EVFs converge; add slip in Domain and open Laws to see what breaks.",
-       "live"},
-      {"8. Beyond the thesis: temporal tasks",
-       "The thesis ends (section 6.1) with tasks in time: coffee, then the office, never a plant. The same EVFs solve them with no learning: "
-       "the formula becomes an automaton, and the planner reads Q̄_SUP to choose each next goal. Open the office map and type "
-       "(coffee then office) & never plant in Compose; Trajectories plays it, Automaton draws the machine.",
-       "temporal-office"},
-  };
-  const int n = static_cast<int>(sizeof steps / sizeof steps[0]);
+  const int n = step_count();
   step = std::clamp(step, 0, n - 1);
   ImGui::BeginDisabled(step == 0);
   if (ImGui::Button("< Back")) --step;
@@ -149,7 +168,7 @@ void TourTab::draw(const MapContent& s, const UiContext& ui, FigureArea& area) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::Text("step %d of %d", step + 1, n);
-  const Step& here = steps[step];
+  const TourStep& here = kTourSteps[step];
   ImGui::TextUnformatted(here.title);
   ImGui::TextWrapped("%s", here.text);
   const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -167,7 +186,7 @@ void TourTab::draw(const MapContent& s, const UiContext& ui, FigureArea& area) {
     const figures::CanonicalFigure* c = figures::find_canonical(here.figure);
     if (!c) return;
     built = figures.emplace(here.figure, c->build()).first;
-    built->second.keep_aspect = true;  // the thesis figures are composed for their proportions
+    built->second.keep_aspect = !built->second.reflows;  // the thesis figures are composed for their proportions
   }
   area.draw(built->second, avail, false, value_tip(s), ui);
 }

@@ -15,6 +15,7 @@ struct LawsTab {
   std::size_t row = 0;         // the law whose map is shown
   std::uint64_t shown = 0;     // the laws snapshot the table last showed
   std::uint64_t checked = 0;   // the result version laws were last asked for
+  bool reveal = false;         // the table scrolls to the row new results selected
 
   // New results select their worst law: called before the map is built, so the row lit and the
   // map drawn are the same law in every frame.
@@ -35,6 +36,8 @@ struct TourTab {
   std::map<std::string, ViewFigure> figures;  // the canonical figures shown so far, by name
   std::optional<ViewFigure> standard;          // standard value functions vs EVFs
 
+  static int step_count();
+  void go(int delta);  // the next or previous step, clamped to the first and the last
   void draw(const MapContent& s, const UiContext& ui, FigureArea& area);
 };
 

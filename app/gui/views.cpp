@@ -246,8 +246,14 @@ ViewFigure standard_vs_evf_view() {
   const render::PolicyData pc = render::policy_of(d, r.composed);
   const Scale scale = render::scale_of({&vs, &pc.values}, render::ColorMap::Viridis);
   const auto of = [&](std::size_t n) { return std::to_string(n) + " of " + std::to_string(d.state_count()) + " starts"; };
-  const Panel left{"min(Q_T, Q_L): optimal from " + of(r.standard_returns.optimal_starts), vs, render::arrows_of(d, r.standard_policy)},
-      right{"min of the EVFs: optimal from " + of(r.evf_returns.optimal_starts), pc.values, pc.action};
+  // the starts from which acting on min(Q_T, Q_L) falls short of V*
+  std::vector<Cell> short_of_optimal;
+  for (std::size_t s = 0; s < d.state_count(); ++s)
+    if (!is_optimal_return(r.standard_returns.returns[s], r.standard_returns.optimal[s])) short_of_optimal.push_back(d.cell_of(s));
+  Panel left{"min(Q_T, Q_L): optimal from " + of(r.standard_returns.optimal_starts) + "; the " + std::to_string(short_of_optimal.size()) + " others framed in red",
+             vs, render::arrows_of(d, r.standard_policy)};
+  left.marked = short_of_optimal;
+  const Panel right{"min of the EVFs: optimal from " + of(r.evf_returns.optimal_starts), pc.values, pc.action};
   ViewFigure fig;
   fig.name = "standard-vs-evf";
   fig.width = 1200;

@@ -80,26 +80,29 @@ Worker::Job training_job(std::shared_ptr<const World> world, std::vector<std::st
     while (!run.finished()) {
       const JobControl::Go go = control.wait();
       if (go == JobControl::Go::Stop) return;
-      const double r = rate ? rate->load() : 0.0;
-      long n = 0;
-      if (go == JobControl::Go::Step) {
-        n = step_chunk(r);
-      } else {
+      // a Step is a second's worth of steps at the chosen speed, run at that speed and shown live
+      // (so steps/s stays the speed); otherwise one chunk, then wait() sees a pause or a cancel
+      const bool step = go == JobControl::Go::Step;
+      for (long left = step ? step_chunk(rate ? rate->load() : 0.0) : 1; left > 0 && !run.finished();) {
+        if (step && control.cancelled()) return;
+        const double r = rate ? rate->load() : 0.0;
         // slowed down: chunks of a fiftieth of a second's steps, as the limiter allows them
-        const long chunk = r > 0 ? std::max(1L, static_cast<long>(r / 50)) : kTrainingChunk;
-        n = limiter.take(r, clock::now(), chunk);
+        long chunk = r > 0 ? std::max(1L, static_cast<long>(r / 50)) : kTrainingChunk;
+        if (step) chunk = std::min(chunk, left);
+        const long n = r > 0 ? limiter.take(r, clock::now(), chunk) : chunk;
         if (n == 0) {
           std::this_thread::sleep_for(RateLimiter::wait_hint(r, chunk));
           continue;
         }
+        run.step(n);
+        left = step ? left - n : 0;
+        // live heatmaps at about 20 frames a second, without slowing the learner; a Step's end at once
+        if ((step && left == 0) || clock::now() - last > std::chrono::milliseconds(50)) {
+          publish();
+          last = clock::now();
+        }
+        report();
       }
-      run.step(n);
-      // live heatmaps at about 20 frames a second, without slowing the learner; a Step at once
-      if (go == JobControl::Go::Step || clock::now() - last > std::chrono::milliseconds(50)) {
-        publish();
-        last = clock::now();
-      }
-      report();
     }
     publish();
     control.report(1.0, run.samples(), kind == LearnerKind::Exact ? "solved exactly"

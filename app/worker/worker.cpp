@@ -23,6 +23,8 @@ bool JobControl::stop_requested() {
   return worker_->wait_while_paused() == Go::Stop;
 }
 
+bool JobControl::cancelled() const { return worker_->cancel_; }
+
 void JobControl::check() {
   if (stop_requested()) throw JobCancelled();
 }
@@ -54,9 +56,10 @@ void JobControl::report(double fraction, long samples, const std::string& detail
 Worker::~Worker() { cancel(); }
 
 double Worker::active_seconds() const {
-  // the pause under way counts as paused too (a Step chunk reports during one)
+  // the pause under way counts as paused too, except while a Step chunk runs in it (so steps/s
+  // stays the rate the chunk ran at)
   const auto now = std::chrono::steady_clock::now();
-  const double paused = paused_seconds_ + (paused_ ? std::chrono::duration<double>(now - pause_began_).count() : 0.0);
+  const double paused = paused_seconds_ + (paused_ && !stepping_ ? std::chrono::duration<double>(now - pause_began_).count() : 0.0);
   return std::chrono::duration<double>(now - started_).count() - paused;
 }
 
@@ -70,6 +73,7 @@ void Worker::start(const std::string& title, Job job, bool paused) {
   cancel_ = false;
   paused_ = paused;
   steps_granted_ = 0;
+  stepping_ = false;
   paused_seconds_ = 0;
   started_ = std::chrono::steady_clock::now();
   pause_began_ = started_;
@@ -103,12 +107,18 @@ void Worker::run(Job job, std::uint64_t serial) {
 
 JobControl::Go Worker::wait_while_paused() {
   std::unique_lock lock(mutex_);
+  if (stepping_) {  // a Step chunk ended: the pause goes on from here
+    stepping_ = false;
+    pause_began_ = std::chrono::steady_clock::now();
+  }
   parked_ = paused_ && !cancel_ && steps_granted_ == 0;
   resumed_.wait(lock, [this] { return !paused_ || cancel_ || steps_granted_ > 0; });
   parked_ = false;
   if (cancel_) return JobControl::Go::Stop;
   if (paused_ && steps_granted_ > 0) {
     --steps_granted_;
+    stepping_ = true;
+    paused_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - pause_began_).count();
     return JobControl::Go::Step;
   }
   return JobControl::Go::Run;
@@ -143,7 +153,8 @@ void Worker::resume() {
     if (status_.state != JobState::Paused) return;
     paused_ = false;
     steps_granted_ = 0;
-    paused_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - pause_began_).count();
+    if (!stepping_) paused_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - pause_began_).count();
+    stepping_ = false;
     status_.state = JobState::Running;
   }
   resumed_.notify_all();

@@ -77,6 +77,8 @@ class JobControl {
   bool stop_requested();
   // Throws JobCancelled when stop_requested(): for jobs deep inside a loop they do not own.
   void check();
+  // Without blocking: the job was cancelled (a Step chunk, which runs while paused, looks here).
+  bool cancelled() const;
   void report(double fraction, long samples, const std::string& detail);
 
  private:
@@ -111,7 +113,7 @@ class Worker {
   void join();
   void run(Job job, std::uint64_t serial);
   JobControl::Go wait_while_paused();  // on the worker thread
-  double active_seconds() const;       // since start, pauses excluded (mutex held)
+  double active_seconds() const;       // since start, pauses excluded, Step chunks included (mutex held)
 
   std::thread thread_;
   mutable std::mutex mutex_;
@@ -120,6 +122,7 @@ class Worker {
   bool paused_ = false;
   bool parked_ = false;  // the job thread waits in wait_while_paused
   int steps_granted_ = 0;
+  bool stepping_ = false;  // a Step chunk runs during a pause: its time counts as running
   JobStatus status_;
   std::uint64_t serial_ = 0;
   std::chrono::steady_clock::time_point started_;
