@@ -41,6 +41,16 @@ TEST_CASE("opening files: a broken map is refused with its line, a good one repl
   other.open_path((tmp / "models" / "L.npz").string());
   CHECK(other.notice().starts_with("loaded 2 EVFs"));
   run(other, 2);
+  // the map keeps its name (it is Four Rooms as shipped), unedited, and the switch is an undo step
+  CHECK(map_doc(other).content().map_source() == "four-rooms");
+  CHECK(map_doc(other).content().can_undo());
+  // loaded back where they were saved, the expression history stays
+  const std::vector<std::string> history = map_doc(app).content().history();
+  REQUIRE_FALSE(history.empty());
+  app.open_path((tmp / "models" / "T.npz").string());
+  CHECK(app.notice().starts_with("loaded 2 EVFs"));
+  CHECK(map_doc(app).content().history() == history);
+  CHECK(map_doc(app).content().map_source() == "four-rooms");
   CHECK(map_doc(other).content().world()->domain.goal_count() == 4);
   REQUIRE(map_doc(other).content().bases().names.size() == 2);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -165,4 +175,53 @@ TEST_CASE("models saved by the app and learned by the CLI on the same map compos
   map_doc(other).load_models((tmp / "set" / "T.npz").string());
   CHECK(other.notice().find("loaded 3 EVFs") == 0);
   CHECK(other.notice().find("1 other files skipped") != std::string::npos);
+}
+
+TEST_CASE("file dialogs start in the folder last used (kept between launches), else the home folder; a new folder is made and entered") {
+  const auto tmp = std::filesystem::temp_directory_path() / "taskalgebra-dialog-test";
+  std::filesystem::remove_all(tmp);
+  std::filesystem::create_directories(tmp / "home");
+  const std::string memory = (tmp / "last-folder").string();
+  const char* home = std::getenv("HOME");
+  const std::string saved_home = home ? home : "";
+  setenv("HOME", (tmp / "home").c_str(), 1);
+  AppOptions opt;
+  opt.folder_memory = memory;
+  {
+    App app(opt, platform().font());
+    app.export_png = [](const ViewFigure& f, const std::string& path, std::string* error) { return platform().export_png(f, path, error); };
+    run(app, 3);
+    press(app, 69, true);  // Ctrl+E: export the view
+    REQUIRE(app.browsing());
+    CHECK(app.browser().folder() == (tmp / "home").string());  // nothing used yet: home, never the working directory
+    app.browser().create_folder("../x");  // a name, not a path
+    CHECK_FALSE(app.browser().error().empty());
+    app.browser().create_folder("figures");
+    CHECK(app.browser().error().empty());
+    CHECK(app.browser().folder() == (tmp / "home" / "figures").string());
+    shot("file-dialog", run(app, 2));
+    CHECK(app.browser().confirm());  // Save, with the suggested name
+    CHECK_FALSE(app.browsing());
+    CHECK(std::filesystem::exists(tmp / "home" / "figures" / "evf.png"));
+    app.open_dialog(cmd::Dialog::Open);
+    CHECK(app.browser().folder() == (tmp / "home" / "figures").string());  // the next dialog starts there
+    press(app, 256);  // Esc
+  }
+  {
+    App app(opt, platform().font());
+    run(app, 3);
+    app.open_dialog(cmd::Dialog::Open);
+    CHECK(app.browser().folder() == (tmp / "home" / "figures").string());  // and at the next launch
+    press(app, 256);
+  }
+  std::filesystem::remove_all(tmp / "home" / "figures");
+  {
+    App app(opt, platform().font());
+    run(app, 3);
+    app.open_dialog(cmd::Dialog::Open);
+    CHECK(app.browser().folder() == (tmp / "home").string());  // a remembered folder that is gone: home
+    press(app, 256);
+  }
+  if (saved_home.empty()) unsetenv("HOME");
+  else setenv("HOME", saved_home.c_str(), 1);
 }

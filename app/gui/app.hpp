@@ -28,6 +28,7 @@
 #include "app_options.hpp"
 #include "commands.hpp"
 #include "document.hpp"
+#include "documents_folder.hpp"
 #include "file_browser.hpp"
 #include "ui_context.hpp"
 
@@ -95,6 +96,7 @@ class App {
   bool show_help_ = false;
   bool presenting_ = false;
   FileBrowser browser_;
+  DocumentsFolder documents_folder_;
   std::map<std::string, Rect> rects_;
 };
 

@@ -45,9 +45,11 @@ void App::open_dialog(cmd::Dialog d) {
     else if (d == cmd::Dialog::Export) export_view(p);
     else if (d == cmd::Dialog::ExportAnimation) export_animation(p);
     else document().file_action(d, p);
-    return notice_.starts_with("error") ? notice_ : std::string();
+    if (notice_.starts_with("error")) return notice_;
+    documents_folder_.used(fs::path(p).parent_path().string());  // the next dialog starts here
+    return std::string();
   };
-  browser_.open(spec.title, spec.mode, listed, action, name);
+  browser_.open(spec.title, spec.mode, listed, action, name, documents_folder_.folder());
 }
 
 void App::export_view(const std::string& path) {

@@ -16,6 +16,7 @@ struct AppOptions {
   std::string learner;             // train the base tasks with it at start (default: exact)
   double speed = 0;                // steps a second for that training (0: full speed)
   bool present = false;            // start in presentation mode
+  std::string folder_memory;        // the file that keeps the file dialogs' last folder ("": none)
   bool first_launch = false;       // no saved layout yet: greet and point to the Tour
   std::string game;                // dsp, discounted or relaxed: open the object game instead of a map
   std::vector<std::string> networks;  // with game: network files, each in place of its task's shipped one

@@ -15,7 +15,8 @@ void map_chooser(const MapContent& s, const UiContext& ui, Commands& out) {
   // a shipped map by its name, a map file by its file name
   const std::string origin = s.map_origin();
   const bool shipped = std::find(names.begin(), names.end(), origin) != names.end();
-  const std::string shown = (shipped ? origin : std::filesystem::path(origin).filename().string()) + (s.edited() ? " (edited)" : "");
+  const std::string file = std::filesystem::path(origin).filename().string(), name = s.world()->map().name;
+  const std::string shown = (shipped ? origin : name.empty() || name == file ? file : name + " (" + file + ")") + (s.edited() ? " (edited)" : "");
   if (ImGui::BeginCombo("map", shown.c_str())) {
     for (const auto& n : names)
       if (ImGui::Selectable(n.c_str(), n == origin)) out.push(cmd::OpenShipped{n});

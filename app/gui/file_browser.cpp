@@ -11,13 +11,14 @@ namespace fs = std::filesystem;
 namespace ta::app {
 
 void FileBrowser::open(const std::string& title, Mode mode, std::vector<std::string> extensions, std::function<std::string(const std::string&)> done,
-                       const std::string& name) {
+                       const std::string& name, const std::string& folder) {
   title_ = title;
   mode_ = mode;
   extensions_ = std::move(extensions);
   done_ = std::move(done);
   std::error_code ec;
-  if (folder_.empty()) folder_ = fs::current_path(ec).string();
+  folder_ = folder.empty() ? fs::current_path(ec).string() : folder;
+  new_folder_.clear();
   name_ = name;
   error_.clear();
   open_ = true;
@@ -44,7 +45,46 @@ void FileBrowser::list() {
   std::sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
 }
 
+bool FileBrowser::confirm() {
+  const std::string path = mode_ == Mode::ChooseFolder ? (name_.empty() ? folder_ : (fs::path(folder_) / name_).string()) : (fs::path(folder_) / name_).string();
+  if (mode_ != Mode::ChooseFolder && name_.empty()) {
+    error_ = "choose a file name";
+    return false;
+  }
+  error_ = done_ ? done_(path) : "";
+  if (error_.empty()) open_ = false;  // the popup closes at its next draw
+  return error_.empty();
+}
+
+void FileBrowser::make_folder() {
+  if (new_folder_ == "." || new_folder_ == ".." || new_folder_.find('/') != std::string::npos) {
+    error_ = "a folder name, without '/': " + new_folder_;
+    return;
+  }
+  const fs::path p = fs::path(folder_) / new_folder_;
+  std::error_code ec;
+  if (fs::exists(p, ec)) {
+    error_ = p.string() + " exists already";
+    return;
+  }
+  if (!fs::create_directory(p, ec)) {
+    error_ = "cannot create " + p.string() + ": " + (ec ? ec.message() : "refused");
+    return;
+  }
+  folder_ = p.string();
+  new_folder_.clear();
+  list();
+}
+
 void FileBrowser::draw() {
+  if (!open_ && popup_) {  // closed between frames (confirm()): the popup closes with it
+    if (ImGui::BeginPopupModal(title_.c_str())) {
+      ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+    }
+    popup_ = false;
+    return;
+  }
   if (!open_) return;
   if (!popup_) {
     ImGui::OpenPopup(title_.c_str());
@@ -53,7 +93,13 @@ void FileBrowser::draw() {
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowSize({vp->Size.x * 0.55f, vp->Size.y * 0.6f}, ImGuiCond_Appearing);
   ImGui::SetNextWindowPos({vp->Size.x * 0.5f, vp->Size.y * 0.5f}, ImGuiCond_Appearing, {0.5f, 0.5f});
-  if (!ImGui::BeginPopupModal(title_.c_str(), &open_)) {
+  // an opaque dialog: the panels behind it do not show through
+  ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];  // grey, so the white fields stand out
+  bg.w = 1.0f;
+  ImGui::PushStyleColor(ImGuiCol_PopupBg, bg);
+  const bool shown = ImGui::BeginPopupModal(title_.c_str(), &open_);
+  ImGui::PopStyleColor();
+  if (!shown) {
     open_ = false;
     return;
   }
@@ -72,6 +118,13 @@ void FileBrowser::draw() {
     folder_ = fs::path(folder_).parent_path().string();
     list();
   }
+  // a new folder inside the one shown, entered at once
+  ImGui::TextUnformatted("New folder:");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-80);
+  const bool create = ImGui::InputText("##new-folder", &new_folder_, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Create") || create) && !new_folder_.empty()) make_folder();
   const float footer = ImGui::GetFrameHeightWithSpacing() * (error_.empty() ? 2.2f : 3.2f);
   ImGui::BeginChild("entries", {0, -footer}, true);
   std::string enter;
@@ -99,18 +152,7 @@ void FileBrowser::draw() {
   if (!error_.empty()) ImGui::TextColored({0.85f, 0.1f, 0.1f, 1}, "%s", error_.c_str());
   else if (!note_.empty()) ImGui::TextDisabled("%s", note_.c_str());
   const char* ok = mode_ == Mode::SaveFile ? "Save" : mode_ == Mode::ChooseFolder ? "Choose this folder" : "Open";
-  if (ImGui::Button(ok)) {
-    const std::string path = mode_ == Mode::ChooseFolder ? (name_.empty() ? folder_ : (fs::path(folder_) / name_).string()) : (fs::path(folder_) / name_).string();
-    if (mode_ != Mode::ChooseFolder && name_.empty()) {
-      error_ = "choose a file name";
-    } else {
-      error_ = done_ ? done_(path) : "";
-      if (error_.empty()) {
-        open_ = false;
-        ImGui::CloseCurrentPopup();
-      }
-    }
-  }
+  if (ImGui::Button(ok) && confirm()) ImGui::CloseCurrentPopup();
   ImGui::SameLine();
   if (ImGui::Button("Cancel")) {
     open_ = false;

@@ -10,9 +10,10 @@ namespace ta::app {
 class FileBrowser {
  public:
   enum class Mode { OpenFile, SaveFile, ChooseFolder };
-  // Opens the dialog; on OK, done(path) runs (and may return an error to show).
+  // Opens the dialog in `folder` (the working directory when empty); on OK, done(path) runs (and
+  // may return an error to show).
   void open(const std::string& title, Mode mode, std::vector<std::string> extensions, std::function<std::string(const std::string&)> done,
-            const std::string& name = "");
+            const std::string& name = "", const std::string& folder = "");
   // Call every frame.
   void draw();
   bool is_open() const { return open_; }
@@ -23,14 +24,23 @@ class FileBrowser {
   }
   const std::string& error() const { return error_; }
   const std::string& note() const { return note_; }
+  const std::string& folder() const { return folder_; }
+  // What OK (Save, Open, Choose) does: runs the action; true when it succeeded and the dialog closes.
+  bool confirm();
+  // The "new folder" field: creates it inside the folder shown and shows it.
+  void create_folder(const std::string& name) {
+    new_folder_ = name;
+    make_folder();
+  }
 
  private:
   void list();
+  void make_folder();  // new_folder_ inside folder_, then shown
   std::string title_;
   Mode mode_ = Mode::OpenFile;
   std::vector<std::string> extensions_;
   std::function<std::string(const std::string&)> done_;
-  std::string folder_, name_, error_, note_;
+  std::string folder_, name_, error_, note_, new_folder_;
   std::vector<std::pair<std::string, bool>> entries_;  // name, is folder
   bool open_ = false, popup_ = false;
 };

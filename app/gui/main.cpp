@@ -174,6 +174,8 @@ int run(Launch& l) {
   } wake_hook;
   l.app.ui_scale = platform.ui_scale();
   l.app.first_launch = !l.capturing() && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
+  // the file dialogs' last folder is kept beside the layout
+  if (!po.ini_path.empty()) l.app.folder_memory = (std::filesystem::path(po.ini_path).parent_path() / "last-folder").string();
   App app(l.app, platform.font());
   app.export_png = [&platform](const ViewFigure& f, const std::string& path, std::string* error) { return platform.export_png(f, path, error); };
   app.export_gif = [&platform](const std::vector<ViewFigure>& frames, int delay, const std::string& path, std::string* error) {

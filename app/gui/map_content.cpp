@@ -74,14 +74,30 @@ bool MapContent::open_map_text(const std::string& text, const std::string& sourc
   }
   BaseTasks b = named_boolean_tasks(m);
   if (b.sets.empty() || b.sets.size() > kMaxBaseTasks) b = generators_from_well_order(m.goals.size());  // as map_generators
+  return open_parsed(std::move(m), source, settings_, b, false);
+}
+
+bool MapContent::open_saved(const std::string& text, const std::string& source, const WorldSettings& s, const BaseTasks& b) {
+  GridMap m;
+  try {
+    m = parse_map(text, source);
+  } catch (const MapError& e) {
+    map_problem_ = {shown_error(e), e.line(), e.column()};
+    return false;
+  }
+  return open_parsed(std::move(m), source, s, b, true);
+}
+
+bool MapContent::open_parsed(GridMap m, const std::string& source, const WorldSettings& s, const BaseTasks& b, bool keep_expression) {
   std::vector<std::vector<Cell>> cells;
-  for (const auto& s : b.sets) cells.push_back(cells_of(m, s));
-  // a new map starts from its first base task, not from the old map's expression
+  for (const auto& set : b.sets) cells.push_back(cells_of(m, set));
+  // a new map starts from its first base task, not from the old map's expression (saved models
+  // keep it when it reads over their tasks)
   const ExpressionState before = expr_;
   const bool opened = undoable(
       [&] {
-        expr_ = {};
-        if (!set_world(std::move(m), settings_, source, b.names, cells)) return false;
+        if (!keep_expression) expr_ = {};
+        if (!set_world(std::move(m), s, source, b.names, cells)) return false;
         edited_ = false;
         return true;
       },

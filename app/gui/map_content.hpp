@@ -45,6 +45,9 @@ class MapContent {
   // generators when it has none). Returns false and sets map_problem() when it cannot be used.
   bool open_map_text(const std::string& text, const std::string& source);
   bool open_map_file(const std::string& path);
+  // A saved model set's map with its settings and base tasks, as one undo step; the history and
+  // the expression stay where they read over those tasks.
+  bool open_saved(const std::string& text, const std::string& source, const WorldSettings& s, const BaseTasks& b);
   bool open_shipped_map(const std::string& name);
   // The draft map's cell edits; base tasks keep their goals by cell.
   bool toggle_wall(Cell c);
@@ -105,6 +108,7 @@ class MapContent {
   void reset_starts();
 
  private:
+  bool open_parsed(GridMap m, const std::string& source, const WorldSettings& s, const BaseTasks& b, bool keep_expression);
   bool set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
                  const std::vector<std::vector<Cell>>& cells);
   bool rebuild_from_draft();

@@ -1,11 +1,13 @@
 // A map document's files: opening maps and saved models, saving the map, the base EVFs and the
 // composed EVF, undo and redo, and the trajectories' animation.
+#include <algorithm>
 #include <filesystem>
 
 #include "support/file_access.hpp"
 #include "learn/learning.hpp"
 #include "map_document.hpp"
 #include "io/model_set.hpp"
+#include "problem/map_catalog.hpp"
 
 namespace fs = std::filesystem;
 
@@ -151,6 +153,7 @@ void MapDocument::load_models(const std::string& path) {
     WorldSettings ws = with_rewards_of(content_.world()->settings, set.spec);
     ws.dense_internal = false;
     ws.slip = 0;
+    // the saved map and its tasks, built aside first: nothing changes unless every file fits
     MapContent next;
     if (!next.open_map_text(set.models.front().map_text, path)) throw std::runtime_error(next.map_problem().message);
     if (!next.apply_settings(ws)) throw std::runtime_error(next.map_problem().message);
@@ -169,8 +172,15 @@ void MapDocument::load_models(const std::string& path) {
       snap->samples += m.samples;
     }
     const io::EvfModel& bounds = set.models[*set.bounds];
-    snap->world = w;
-    snap->generation = next.generation();
+    // a shipped map saved as it ships keeps its name, any other the file it came from (shown
+    // with the map's own name); the expression history stays, and the switch is an undo step
+    const GridMap& saved = w->map();
+    const auto shipped = shipped_map_names();
+    const bool as_shipped = std::find(shipped.begin(), shipped.end(), saved.name) != shipped.end() && load_shipped_map(saved.name).cells == saved.cells;
+    trainer_.cancel();
+    if (!content_.open_saved(set.models.front().map_text, as_shipped ? saved.name : path, ws, next.bases())) throw std::runtime_error(content_.map_problem().message);
+    snap->world = content_.world();
+    snap->generation = content_.generation();
     snap->learner = parse_learner(bounds.learner).value_or(LearnerKind::Exact);
     snap->names = next.bases().names;
     snap->sets = next.bases().sets;
@@ -180,8 +190,6 @@ void MapDocument::load_models(const std::string& path) {
     snap->converged = true;
     const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
     snap->source = "loaded from " + folder.string();
-    trainer_.cancel();
-    content_ = std::move(next);  // (loading is not an undo step: the loaded set replaces the content)
     trained_generation_ = content_.generation();  // loaded: no automatic exact training
     content_.accept(snap);
     editing_ = {};
