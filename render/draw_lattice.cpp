@@ -99,7 +99,8 @@ HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeD
   const float right = (data.hidden_lower || data.hidden_upper) ? max.x - st.size(110) : max.x;
   const float text = st.size(st.text * kHasseLabel);
   HasseLayout out;
-  out.thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h - text * 3.2f);
+  // a third of each level is left between the rows, so the edges between them can be followed
+  out.thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h * 0.7f - text * 3.2f);
   out.centre.resize(data.nodes.size());
   for (std::size_t i = 0; i < data.nodes.size(); ++i) {
     const int r = data.nodes[i].rank, k = per_rank[static_cast<std::size_t>(r)];

@@ -114,16 +114,20 @@ struct PlotData {
 
 // The Boolean table and Hasse diagram of the generated tasks (thesis Figs. 3.6, 5.10, 5.11).
 struct LatticeNode {
-  std::vector<bool> bits;  // per goal, in the well order
+  GoalSet goals;           // the task's desired goals
+  std::vector<bool> bits;  // per goal, in the thesis's well order (thesis_goal_order)
   std::string expression;  // unicode
   CellGrid thumbnail;      // rewards or composed values
   int rank = 0;            // number of desired goals
   bool highlighted = false;  // drawn with a frame (the app's current task)
 };
+// The thesis's well order of the goals (its Table 3.2b and Fig. 3.6): label 0 is the last goal in
+// reading order, so on Four Rooms the bits read d c b a and L = 0101, T = 0011 as in the thesis.
+std::vector<std::size_t> thesis_goal_order(std::size_t goals);
 struct LatticeData {
-  std::vector<std::string> goal_labels;
+  std::vector<std::string> goal_labels;  // in the thesis's well order
   std::vector<std::string> base_names;
-  std::vector<std::vector<bool>> base_bits;  // [base][goal]
+  std::vector<std::vector<bool>> base_bits;  // [base][goal in the well order]
   std::vector<LatticeNode> nodes;
   std::vector<std::pair<std::size_t, std::size_t>> edges;  // covers (lower, upper)
   std::size_t hidden_lower = 0, hidden_upper = 0;             // neighbours left out for space

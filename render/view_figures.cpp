@@ -193,6 +193,13 @@ Figure hasse_figure(const LatticeData& data, const std::string& title, const Sca
     const auto [lo, hi] = area(st, size);
     draw_hasse(dl, st, lo, hi, data, scale);
     draw_colorbar(dl, st, {size.x - st.size(95), st.size(60)}, {size.x - st.size(8), st.size(420)}, scale, bar_label);
+    // the order the bit strings are written in, as the thesis's well order has it
+    if (!data.goal_labels.empty() && data.goal_labels.size() <= 12) {
+      std::string order;
+      for (const auto& g : data.goal_labels) order += g + " ";
+      draw_text(dl, st, {size.x - st.size(95), st.size(440)}, st.text * 0.8f, kInk, "bits: goals");
+      draw_text(dl, st, {size.x - st.size(95), st.size(440) + st.size(st.text)}, st.text * 0.8f, kInk, order);
+    }
   };
   f.hasse = [=](const Style& st, ImVec2 size) {
     const auto [lo, hi] = area(st, size);

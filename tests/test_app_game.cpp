@@ -205,6 +205,19 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   // the command line, same setting, task, seed and steps: the same weights, bit for bit
   const std::string out = temp_path("taskalgebra-live-blue.npz");
   check_cli_trains_the_same(blue.network, "--setting dsp --task Blue --steps 1200 --seed 2", out);
+  // the finished run is shown while its network is in the set; one click brings the shipped one back
+  run(app, 2);
+  CHECK(app.rect("game-progress"));
+  CHECK(app.rect("game-curve"));
+  REQUIRE(app.rect("game-restore-Blue"));
+  click(app, app.rect("game-restore-Blue")->centre());
+  run(app, 2);
+  CHECK(app.notice() == "the shipped Blue network is back in the set");
+  CHECK(std::any_of(game_content(app)->networks().begin(), game_content(app)->networks().end(),
+                    [&](const NetworkInfo& n) { return n.task == "Blue" && std::filesystem::path(n.file).filename() == "Blue.npz" && n.file != out; }));
+  CHECK(game_content(app)->trained_in_app().empty());
+  CHECK_FALSE(app.rect("game-progress"));  // the run is forgotten once its network left the set
+  CHECK_FALSE(app.rect("game-restore-Blue"));
   // the CLI's file loaded into the app (Base tasks > Load network...) takes Blue's place, and the
   // views are computed again for it
   const auto before = game_doc(app)->figure_data();
@@ -216,6 +229,12 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   CHECK(game_doc(app)->figure_data() != before);
   CHECK(game_doc(app)->figure_data()->views_key == game_content(app)->views_key());
   std::remove(out.c_str());
+  // what this setting said does not stay in another
+  click(app, app.rect("game-discounted")->centre());
+  run(app, 3);
+  REQUIRE(game_content(app));
+  CHECK(game_content(app)->setting() == game::Setting::Discounted);
+  CHECK(app.notice().empty());
 }
 
 TEST_CASE("the object game, relaxed: a live training follows the shipped networks' recipe, so it joins their set") {

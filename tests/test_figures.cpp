@@ -2,7 +2,9 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <bitset>
 #include <fstream>
+#include <map>
 #include <set>
 
 #include "evf/exact_solver.hpp"
@@ -14,6 +16,8 @@
 #include "io/network_set_file.hpp"
 #include "game/sprites.hpp"
 #include "canonical.hpp"
+#include "algebra/task_lattice.hpp"
+#include "figure_data.hpp"
 #include "problem/map_catalog.hpp"
 #include "offscreen.hpp"
 
@@ -302,4 +306,30 @@ TEST_CASE("the game's views: the difference row is the networks' values less the
   CHECK(img.at(static_cast<int>(wall.x), static_cast<int>(wall.y)) == Rgba{board.at(4, 4, 0), board.at(4, 4, 1), board.at(4, 4, 2), 255});
   REQUIRE(paths.size() == 1);
   CHECK(paths[0].stopped);  // Blue from (4, 1): the shipped network collects a blue object
+}
+
+TEST_CASE("the Boolean table and the Hasse diagrams write bits in the thesis's well order (Fig. 3.6: L = 0101, T = 0011), rows from 0000 up") {
+  const GridMap m = load_shipped_map("four-rooms");
+  const GridDomain d(m);
+  const TaskLattice lattice(4, named_boolean_tasks(m));
+  const render::LatticeData data = render::lattice_table(d, lattice, RewardSpec::dsp(d.diameter()));
+  CHECK(data.goal_labels == std::vector<std::string>{"d", "c", "b", "a"});
+  auto bits = [](const std::vector<bool>& b) {
+    std::string s;
+    for (bool x : b) s += x ? '1' : '0';
+    return s;
+  };
+  std::map<std::string, std::string> of;
+  for (const auto& n : data.nodes) of[n.expression] = bits(n.bits);
+  CHECK(of["L"] == "0101");
+  CHECK(of["T"] == "0011");
+  CHECK(of["T ∧ L"] == "0001");  // goal a, top left: the thesis's label 3
+  REQUIRE(data.nodes.size() == 16);
+  for (std::size_t i = 0; i < 16; ++i) {
+    CAPTURE(i);
+    CHECK(bits(data.nodes[i].bits) == std::bitset<4>(i).to_string());  // the thesis's row order
+  }
+  // the edges still join a task to the tasks that cover it (one goal more)
+  for (const auto& [lo, hi] : data.edges) CHECK(data.nodes[hi].goals.count() == data.nodes[lo].goals.count() + 1);
+  CHECK(data.edges.size() == 32);
 }

@@ -107,9 +107,16 @@ void App::frame() {
   ++frames_;
   Commands out;
   shortcuts(out);
-  // a presenter's arrow keys step the Tour rather than move the keyboard focus
+  // a presenter's arrow keys step the Tour rather than move the keyboard focus: keyboard
+  // navigation is off while presenting and as it was afterwards
   ImGuiIO& io = ImGui::GetIO();
-  io.ConfigFlags = presenting_ ? io.ConfigFlags & ~ImGuiConfigFlags_NavEnableKeyboard : io.ConfigFlags | ImGuiConfigFlags_NavEnableKeyboard;
+  if (presenting_ && !nav_suspended_) {
+    nav_was_on_ = io.ConfigFlags & ImGuiConfigFlags_NavEnableKeyboard;
+    io.ConfigFlags &= ~ImGuiConfigFlags_NavEnableKeyboard;
+  } else if (!presenting_ && nav_suspended_ && nav_was_on_) {
+    io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+  }
+  nav_suspended_ = presenting_;
   if (!presenting_) menu_bar(out);
   const auto layout = default_layout(display);
   const ImGuiCond cond = refit_ ? ImGuiCond_Always : ImGuiCond_FirstUseEver;

@@ -95,6 +95,7 @@ class App {
   bool quit_ = false;
   bool show_help_ = false;
   bool presenting_ = false;
+  bool nav_suspended_ = false, nav_was_on_ = false;  // keyboard navigation, off while presenting
   FileBrowser browser_;
   DocumentsFolder documents_folder_;
   std::map<std::string, Rect> rects_;

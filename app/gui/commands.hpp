@@ -20,6 +20,7 @@ namespace ta::app::cmd {
 // --- learning the base tasks: a map's EVFs (by a learner) or one of the game's networks
 struct Train { std::optional<LearnerKind> learner; bool paused = false; };  // nullopt: the learner chosen in Base tasks
 struct TrainNetwork { std::string task; long steps; std::uint64_t seed; };
+struct RestoreShipped { std::string task; };  // the game: the shipped network of a task back in the set
 struct StepTraining {};  // one chunk while paused (or a paused start)
 struct PauseTraining {};
 struct ResumeTraining {};
@@ -64,7 +65,7 @@ struct Quit {};
 
 namespace ta::app {
 
-using Command = std::variant<cmd::Train, cmd::TrainNetwork, cmd::StepTraining, cmd::PauseTraining, cmd::ResumeTraining, cmd::CancelTraining, cmd::SetSpeed,
+using Command = std::variant<cmd::Train, cmd::TrainNetwork, cmd::RestoreShipped, cmd::StepTraining, cmd::PauseTraining, cmd::ResumeTraining, cmd::CancelTraining, cmd::SetSpeed,
                              cmd::Compose, cmd::SelectView, cmd::SelectGameView, cmd::SetPicked, cmd::ToggleObject, cmd::AddStart, cmd::ResetStarts, cmd::TogglePlay,
                              cmd::CheckLaws, cmd::RunExperiment, cmd::CancelAnalysis, cmd::OpenShipped, cmd::ApplySettings, cmd::SetTool, cmd::AddTask,
                              cmd::RemoveTask, cmd::UseGenerators, cmd::EditCell, cmd::Undo, cmd::Redo, cmd::OpenGame, cmd::CloseGame, cmd::NewLayout,

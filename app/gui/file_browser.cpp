@@ -76,6 +76,25 @@ void FileBrowser::make_folder() {
   list();
 }
 
+void FileBrowser::folder_rows() {
+  ImGui::TextUnformatted("Folder:");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-80);
+  if (ImGui::InputText("##folder", &folder_, ImGuiInputTextFlags_EnterReturnsTrue)) list();
+  ImGui::SameLine();
+  if (ImGui::Button("Up")) {
+    folder_ = fs::path(folder_).parent_path().string();
+    list();
+  }
+  // a new folder inside the one shown, entered at once
+  ImGui::TextUnformatted("New folder:");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-80);
+  const bool create = ImGui::InputText("##new-folder", &new_folder_, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Create") || create) && !new_folder_.empty()) make_folder();
+}
+
 void FileBrowser::draw() {
   if (!open_ && popup_) {  // closed between frames (confirm()): the popup closes with it
     if (ImGui::BeginPopupModal(title_.c_str())) {
@@ -109,22 +128,7 @@ void FileBrowser::draw() {
     ImGui::EndPopup();
     return;
   }
-  ImGui::TextUnformatted("Folder:");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-80);
-  if (ImGui::InputText("##folder", &folder_, ImGuiInputTextFlags_EnterReturnsTrue)) list();
-  ImGui::SameLine();
-  if (ImGui::Button("Up")) {
-    folder_ = fs::path(folder_).parent_path().string();
-    list();
-  }
-  // a new folder inside the one shown, entered at once
-  ImGui::TextUnformatted("New folder:");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(-80);
-  const bool create = ImGui::InputText("##new-folder", &new_folder_, ImGuiInputTextFlags_EnterReturnsTrue);
-  ImGui::SameLine();
-  if ((ImGui::Button("Create") || create) && !new_folder_.empty()) make_folder();
+  folder_rows();
   const float footer = ImGui::GetFrameHeightWithSpacing() * (error_.empty() ? 2.2f : 3.2f);
   ImGui::BeginChild("entries", {0, -footer}, true);
   std::string enter;

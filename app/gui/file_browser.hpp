@@ -36,6 +36,7 @@ class FileBrowser {
  private:
   void list();
   void make_folder();  // new_folder_ inside folder_, then shown
+  void folder_rows();  // the folder field with Up, and the new-folder field
   std::string title_;
   Mode mode_ = Mode::OpenFile;
   std::vector<std::string> extensions_;

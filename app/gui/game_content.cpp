@@ -9,6 +9,7 @@
 #include "io/network_set_file.hpp"
 #include "support/rng.hpp"
 
+#include <filesystem>
 #include <sstream>
 #include <utility>
 
@@ -90,6 +91,19 @@ std::string GameContent::accept(const NetworkSnapshot& trained) {
   const std::string task = trained.task == "SUP" ? "1" : trained.task;
   return replace({task, trained.network, trained.goals}, trained.values,
                  {trained.task, trained.finished ? "trained in the app" : "training in the app", trained.steps, trained.log});
+}
+
+std::string GameContent::restore_shipped(const std::string& task) {
+  for (const std::string& file : io::shipped_network_paths(setting_))
+    if (std::filesystem::path(file).stem() == task) return load(file);
+  return "no shipped " + task + " network in the " + game::setting_name(setting_) + " setting";
+}
+
+std::vector<std::string> GameContent::trained_in_app() const {
+  std::vector<std::string> out;
+  for (const NetworkInfo& n : info_)
+    if (n.file.ends_with("in the app")) out.push_back(n.task);
+  return out;
 }
 
 bool GameContent::compose(const std::string& text) {

@@ -37,6 +37,10 @@ class GameContent {
   std::string load(const std::string& file);
   // The same for a network trained in the app (at every report): the views follow it.
   std::string accept(const NetworkSnapshot& trained);
+  // The setting's shipped network of a task (Blue, ..., SUP) back in its place; "" or why not.
+  std::string restore_shipped(const std::string& task);
+  // The networks trained (or being trained) in the app, by task.
+  std::vector<std::string> trained_in_app() const;
 
   // --- the expression (over Blue, Purple, Beige, Square, Circle), or a temporal formula over them
   bool compose(const std::string& text);

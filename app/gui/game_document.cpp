@@ -52,6 +52,11 @@ Next GameDocument::apply(const Command& command) {
   Next next;
   std::visit(Overloaded{
                  [&](const cmd::TrainNetwork& c) { train(c.task, c.steps, c.seed); },
+                 [&](const cmd::RestoreShipped& c) {
+                   if (trainer_.busy()) return;  // a training in progress would put its network back at once
+                   const std::string error = content_.restore_shipped(c.task);
+                   notice_ = error.empty() ? "the shipped " + c.task + " network is back in the set" : "error: " + error;
+                 },
                  [&](const cmd::PauseTraining&) { trainer_.pause(); },
                  [&](const cmd::ResumeTraining&) { trainer_.resume(); },
                  [&](const cmd::CancelTraining&) { trainer_.cancel(); },
@@ -79,6 +84,7 @@ Next GameDocument::apply(const Command& command) {
                  },
                  [&](const cmd::OpenGame& c) {
                    if (c.setting == content_.setting()) return;
+                   notice_.clear();  // what this setting said does not stay in the next
                    if (auto g = open_game_document(notice_, c.setting)) next = Next::replace(std::move(g));
                  },
                  [&](const cmd::CloseGame&) { next = Next::close(); },

@@ -82,20 +82,30 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     if (ImGui::Button("Cancel")) out.push(cmd::CancelTraining{});
     ui.remember("game-cancel");
     ImGui::EndDisabled();
-    if (training.state != JobState::Idle) {
+    // a finished or cancelled run is shown while its network is in the set, and forgotten after
+    const std::vector<std::string> in_app = g.trained_in_app();
+    if (active || (training.state != JobState::Idle && !in_app.empty())) {
       progress_bar(training.fraction, "");
       ui.remember("game-progress");
       ImGui::TextWrapped("%s", training.detail.c_str());
       ImGui::Text("%s: %.0f steps/s, %.0f s", job_state_name(training.state), training.samples_per_second, training.seconds);
     }
-    // the learning curve of the network being trained (or last trained)
+    // the learning curve of the network being trained (or last trained), with room to read it
+    const char* judged = g.setting() == game::Setting::Relaxed ? "success rate" : "optimal fraction";
     for (const NetworkInfo& n : g.networks())
-      if (n.file.find("in the app") != std::string::npos && !n.log.empty()) {
+      if (n.file.ends_with("in the app") && !n.log.empty()) {
         std::vector<float> y;
         for (const auto& [steps, f] : n.log) y.push_back(static_cast<float>(f));
-        ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, (n.task + " (judged every " + std::to_string(judge_every(g.setting())) + " steps)").c_str(), 0.0f, 1.0f,
-                         {-1, ImGui::GetFontSize() * 2.5f});
+        wrapped_disabled(n.task + ": " + judged + " from 0 to 1, judged every " + thousands(judge_every(g.setting())) + " steps; now " +
+                         std::to_string(static_cast<int>(std::lround(100 * y.back()))) + "% after " + thousands(n.log.back().first));
+        ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f, {-1, ImGui::GetFontSize() * 6});
         ui.remember("game-curve");
+      }
+    // a network trained here (finished or cancelled) makes way for the shipped one in one click
+    if (!active)
+      for (const std::string& task : in_app) {
+        if (ImGui::Button(("Restore the shipped " + task + " network").c_str())) out.push(cmd::RestoreShipped{task});
+        ui.remember("game-restore-" + task);
       }
   }
   ImGui::End();

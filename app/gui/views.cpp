@@ -179,11 +179,7 @@ render::LatticeData lattice_for(const MapContent& s, bool* whole) {
   render::LatticeData data = *whole ? render::lattice_table(d, s.lattice(), s.world()->family.spec())
                                     : render::lattice_neighbourhood(d, s.lattice(), current ? *current : GoalSet(d.goal_count()), s.world()->family.spec());
   // frame the task the expression composes
-  for (auto& n : data.nodes) {
-    bool same = current.has_value();
-    for (std::size_t g = 0; same && g < n.bits.size(); ++g) same = n.bits[g] == current->contains(g);
-    n.highlighted = same;
-  }
+  for (auto& n : data.nodes) n.highlighted = current && n.goals == *current;
   return data;
 }
 
