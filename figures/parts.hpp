@@ -18,7 +18,9 @@ render::Figure compose_six(TaskClass c);
 render::Figure policy_of_xor();
 render::Figure action_values_of_l();
 render::Figure evf_compose_xy(TaskClass c);
-render::Figure evf_compose_xy_boolean();
+render::Figure evf_compose_xy_boolean(TaskClass c);
+render::Figure evf_xy(TaskClass c);
+render::Figure rewards_dense_negations();  // Fig. 3.2  // the xy-plane's left task: EVF, action values, policy (Figs. 4.3, 4.4)
 render::Figure compose_dense();
 // lattice and counting figures (lattice_figures.cpp)
 render::Figure boolean_table();

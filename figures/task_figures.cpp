@@ -73,6 +73,16 @@ render::Figure rewards_dense() {
   return reward_row("De Morgan task algebra: dense rewards on the xy-plane", panels, 1400, 330);
 }
 
+render::Figure rewards_dense_negations() {
+  const Scenario xy("xy-plane", TaskClass::Dsp);
+  std::vector<Panel> panels;
+  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
+           {"!Left_dense", "¬L (right)"}, {"!Down_dense", "¬D (top)"}, {"!(Left_dense | Down_dense)", "¬(L ∨ D)"}, {"Left_dense ^ Down_dense", "L ⊻ D"},
+           {"Left_dense | Right_dense | Down_dense | Top_dense", "L ∨ R ∨ D ∨ T"}, {"Left_dense & Right_dense & Down_dense & Top_dense", "L ∧ R ∧ D ∧ T"}})
+    panels.push_back({title, render::goal_rewards(xy.domain, xy.task_of(expr)), {}});
+  return reward_row("De Morgan task algebra: negations and their compositions, dense rewards on the xy-plane", panels, 1400, 330);
+}
+
 render::Figure rewards_boolean_xy() {
   const Scenario xy("xy-plane", TaskClass::Dsp);
   std::vector<Panel> panels;

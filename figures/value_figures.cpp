@@ -41,6 +41,45 @@ render::Figure policy_of_xor() {
   return render::policy_figure(p, "L ⊻ T", render::scale_of({&p.values}, render::ColorMap::Viridis));
 }
 
+render::Figure evf_xy(TaskClass c) {
+  const SolvedScenario xy("xy-plane", c);
+  const Evf left = xy.evf_of("Left");
+  render::EvfGridData evf = render::evf_grid(xy.domain, left);
+  evf.legend = false;
+  for (auto& p : evf.panels) p.label.clear();  // 121 goals: the panel's place says which
+  const double clip = c == TaskClass::Dsp ? xy.family.spec().rbar_min : render::kNoValue;
+  const render::Scale evf_scale = render::value_scale(render::grids_of(evf), std::nullopt, clip);
+  const render::ActionValueData actions = render::action_values(xy.domain, left);
+  const render::Scale q_scale = render::actions_scale(actions, render::ColorMap::Viridis);
+  const render::PolicyData policy = render::policy_of(xy.domain, left);
+  const std::string cls = class_name(c);
+  render::Figure f;
+  f.width = 2000;
+  f.height = 700;
+  f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
+    render::draw_title(dl, st, size, "The EVF of going left on the xy-plane (" + cls + "): the EVF, the action values and the policy it gives");
+    const float top = st.size(44), sub = st.size(st.text) * 1.6f, bar = st.size(100), pad = st.size(16);
+    // three square panels, (a) with its colour bar, (b) and (c) sharing theirs
+    const float side = std::floor(std::min(size.y - top - sub - st.size(12), (size.x - 2 * bar - 4 * pad) / 3));
+    const float y = top + sub;
+    float x = pad;
+    auto subtitle = [&](float at, const std::string& s) { render::draw_text(dl, st, {at + side / 2, top}, st.text, render::kInk, s, 0.5f); };
+    subtitle(x, "(a) V̄(s, g): one map per goal g, at g's place");
+    render::draw_evf_grid(dl, st, {x, y}, {x + side, y + side}, evf, evf_scale);
+    render::draw_colorbar(dl, st, {x + side + pad / 2, y}, {x + side + bar - pad / 2, y + side}, evf_scale, "V̄(s, g)");
+    x += side + bar + pad;
+    subtitle(x, "(b) Q(s, a) = max_g Q̄(s, g, a)");
+    render::draw_action_values(dl, st, render::layout_grid({x, y}, {x + side, y + side}, actions.rows, actions.cols), actions, q_scale);
+    x += side + pad;
+    subtitle(x, "(c) V(s) and the greedy action");
+    const render::GridLayout g = render::layout_grid({x, y}, {x + side, y + side}, policy.values.rows, policy.values.cols);
+    render::draw_grid(dl, st, g, policy.values, q_scale);
+    render::draw_policy(dl, st, g, policy.action, policy.values);
+    render::draw_colorbar(dl, st, {x + side + pad / 2, y}, {x + side + bar - pad / 2, y + side}, q_scale, "Q(s, a), V(s)");
+  };
+  return f;
+}
+
 render::Figure action_values_of_l() {
   const SolvedScenario fr("four-rooms", TaskClass::Dsp);
   const render::ActionValueData data = render::action_values(fr.domain, fr.evf_of("L"));
@@ -87,8 +126,8 @@ render::Figure evf_compose_xy(TaskClass c) {
                                 set.evfs, set.scale, 5, 2000, 900);
 }
 
-render::Figure evf_compose_xy_boolean() {
-  const SolvedScenario xy("xy-plane", TaskClass::Dsp);
+render::Figure evf_compose_xy_boolean(TaskClass c) {
+  const SolvedScenario xy("xy-plane", c);
   const std::vector<std::pair<std::string, std::string>> exprs{
       {"Left", "L"}, {"Down", "D"}, {"Left | Down", "L ∨ D"}, {"Left & Down", "L ∧ D"}, {"!Left", "¬L"}, {"(Left & !Left) & (Down & !Down)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}};
   const EvfSet set = xy_evfs(xy, exprs);
@@ -103,7 +142,7 @@ render::Figure evf_compose_xy_boolean() {
   f.colors = set.scale;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     const float split = size.y * 0.72f;
-    render::draw_title(dl, st, size, "Boolean EVFs of left (L) and down (D) on the xy-plane and their compositions (dsp)");
+    render::draw_title(dl, st, size, "Boolean EVFs of left (L) and down (D) on the xy-plane and their compositions (" + std::string(class_name(c)) + ")");
     render::draw_evf_set(dl, st, {st.size(12), st.size(40)}, {size.x - st.size(120), split}, set.evfs, set.scale, 3);
     render::draw_colorbar(dl, st, {size.x - st.size(100), st.size(44)}, {size.x - st.size(8), split}, set.scale, "V̄(s, g)");
     render::draw_panel_row(dl, st, {size.x, size.y - split}, "Their task rewards", rewards, reward_scale, "goal reward", {0, split});

@@ -210,6 +210,7 @@ TEST_CASE("the object game: a network trained live in the app has the weights dq
   CHECK(app.rect("game-progress"));
   CHECK(app.rect("game-curve"));
   REQUIRE(app.rect("game-restore-Blue"));
+  REQUIRE(inside(*app.rect("game-restore-Blue"), panel("Base tasks")));  // in view, where a click reaches it
   click(app, app.rect("game-restore-Blue")->centre());
   run(app, 2);
   CHECK(app.notice() == "the shipped Blue network is back in the set");

@@ -82,8 +82,14 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     if (ImGui::Button("Cancel")) out.push(cmd::CancelTraining{});
     ui.remember("game-cancel");
     ImGui::EndDisabled();
-    // a finished or cancelled run is shown while its network is in the set, and forgotten after
+    // a network trained here (finished or cancelled) makes way for the shipped one in one click
     const std::vector<std::string> in_app = g.trained_in_app();
+    if (!active)
+      for (const std::string& task : in_app) {
+        if (ImGui::Button(("Restore the shipped " + task + " network").c_str())) out.push(cmd::RestoreShipped{task});
+        ui.remember("game-restore-" + task);
+      }
+    // a finished or cancelled run is shown while its network is in the set, and forgotten after
     if (active || (training.state != JobState::Idle && !in_app.empty())) {
       progress_bar(training.fraction, "");
       ui.remember("game-progress");
@@ -100,12 +106,6 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
                          std::to_string(static_cast<int>(std::lround(100 * y.back()))) + "% after " + thousands(n.log.back().first));
         ImGui::PlotLines("##curve", y.data(), static_cast<int>(y.size()), 0, nullptr, 0.0f, 1.0f, {-1, ImGui::GetFontSize() * 6});
         ui.remember("game-curve");
-      }
-    // a network trained here (finished or cancelled) makes way for the shipped one in one click
-    if (!active)
-      for (const std::string& task : in_app) {
-        if (ImGui::Button(("Restore the shipped " + task + " network").c_str())) out.push(cmd::RestoreShipped{task});
-        ui.remember("game-restore-" + task);
       }
   }
   ImGui::End();
