@@ -48,7 +48,7 @@ render::PlotData forty_goals_plot(const FortyGoalSamples& f) {
 std::vector<render::BoxPlotData> relaxed_boxes(const RelaxedResult& res) {
   std::vector<render::BoxPlotData> plots;
   for (const auto& s : res.settings) {
-    render::BoxPlotData p{s.name, "return", {}};
+    render::BoxPlotData p{s.name, "return", {}, "fail", 1.0, ""};
     for (const auto& t : s.tasks) {
       std::vector<std::string> names;
       const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);
@@ -62,7 +62,8 @@ std::vector<render::BoxPlotData> relaxed_boxes(const RelaxedResult& res) {
 
 render::PlotData slip_plot(const RelaxedResult& res) {
   render::PlotData slip{"Slip: composed vs optimal expected return", "slip probability", "mean return over starts and tasks", false, {}};
-  Series c{"composed", {}, {}, {}, kEvfColor}, o{"optimal", {}, {}, {}, kModelColor};
+  // the optimum dashed on top: where composition is optimal the two lines coincide
+  Series c{"composed", {}, {}, {}, kEvfColor}, o{"optimal (dashed, on top)", {}, {}, {}, kModelColor, true};
   for (const auto& p : res.slip) {
     c.x.push_back(p.slip);
     c.y.push_back(p.composed_mean_return);

@@ -96,7 +96,7 @@ RangedBoxPlot game_return_gaps(dqn::NetworkSet& set) {
   for (const StartReturns& sr : r.returns) everywhere += sr.optimal_starts == sr.returns.size();
   BoxPlotData plot{"All 64 tasks composed from Blue, Purple and Square (" + std::string(game::setting_name(set.setting())) +
                        "): return gaps over the 58 starts; " + std::to_string(everywhere) + " of " + std::to_string(r.tasks.size()) + " optimal from every start",
-                   "V*(s) − return", {}, "off", 0.25};
+                   "V*(s) − return", {}, "off", 0.25, ""};
   for (std::size_t t = 0; t < r.tasks.size(); ++t) {
     const StartReturns& sr = r.returns[t];
     std::vector<double> gaps;
@@ -105,12 +105,16 @@ RangedBoxPlot game_return_gaps(dqn::NetworkSet& set) {
     // whiskers to the extremes: a few non-optimal starts are what this figure is for
     plot.boxes.push_back({bits_of(r.goals[t]), g.q1, g.median, g.q3, g.min, g.max, sr.returns.size(), sr.returns.size() - sr.optimal_starts, false, 0});
   }
+  // flat boxes at 0 are the result, not a blank chart: the plot says so
+  if (everywhere == r.tasks.size())
+    plot.note = "Every box is flat at 0: from each of the " + std::to_string(r.returns.empty() ? 0 : r.returns[0].returns.size()) +
+                " starts, each composed task's greedy return equals the optimum V*(s)";
   return with_range(std::move(plot));
 }
 
 RangedBoxPlot game_evf_errors(dqn::NetworkSet& set) {
   const dqn::ComposedResult r = dqn::evaluate_composed(set, dqn::all_game_tasks());
-  BoxPlotData plot{"The same tasks' EVF error: the largest |Q_net − Q*| over states, goals and actions", "EVF error", {}, "off", 0.25};
+  BoxPlotData plot{"The same tasks' EVF error: the largest |Q_net − Q*| over states, goals and actions", "EVF error", {}, "off", 0.25, ""};
   for (std::size_t t = 0; t < r.tasks.size(); ++t) {
     const double e = r.scores[t].evf_error_max();
     plot.boxes.push_back({bits_of(r.goals[t]), 0.0, e, e, 0.0, e, 1, 0, false, 0});

@@ -1,5 +1,7 @@
 // The Boolean table and Hasse diagrams of the tasks L and T generate, the 40-goal neighbourhood,
 // and the counts of solvable tasks (thesis Figs. 3.6, 5.5, 5.10).
+#include <cmath>
+
 #include "parts.hpp"
 #include "algebra/poset_examples.hpp"
 #include "experiments/scenarios.hpp"
@@ -66,6 +68,12 @@ render::Figure solvable() {
     }
   }
   counts.series = {b, d, n};
+  // the two lines the Boolean one flattens, on a scale of their own (counts, not log10 counts)
+  render::PlotData small{"The same without the Boolean line (2^16 tasks at 4 learned), log scale", "tasks learned", "tasks solvable", true, {}};
+  for (render::Series s : {d, n}) {
+    for (double& y : s.y) y = std::round(std::pow(10.0, y));
+    small.series.push_back(std::move(s));
+  }
   render::PlotData need{"Base tasks needed (thesis Fig. 5.5b)", "number of goals", "tasks to learn", false, {}};
   render::Series nb{"Boolean task algebra", {}, {}, {}, boolean_color}, nd{"Disjunction only", {}, {}, {}, disjunction_color};
   std::vector<std::size_t> goals;
@@ -78,11 +86,15 @@ render::Figure solvable() {
   }
   need.series = {nb, nd};
   render::Figure f;
-  f.width = 1200;
+  f.width = 1800;
   f.height = 460;
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
-    render::draw_plot(dl, st, {st.size(10), st.size(8)}, {size.x / 2 - st.size(10), size.y - st.size(4)}, counts);
-    render::draw_plot(dl, st, {size.x / 2 + st.size(10), st.size(8)}, {size.x - st.size(10), size.y - st.size(4)}, need);
+    const float w = size.x / 3;
+    int i = 0;
+    for (const render::PlotData* p : {&counts, &small, &need}) {
+      render::draw_plot(dl, st, {w * static_cast<float>(i) + st.size(10), st.size(8)}, {w * static_cast<float>(i + 1) - st.size(10), size.y - st.size(4)}, *p);
+      ++i;
+    }
   };
   return f;
 }

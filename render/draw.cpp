@@ -205,7 +205,8 @@ void draw_evf_grid(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, cons
   const float px = st.size(st.text * 0.8f), box = px * 0.9f;
   float x = min.x;
   const float y = bottom + st.size(6);
-  dl->AddRectFilled({x, y}, {x + box, y + box}, Rgba{120, 120, 120, 255}.packed());
+  // the swatch as the panels draw it: a white frame on a cell of the scale's colours
+  dl->AddRectFilled({x - box * 0.25f, y - box * 0.25f}, {x + box * 1.25f, y + box * 1.25f}, col(scale.color(scale.lo + 0.25 * (scale.hi - scale.lo))));
   dl->AddRect({x, y}, {x + box, y + box}, col(kBackground), 0, 0, std::max(1.5f, box * 0.2f));
   x += box + st.size(5);
   const std::string own = "the panel's own goal g: values of ending there";

@@ -23,6 +23,8 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
     draw_text(dl, st, {a.x - st.size(4), py(y) - st.size(text) / 2}, text, kInk, buf, 1.0f);
   }
   draw_text(dl, st, {min.x, a.y - st.size(text) * 1.5f}, text, kInk, plot.y_label);
+  if (!plot.note.empty())
+    draw_text(dl, st, {(a.x + b.x) / 2, a.y + (b.y - a.y) * 0.4f}, st.text, Rgba{20, 110, 40, 255}, plot.note, 0.5f, (b.x - a.x) * 0.9f);
   const float w = (b.x - a.x) / static_cast<float>(std::max<std::size_t>(1, plot.boxes.size()));
   // labels wider than a box take turns on up to three rows, so neighbours do not collide
   ImFont* font = st.font ? st.font : ImGui::GetFont();
@@ -55,8 +57,12 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
       dl->AddQuadFilled({m.x, m.y - r}, {m.x + r, m.y}, {m.x, m.y + r}, {m.x - r, m.y}, kGoal.packed());
     }
     if (bx.failures > 0) {
-      const float row = static_cast<float>(i % static_cast<std::size_t>(failure_rows)) * st.size(text * 0.9f) * 1.1f;
-      draw_text(dl, st, {cx, a.y + st.size(2) + row}, text * 0.9f, Rgba{200, 30, 30, 255}, failure_text(bx, short_failures), 0.5f);
+      // just above its box's top whisker, inside the plot
+      const float line = st.size(text * 0.9f) * 1.1f, row = static_cast<float>(i % static_cast<std::size_t>(failure_rows)) * line;
+      const float y = std::clamp(py(bx.whisker_high) - st.size(4) - line * static_cast<float>(failure_rows) + row, a.y + st.size(2) + row, b.y - line);
+      const std::string words = failure_text(bx, short_failures);
+      const float half = font->CalcTextSizeA(st.size(text * 0.9f), FLT_MAX, 0.0f, words.c_str()).x / 2 + st.size(2);
+      draw_text(dl, st, {std::clamp(cx, a.x + half, std::max(a.x + half, b.x - half)), y}, text * 0.9f, Rgba{200, 30, 30, 255}, words, 0.5f);
     }
     // the task's expression under the axis
     draw_text(dl, st, {cx, b.y + st.size(4) + static_cast<float>(i % static_cast<std::size_t>(label_rows)) * st.size(text) * 1.1f}, text, kInk, bx.label, 0.5f);
@@ -125,7 +131,25 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
   }
   draw_text(dl, st, {(a.x + b.x) / 2, b.y + st.size(26)}, st.text, kInk, plot.x_label, 0.5f);
   draw_text(dl, st, {min.x, a.y - st.size(st.text) * 1.4f}, st.text, kInk, plot.y_label);
-  for (const auto& s : plot.series) {
+  // a dashed line from p to q: dashes and gaps of `dash` pixels
+  auto dashed_line = [&](ImVec2 p, ImVec2 q, Rgba colour, float dash) {
+    const float len = std::hypot(q.x - p.x, q.y - p.y);
+    for (float t = 0; t < len; t += 2 * dash) {
+      const float e = std::min(len, t + dash);
+      dl->AddLine({p.x + (q.x - p.x) * t / len, p.y + (q.y - p.y) * t / len}, {p.x + (q.x - p.x) * e / len, p.y + (q.y - p.y) * e / len}, colour.packed(), st.size(2.5f));
+    }
+  };
+  std::vector<const Series*> order;  // dashed references last, on top
+  for (const auto& s : plot.series)
+    if (!s.dashed) order.push_back(&s);
+  for (const auto& s : plot.series)
+    if (s.dashed) order.push_back(&s);
+  for (const Series* sp : order) {
+    const Series& s = *sp;
+    if (s.dashed) {
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dashed_line(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color, st.size(7));
+      continue;
+    }
     if (!s.band.empty())
       for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
         const ImVec2 p0 = px(s.x[i], s.y[i] + s.band[i]), p1 = px(s.x[i + 1], s.y[i + 1] + s.band[i + 1]);
@@ -139,7 +163,8 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
   }
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const ImVec2 at = entry_at[i];
-    dl->AddLine({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color.packed(), st.size(3));
+    if (plot.series[i].dashed) dashed_line({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color, st.size(5));
+    else dl->AddLine({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color.packed(), st.size(3));
     draw_text(dl, st, {at.x + st.size(32), at.y}, text, kInk, plot.series[i].name);
   }
 }

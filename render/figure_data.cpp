@@ -70,6 +70,12 @@ Scale scale_of(const std::vector<const CellGrid*>& grids, ColorMap map, double c
   if (!std::isfinite(lo)) lo = hi = 0.0;
   s.lo = lo;
   s.hi = hi;
+  // the colour bar marks clipped values only where some cell has one (a swatch that matches no
+  // cell says nothing)
+  bool any_clipped = false;
+  for (const CellGrid* g : grids)
+    for (double v : g->value) any_clipped = any_clipped || (!std::isnan(v) && s.clipped(v));
+  s.has_clip = any_clipped;
   return s;
 }
 

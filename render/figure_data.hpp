@@ -98,6 +98,7 @@ struct BoxPlotData {
   std::vector<Box> boxes;
   std::string failure_label = "fail";  // the word after each box's red count
   double tick = 1.0;                   // the y grid's step
+  std::string note;                    // said inside the plot (what flat boxes mean), or ""
 };
 
 // A line plot: named series of (x, y) with optional ± bands.
@@ -105,6 +106,7 @@ struct Series {
   std::string name;
   std::vector<double> x, y, band;  // band: ± half-width per point, or empty
   Rgba color;
+  bool dashed = false;  // drawn dashed over the others (a reference another line may cover)
 };
 struct PlotData {
   std::string title, x_label, y_label;
