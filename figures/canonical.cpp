@@ -94,7 +94,7 @@ std::vector<CanonicalFigure> game_experiment_and_temporal_figures() {
        samples},
       {"forty-goals", "Cumulative steps, mean ± sd of 3 runs, until all 2^40 tasks of the 40-goal map are solvable: 7 Boolean tables against 40 disjunctive ones, and the same 7 tables from one stream or by the model-based learner (thesis Fig. 5.18).",
        forty_goals},
-      {"relaxed", "Returns of all 16 composed tasks from 10,000 random starts each under four relaxations (box: quartiles; white: median; green diamond: the optimal mean; red: failed episodes), and under slip (thesis Fig. 5.17).",
+      {"relaxed", "Returns of all 16 composed tasks from 100,000 random starts each, as the thesis under four relaxations (box: quartiles; white: median; green diamond: the optimal mean; red: failed episodes), and under slip (thesis Fig. 5.17).",
        relaxed},
       {"hasse-neighbourhood", "Beyond 5 goals the lattice is too large to draw (2^40 tasks here): the neighbourhood of the generator B0 of the 40-goal map, the tasks it covers (below) and those covering it (above).",
        hasse_neighbourhood},

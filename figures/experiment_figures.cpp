@@ -10,7 +10,7 @@ render::Figure samples() { return render::plot_figure("samples", samples_plot(sa
 render::Figure forty_goals() { return render::plot_figure("forty-goals", forty_goals_plot(forty_goal_samples(3, 1)), 860, 520); }
 
 render::Figure relaxed() {
-  const RelaxedResult res = relaxed_experiment(10000, 1);
+  const RelaxedResult res = relaxed_experiment(100000, 1);  // the thesis's 100,000 starts a task (under a second);
   const std::vector<render::BoxPlotData> plots = relaxed_boxes(res);
   const render::PlotData slip = slip_plot(res);
   render::Figure f;

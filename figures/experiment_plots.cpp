@@ -20,17 +20,28 @@ Series cumulative_series(const std::string& name, const std::vector<std::vector<
   return s;
 }
 
+// "10 seeded runs (the thesis: 100)": the protocol, on the figure
+std::string runs_said(std::size_t runs) { return std::to_string(runs) + (runs == 1 ? " seeded run" : " seeded runs") + " (the thesis: 100)"; }
+
+std::string thousands_of(std::size_t n) {
+  std::string s = std::to_string(n);
+  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
+  return s;
+}
+
 }  // namespace
 
 render::PlotData samples_plot(const SampleCounts& c) {
-  render::PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5)", "tasks learned", "cumulative environment steps", false, {}};
+  render::PlotData plot{"Samples to learn all 16 Four Rooms tasks (thesis Fig. 4.5): mean ± sd of " + runs_said(c.eql.size()), "tasks learned",
+                        "cumulative environment steps", false, {}};
   plot.series = {cumulative_series("extended Q-learning (EVFs)", c.eql, kEvfColor), cumulative_series("Q-learning (standard)", c.ql, kStandardColor),
                  cumulative_series("model-based EVFs", c.model, kModelColor)};
   return plot;
 }
 
 render::PlotData forty_goals_plot(const FortyGoalSamples& f) {
-  render::PlotData plot{"Learning until every task of the 40-goal map is solvable (thesis Fig. 5.18)", "tables learned", "cumulative environment steps", false, {}};
+  render::PlotData plot{"Until every task of the 40-goal map is solvable (thesis Fig. 5.18): mean ± sd of " + runs_said(f.boolean.size()), "tables learned",
+                        "cumulative environment steps", false, {}};
   Series b = cumulative_series("Boolean: Q_SUP + 6 generators (eql), then nothing more to learn", f.boolean, kEvfColor);
   for (int x = 8; x <= 40 && !b.y.empty(); ++x) {  // every task is solvable after 7 tables: the curve stays flat
     b.x.push_back(x);
@@ -48,7 +59,8 @@ render::PlotData forty_goals_plot(const FortyGoalSamples& f) {
 std::vector<render::BoxPlotData> relaxed_boxes(const RelaxedResult& res) {
   std::vector<render::BoxPlotData> plots;
   for (const auto& s : res.settings) {
-    render::BoxPlotData p{s.name, "return", {}, "fail", 1.0, ""};
+    const std::size_t starts = s.tasks.empty() ? 0 : s.tasks.front().returns.episodes;
+    render::BoxPlotData p{s.name + ": " + thousands_of(starts) + " random starts a task" + (starts == 100000 ? ", as the thesis" : " (the thesis: 100,000)"), "return", {}, "fail", 1.0, ""};
     for (const auto& t : s.tasks) {
       std::vector<std::string> names;
       const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);
