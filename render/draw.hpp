@@ -80,6 +80,8 @@ float boolean_table_min_width(const LatticeData& data);
 struct HasseLayout {
   std::vector<ImVec2> centre;
   float thumb = 0;
+  std::vector<float> spacing;  // per rank: the distance between neighbouring nodes' centres
+  float room(int rank) const { return rank >= 0 && static_cast<std::size_t>(rank) < spacing.size() ? spacing[static_cast<std::size_t>(rank)] * 0.96f : 0.0f; }
   // the node whose thumbnail or labels contain p, or -1
   int node_at(ImVec2 p, float label_height) const;
 };

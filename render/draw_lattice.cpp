@@ -102,6 +102,7 @@ HasseLayout layout_hasse(const Style& st, ImVec2 min, ImVec2 max, const LatticeD
   // a third of each level is left between the rows, so the edges between them can be followed
   out.thumb = std::min((right - min.x) / static_cast<float>(widest) * 0.62f, level_h * 0.7f - text * 3.2f);
   out.centre.resize(data.nodes.size());
+  for (int k : per_rank) out.spacing.push_back((right - min.x) / static_cast<float>(std::max(1, k)));
   for (std::size_t i = 0; i < data.nodes.size(); ++i) {
     const int r = data.nodes[i].rank, k = per_rank[static_cast<std::size_t>(r)];
     // the top of the lattice on top
@@ -152,8 +153,10 @@ void draw_hasse(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const L
     std::string bits;
     for (bool b : n.bits) bits += b ? '1' : '0';
     const bool short_bits = n.bits.size() <= 12;  // longer bit strings say nothing at a glance
-    if (short_bits) draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * kHasseLabel, kInk, bits, 0.5f);
-    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * (short_bits ? 1.2f : 0.2f)}, st.text * kHasseLabel, kInk, n.expression, 0.5f);
+    // a label never wider than the room beside its neighbours: drawn smaller rather than overlapping
+    const float room = layout.room(data.nodes[i].rank);
+    if (short_bits) draw_text(dl, st, {c.x, c.y + thumb / 2 + text * 0.2f}, st.text * kHasseLabel, kInk, bits, 0.5f, room);
+    draw_text(dl, st, {c.x, c.y + thumb / 2 + text * (short_bits ? 1.2f : 0.2f)}, st.text * kHasseLabel, kInk, n.expression, 0.5f, room);
   }
   auto more = [&](std::size_t hidden, int rank) {
     if (!hidden) return;

@@ -69,6 +69,46 @@ void draw_boxplot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const
   }
 }
 
+namespace {
+
+// A dashed line from p to q: dashes and gaps of `dash` pixels.
+void dashed_line(ImDrawList* dl, ImVec2 p, ImVec2 q, Rgba colour, float dash, float width) {
+  const float len = std::hypot(q.x - p.x, q.y - p.y);
+  for (float t = 0; t < len; t += 2 * dash) {
+    const float e = std::min(len, t + dash);
+    dl->AddLine({p.x + (q.x - p.x) * t / len, p.y + (q.y - p.y) * t / len}, {p.x + (q.x - p.x) * e / len, p.y + (q.y - p.y) * e / len}, colour.packed(), width);
+  }
+}
+
+// The series' bands, lines and points; dashed references last, on top.
+template <class ToPixels>
+void draw_series(ImDrawList* dl, const Style& st, const PlotData& plot, const ToPixels& px) {
+  std::vector<const Series*> order;
+  for (const auto& s : plot.series)
+    if (!s.dashed) order.push_back(&s);
+  for (const auto& s : plot.series)
+    if (s.dashed) order.push_back(&s);
+  for (const Series* sp : order) {
+    const Series& s = *sp;
+    if (s.dashed) {
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dashed_line(dl, px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color, st.size(7), st.size(2.5f));
+      continue;
+    }
+    if (!s.band.empty())
+      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+        const ImVec2 p0 = px(s.x[i], s.y[i] + s.band[i]), p1 = px(s.x[i + 1], s.y[i + 1] + s.band[i + 1]);
+        const ImVec2 q0 = px(s.x[i], s.y[i] - s.band[i]), q1 = px(s.x[i + 1], s.y[i + 1] - s.band[i + 1]);
+        Rgba light = s.color;
+        light.a = 60;
+        dl->AddQuadFilled(p0, p1, q1, q0, light.packed());
+      }
+    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dl->AddLine(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color.packed(), st.size(2));
+    for (std::size_t i = 0; i < s.x.size(); ++i) dl->AddCircleFilled(px(s.x[i], s.y[i]), st.size(3), s.color.packed());
+  }
+}
+
+}  // namespace
+
 void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const PlotData& plot) {
   const float text = st.text * 0.85f;
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
@@ -131,39 +171,10 @@ void draw_plot(ImDrawList* dl, const Style& st, ImVec2 min, ImVec2 max, const Pl
   }
   draw_text(dl, st, {(a.x + b.x) / 2, b.y + st.size(26)}, st.text, kInk, plot.x_label, 0.5f);
   draw_text(dl, st, {min.x, a.y - st.size(st.text) * 1.4f}, st.text, kInk, plot.y_label);
-  // a dashed line from p to q: dashes and gaps of `dash` pixels
-  auto dashed_line = [&](ImVec2 p, ImVec2 q, Rgba colour, float dash) {
-    const float len = std::hypot(q.x - p.x, q.y - p.y);
-    for (float t = 0; t < len; t += 2 * dash) {
-      const float e = std::min(len, t + dash);
-      dl->AddLine({p.x + (q.x - p.x) * t / len, p.y + (q.y - p.y) * t / len}, {p.x + (q.x - p.x) * e / len, p.y + (q.y - p.y) * e / len}, colour.packed(), st.size(2.5f));
-    }
-  };
-  std::vector<const Series*> order;  // dashed references last, on top
-  for (const auto& s : plot.series)
-    if (!s.dashed) order.push_back(&s);
-  for (const auto& s : plot.series)
-    if (s.dashed) order.push_back(&s);
-  for (const Series* sp : order) {
-    const Series& s = *sp;
-    if (s.dashed) {
-      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dashed_line(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color, st.size(7));
-      continue;
-    }
-    if (!s.band.empty())
-      for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
-        const ImVec2 p0 = px(s.x[i], s.y[i] + s.band[i]), p1 = px(s.x[i + 1], s.y[i + 1] + s.band[i + 1]);
-        const ImVec2 q0 = px(s.x[i], s.y[i] - s.band[i]), q1 = px(s.x[i + 1], s.y[i + 1] - s.band[i + 1]);
-        Rgba light = s.color;
-        light.a = 60;
-        dl->AddQuadFilled(p0, p1, q1, q0, light.packed());
-      }
-    for (std::size_t i = 0; i + 1 < s.x.size(); ++i) dl->AddLine(px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), s.color.packed(), st.size(2));
-    for (std::size_t i = 0; i < s.x.size(); ++i) dl->AddCircleFilled(px(s.x[i], s.y[i]), st.size(3), s.color.packed());
-  }
+  draw_series(dl, st, plot, px);
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const ImVec2 at = entry_at[i];
-    if (plot.series[i].dashed) dashed_line({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color, st.size(5));
+    if (plot.series[i].dashed) dashed_line(dl, {at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color, st.size(5), st.size(2.5f));
     else dl->AddLine({at.x, at.y + st.size(8)}, {at.x + st.size(26), at.y + st.size(8)}, plot.series[i].color.packed(), st.size(3));
     draw_text(dl, st, {at.x + st.size(32), at.y}, text, kInk, plot.series[i].name);
   }

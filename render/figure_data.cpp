@@ -100,6 +100,21 @@ EvfGridData evf_grid(const GridDomain& d, const Evf& evf) {
   return out;
 }
 
+EvfGridData evf_grid(const GridDomain& d, const Evf& evf, const std::vector<std::size_t>& goals) {
+  const EvfGridData all = evf_grid(d, evf);
+  EvfGridData out;
+  const auto n = static_cast<int>(goals.size());
+  out.panel_cols = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
+  out.panel_rows = std::max(1, (n + out.panel_cols - 1) / out.panel_cols);
+  for (int i = 0; i < n; ++i) {
+    GoalPanel p = all.panels[goals[static_cast<std::size_t>(i)]];
+    p.panel_row = i / out.panel_cols;
+    p.panel_col = i % out.panel_cols;
+    out.panels.push_back(std::move(p));
+  }
+  return out;
+}
+
 std::vector<int> arrows_of(const GridDomain& d, const std::vector<int>& per_state) {
   std::vector<int> out(static_cast<std::size_t>(d.map().rows * d.map().cols), -1);
   for (std::size_t s = 0; s < d.state_count(); ++s) out[static_cast<std::size_t>(d.cell_of(s).row * d.map().cols + d.cell_of(s).col)] = per_state[s];
@@ -145,6 +160,7 @@ LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattic
   auto node = [&](const GoalSet& goals, int rank, const std::string& label) {
     LatticeNode n;
     n.goals = goals;
+    if (const auto own = lattice.express(goals); own.expressible) n.composes = print_expr(own.expression->expr, lattice.bases().names, Notation::Unicode);
     n.bits = in_well_order(goals);
     n.rank = rank;
     n.expression = label;
@@ -161,9 +177,15 @@ LatticeData lattice_neighbourhood(const GridDomain& d, const TaskLattice& lattic
       continue;
     }
     const GoalSet other = inside ? (centre & cls.complement()) : (centre | cls);
+    // the goals added or dropped named by their class's minimal expression, not as a list of cells
+    const auto named = lattice.express(cls);
     std::string label = inside ? "− " : "+ ";
-    for (auto g : cls.members()) label += d.map().goal_label(g) + " ";
-    label.pop_back();
+    if (named.expressible) {
+      label += print_expr(named.expression->expr, lattice.bases().names, Notation::Unicode);
+    } else {
+      for (auto g : cls.members()) label += d.map().goal_label(g) + " ";
+      label.pop_back();
+    }
     data.nodes.push_back(node(other, inside ? 0 : 2, label));
     const std::size_t i = data.nodes.size() - 1;
     data.edges.push_back(inside ? std::pair<std::size_t, std::size_t>{i, 0} : std::pair<std::size_t, std::size_t>{0, i});
@@ -201,6 +223,7 @@ LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const
     node.bits = bits[row[r]];
     node.rank = static_cast<int>(t.goals.count());
     node.expression = print_expr(t.expression.expr, lattice.bases().names, Notation::Unicode);
+    node.composes = node.expression;
     node.thumbnail = thumbnail ? thumbnail(t) : goal_rewards(d, boolean_task(t.goals, spec));
     data.nodes.push_back(std::move(node));
   }
@@ -210,7 +233,7 @@ LatticeData lattice_table(const GridDomain& d, const TaskLattice& lattice, const
 
 LatticeData poset_lattice(const Poset& p) {
   LatticeData out;
-  for (std::size_t i = 0; i < p.size(); ++i) out.nodes.push_back({GoalSet(), {}, p.labels[i], {}, p.rank[i], false});
+  for (std::size_t i = 0; i < p.size(); ++i) out.nodes.push_back({GoalSet(), {}, p.labels[i], "", {}, p.rank[i], false});
   out.edges = p.covers;
   return out;
 }

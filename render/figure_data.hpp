@@ -67,6 +67,8 @@ struct EvfGridData {
   bool legend = true;  // the line saying what the squares mean (off where several EVFs share one)
 };
 EvfGridData evf_grid(const GridDomain& d, const Evf& evf);
+// Only the panels of `goals` (indices), in a compact grid: a readable few of many goals.
+EvfGridData evf_grid(const GridDomain& d, const Evf& evf, const std::vector<std::size_t>& goals);
 
 // Values V(s) = max_g max_a Q̄ with the greedy action of every free cell (thesis Fig. 4.3c).
 struct PolicyData {
@@ -118,7 +120,8 @@ struct PlotData {
 struct LatticeNode {
   GoalSet goals;           // the task's desired goals
   std::vector<bool> bits;  // per goal, in the thesis's well order (thesis_goal_order)
-  std::string expression;  // unicode
+  std::string expression;  // unicode: the task, or (a neighbour) the goals it adds or drops
+  std::string composes;    // the task's own minimal expression, composed when it is clicked
   CellGrid thumbnail;      // rewards or composed values
   int rank = 0;            // number of desired goals
   bool highlighted = false;  // drawn with a frame (the app's current task)

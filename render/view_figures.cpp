@@ -177,7 +177,7 @@ Figure table_figure(const LatticeData& data, const std::string& title, const std
     const auto [lo, hi] = area(st, size);
     return layout_boolean_table(st, lo, hi, data).task_at(y);
   };
-  for (const auto& n : data.nodes) f.node_expressions.push_back(n.expression);
+  for (const auto& n : data.nodes) f.node_expressions.push_back(n.composes.empty() ? n.expression : n.composes);
   return f;
 }
 
@@ -205,7 +205,7 @@ Figure hasse_figure(const LatticeData& data, const std::string& title, const Sca
     const auto [lo, hi] = area(st, size);
     return layout_hasse(st, lo, hi, data);
   };
-  for (const auto& n : data.nodes) f.node_expressions.push_back(n.expression);
+  for (const auto& n : data.nodes) f.node_expressions.push_back(n.composes.empty() ? n.expression : n.composes);
   return f;
 }
 

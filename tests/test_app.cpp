@@ -131,6 +131,58 @@ TEST_CASE("clicking a node of the Hasse diagram composes that task") {
   CHECK(map_doc(app).content().composed_title() == "¬T ∧ L");
 }
 
+TEST_CASE("a lattice too large to draw: a neighbour is named by its class's expression, and a click composes the neighbour itself") {
+  AppOptions opt;
+  opt.map = "xy-plane";
+  opt.expr = "Left";
+  opt.view = "hasse";
+  App app(opt, platform().font());
+  run(app, 4);
+  const ViewFigure& f = app.document().figure();
+  const Rect r = *app.rect("figure");
+  const render::HasseLayout h = f.hasse(app.document().figure_style(), {r.max.x - r.min.x, r.max.y - r.min.y});
+  // the node below Left that drops the goals of Left ∧ Top: composing it gives Left ∧ ¬Top
+  const GoalSet left = *map_doc(app).content().composed_goals();
+  std::size_t node = f.node_expressions.size();
+  for (std::size_t i = 0; i < f.node_expressions.size(); ++i)
+    if (f.node_expressions[i] == "Left ∧ ¬Top") node = i;
+  REQUIRE(node < f.node_expressions.size());
+  click(app, {r.min.x + h.centre[node].x, r.min.y + h.centre[node].y});
+  run(app, 2);
+  CHECK(map_doc(app).content().composed_title() == "Left ∧ ¬Top");
+  const GoalSet now = *map_doc(app).content().composed_goals();
+  CHECK(now.subset_of(left));
+  CHECK(now.count() < left.count());
+}
+
+TEST_CASE("beyond 16 goals the EVF view shows the goals picked, else the task's desired ones, at most 16") {
+  AppOptions opt;
+  opt.map = "xy-plane";
+  opt.expr = "Left";
+  opt.view = "evf";
+  App app(opt, platform().font());
+  run(app, 4);
+  const MapContent& s = map_doc(app).content();
+  EvfGoalsShown shown = evf_goals_shown(s);
+  CHECK(shown.which == "its desired goals");
+  CHECK(shown.of == 33);  // Left: columns 1-3 of the 11 x 11 plane
+  CHECK(shown.goals.size() == 16);
+  for (std::size_t g : shown.goals) CHECK(s.composed_goals()->contains(g));
+  GoalSet picked(s.world()->domain.goal_count());
+  picked.insert(60);
+  picked.insert(120);
+  map_doc(app).apply(cmd::SetPicked{picked});
+  shown = evf_goals_shown(map_doc(app).content());
+  CHECK(shown.which == "the goals picked");
+  CHECK(shown.goals == std::vector<std::size_t>{60, 120});
+  // Four Rooms' four goals: every goal, in its place
+  AppOptions fr;
+  fr.view = "evf";
+  App small(fr, platform().font());
+  run(small, 3);
+  CHECK(evf_goals_shown(map_doc(small).content()).goals.size() == 4);
+}
+
 TEST_CASE("picking goals on the Map gives their minimal expression, or says which goals no base task separates") {
   AppOptions opt;
   opt.view = "map";
