@@ -178,21 +178,36 @@ Figure temporal_figure(const std::string& name, const std::string& title, const 
   f.name = name;
   f.width = 1500;
   f.height = 760;
-  f.min_width = 900;
-  f.min_height = 480;
+  f.min_width = 560;
+  f.min_height = 560;
   const int rows = map.grid.rows, cols = map.grid.cols;
   const float notes_h = 1.5f * static_cast<float>(notes.size()) + 0.5f;  // in text lines
+  // the map with its notes beside the automaton, or above it in a view taller than wide
+  struct Parts {
+    ImVec2 map_size, notes_at, automaton_min, automaton_max;
+    float notes_w;
+  };
+  auto parts = [=](const Style& st, ImVec2 size) {
+    const float top = st.size(st.title) * 1.8f, line = st.size(st.text);
+    if (size.x >= 1.3f * size.y) {
+      const float split = size.x * 0.52f;
+      return Parts{{split, size.y - top - notes_h * line}, {st.size(16), size.y - notes_h * line}, {split, top}, {size.x - st.size(16), size.y - st.size(8)}, split - st.size(24)};
+    }
+    const float split = top + (size.y - top) * 0.58f;
+    return Parts{{size.x, split - top - notes_h * line}, {st.size(16), split - notes_h * line}, {st.size(16), split}, {size.x - st.size(16), size.y - st.size(8)}, size.x - st.size(32)};
+  };
   f.draw = [=](ImDrawList* dl, const Style& st, ImVec2 size) {
     draw_title(dl, st, size, title);
-    const float split = size.x * 0.52f, top = st.size(st.title) * 1.8f, line = st.size(st.text);
-    draw_panel_row(dl, st, {split, size.y - top - notes_h * line}, "", {map}, scale, "V*", {0, top});
-    float y = size.y - notes_h * line;
-    for (const std::string& n : notes) draw_text(dl, st, {st.size(16), y}, st.text, kInk, n, 0.0f, split - st.size(24)), y += 1.5f * line;
-    draw_automaton(dl, st, {split, top}, {size.x - st.size(16), size.y - st.size(8)}, automaton);
+    const Parts p = parts(st, size);
+    const float top = st.size(st.title) * 1.8f, line = st.size(st.text);
+    draw_panel_row(dl, st, p.map_size, "", {map}, scale, "V*", {0, top});
+    float y = p.notes_at.y;
+    for (const std::string& n : notes) draw_text(dl, st, {p.notes_at.x, y}, st.text, kInk, n, 0.0f, p.notes_w), y += 1.5f * line;
+    draw_automaton(dl, st, p.automaton_min, p.automaton_max, automaton);
   };
   f.grid = [=](const Style& st, ImVec2 size) {
     const float top = st.size(st.title) * 1.8f;
-    return panel_row_grid(st, {size.x * 0.52f, size.y - top - notes_h * st.size(st.text)}, 1, 0, rows, cols, {0, top});
+    return panel_row_grid(st, parts(st, size).map_size, 1, 0, rows, cols, {0, top});
   };
   f.colors = scale;
   return f;
