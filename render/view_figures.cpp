@@ -89,6 +89,34 @@ Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale&
   return f;
 }
 
+EvfGoalsShown evf_goals_shown(std::size_t goal_count, const GoalSet& picked, const std::optional<GoalSet>& desired) {
+  EvfGoalsShown out;
+  const bool chosen = picked.count() > 0, some_desired = desired && desired->count() > 0;
+  if (goal_count <= kMostGoalPanels) {
+    out.goals = GoalSet(goal_count).complement().members();
+    out.which = "every goal";
+  } else {
+    out.goals = (chosen ? picked : some_desired ? *desired : GoalSet(goal_count).complement()).members();
+    out.which = chosen ? "the goals picked" : some_desired ? "its desired goals" : "the goals";
+  }
+  out.of = out.goals.size();
+  if (out.goals.size() > kMostGoalPanels) out.goals.resize(kMostGoalPanels);
+  return out;
+}
+
+Figure evf_view_figure(const GridDomain& d, const Evf& evf, const std::string& task, const GoalSet& picked, const std::optional<GoalSet>& desired,
+                       const std::function<Scale(const EvfGridData&)>& scale) {
+  if (d.goal_count() <= kMostGoalPanels) {  // every goal its panel, where it is
+    const EvfGridData data = evf_grid(d, evf);
+    return evf_figure(data, task, scale(data));
+  }
+  const EvfGoalsShown sel = evf_goals_shown(d.goal_count(), picked, desired);
+  const std::string shown = sel.which + ": " + std::to_string(sel.goals.size()) + (sel.goals.size() < sel.of ? " of " + std::to_string(sel.of) : "") + ", " +
+                            std::to_string(d.goal_count()) + " in all; pick goals on the Map view to show others";
+  const EvfGridData data = evf_grid(d, evf, sel.goals);
+  return evf_figure(data, task + " (" + shown + ")", scale(data));
+}
+
 Figure evf_set_figure(const std::string& name, const std::string& title, const std::vector<std::pair<std::string, EvfGridData>>& evfs,
                       const Scale& scale, int cols, int width, int height) {
   Figure f;

@@ -2,6 +2,7 @@
 // One builder per view kind: plain figure data in, a Figure (draw call, natural size, click
 // layout) out. The app's views, `taskalgebra-cli render` and the canonical figures all call
 // these, so a view exported from the app is the PNG `render` writes.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,19 @@ Figure panel_figure(const std::string& name, const std::string& title, Panel pan
 
 // The views of one task, named after it (`task`: its expression in unicode).
 Figure evf_figure(const EvfGridData& data, const std::string& task, const Scale& scale);           // "evf"
+// Beyond 16 goals the EVF view shows a readable few: the goals picked, else the task's desired
+// goals, else every goal, at most 16 (`of`: how many the rule chose before the cap).
+inline constexpr std::size_t kMostGoalPanels = 16;
+struct EvfGoalsShown {
+  std::vector<std::size_t> goals;
+  std::size_t of = 0;
+  std::string which;  // "every goal" (at most 16), "the goals picked", "its desired goals", "the goals"
+};
+EvfGoalsShown evf_goals_shown(std::size_t goal_count, const GoalSet& picked, const std::optional<GoalSet>& desired);
+// The EVF view of the app and `render --view evf` alike: every goal's panel at its place, or the
+// few evf_goals_shown picks in a compact grid, the title saying which; scale: of the panels drawn.
+Figure evf_view_figure(const GridDomain& d, const Evf& evf, const std::string& task, const GoalSet& picked, const std::optional<GoalSet>& desired,
+                       const std::function<Scale(const EvfGridData&)>& scale);
 Figure actions_figure(const ActionValueData& data, const std::string& task, const Scale& scale);   // "actions"
 Figure policy_figure(const PolicyData& policy, const std::string& task, const Scale& scale);       // "policy"
 Figure trajectories_figure(const PolicyData& policy, std::vector<Path> paths, const std::string& task, const Scale& scale);  // "trajectories"

@@ -163,7 +163,7 @@ TEST_CASE("beyond 16 goals the EVF view shows the goals picked, else the task's 
   App app(opt, platform().font());
   run(app, 4);
   const MapContent& s = map_doc(app).content();
-  EvfGoalsShown shown = evf_goals_shown(s);
+  render::EvfGoalsShown shown = evf_goals_shown(s);
   CHECK(shown.which == "its desired goals");
   CHECK(shown.of == 33);  // Left: columns 1-3 of the 11 x 11 plane
   CHECK(shown.goals.size() == 16);
@@ -194,7 +194,7 @@ TEST_CASE("picking goals on the Map gives their minimal expression, or says whic
   click(app, cell_on_screen(app, goal('c')));
   bool ok = false;
   CHECK(map_doc(app).content().picked().count() == 2);
-  CHECK(map_doc(app).content().picked_expression(&ok) == "T ^ L");
+  CHECK(map_doc(app).content().picked_expression(&ok) == "T ⊻ L");  // displayed as the thesis writes it
   CHECK(ok);
   // with T alone, b and a look alike: {a} cannot be expressed
   map_doc(app).content().remove_base_task(1);

@@ -147,9 +147,10 @@ render::Figure view_figure(const RenderArgs& args) {
     return render::actions_figure(data, m.title, render::actions_scale(data, colors));
   }
   if (args.view == "evf") {
-    const render::EvfGridData data = render::evf_grid(m.domain, evf);
+    // as the app draws it (beyond 16 goals the task's desired goals, at most 16)
     const double clip = m.family.spec().task_class == TaskClass::Dsp ? m.family.spec().rbar_min : render::kNoValue;
-    return render::evf_figure(data, m.title, render::value_scale(render::grids_of(data), colors, clip));
+    return render::evf_view_figure(m.domain, evf, m.title, GoalSet(m.domain.goal_count()), desired_goals(m.named.task_of(m.expr), m.family.spec()),
+                                   [&](const render::EvfGridData& data) { return render::value_scale(render::grids_of(data), colors, clip); });
   }
   const render::PolicyData p = render::policy_of(m.domain, evf);
   return render::policy_figure(p, m.title, render::value_scale({&p.values}, colors));

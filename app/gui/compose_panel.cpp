@@ -3,6 +3,7 @@
 #include <imgui_stdlib.h>
 
 #include "panel_widgets.hpp"
+#include "temporal_views.hpp"
 
 namespace ta::app {
 namespace {
@@ -88,7 +89,8 @@ void ComposePanel::draw(const MapContent& s, const UiContext& ui, Commands& out)
   ImGui::TextUnformatted("History");
   ImGui::BeginChild("history", {0, 0}, false);
   for (const auto& h : s.history()) {
-    if (ImGui::Selectable(h.c_str(), h == s.expression().text)) {
+    // shown as the thesis writes it (∨ ∧ ¬ ⊻); the field gets the text as it is kept
+    if (ImGui::Selectable((figures::with_symbols(h) + "##" + h).c_str(), h == s.expression().text)) {
       text = h;
       out.push(cmd::Compose{h, false});
     }

@@ -71,7 +71,7 @@ std::string MapContent::composed_title() const {
 std::string MapContent::picked_expression(bool* expressible) const {
   const Expressibility ex = lattice_->express(picked_);
   *expressible = ex.expressible;
-  if (ex.expressible) return print_expr(ex.expression->expr, bases_.names) + (ex.expression->exact ? "" : "   (not proven minimal)");
+  if (ex.expressible) return print_expr(ex.expression->expr, bases_.names, Notation::Unicode) + (ex.expression->exact ? "" : "   (not proven minimal)");
   const GridMap& m = world_->map();
   if (ex.inseparable.empty()) return "not expressible with these base tasks";
   const auto [b, d] = ex.inseparable.front();

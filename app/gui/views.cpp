@@ -16,9 +16,6 @@ using render::Panel;
 using render::Scale;
 using render::Style;
 
-// Beyond this many goals the EVF view shows a selection: 40 or 121 panels would be 50 px each.
-constexpr std::size_t kMostGoalPanels = 16;
-
 const char* const kViewNames[] = {"map", "evf", "actions", "policy", "trajectories", "automaton", "rewards", "table", "hasse", "experiments", "laws", "tour"};
 const char* const kViewLabels[] = {"Map",     "EVF",           "Action values", "Value + policy", "Trajectories", "Automaton",
                                    "Rewards", "Boolean table", "Hasse diagram", "Experiments",    "Laws",         "Tour"};
@@ -103,38 +100,14 @@ ViewFigure map_view(const MapContent& s, const MapEditing& editing) {
   return f;
 }
 
-EvfGoalsShown evf_goals_shown(const MapContent& s) {
-  const std::size_t n = s.world()->domain.goal_count();
-  EvfGoalsShown out;
-  if (n <= kMostGoalPanels) {  // every goal its panel
-    out.goals = GoalSet(n).complement().members();
-    out.of = n;
-    out.which = "every goal";
-    return out;
-  }
-  const auto desired = s.composed_goals();
-  const bool picked = s.picked().count() > 0, some_desired = desired && desired->count() > 0;
-  // the picked goals, else the task's desired ones, else every goal; at most kMostGoalPanels
-  out.goals = (picked ? s.picked() : some_desired ? *desired : GoalSet(n).complement()).members();
-  out.which = picked ? "the goals picked" : some_desired ? "its desired goals" : "the goals";
-  out.of = out.goals.size();
-  if (out.goals.size() > kMostGoalPanels) out.goals.resize(kMostGoalPanels);
-  return out;
-}
+render::EvfGoalsShown evf_goals_shown(const MapContent& s) { return render::evf_goals_shown(s.world()->domain.goal_count(), s.picked(), s.composed_goals()); }
 
 ViewFigure evf_view(const MapContent& s) {
   const Evf* evf = s.composed();
   if (!evf) return needs_evfs(s, "evf");
-  const GridDomain& d = s.world()->domain;
-  if (d.goal_count() <= kMostGoalPanels) {  // every goal its panel, where it is
-    const render::EvfGridData data = render::evf_grid(d, *evf);
-    return render::evf_figure(data, s.composed_title(), live_scale(s, render::value_scale(render::grids_of(data), std::nullopt, clip_of(s))));
-  }
-  const EvfGoalsShown sel = evf_goals_shown(s);
-  const std::string shown = sel.which + ": " + std::to_string(sel.goals.size()) + (sel.goals.size() < sel.of ? " of " + std::to_string(sel.of) : "") + ", " +
-                            std::to_string(d.goal_count()) + " in all; click goals on the Map view to show others";
-  const render::EvfGridData data = render::evf_grid(d, *evf, sel.goals);
-  return render::evf_figure(data, s.composed_title() + " (" + shown + ")", live_scale(s, render::value_scale(render::grids_of(data), std::nullopt, clip_of(s))));
+  return render::evf_view_figure(s.world()->domain, *evf, s.composed_title(), s.picked(), s.composed_goals(), [&](const render::EvfGridData& data) {
+    return live_scale(s, render::value_scale(render::grids_of(data), std::nullopt, clip_of(s)));
+  });
 }
 
 ViewFigure actions_view(const MapContent& s) {

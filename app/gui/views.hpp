@@ -52,13 +52,7 @@ std::string experiment_caption(const std::string& name);
 // The standard value functions of two tasks composed by min, against the EVFs' conjunction.
 ViewFigure standard_vs_evf_view();
 
-// Beyond 16 goals the EVF view shows a readable few: the goals picked on the Map view, else the
-// task's desired goals, else every goal, at most 16 (`of`: how many the rule chose before the cap).
-struct EvfGoalsShown {
-  std::vector<std::size_t> goals;
-  std::size_t of = 0;
-  std::string which;  // "every goal" (at most 16), "the goals picked", "its desired goals", "the goals"
-};
-EvfGoalsShown evf_goals_shown(const MapContent& s);
+// The goals the EVF view shows (render::evf_goals_shown of the content's picks and task).
+render::EvfGoalsShown evf_goals_shown(const MapContent& s);
 
 }  // namespace ta::app
