@@ -54,43 +54,40 @@ render::Figure four_rooms_layout() {
   return f;
 }
 
-render::Figure rewards_boolean() {
-  const Scenario fr("four-rooms", TaskClass::Dsp);
+namespace {
+
+// The goal rewards of (expression, title) pairs on a shipped map, as one row sharing a scale.
+render::Figure reward_row_of(const std::string& map, const std::string& title, const std::vector<std::pair<std::string, std::string>>& exprs) {
+  const Scenario sc(map, TaskClass::Dsp);
   std::vector<Panel> panels;
-  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
-           {"L", "L"}, {"T", "T"}, {"L | T", "L ∨ T"}, {"L & T", "L ∧ T"}, {"!L", "¬L"}, {"L ^ T", "L ⊻ T"}})
-    panels.push_back({title, render::goal_rewards(fr.domain, fr.task_of(expr)), {}});
-  return reward_row("Boolean task algebra: rewards at the goals (DSP)", panels, 1400, 330);
+  for (const auto& [expr, name] : exprs) panels.push_back({name, render::goal_rewards(sc.domain, sc.task_of(expr)), {}});
+  return reward_row(title, panels, 1400, 330);
+}
+
+}  // namespace
+
+render::Figure rewards_boolean() {
+  return reward_row_of("four-rooms", "Boolean task algebra: rewards at the goals (DSP)",
+                       {{"L", "L"}, {"T", "T"}, {"L | T", "L ∨ T"}, {"L & T", "L ∧ T"}, {"!L", "¬L"}, {"L ^ T", "L ⊻ T"}});
 }
 
 render::Figure rewards_dense() {
-  const Scenario xy("xy-plane", TaskClass::Dsp);
-  std::vector<Panel> panels;
-  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
-           {"Left_dense", "L"}, {"Down_dense", "D"}, {"Left_dense | Down_dense", "L ∨ D"}, {"Left_dense & Down_dense", "L ∧ D"},
-           {"!Left_dense", "¬L"}, {"(Left_dense & !Left_dense) & (Down_dense & !Down_dense)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}})
-    panels.push_back({title, render::goal_rewards(xy.domain, xy.task_of(expr)), {}});
-  return reward_row("De Morgan task algebra: dense rewards on the xy-plane", panels, 1400, 330);
+  return reward_row_of("xy-plane", "De Morgan task algebra: dense rewards on the xy-plane",
+                       {{"Left_dense", "L"}, {"Down_dense", "D"}, {"Left_dense | Down_dense", "L ∨ D"}, {"Left_dense & Down_dense", "L ∧ D"},
+                        {"!Left_dense", "¬L"}, {"(Left_dense & !Left_dense) & (Down_dense & !Down_dense)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}});
 }
 
 render::Figure rewards_dense_negations() {
-  const Scenario xy("xy-plane", TaskClass::Dsp);
-  std::vector<Panel> panels;
-  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
-           {"!Left_dense", "¬L (right)"}, {"!Down_dense", "¬D (top)"}, {"!(Left_dense | Down_dense)", "¬(L ∨ D)"}, {"Left_dense ^ Down_dense", "L ⊻ D"},
-           {"Left_dense | Right_dense | Down_dense | Top_dense", "L ∨ R ∨ D ∨ T"}, {"Left_dense & Right_dense & Down_dense & Top_dense", "L ∧ R ∧ D ∧ T"}})
-    panels.push_back({title, render::goal_rewards(xy.domain, xy.task_of(expr)), {}});
-  return reward_row("De Morgan task algebra: negations and their compositions, dense rewards on the xy-plane", panels, 1400, 330);
+  return reward_row_of("xy-plane", "De Morgan task algebra: negations and their compositions, dense rewards on the xy-plane",
+                       {{"!Left_dense", "¬L (right)"}, {"!Down_dense", "¬D (top)"}, {"!(Left_dense | Down_dense)", "¬(L ∨ D)"}, {"Left_dense ^ Down_dense", "L ⊻ D"},
+                        {"Left_dense | Right_dense | Down_dense | Top_dense", "L ∨ R ∨ D ∨ T"},
+                        {"Left_dense & Right_dense & Down_dense & Top_dense", "L ∧ R ∧ D ∧ T"}});
 }
 
 render::Figure rewards_boolean_xy() {
-  const Scenario xy("xy-plane", TaskClass::Dsp);
-  std::vector<Panel> panels;
-  for (const auto& [expr, title] : std::vector<std::pair<std::string, std::string>>{
-           {"Left", "L"}, {"Down", "D"}, {"Left | Down", "L ∨ D"}, {"Left & Down", "L ∧ D"}, {"!Left", "¬L"},
-           {"(Left & !Left) & (Down & !Down)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}})
-    panels.push_back({title, render::goal_rewards(xy.domain, xy.task_of(expr)), {}});
-  return reward_row("Boolean task algebra: rewards at the goals on the xy-plane (DSP)", panels, 1400, 330);
+  return reward_row_of("xy-plane", "Boolean task algebra: rewards at the goals on the xy-plane (DSP)",
+                       {{"Left", "L"}, {"Down", "D"}, {"Left | Down", "L ∨ D"}, {"Left & Down", "L ∧ D"}, {"!Left", "¬L"},
+                        {"(Left & !Left) & (Down & !Down)", "(L ∧ ¬L) ∧ (D ∧ ¬D)"}});
 }
 
 render::Figure avg_vs_min() {

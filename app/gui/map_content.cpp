@@ -64,28 +64,26 @@ bool MapContent::travel(std::vector<UndoStep>& from, std::vector<UndoStep>& to) 
 bool MapContent::undo() { return travel(undo_, redo_); }
 bool MapContent::redo() { return travel(redo_, undo_); }
 
-bool MapContent::open_map_text(const std::string& text, const std::string& source) {
-  GridMap m;
+std::optional<GridMap> MapContent::parsed(const std::string& text, const std::string& source) {
   try {
-    m = parse_map(text, source);
+    return parse_map(text, source);
   } catch (const MapError& e) {
     map_problem_ = {shown_error(e), e.line(), e.column()};
-    return false;
+    return std::nullopt;
   }
-  BaseTasks b = named_boolean_tasks(m);
-  if (b.sets.empty() || b.sets.size() > kMaxBaseTasks) b = generators_from_well_order(m.goals.size());  // as map_generators
-  return open_parsed(std::move(m), source, settings_, b, false);
+}
+
+bool MapContent::open_map_text(const std::string& text, const std::string& source) {
+  std::optional<GridMap> m = parsed(text, source);
+  if (!m) return false;
+  BaseTasks b = named_boolean_tasks(*m);
+  if (b.sets.empty() || b.sets.size() > kMaxBaseTasks) b = generators_from_well_order(m->goals.size());  // as map_generators
+  return open_parsed(std::move(*m), source, settings_, b, false);
 }
 
 bool MapContent::open_saved(const std::string& text, const std::string& source, const WorldSettings& s, const BaseTasks& b) {
-  GridMap m;
-  try {
-    m = parse_map(text, source);
-  } catch (const MapError& e) {
-    map_problem_ = {shown_error(e), e.line(), e.column()};
-    return false;
-  }
-  return open_parsed(std::move(m), source, s, b, true);
+  std::optional<GridMap> m = parsed(text, source);
+  return m && open_parsed(std::move(*m), source, s, b, true);
 }
 
 bool MapContent::open_parsed(GridMap m, const std::string& source, const WorldSettings& s, const BaseTasks& b, bool keep_expression) {

@@ -108,6 +108,7 @@ class MapContent {
   void reset_starts();
 
  private:
+  std::optional<GridMap> parsed(const std::string& text, const std::string& source);  // or map_problem() says why
   bool open_parsed(GridMap m, const std::string& source, const WorldSettings& s, const BaseTasks& b, bool keep_expression);
   bool set_world(GridMap map, const WorldSettings& s, const std::string& source, const std::vector<std::string>& names,
                  const std::vector<std::vector<Cell>>& cells);
