@@ -108,3 +108,17 @@ TEST_CASE("presentation: the View menu's Present, --present at launch, and the g
   press(app, kEsc);
   CHECK_FALSE(app.presenting());
 }
+
+TEST_CASE("a projector's 1024 x 700: the game's Compose buttons all in their panel, the steps field and its label not cut at the side") {
+  platform().set_size(1024, 700);
+  AppOptions opt;
+  opt.game = "dsp";
+  App app(opt, platform().font());
+  run(app, 3);
+  REQUIRE(game_content(app));
+  REQUIRE(app.rect("game-clear"));
+  CHECK(inside(*app.rect("game-clear"), panel("Compose")));  // the last button of the wrapped row
+  REQUIRE(app.rect("game-steps-field"));
+  CHECK(app.rect("game-steps-field")->max.x <= panel("Base tasks").max.x + 1);
+  platform().set_size(1600, 1000);
+}

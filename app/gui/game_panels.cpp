@@ -60,6 +60,7 @@ void GamePanels::draw_networks(const GameContent& g, const UiContext& ui, const 
     same_line_if_fits(steps_w + style.ItemInnerSpacing.x + ImGui::CalcTextSize("steps").x);
     ImGui::SetNextItemWidth(steps_w);
     ImGui::InputInt("steps", &train_steps, 1000, 10000);
+    ui.remember("game-steps-field");  // the whole field with its buttons and label
     if (ImGui::IsItemHovered())
       ImGui::SetTooltip(g.setting() == game::Setting::Relaxed ? "the shipped relaxed networks took 480,000 steps (Purple 560,000, SUP 840,000): 17-28 minutes each"
                                                                : "the shipped networks took 30,000 steps (about 2 minutes each) and were optimal from 99%% of starts by 15,000");
