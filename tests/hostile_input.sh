@@ -136,5 +136,12 @@ done
 expect 2 10 "$cli" compose --load "$tmp/T.npz" --expr T --learner ql
 contains "$err" "--learner and --map apply to --all"
 
+# 20. a network whose layers do not chain (it aborted with a double free in GCC builds): exit 2, the layer named
+for cmd in "dqn q --load $data/network-layers-do-not-chain.npz --state 1,1 --goal blue-square" \
+           "render --game dsp --load $data/network-layers-do-not-chain.npz --expr Blue --view policy --out $tmp/chain.png"; do
+  expect 2 10 "$cli" $cmd
+  contains "$err" "network-layers-do-not-chain.npz: meta 'architecture': layer 5 (linear linear1) does not take what the layer before gives"
+done
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

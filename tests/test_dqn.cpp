@@ -116,6 +116,10 @@ TEST_CASE("a broken network file is refused with the problem named") {
   expect_refused(meta_edit("\"learner\":\"dqn\"", "\"learner\":\"dqn\",\"values\":{\"gamma\":2,\"wrong_goal_reward\":-2}"), "gamma in (0, 1]");
   expect_refused(meta_edit("\"goals\":[\"purple-square\"", "\"goals\":[\"red-square\""), "not an object");
   expect_refused(meta_edit("\"goals\":[\"purple-square\"", "\"goals\":[\"blue-circle\""), "lists blue-circle twice");
+  // layers that do not chain: refused with the layer named (this aborted with a double free in
+  // GCC builds, whose aggregate initialiser destroyed a member twice when the network threw)
+  expect_refused(meta_edit("\"in\":1600,\"out\":256", "\"in\":784,\"out\":256"), "meta 'architecture': layer 5 (linear linear1) does not take what the layer before gives, (1, 1600)");
+  expect_refused(meta_edit("\"kernel\":4", "\"kernel\":64"), "smaller than the kernel");
   std::filesystem::remove(path);
 }
 

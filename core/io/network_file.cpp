@@ -1,5 +1,6 @@
 #include "io/network_file.hpp"
 
+#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -144,10 +145,18 @@ SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::st
     for (const auto& l : arch.layers) weights += (static_cast<double>(l.in) * l.kernel * l.kernel * (l.type == "conv2d") + l.in * (l.type == "linear") + 1) * l.out;
     if (weights > kMaxNetworkWeights)
       throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
+    // built on its own before the aggregate below: a constructor that throws inside an aggregate
+    // initialiser made GCC 12 destroy a member twice (a double free on layers that do not chain)
+    std::optional<nn::Network<float>> network;
+    try {
+      network.emplace(arch);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error(std::string("meta 'architecture': ") + e.what());
+    }
     SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
                       meta.contains("seed") ? json_seed(meta, "seed", "meta") : 0, meta.contains("steps") ? json_integer(meta, "steps", 0, 1'000'000'000'000, "meta") : 0L,
                       {}, {}, {}, {}},
-                     nn::Network<float>(arch)};
+                     std::move(*network)};
     if (meta.contains("log") && meta["log"].is_array())
       for (const auto& e : meta["log"])
         if (e.is_array() && e.size() == 2) {

@@ -67,14 +67,21 @@ void Network<T>::build() {
   layers_.clear();
   if (arch_.input.size() != 3) throw std::invalid_argument("an architecture's input is C, H, W");
   std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
-  for (const LayerSpec& s : arch_.layers) {
+  for (std::size_t i = 0; i < arch_.layers.size(); ++i) {
+    const LayerSpec& s = arch_.layers[i];
     if (s.type == "conv2d") layers_.push_back(std::make_unique<Conv2d<T>>(s.name, s.in, s.out, s.kernel, s.stride, s.padding));
     else if (s.type == "linear") layers_.push_back(std::make_unique<Linear<T>>(s.name, s.in, s.out));
     else if (s.type == "relu") layers_.push_back(std::make_unique<Relu<T>>());
     else if (s.type == "flatten") layers_.push_back(std::make_unique<Flatten<T>>());
     else throw std::invalid_argument("unknown layer type '" + s.type + "' (conv2d, linear, relu, flatten)");
-    shape = layers_.back()->output_shape(shape);  // throws when the layers do not chain
+    try {
+      shape = layers_.back()->output_shape(shape);  // throws when the layers do not chain
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("layer " + std::to_string(i) + " (" + s.type + (s.name.empty() ? "" : " " + s.name) + ") does not take what the layer before gives, " +
+                                  shape_text(shape) + ": " + e.what());
+    }
   }
+  if (arch_.layers.empty()) throw std::invalid_argument("an architecture needs at least one layer");
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));
   outputs_ = shape[1];
   if (!layers_.empty()) layers_.front()->needs_input_grad = false;
