@@ -143,5 +143,11 @@ for cmd in "dqn q --load $data/network-layers-do-not-chain.npz --state 1,1 --goa
   contains "$err" "network-layers-do-not-chain.npz: meta 'architecture': layer 5 (linear linear1) does not take what the layer before gives"
 done
 
+# 21. more threads than the machine has (64 on 2 cores took minutes for 50 steps), starts without bound
+expect 2 10 "$cli" dqn train --setting dsp --task Blue --steps 50 --threads 100000 --out "$tmp/t.npz"
+contains "$err" "hardware threads"
+expect 2 10 "$cli" render --game dsp --expr Blue --view trajectories $(for i in $(seq 65); do printf -- '--start 1,1 '; done) --out "$tmp/s.png"
+contains "$err" "--start given 65 times: at most 64"
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

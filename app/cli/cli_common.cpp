@@ -1,6 +1,8 @@
 #include "cli_common.hpp"
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "io/model_set.hpp"
 #include "support/file_access.hpp"
@@ -29,6 +31,21 @@ void MapOptions::add_to(CLI::App& cmd, bool required) {
 GridMap MapOptions::load() const {
   if (!file.empty()) return load_map_file(file);
   return load_shipped_map(name);
+}
+
+CLI::Option* add_threads_option(CLI::App& cmd, int& value, const std::string& help) {
+  const int most = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // the help names no number: the generated CLI reference is the same on every machine
+  return cmd.add_option("--threads", value, help + "; at most the machine's hardware threads")
+      ->check(CLI::Validator(
+          [most](std::string& text) -> std::string {
+            int n = 0;
+            if (!CLI::detail::lexical_cast(text, n) || n < 1) return "--threads takes a whole number from 1";
+            if (n > most)
+              return text + " is more than this machine's " + std::to_string(most) + " hardware threads (more only wait on each other)";
+            return "";
+          },
+          "1..hardware threads"));
 }
 
 void add_class_option(CLI::App& cmd, std::string& value) {

@@ -56,6 +56,10 @@ struct MapOptions {
 void add_class_option(CLI::App& cmd, std::string& value);
 TaskClass class_from(const std::string& value);
 
+// --threads N for the networks: 1 to the machine's hardware threads (more would only wait on each
+// other: 64 threads on 2 cores ran 50 steps in over a minute), refused with that bound named.
+CLI::Option* add_threads_option(CLI::App& cmd, int& value, const std::string& help);
+
 // Runs a subcommand body, turning exceptions into messages on stderr and exit codes.
 int guarded(const std::function<int()>& body);
 

@@ -151,7 +151,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--runs", args->runs, "repetitions per benchmark (default: 21 for solves, 9 for compose)")
       ->check(CLI::Range(1, 1000));
   // no default shown: it is the machine's, and the help (docs/cli.md) is the same on every machine
-  cmd->add_option("--threads", args->threads, "threads for the networks (dqn; default: every core)")->check(CLI::Range(1, 64));
+  add_threads_option(*cmd, args->threads, "threads for the networks (dqn; default: every core)");
   cmd->callback([&run, args] {
     run = [args] {
       auto wanted = [&](const std::string& n) { return args->only.empty() || std::find(args->only.begin(), args->only.end(), n) != args->only.end(); };

@@ -157,7 +157,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--report", args->report, "steps between progress lines")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
   t->add_option("--seed", args->seed, "seed")->capture_default_str();
-  t->add_option("--threads", args->threads, "threads for the networks (the weights are the same for the same seed and thread count)")->check(CLI::Range(1, 64))->capture_default_str();
+  add_threads_option(*t, args->threads, "threads for the networks (the weights are the same for the same seed and thread count)")->capture_default_str();
   t->add_option("--gamma", args->gamma, "the bootstrap's discount (default: 0.95 for dsp and relaxed, 0.9 for discounted; the thesis preset: the setting's γ)")->check(CLI::Range(0.0, 1.0));
   t->add_option("--wrong-goal-reward", args->wrong_goal_reward, "the reward for ending at another object (default -2; the thesis preset: the oracle's r̄_MIN)")->check(CLI::Range(-1000.0, 0.0));
   t->add_option("--lr", args->lr, "Adam's learning rate (default 1e-3; thesis 1e-4)")->check(CLI::Range(1e-8, 1.0));

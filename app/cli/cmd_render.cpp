@@ -21,6 +21,10 @@ namespace ta::cli {
 
 namespace {
 
+// Each start is an episode drawn in the figure: more than this draws an unreadable tangle.
+constexpr std::size_t kMaxStarts = 64;
+
+
 struct RenderArgs {
   MapOptions map;
   std::string game;  // a game setting in place of a map
@@ -194,7 +198,7 @@ void register_render(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--expr", args->expr, "the expression, or a temporal formula (views trajectories and automaton; taskalgebra-cli temporal)")->required();
   cmd->add_option("--view", args->view, "evf, policy, rewards, actions or trajectories; automaton for a temporal formula")->required()
       ->check(CLI::IsMember({"evf", "policy", "rewards", "actions", "trajectories", "automaton"}));
-  cmd->add_option("--start", args->starts, "trajectories: a start cell 'r,c' (repeat; default: one start per room corner)");
+  cmd->add_option("--start", args->starts, "trajectories: a start cell 'r,c' (repeat, at most " + std::to_string(kMaxStarts) + "; default: one start per room corner)");
   cmd->add_option("--colormap", args->colormap, "auto (viridis, or diverging for signed values), viridis, diverging or ylorrd")
       ->check(CLI::IsMember({"auto", "viridis", "diverging", "ylorrd"}))->capture_default_str();
   cmd->add_option("--learner", args->learner, "how the base EVFs are obtained: exact, eql, stream or model")
@@ -211,6 +215,8 @@ void register_render(CLI::App& app, std::function<int()>& run) {
   cmd->callback([&run, args] {
     run = [args] {
       if (!args->gif.empty() && args->view != "trajectories") throw UsageError("--gif animates the trajectories view: give --view trajectories");
+      if (args->starts.size() > kMaxStarts)
+        throw UsageError("--start given " + std::to_string(args->starts.size()) + " times: at most " + std::to_string(kMaxStarts) + " (each is an episode drawn in the figure)");
       render::OffscreenRenderer r(font_path(), args->scale);
       if (!args->out.empty()) write_png(r, args->out, view_figure(*args));
       if (!args->gif.empty()) write_gif(r, *args);
