@@ -149,5 +149,9 @@ contains "$err" "hardware threads"
 expect 2 10 "$cli" render --game dsp --expr Blue --view trajectories $(for i in $(seq 65); do printf -- '--start 1,1 '; done) --out "$tmp/s.png"
 contains "$err" "--start given 65 times: at most 64"
 
+# 22. more network files than a set holds: counted before any is read
+expect 2 10 "$cli" dqn eval --setting dsp --all --load $(for i in $(seq 33); do printf '%s ' "$data/network-layers-do-not-chain.npz"; done)
+contains "$err" "33 network files given: a set holds at most 32"
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

@@ -1,6 +1,5 @@
 #include "io/network_file.hpp"
 
-#include <optional>
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -117,6 +116,29 @@ bool is_network_file(const std::string& path) {
   }
 }
 
+// The network a meta's input and architecture describe, its weights bounded before they are
+// allocated. Built on its own, never inside an aggregate initialiser: a constructor that threw
+// there made GCC 12 destroy a member twice (a double free on layers that do not chain).
+nn::Network<float> network_of(const nlohmann::json& meta) {
+  if (!meta.contains("input") || !meta["input"].is_object()) throw std::runtime_error("meta needs the object 'input'");
+  const auto& input = meta.at("input");
+  nn::Architecture arch{meta.value("architecture_name", std::string("custom")),
+                        {size_field(input, "channels", 1, 64, "input"), size_field(input, "height", 1, 1024, "input"), size_field(input, "width", 1, 1024, "input")},
+                        {}};
+  if (!meta.contains("architecture") || !meta["architecture"].is_array() || meta["architecture"].size() > 64) throw std::runtime_error("'architecture' must be a list of at most 64 layers");
+  for (std::size_t i = 0; i < meta["architecture"].size(); ++i) arch.layers.push_back(layer_from(meta["architecture"][i], i));
+  // the weights are allocated from the architecture before the tensors are read: bound them
+  double weights = 0;
+  for (const auto& l : arch.layers) weights += (static_cast<double>(l.in) * l.kernel * l.kernel * (l.type == "conv2d") + l.in * (l.type == "linear") + 1) * l.out;
+  if (weights > kMaxNetworkWeights)
+    throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
+  try {
+    return nn::Network<float>(arch);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(std::string("meta 'architecture': ") + e.what());
+  }
+}
+
 SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path) {
   try {
     // the meta first (its architecture sets every tensor's size), then only those tensors
@@ -133,30 +155,11 @@ SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::st
     } catch (const std::exception& e) {
       throw std::runtime_error(std::string("the meta's task does not parse: ") + e.what());
     }
-    if (!meta.contains("input") || !meta["input"].is_object()) throw std::runtime_error("meta needs the object 'input'");
-    const auto& input = meta.at("input");
-    nn::Architecture arch{meta.value("architecture_name", std::string("custom")),
-                          {size_field(input, "channels", 1, 64, "input"), size_field(input, "height", 1, 1024, "input"), size_field(input, "width", 1, 1024, "input")},
-                          {}};
-    if (!meta.contains("architecture") || !meta["architecture"].is_array() || meta["architecture"].size() > 64) throw std::runtime_error("'architecture' must be a list of at most 64 layers");
-    for (std::size_t i = 0; i < meta["architecture"].size(); ++i) arch.layers.push_back(layer_from(meta["architecture"][i], i));
-    // the weights are allocated from the architecture before the tensors are read: bound them
-    double weights = 0;
-    for (const auto& l : arch.layers) weights += (static_cast<double>(l.in) * l.kernel * l.kernel * (l.type == "conv2d") + l.in * (l.type == "linear") + 1) * l.out;
-    if (weights > kMaxNetworkWeights)
-      throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
-    // built on its own before the aggregate below: a constructor that throws inside an aggregate
-    // initialiser made GCC 12 destroy a member twice (a double free on layers that do not chain)
-    std::optional<nn::Network<float>> network;
-    try {
-      network.emplace(arch);
-    } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(std::string("meta 'architecture': ") + e.what());
-    }
+    nn::Network<float> network = network_of(meta);  // before the aggregate, never inside it (above)
     SavedNetwork out{{meta["setting"].get<std::string>(), meta["task"].get<std::string>(), meta["learner"].get<std::string>(),
                       meta.contains("seed") ? json_seed(meta, "seed", "meta") : 0, meta.contains("steps") ? json_integer(meta, "steps", 0, 1'000'000'000'000, "meta") : 0L,
                       {}, {}, {}, {}},
-                     std::move(*network)};
+                     std::move(network)};
     if (meta.contains("log") && meta["log"].is_array())
       for (const auto& e : meta["log"])
         if (e.is_array() && e.size() == 2) {

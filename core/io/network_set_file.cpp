@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "algebra/task_lattice.hpp"
 #include "dqn/extended_dqn.hpp"
 #include "support/asset_dir.hpp"
 
@@ -14,6 +15,10 @@ std::vector<std::string> shipped_network_paths(game::Setting setting) {
 }
 
 LoadedNetworks load_networks(game::Setting setting, const std::vector<std::string>& paths) {
+  // counted before a file is read: 300 files were 3.5 GB loaded before the set refused them
+  if (paths.size() > kMaxBaseTasks + 1)
+    throw NetworkFileError(paths[kMaxBaseTasks + 1], std::to_string(paths.size()) + " network files given: a set holds at most " + std::to_string(kMaxBaseTasks + 1) +
+                                                         " (" + std::to_string(kMaxBaseTasks) + " base networks and SUP)");
   LoadedNetworks out;
   out.values = game::reward_spec_of(setting);
   const dqn::DqnOptions defaults = dqn::DqnOptions::cpu(setting);
