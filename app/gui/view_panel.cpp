@@ -32,6 +32,9 @@ ViewFigure ViewPanel::build(const MapContent& s, const MapEditing& e, const UiCo
 }
 
 const ViewFigure& ViewPanel::figure(const MapContent& s, const MapEditing& e, const UiContext& ui) {
+  // asked between frames (Export, tests), the laws may be newer than the last frame showed: the
+  // worst law is selected for them first, as a frame would, so the map is of the row lit
+  if (view == View::Laws) laws.follow(ui);
   const Key k = key(s, e, ui);
   if (!figure_ || key_ != k) {
     figure_ = build(s, e, ui, k);
@@ -101,7 +104,6 @@ void ViewPanel::draw(const MapContent& s, const MapEditing& e, const UiContext& 
   if (!ui.presenting) tabs(ui);
   state_banner(s, ui, out);
   if (view == View::Laws) {
-    laws.follow(ui);
     laws.draw(s, ui, out, figure(s, e, ui), area_);
   } else if (view == View::Experiments) {
     experiments.draw(s, ui, out, figure(s, e, ui), area_);
