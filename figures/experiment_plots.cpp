@@ -1,6 +1,7 @@
 #include "experiment_plots.hpp"
 
 #include "algebra/task_expr.hpp"
+#include "support/numbers_text.hpp"
 
 namespace ta::figures {
 namespace {
@@ -23,11 +24,6 @@ Series cumulative_series(const std::string& name, const std::vector<std::vector<
 // "10 seeded runs (the thesis: 100)": the protocol, on the figure
 std::string runs_said(std::size_t runs) { return std::to_string(runs) + (runs == 1 ? " seeded run" : " seeded runs") + " (the thesis: 100)"; }
 
-std::string thousands_of(std::size_t n) {
-  std::string s = std::to_string(n);
-  for (int i = static_cast<int>(s.size()) - 3; i > 0; i -= 3) s.insert(static_cast<std::size_t>(i), ",");
-  return s;
-}
 
 }  // namespace
 
@@ -60,7 +56,7 @@ std::vector<render::BoxPlotData> relaxed_boxes(const RelaxedResult& res) {
   std::vector<render::BoxPlotData> plots;
   for (const auto& s : res.settings) {
     const std::size_t starts = s.tasks.empty() ? 0 : s.tasks.front().returns.episodes;
-    render::BoxPlotData p{s.name + ": " + thousands_of(starts) + " random starts a task" + (starts == 100000 ? ", as the thesis" : " (the thesis: 100,000)"), "return", {}, "fail", 1.0, ""};
+    render::BoxPlotData p{s.name + ": " + thousands(static_cast<long long>(starts)) + " random starts a task" + (starts == 100000 ? ", as the thesis" : " (the thesis: 100,000)"), "return", {}, "fail", 1.0, ""};
     for (const auto& t : s.tasks) {
       std::vector<std::string> names;
       const std::string label = print_expr(parse_expr_open(t.expr, names), names, Notation::Unicode);

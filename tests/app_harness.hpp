@@ -1,6 +1,7 @@
 #pragma once
 // The app in a real window, driven as a user would: frames, clicks, keys, typed text and
 // screenshots, shared by the app test files.
+#include <algorithm>
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -124,6 +125,18 @@ inline void type(App& app, const std::string& text) {
   run(app, 1);
   g_input.chars = text;
   run(app, 1);
+}
+
+// Clicks the node of the current Hasse diagram that composes `expression` (REQUIREs that it is there).
+inline void click_hasse_node(App& app, const std::string& expression) {
+  const ViewFigure& f = app.document().figure();
+  const Rect r = *app.rect("figure");
+  REQUIRE(f.hasse);
+  const render::HasseLayout h = f.hasse(app.document().figure_style(), {r.max.x - r.min.x, r.max.y - r.min.y});
+  const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), expression);
+  REQUIRE(it != f.node_expressions.end());
+  const ImVec2 c = h.centre[static_cast<std::size_t>(it - f.node_expressions.begin())];
+  click(app, {r.min.x + c.x, r.min.y + c.y});
 }
 
 // Where a cell of the current single-grid view is on screen.

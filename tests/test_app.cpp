@@ -118,15 +118,7 @@ TEST_CASE("clicking a node of the Hasse diagram composes that task") {
   opt.view = "hasse";
   App app(opt, platform().font());
   run(app, 4);
-  const ViewFigure& f = app.document().figure();
-  const Rect r = *app.rect("figure");
-  const ImVec2 size{r.max.x - r.min.x, r.max.y - r.min.y};
-  const render::Style st = app.document().figure_style();
-  const render::HasseLayout h = f.hasse(st, size);
-  const auto it = std::find(f.node_expressions.begin(), f.node_expressions.end(), "¬T ∧ L");
-  REQUIRE(it != f.node_expressions.end());
-  const ImVec2 c = h.centre[static_cast<std::size_t>(it - f.node_expressions.begin())];
-  click(app, {r.min.x + c.x, r.min.y + c.y});
+  click_hasse_node(app, "¬T ∧ L");
   run(app, 2);
   CHECK(map_doc(app).content().composed_title() == "¬T ∧ L");
 }
@@ -138,16 +130,9 @@ TEST_CASE("a lattice too large to draw: a neighbour is named by its class's expr
   opt.view = "hasse";
   App app(opt, platform().font());
   run(app, 4);
-  const ViewFigure& f = app.document().figure();
-  const Rect r = *app.rect("figure");
-  const render::HasseLayout h = f.hasse(app.document().figure_style(), {r.max.x - r.min.x, r.max.y - r.min.y});
   // the node below Left that drops the goals of Left ∧ Top: composing it gives Left ∧ ¬Top
   const GoalSet left = *map_doc(app).content().composed_goals();
-  std::size_t node = f.node_expressions.size();
-  for (std::size_t i = 0; i < f.node_expressions.size(); ++i)
-    if (f.node_expressions[i] == "Left ∧ ¬Top") node = i;
-  REQUIRE(node < f.node_expressions.size());
-  click(app, {r.min.x + h.centre[node].x, r.min.y + h.centre[node].y});
+  click_hasse_node(app, "Left ∧ ¬Top");
   run(app, 2);
   CHECK(map_doc(app).content().composed_title() == "Left ∧ ¬Top");
   const GoalSet now = *map_doc(app).content().composed_goals();

@@ -7,6 +7,7 @@
 
 #include "problem/grid_map.hpp"
 #include "support/goal_set.hpp"
+#include "support/numbers_text.hpp"
 #include "map_content.hpp"
 
 namespace ta::app {
@@ -67,10 +68,5 @@ inline void progress_bar(double fraction, const std::string& text) {
   if (!text.empty()) ImGui::TextWrapped("%s", text.c_str());
 }
 
-inline std::string thousands(long n) {
-  std::string s = std::to_string(n);
-  for (int i = static_cast<int>(s.size()) - 3; i > (n < 0 ? 1 : 0); i -= 3) s.insert(static_cast<std::size_t>(i), ",");
-  return s;
-}
 
 }  // namespace ta::app
