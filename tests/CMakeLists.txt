@@ -73,7 +73,7 @@ set_tests_properties(worker_tests PROPERTIES ENVIRONMENT "TASKALGEBRA_ASSETS=${T
 
 # the desktop app in a real window: needs a display, so ctest runs it under xvfb-run, one
 # X server per file of tests; Mesa's llvmpipe on one thread, as ctest -j gives each test a core
-set(app_test_sources test_app.cpp test_app_every_view.cpp test_app_files.cpp test_app_game.cpp test_app_present.cpp test_app_temporal.cpp test_app_training.cpp test_app_ui.cpp)
+set(app_test_sources test_app.cpp test_app_every_view.cpp test_app_files.cpp test_app_game.cpp test_app_present.cpp test_app_temporal.cpp test_app_training.cpp test_app_ui.cpp test_layout_file.cpp)
 add_executable(app_tests main.cpp ${app_test_sources} test_paths.cpp)
 target_link_libraries(app_tests PRIVATE taskalgebra_platform doctest::doctest)
 # the one file that knows where the data and the CLI are (moving the tree recompiles it alone)

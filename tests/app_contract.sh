@@ -72,5 +72,16 @@ check "--networks of another setting" 2 "$app" --game dsp --networks "$assets/ne
 grep -q "relaxed setting, not dsp" "$tmp/err" || { echo "FAIL --networks setting message"; cat "$tmp/err"; fail=1; }
 check "--networks not a network" 2 "$app" --game dsp --networks "$data/tiny.map" --frames 1 --screenshot "$tmp/x.png"
 [ ! -e "$tmp/x.png" ] || { echo "FAIL a refused run wrote a screenshot"; fail=1; }
+# a layout file that crashed Dear ImGui at every launch, and one too large to load in seconds:
+# the app starts (the bad part left out, or the default layout), says so once and saves a good one
+mkdir -p "$tmp/bad-layout/taskalgebra" "$tmp/huge-layout/taskalgebra"
+printf '[Window][View]\nPos=0,0\nSize=800,600\n\n[Table][0x00000001,-100]\nColumn 0 Width=10\n' > "$tmp/bad-layout/taskalgebra/imgui.ini"
+check "a layout file with a negative column count" 0 env XDG_CONFIG_HOME="$tmp/bad-layout" "$app" --frames 3
+grep -q "had 1 entries the app does not write" "$tmp/err" || { echo "FAIL the bad layout is not reported"; cat "$tmp/err"; fail=1; }
+grep -q -- "-100" "$tmp/bad-layout/taskalgebra/imgui.ini" && { echo "FAIL the bad layout was not saved again"; fail=1; }
+python3 -c "
+for i in range(30000): print('[Window][w%d]\nPos=1,1\nSize=9,9\n' % i)" > "$tmp/huge-layout/taskalgebra/imgui.ini"
+check "a layout file of 30,000 sections" 0 timeout 60 env XDG_CONFIG_HOME="$tmp/huge-layout" "$app" --frames 3
+grep -q "more than the limit of 262144" "$tmp/err" || { echo "FAIL the huge layout is not reported"; cat "$tmp/err"; fail=1; }
 check "--no-wait captures while training" 0 "$app" --map four-rooms-40 --learner eql --speed 10000 --no-wait --frames 3 --screenshot "$tmp/live.png"
 exit $fail

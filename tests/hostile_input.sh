@@ -153,5 +153,45 @@ contains "$err" "--start given 65 times: at most 64"
 expect 2 10 "$cli" dqn eval --setting dsp --all --load $(for i in $(seq 33); do printf '%s ' "$data/network-layers-do-not-chain.npz"; done)
 contains "$err" "33 network files given: a set holds at most 32"
 
+# 23. meta JSON nested a million deep (a stack overflow in nlohmann's dump and copies): refused by depth
+rewrite="python3 $(dirname "$0")/rewrite_meta.py"
+blue=$(dirname "$0")/../assets/networks/dsp/Blue.npz
+$rewrite "$blue" "$tmp/deep-goals.npz" 'json.dumps(m)[:-1] + ", \"goals\": " + "["*1000000 + "]"*1000000 + "}"'
+expect 2 10 "$cli" dqn q --load "$tmp/deep-goals.npz" --state 1,1 --goal blue-square
+contains "$err" "deep-goals.npz: the meta is nested more than 16 deep"
+"$cli" learn --map four-rooms --task T --learner exact --out "$tmp/T.npz" >/dev/null
+$rewrite "$tmp/T.npz" "$tmp/deep-model.npz" 'json.dumps(m)[:-1] + ", \"x\": " + "{\"a\":"*300000 + "1" + "}"*300000 + "}"'
+expect 2 10 "$cli" compose --load "$tmp/deep-model.npz" --expr T
+contains "$err" "nested more than 16 deep"
+
+# 24. networks that cost minutes and gigabytes a picture: refused on load, with the numbers
+$rewrite "$blue" "$tmp/wide.npz" 'dict(m, input=dict(m["input"], height=1024, width=1024), architecture=[{"name":"conv1","type":"conv2d","in":6,"out":32,"kernel":4,"stride":4,"padding":0}, {"type":"flatten"}])'
+expect 2 10 "$cli" dqn q --load "$tmp/wide.npz" --state 1,1 --goal blue-square
+contains "$err" "202 M multiply-adds a picture, more than the limit of 100 M"
+$rewrite "$blue" "$tmp/big-input.npz" 'dict(m, input=dict(m["input"], height=1024, width=1024), architecture=[{"name":"conv1","type":"conv2d","in":6,"out":1,"kernel":1,"stride":1,"padding":0}, {"type":"flatten"}])'
+expect 2 10 "$app" --game dsp --networks "$tmp/big-input.npz"
+contains "$err" "63 MB of activations a picture, more than the limit of 16 MB"
+
+# 25. a minibatch that cannot fit: refused before training, naming --batch and --net
+expect 2 10 "$cli" dqn train --setting dsp --task Blue --net thesis --batch 4096 --out "$tmp/t.npz"
+contains "$err" "--batch 4096 with --net thesis needs about 10.9 GB"
+
+# 26. outputs checked before the work (training threw its result away at the end): a directory,
+# a missing folder, a device, a name too long; empty names; --export and --screenshot add .png
+# only to a name without an extension that names nothing yet
+for out in "$tmp" "$tmp/no/such/T.npz" /dev/full "$tmp/$(printf 'n%.0s' $(seq 300)).npz" ""; do
+  expect 2 5 "$cli" dqn train --setting dsp --task Blue --steps 100000 --out "$out"
+done
+contains "$err" "no output file name given"
+expect 2 5 "$cli" render --map four-rooms --view evf --expr T --out ""
+expect 2 5 "$cli" render --map four-rooms --view trajectories --expr T --gif ""
+expect 2 5 "$cli" render --map four-rooms --view evf --expr T --out "$tmp/x.npz"
+contains "$err" "not a .png file name"
+for out in "" "$tmp" /dev/full "$tmp/x.npz" "$tmp/no/such/x.png"; do
+  expect 2 5 "$app" --export "$out"
+  expect 2 5 "$app" --screenshot "$out"
+done
+[ ! -e /dev/full.png ] && [ ! -e "$tmp.png" ] && [ ! -e "$tmp/x.npz.png" ] || fail "--export appended .png to a path that names something"
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

@@ -79,7 +79,7 @@ TEST_CASE("a broken network file is refused with the problem named") {
       (void)io::load_network(path);
       FAIL("loaded a broken file: " << words);
     } catch (const io::NetworkFileError& e) {
-      CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, e.what());
+      CHECK_MESSAGE(std::string(e.what()).find(words) != std::string::npos, std::string(e.what()));
     }
   };
   expect_refused([](io::NpzArchive& a) { a.erase("conv2.weight"); }, "no tensor 'conv2.weight'");
@@ -120,6 +120,28 @@ TEST_CASE("a broken network file is refused with the problem named") {
   // GCC builds, whose aggregate initialiser destroyed a member twice when the network threw)
   expect_refused(meta_edit("\"in\":1600,\"out\":256", "\"in\":784,\"out\":256"), "meta 'architecture': layer 5 (linear linear1) does not take what the layer before gives, (1, 1600)");
   expect_refused(meta_edit("\"kernel\":4", "\"kernel\":64"), "smaller than the kernel");
+  // nesting that would overflow nlohmann's recursive dump and copies, refused before it is built
+  expect_refused(meta_edit("\"goals\":[", "\"deep\":" + std::string(100000, '[') + std::string(100000, ']') + ",\"goals\":["), "nested more than 16 deep");
+  expect_refused(meta_edit("\"goals\":[\"purple-square\"", "\"goals\":[[[\"purple-square\"]]"), "'goals' holds a array, not an object");
+  // a picture's cost bounded on load, before any tensor is read: a 1x1 convolution on a 1000 x 1000
+  // input (60 MB of input, patches and outputs a picture), and one of 16 x 16 kernels to 4096 channels
+  const std::string one_layer = "\"architecture\":[{\"name\":\"conv1\",\"type\":\"conv2d\",\"in\":6,\"out\":OUT,\"kernel\":K,\"stride\":K,\"padding\":0},{\"type\":\"flatten\"}]";
+  auto architecture_edit = [&](const std::string& size, int out, int kernel) {
+    return [=](io::NpzArchive& a) {
+      std::string m = a["meta"].as_unicode();
+      const std::string input = "\"height\":40,\"width\":40";
+      m.replace(m.find(input), input.size(), "\"height\":" + size + ",\"width\":" + size);
+      const std::size_t from = m.find("\"architecture\":["), to = m.find("]", m.find("linear4")) + 1;
+      std::string layer = one_layer;
+      layer.replace(layer.find("OUT"), 3, std::to_string(out));
+      layer.replace(layer.find("K"), 1, std::to_string(kernel));
+      layer.replace(layer.find("K"), 1, std::to_string(kernel));
+      m.replace(from, to - from, layer);
+      a["meta"] = io::NpyArray::unicode(m);
+    };
+  };
+  expect_refused(architecture_edit("1000", 1, 1), "60 MB of activations a picture, more than the limit of 16 MB");
+  expect_refused(architecture_edit("400", 4096, 16), "3933 M multiply-adds a picture, more than the limit of 100 M");
   std::filesystem::remove(path);
 }
 
@@ -171,6 +193,15 @@ TEST_CASE("extended DQN: the same seed gives the same weights bit for bit; the g
   CHECK(seen >= 1);
   CHECK(a->epsilon() < 1.0);
   CHECK_THROWS_AS(dqn::ExtendedDqn(game::Setting::Dsp, blue, nn::compact_architecture(4)), std::invalid_argument);  // 4 outputs, 5 actions
+}
+
+TEST_CASE("a minibatch whose activations would pass 2 GB is refused before any is allocated") {
+  const nn::Network<float> thesis(nn::thesis_architecture(5));
+  CHECK(dqn::minibatch_bytes(thesis, 4096) > dqn::kMaxMinibatchBytes);
+  CHECK(dqn::minibatch_bytes(thesis, 32) < dqn::kMaxMinibatchBytes / 20);
+  dqn::DqnOptions opt;
+  opt.batch = 4096;
+  CHECK_THROWS_WITH_AS(dqn::ExtendedDqn(game::Setting::Dsp, game::desired_objects(game::parse_game_task("Blue")), nn::thesis_architecture(5), opt), doctest::Contains("needs more memory than the limit"), std::invalid_argument);
 }
 
 TEST_CASE("hidden_activity: the share of the last hidden layer's units on; none when its biases shut them") {

@@ -66,6 +66,12 @@ TEST_CASE("atomic writes refuse what they must not replace, keep permissions and
   CHECK(refusal_of_write(d.string()).find("is a directory") != std::string::npos);
   CHECK(refusal_of_write("/").find("is a directory") != std::string::npos);
   CHECK(refusal_of_write((d / "no-such-folder" / "x.npz").string()).find("does not exist") != std::string::npos);
+  CHECK(refusal_of_write("/dev/null").find("not a regular file") != std::string::npos);
+  CHECK(refusal_of_write((d / std::string(300, 'n')).string()).find("its file name is 300 bytes long, more than the 247") != std::string::npos);
+  // writers check before their work with the same function, so the two refuse alike
+  CHECK_THROWS_WITH_AS(check_output_path(d.string()), doctest::Contains("is a directory"), FileError);
+  CHECK_NOTHROW(check_output_path((d / "new.npz").string()));
+  CHECK_FALSE(fs::exists(d / "new.npz"));
   const fs::path ro = d / "read-only.npz";
   std::ofstream(ro) << "kept";
   fs::permissions(ro, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);

@@ -247,6 +247,27 @@ TEST_CASE("the thesis and compact architectures chain and give one value per act
   CHECK(grid.forward(Tensor<float>({2, 6, 40, 40})).shape == std::vector<int>{2, 4});
 }
 
+TEST_CASE("a picture's cost: the thesis network's 11 M multiply-adds; predict() in slices equals one forward pass") {
+  const Network<float> thesis(thesis_architecture(5)), compact(compact_architecture(5));
+  // conv1 20x20x32 from 6x8x8 patches, conv2 9x9x64 from 32x4x4, conv3 7x7x64 from 64x3x3, two linear layers
+  CHECK(thesis.multiply_adds() == 400.0 * 32 * 384 + 81.0 * 64 * 512 + 49.0 * 64 * 576 + 3136.0 * 512 + 512.0 * 5);
+  CHECK(compact.multiply_adds() == 100.0 * 32 * 96 + 100.0 * 16 * 32 + 1600.0 * 256 + 2 * 256.0 * 256 + 256.0 * 5);
+  CHECK(thesis.activation_bytes() > 1.2e6);
+  CHECK(thesis.activation_bytes() < 1.5e6);
+  // 300 pictures through a network whose slices hold fewer: the same values as one pass
+  Network<float> net(strided_architecture(5));
+  Rng rng(3);
+  net.init(rng);
+  Tensor<float> x({300, 6, 42, 42});
+  for (auto& v : x.data) v = static_cast<float>(rng.uniform());
+  const std::vector<float> sliced = net.predict(x, 64 * net.activation_bytes());  // 5 slices of 64 pictures
+  const Tensor<float>& whole = net.forward(x);
+  REQUIRE(sliced.size() == whole.data.size());
+  float worst = 0;
+  for (std::size_t i = 0; i < sliced.size(); ++i) worst = std::max(worst, std::abs(sliced[i] - whole.data[i]));
+  CHECK(worst <= 1e-5f);
+}
+
 TEST_CASE("Huber is quadratic inside 1 and linear outside; Adam's first step is lr against the gradient's sign") {
   Tensor<double> pred({1, 3}), target({1, 3}), g;
   pred.data = {0.5, 3.0, -2.0};

@@ -4,6 +4,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "output_options.hpp"
 #include "algebra/task_lattice.hpp"
 #include "cli_common.hpp"
 #include "evf/rollouts.hpp"
@@ -140,7 +141,7 @@ void register_compose(CLI::App& app, std::function<int()>& run) {
     cmd->add_flag("--all", args->all, "learn the map's generators and Q_SUP, compose every task they generate (a seeded sample of 256 beyond 10 goals)");
     cmd->add_option("--load", args->load, "a saved model (.npz); repeat for several");
     cmd->add_option("--expr", args->expr, "with --load: the expression over the loaded models' names");
-    cmd->add_option("--out", args->out, "with --load: save the composed EVF here");
+    cmd->add_option("--out", args->out, "with --load: save the composed EVF here")->check(options::output_file());
     cmd->add_flag("--json", args->json, "JSON lines");
     cmd->callback([&run, args] {
       run = [args] {

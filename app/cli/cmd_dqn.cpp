@@ -2,12 +2,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "output_options.hpp"
 #include "cli_common.hpp"
 #include "game_args.hpp"
 #include "dqn/dqn_eval.hpp"
@@ -103,6 +105,12 @@ std::string command_of(const TrainArgs& a) {
   return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
 
+std::string gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  return text;
+}
+
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   nn::set_threads(a.threads);
@@ -112,11 +120,22 @@ int train(const TrainArgs& a) {
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
                                                     : nn::compact_architecture(actions);
   const dqn::DqnOptions opt = options_of(a, setting);
+  if (const double bytes = dqn::minibatch_bytes(nn::Network<float>(arch), opt.batch); bytes > dqn::kMaxMinibatchBytes)
+    throw UsageError("--batch " + std::to_string(opt.batch) + " with --net " + a.net + " needs about " + gigabytes(bytes) + " for each update's activations, more than the limit of " +
+                     gigabytes(dqn::kMaxMinibatchBytes) + ": a smaller --batch (at most " + std::to_string(static_cast<long>(opt.batch * dqn::kMaxMinibatchBytes / bytes)) +
+                     " with this network) or --net compact");
   dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report, a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts));
   dqn::ExtendedDqn& learner = run.learner();
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  // the network as it is now, with what it has learned so far in its meta
+  auto save = [&] {
+    meta.log = run.log();
+    meta.steps = learner.progress().steps;
+    meta.goals = learner.goals_seen();
+    io::save_network(a.out, learner.network(), meta);
+  };
   while (!run.finished()) {
     const std::size_t reports = run.log().size();
     run.advance(a.report);
@@ -124,13 +143,16 @@ int train(const TrainArgs& a) {
     const auto [steps, fraction] = run.log().back();
     if (a.json) std::cout << nlohmann::ordered_json{{"steps", steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}}.dump() << "\n" << std::flush;
     else std::cerr << steps << " steps, " << seconds() << " s: optimal from " << fraction * 100 << "% of starts, loss " << learner.progress().last_loss << "\n";
+    if (run.finished()) break;
+    try {  // a snapshot with each report: a run stopped late keeps the last one
+      save();
+    } catch (const std::exception& e) {
+      std::cerr << "warning: the snapshot at " << steps << " steps was not written (training goes on): " << shown_error(e) << "\n";
+    }
   }
-  meta.log = run.log();
   const double fraction = run.log().back().second, error = run.evf_error();  // judged at the last step
   const double active = dqn::hidden_activity(learner.network(), learner.inputs(), setting);
-  meta.steps = learner.progress().steps;
-  meta.goals = learner.goals_seen();
-  io::save_network(a.out, learner.network(), meta);
+  save();
   nlohmann::ordered_json summary{{"steps", meta.steps}, {"seconds", seconds()}, {"optimal_fraction", fraction}, {"evf_error_median", std::isfinite(error) ? nlohmann::json(error) : nlohmann::json(nullptr)},
                                  {"hidden_active", std::isfinite(active) ? nlohmann::json(active) : nlohmann::json(nullptr)}};
   if (a.json) std::cout << nlohmann::ordered_json{{"summary", summary}}.dump() << "\n";
@@ -180,7 +202,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");
   t->add_option("--clip-values", args->clip_values, "on: clamp bootstrapped values to the range a return can take (default off)")->check(CLI::IsMember({"on", "off"}));
   t->add_option("--goals", args->goals, "seen: the goal buffer gains each object as an episode ends there (Algorithm 2; default for dsp and discounted); all: the six objects from the start (default for relaxed, where undesired objects never end an episode)")->check(CLI::IsMember({"seen", "all"}));
-  t->add_option("--out", args->out, "the .npz to write")->required();
+  t->add_option("--out", args->out, "the .npz to write (checked before training; rewritten with each report, so a run stopped late keeps its last one)")->required()->check(options::output_file());
   t->add_flag("--json", args->json, "progress and summary as JSON lines");
   t->callback([&run, args] { run = [args] { return train(*args); }; });
   register_dqn_eval(*dqn, run);

@@ -1,6 +1,7 @@
 // game: the object-collection game's pictures, as the networks see them.
 #include <iostream>
 
+#include "output_options.hpp"
 #include "game/board.hpp"
 #include "cli_common.hpp"
 #include "game_args.hpp"
@@ -47,7 +48,7 @@ void register_game(CLI::App& app, std::function<int()>& run) {
   state->excludes(goal);
   observe->add_option("--seed", args->seed, "relaxed: the seed of the random layout")->capture_default_str();
   observe->add_option("--size", args->size, "image width and height in pixels")->check(CLI::Range(10, 1024))->capture_default_str();
-  observe->add_option("--out", args->out, "the .npy file to write")->required();
+  observe->add_option("--out", args->out, "the .npy file to write")->required()->check(options::output_file());
   observe->callback([&run, args] {
     run = [args] {
       if (args->state.empty() == args->goal.empty()) throw UsageError("game observe needs --state R,C or --goal OBJECT");

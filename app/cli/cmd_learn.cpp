@@ -2,6 +2,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "output_options.hpp"
 #include "cli_common.hpp"
 #include "io/evf_file.hpp"
 #include "evf/exact_solver.hpp"
@@ -35,7 +36,7 @@ void register_learn(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"exact", "eql", "ql", "stream", "model"}));
   cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
   cmd->add_option("--steps", args->steps, "environment step budget (per run)")->check(CLI::Range(1L, 2'000'000'000L))->capture_default_str();
-  cmd->add_option("--out", args->out, "the .npz file to write")->required();
+  cmd->add_option("--out", args->out, "the .npz file to write")->required()->check(options::output_file());
   cmd->callback([&run, args] {
     run = [args] {
       const GridMap map = args->map.load();

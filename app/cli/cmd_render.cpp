@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "output_options.hpp"
 #include "cli_common.hpp"
 #include "evf/evf_algebra.hpp"
 #include "figure_output.hpp"
@@ -205,8 +206,8 @@ void register_render(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"exact", "eql", "stream", "model"}))->capture_default_str();
   add_class_option(*cmd, args->task_class);
   cmd->add_option("--scale", args->scale, "size multiplier")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
-  auto* png = cmd->add_option("--out", args->out, "the PNG to write");
-  auto* gif = cmd->add_option("--gif", args->gif, "--view trajectories: also (or only) the animation, one frame per step, as an animated GIF");
+  auto* png = cmd->add_option("--out", args->out, "the PNG to write")->transform(options::output_file_ending(".png"));
+  auto* gif = cmd->add_option("--gif", args->gif, "--view trajectories: also (or only) the animation, one frame per step, as an animated GIF")->transform(options::output_file_ending(".gif"));
   cmd->add_option("--delay", args->delay_cs, "--gif: hundredths of a second per frame")->check(CLI::Range(1, 1000))->capture_default_str();
   auto* outputs = cmd->add_option_group("output", "what to write");
   outputs->add_option(png);

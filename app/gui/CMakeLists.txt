@@ -1,7 +1,7 @@
 # The desktop app. taskalgebra_gui holds the UI (ImGui and render/ only, no GL), so the frame
 # benchmark and the tests can drive it; the executable adds GLFW and OpenGL 3.
 add_library(taskalgebra_gui STATIC app.cpp app_dialogs.cpp app_menus.cpp compose_panel.cpp documents_folder.cpp domain_panel.cpp figure_area.cpp file_browser.cpp
-            game_app_views.cpp game_content.cpp game_document.cpp game_figure_data.cpp game_figure_worker.cpp game_panels.cpp map_content.cpp
+            game_app_views.cpp game_content.cpp game_document.cpp game_figure_data.cpp game_figure_worker.cpp game_panels.cpp layout_file.cpp map_content.cpp
             map_content_compose.cpp map_document.cpp temporal_job.cpp map_document_files.cpp open_documents.cpp tasks_panel.cpp trajectory_player.cpp view_panel.cpp view_tabs.cpp views.cpp)
 target_include_directories(taskalgebra_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(taskalgebra_gui PUBLIC taskalgebra_worker taskalgebra_figures taskalgebra_io)

@@ -11,6 +11,7 @@ namespace ta::app {
 
 App::App(const AppOptions& opt, ImFont* figure_font)
     : documents_(open_documents(opt, notice_)), font_(figure_font), ui_scale_(opt.ui_scale), presenting_(opt.present), documents_folder_(opt.folder_memory) {
+  if (!opt.startup_notice.empty() && notice_.empty()) notice_ = opt.startup_notice;
   if (opt.first_launch && notice_.empty())
     notice_ = "Welcome! Help > Tour explains the algebra in 7 steps; or type an expression in Compose, e.g. (T | L) & !(T & L).";
 }

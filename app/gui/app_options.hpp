@@ -18,6 +18,7 @@ struct AppOptions {
   bool present = false;            // start in presentation mode
   std::string folder_memory;        // the file that keeps the file dialogs' last folder ("": none)
   bool first_launch = false;       // no saved layout yet: greet and point to the Tour
+  std::string startup_notice;      // shown first (a saved layout that could not be used)
   std::string game;                // dsp, discounted or relaxed: open the object game instead of a map
   std::vector<std::string> networks;  // with game: network files, each in place of its task's shipped one
 };

@@ -11,6 +11,7 @@
 #include <optional>
 #include <thread>
 
+#include "output_options.hpp"
 #include "app.hpp"
 #include "game_app_views.hpp"
 #include "finite_options.hpp"
@@ -87,8 +88,10 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
   cli.add_option("--frames", l.frames, "frames to draw before capturing (--screenshot) or before closing (the last one given counts)")
       ->check(CLI::Range(1, 100000))
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  cli.add_option("--screenshot", l.screenshot, "write the window to FILE.png after --frames frames and exit");
-  cli.add_option("--export", l.exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit");
+  cli.add_option("--screenshot", l.screenshot, "write the window to FILE.png after --frames frames and exit (a name without an extension gets .png)")
+      ->transform(ta::options::output_file_ending(".png"));
+  cli.add_option("--export", l.exported, "write the current view's figure (as File > Export) to FILE.png after --frames frames and exit")
+      ->transform(ta::options::output_file_ending(".png"));
   cli.add_flag("--present", opt.present, "start in presentation mode (View > Present, F5): the view alone fills the window; Esc leaves");
   cli.add_option("--ui-scale", opt.ui_scale, "multiplies the monitor's content scale")->check(CLI::Range(0.5f, 4.0f))->capture_default_str();
   cli.add_option("--check-idle", l.check_idle,
@@ -137,8 +140,6 @@ std::optional<int> parse(int argc, char** argv, Launch& l) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
-  for (std::string* path : {&l.screenshot, &l.exported})
-    if (!path->empty() && std::filesystem::path(*path).extension() != ".png") *path += ".png";
   return std::nullopt;
 }
 
@@ -173,6 +174,8 @@ int run(Launch& l) {
     ~WakeHook() { set_wake_hook(nullptr); }
   } wake_hook;
   l.app.ui_scale = platform.ui_scale();
+  l.app.startup_notice = platform.layout_notice();
+  if (!platform.layout_notice().empty()) std::cerr << "note: " << platform.layout_notice() << "\n";
   l.app.first_launch = !l.capturing() && !po.ini_path.empty() && !std::filesystem::exists(po.ini_path);
   // the file dialogs' last folder is kept beside the layout
   if (!po.ini_path.empty()) l.app.folder_memory = (std::filesystem::path(po.ini_path).parent_path() / "last-folder").string();

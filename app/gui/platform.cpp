@@ -18,6 +18,7 @@
 #include <stdexcept>
 
 #include "frame.hpp"
+#include "layout_file.hpp"
 #include "io/npz.hpp"
 
 namespace ta::app {
@@ -87,7 +88,7 @@ Platform::Platform(const PlatformOptions& opt) : ini_path_(opt.ini_path) {
   ImGuiIO& io = ImGui::GetIO();
   // the layout is saved by save_layout() only, when the app says it fits the window
   io.IniFilename = nullptr;
-  if (!ini_path_.empty() && std::filesystem::exists(ini_path_)) ImGui::LoadIniSettingsFromDisk(ini_path_.c_str());
+  if (const LayoutText layout = read_layout_file(ini_path_, layout_notice_); !layout.text.empty()) ImGui::LoadIniSettingsFromMemory(layout.text.c_str(), layout.text.size());
   io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().ScaleAllSizes(scale_);

@@ -49,6 +49,8 @@ class Platform {
   // Writes the window layout to the ini file (atomically); a no-op without one.
   void save_layout();
   bool layout_save_due() const;  // ImGui asks for a save (something moved a while ago)
+  // What was wrong with the saved layout file, once ("" when it was usable or absent).
+  const std::string& layout_notice() const { return layout_notice_; }
   // Files dropped on the window since the last call.
   std::vector<std::string> take_dropped();
   // The figure at its natural size into a PNG (atomically written).
@@ -64,6 +66,7 @@ class Platform {
   ImFont* export_font_ = nullptr;
   float scale_ = 1.0f;
   std::string ini_path_;
+  std::string layout_notice_;
 };
 
 // $XDG_CONFIG_HOME/taskalgebra/imgui.ini (or ~/.config/...), its folder created.

@@ -17,8 +17,7 @@ Evf network_evf(nn::Network<float>& net, const GameInputs& inputs) {
   nn::Tensor<float> batch = inputs.batch(static_cast<int>(inputs.boards() * game::kObjects));
   for (std::size_t s = 0; s < inputs.boards(); ++s)
     for (std::size_t g = 0; g < game::kObjects; ++g) inputs.write(batch, static_cast<int>(s * game::kObjects + g), s, g);
-  const nn::Tensor<float>& q = net.forward(batch);
-  return evf_of_fixed_layout(std::vector<float>(q.data.begin(), q.data.end()), net.outputs());
+  return evf_of_fixed_layout(net.predict(batch), net.outputs());
 }
 
 Evf evf_of_fixed_layout(const std::vector<float>& q, int actions) {
@@ -147,8 +146,7 @@ RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::s
 BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting, const std::vector<bool>& goals) {
   return [&net, &inputs, setting, goals](const std::vector<game::GameState>& states) {
     return gpi_actions(setting, states, inputs, [&](const QueryBatch& q) {
-      const nn::Tensor<float>& v = net.forward(q.input);
-      std::vector<float> values(v.data.begin(), v.data.end());
+      std::vector<float> values = net.predict(q.input);
       set_values_outside(values, q, goals, -INFINITY);  // GPI over the goal buffer alone
       return values;
     });
@@ -171,13 +169,13 @@ std::vector<double> relaxed_evf_errors(nn::Network<float>& net, const std::vecto
         boards.push_back({layout, all});
       }
     const QueryBatch q = states_queries(game::Setting::Relaxed, boards, 0, boards.size(), inputs);
-    const nn::Tensor<float>& v = net.forward(q.input);
+    const std::vector<float> v = net.predict(q.input);
     const auto actions = static_cast<std::size_t>(q.actions);
-    for (std::size_t i = 0; i < v.data.size(); ++i) {
+    for (std::size_t i = 0; i < v.size(); ++i) {
       const std::size_t sample = i / actions, g = q.goals[sample];
       const Cell p = boards[sample / game::kObjects].layout.player;
       const double x = exact[(static_cast<std::size_t>(p.row * game::kBoardSize + p.col) * game::kObjects + g) * actions + i % actions];
-      if (goals.at(g)) errors.push_back(std::abs(v.data[i] - x));
+      if (goals.at(g)) errors.push_back(std::abs(v[i] - x));
     }
   }
   return errors;

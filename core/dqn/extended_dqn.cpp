@@ -74,6 +74,8 @@ std::pair<double, double> value_range(const RewardSpec& r) {
   return {std::min({forever, r.r_full, r.r_empty, r.rbar_min}), std::max({forever, r.r_full, r.r_empty, r.rbar_min})};
 }
 
+double minibatch_bytes(const nn::Network<float>& net, int batch) { return 2.0 * batch * net.activation_bytes(); }
+
 ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture arch, DqnOptions opt)
     : setting_(setting), task_(std::move(task)), opt_(opt),
       oracle_(setting == game::Setting::Relaxed ? nullptr : std::make_unique<game::GameOracle>(setting)), inputs_(arch.input.at(1)),
@@ -82,6 +84,7 @@ ExtendedDqn::ExtendedDqn(game::Setting setting, GoalSet task, nn::Architecture a
   if (arch.input[0] != 6 || arch.input[1] != arch.input[2]) throw std::invalid_argument("a game network takes 6 x S x S pictures");
   if (online_.outputs() != static_cast<int>(game::action_count(setting))) throw std::invalid_argument("the network's outputs must be the setting's actions");
   if (opt.batch <= 0 || opt.train_every <= 0 || opt.target_every <= 0 || opt.replay <= 0 || opt.n_step < 1 || opt.n_step > 100) throw std::invalid_argument("DQN sizes must be positive, n-step 1 to 100");
+  if (minibatch_bytes(online_, opt.batch) > kMaxMinibatchBytes) throw std::invalid_argument("a minibatch of " + std::to_string(opt.batch) + " pictures needs more memory than the limit");
   if (opt.near_share < 0 || opt.terminal_share < 0 || opt.near_share + opt.terminal_share > 1) throw std::invalid_argument("the terminal and near shares must be at least 0 and sum to at most 1");
   if (opt.all_moves && (setting != game::Setting::Relaxed || opt.n_step != 1)) throw std::invalid_argument("all-move targets are for the relaxed game, with one-step targets");
   Rng init(opt.seed * 7919 + 1);

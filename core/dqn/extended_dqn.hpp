@@ -117,6 +117,12 @@ struct DqnProgress {
   bool diverged = false;  // a NaN or infinity in a loss
 };
 
+// What a minibatch update keeps of its pictures: the activations of the forward pass and their
+// gradients, about twice a picture's activation bytes each (measured: thesis 1.5 MB, compact 0.26 MB
+// a (transition, goal) pair). A batch beyond kMaxMinibatchBytes is refused before training.
+inline constexpr double kMaxMinibatchBytes = 2e9;
+double minibatch_bytes(const nn::Network<float>& net, int batch);
+
 class ExtendedDqn {
  public:
   // The task's desired objects; the architecture's input size sets the pictures' size.

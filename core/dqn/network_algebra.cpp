@@ -102,8 +102,7 @@ NetworkValues network_values(const BaseNetworks& nets, const QueryBatch& batch) 
   const std::optional<float> unreached = unreached_goal_value(nets.rewards);
   auto values_of = [&](const GoalNetwork& n) {
     if (n.net->outputs() != batch.actions) throw std::invalid_argument("a network's outputs are not the setting's actions");
-    const nn::Tensor<float>& q = n.net->forward(batch.input);
-    std::vector<float> v(q.data.begin(), q.data.end());
+    std::vector<float> v = n.net->predict(batch.input);
     if (std::find(n.goals.begin(), n.goals.end(), false) != n.goals.end()) {
       if (!unreached) throw std::invalid_argument("a network without a goal's values, under rewards where they are not constant");
       set_values_outside(v, batch, n.goals, *unreached);

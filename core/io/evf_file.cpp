@@ -85,7 +85,7 @@ EvfModel model_from_meta(const NpyArray& entry, const std::string& path) {
   EvfModel m;
   nlohmann::json meta;
   try {
-    meta = nlohmann::json::parse(entry.as_unicode());
+    meta = parse_meta_json(entry.as_unicode());
     if (json_integer(meta, "format_version", 0, 1'000'000, "meta") != kModelFormatVersion)
       throw ModelFileError(path, "format version " + meta.at("format_version").dump() + ", this build reads version " + std::to_string(kModelFormatVersion));
     m.map_text = meta.at("map_text").get<std::string>();

@@ -11,6 +11,30 @@
 
 namespace ta::io {
 
+// Nesting that a file's meta may have: the deepest the project writes is 4 (a network's
+// architecture); deeper input would make nlohmann's recursive dump() and copies overflow the stack.
+inline constexpr int kMaxMetaDepth = 16;
+
+// A meta entry's JSON, its nesting checked (outside strings) before nlohmann builds it.
+inline nlohmann::json parse_meta_json(const std::string& text) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxMetaDepth) throw std::runtime_error("the meta is nested more than " + std::to_string(kMaxMetaDepth) + " deep");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return nlohmann::json::parse(text);
+}
+
 inline const nlohmann::json& json_field(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw std::runtime_error(where + " lacks '" + key + "'");
   return j[key];

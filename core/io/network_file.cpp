@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "game/game_env.hpp"
@@ -57,7 +58,7 @@ std::vector<bool> goals_from(const nlohmann::json& list) {
   std::vector<bool> goals(game::kObjects, false);
   for (const auto& name : list) {
     const auto o = name.is_string() ? game::parse_object(name.get<std::string>()) : std::nullopt;
-    if (!o) throw std::runtime_error("'goals' holds " + printable(name.dump()) + ", not an object (" + game::object_names() + ")");
+    if (!o) throw std::runtime_error("'goals' holds " + (name.is_string() ? "'" + printable(name.get<std::string>()) + "'" : std::string("a ") + name.type_name()) + ", not an object (" + game::object_names() + ")");
     if (goals[*o]) throw std::runtime_error("'goals' lists " + game::object_name(*o) + " twice");
     goals[*o] = true;
   }
@@ -132,11 +133,19 @@ nn::Network<float> network_of(const nlohmann::json& meta) {
   for (const auto& l : arch.layers) weights += (static_cast<double>(l.in) * l.kernel * l.kernel * (l.type == "conv2d") + l.in * (l.type == "linear") + 1) * l.out;
   if (weights > kMaxNetworkWeights)
     throw std::runtime_error("the architecture has " + std::to_string(static_cast<long long>(weights)) + " weights, more than the limit of " + std::to_string(kMaxNetworkWeights));
+  std::optional<nn::Network<float>> net;
   try {
-    return nn::Network<float>(arch);
+    net.emplace(arch);
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("meta 'architecture': ") + e.what());
   }
+  auto millions = [](double x) { return std::to_string(static_cast<long long>(std::ceil(x / 1e6))) + " M"; };
+  if (net->multiply_adds() > kMaxMultiplyAdds)
+    throw std::runtime_error("meta 'architecture': " + millions(net->multiply_adds()) + " multiply-adds a picture, more than the limit of " + millions(kMaxMultiplyAdds));
+  if (net->activation_bytes() > kMaxActivationBytes)
+    throw std::runtime_error("meta 'architecture' and 'input': " + millions(net->activation_bytes()) + "B of activations a picture, more than the limit of " +
+                             millions(kMaxActivationBytes) + "B");
+  return std::move(*net);
 }
 
 SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::string& path) {
@@ -144,7 +153,7 @@ SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::st
     // the meta first (its architecture sets every tensor's size), then only those tensors
     NpzArchive a = decode_npz(bytes, {{"meta", npy_bytes(4u << 20, 4)}});
     if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
-    const nlohmann::json meta = nlohmann::json::parse(a.at("meta").as_unicode());
+    const nlohmann::json meta = parse_meta_json(a.at("meta").as_unicode());
     if (!meta.is_object() || json_integer(meta, "format_version", 0, 1'000'000, "meta") != kNetworkFormatVersion)
       throw std::runtime_error("format_version must be " + std::to_string(kNetworkFormatVersion));
     for (const char* key : {"setting", "task", "learner"})

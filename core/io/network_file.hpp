@@ -25,6 +25,10 @@ namespace ta::io {
 
 inline constexpr int kNetworkFormatVersion = 1;
 inline constexpr long kMaxNetworkWeights = 50'000'000;  // 200 MB of float32; the thesis network has 1.7 M
+// One picture's cost through a loaded network: beyond these, evaluating a board costs seconds and
+// gigabytes (the thesis network: 11 M multiply-adds and 1.2 MB of activations a picture).
+inline constexpr double kMaxMultiplyAdds = 100e6;
+inline constexpr double kMaxActivationBytes = 16e6;
 
 class NetworkFileError : public std::runtime_error {
  public:

@@ -30,6 +30,8 @@ class Layer {
   // grad_out: dLoss/d(out) of the last forward; returns dLoss/d(in) in grad_in.
   virtual void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) = 0;
   virtual std::vector<Parameter<T>*> parameters() { return {}; }
+  // Frees what the last forward kept for backward (a large evaluation's buffers).
+  virtual void release() {}
   // False for a network's first layer: its input is the picture, whose gradient nobody reads
   // (backward then leaves grad_in's values unspecified).
   bool needs_input_grad = true;
@@ -44,6 +46,10 @@ class Conv2d : public Layer<T> {
   void forward(const Tensor<T>& in, Tensor<T>& out) override;
   void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
   std::vector<Parameter<T>*> parameters() override { return {&weight, &bias}; }
+  void release() override {
+    patches_ = {};
+    rows_ = {};
+  }
 
   int in, out, kernel, stride, padding;
   Parameter<T> weight, bias;

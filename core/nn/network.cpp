@@ -1,5 +1,6 @@
 #include "nn/network.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "nn/threads.hpp"
@@ -67,6 +68,8 @@ void Network<T>::build() {
   layers_.clear();
   if (arch_.input.size() != 3) throw std::invalid_argument("an architecture's input is C, H, W");
   std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
+  multiply_adds_ = 0;
+  activation_floats_ = static_cast<double>(arch_.input[0]) * arch_.input[1] * arch_.input[2];
   for (std::size_t i = 0; i < arch_.layers.size(); ++i) {
     const LayerSpec& s = arch_.layers[i];
     if (s.type == "conv2d") layers_.push_back(std::make_unique<Conv2d<T>>(s.name, s.in, s.out, s.kernel, s.stride, s.padding));
@@ -79,6 +82,15 @@ void Network<T>::build() {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("layer " + std::to_string(i) + " (" + s.type + (s.name.empty() ? "" : " " + s.name) + ") does not take what the layer before gives, " +
                                   shape_text(shape) + ": " + e.what());
+    }
+    double size = 1;
+    for (std::size_t d = 1; d < shape.size(); ++d) size *= shape[d];
+    activation_floats_ += size;
+    if (s.type == "linear") multiply_adds_ += static_cast<double>(s.in) * s.out;
+    if (s.type == "conv2d") {
+      const double plane = static_cast<double>(shape[2]) * shape[3], patch = static_cast<double>(s.in) * s.kernel * s.kernel;
+      multiply_adds_ += plane * s.out * patch;
+      activation_floats_ += plane * (patch + s.out);  // the patch matrix and the rows before the transpose
     }
   }
   if (arch_.layers.empty()) throw std::invalid_argument("an architecture needs at least one layer");
@@ -100,6 +112,30 @@ const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
     in = &activations_[i];
   }
   return *in;
+}
+
+template <class T>
+std::vector<T> Network<T>::predict(const Tensor<T>& x, double max_bytes) {
+  const int n = x.shape.empty() ? 0 : x.shape[0], slice = static_cast<int>(std::clamp(max_bytes / std::max(1.0, activation_bytes()), 1.0, static_cast<double>(std::max(n, 1))));
+  if (x.shape.size() != 4 || slice >= n) {  // one pass (forward() names a shape that does not fit)
+    const Tensor<T>& y = forward(x);
+    return std::vector<T>(y.data.begin(), y.data.end());
+  }
+  const std::size_t picture = x.size() / static_cast<std::size_t>(n);
+  std::vector<T> out;
+  out.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(outputs_));
+  Tensor<T> part;
+  for (int first = 0; first < n; first += slice) {
+    const int count = std::min(slice, n - first);
+    part.reshape({count, x.shape[1], x.shape[2], x.shape[3]});
+    std::copy_n(x.data.begin() + static_cast<std::ptrdiff_t>(picture * static_cast<std::size_t>(first)), picture * static_cast<std::size_t>(count), part.data.begin());
+    const Tensor<T>& y = forward(part);
+    out.insert(out.end(), y.data.begin(), y.data.end());
+  }
+  // a network kept for playing holds no slice-sized buffers (three thesis networks: 0.8 GB)
+  for (auto& l : layers_) l->release();
+  activations_.assign(layers_.size(), {});
+  return out;
 }
 
 template <class T>

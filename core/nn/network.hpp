@@ -55,6 +55,13 @@ class Network {
   const Tensor<T>& forward(const Tensor<T>& x);
   // dLoss/d(output) of the last forward: adds every parameter's gradient.
   void backward(const Tensor<T>& grad_out);
+  // The outputs of a batch (N, C, H, W), row by row, forwarded in slices whose activations
+  // fit kPredictBytes: evaluating thousands of boards costs what a slice costs, for any network.
+  std::vector<T> predict(const Tensor<T>& x, double max_bytes = kPredictBytes);
+  static constexpr double kPredictBytes = 128.0 * (1 << 20);
+  // One picture's cost through the network (thesis: 11 M multiply-adds, 1.2 MB of activations).
+  double multiply_adds() const { return multiply_adds_; }
+  double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
   // Layer i's output in the last forward (what a probe of dead ReLU units reads).
   const Tensor<T>& activation(std::size_t i) const { return activations_.at(i); }
   std::size_t layer_count() const { return layers_.size(); }
@@ -71,6 +78,7 @@ class Network {
   void build();
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
+  double multiply_adds_ = 0, activation_floats_ = 0;  // per picture, added up as the layers are chained
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
   Tensor<T> grad_a_, grad_b_;

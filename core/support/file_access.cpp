@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <climits>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -151,20 +152,33 @@ std::string read_input_file(const std::string& path, std::size_t limit, const st
   return out;
 }
 
-void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+void check_output_path(const std::string& path) {
   namespace fs = std::filesystem;
   if (path.empty()) throw FileError(path, "no output file name given (an empty path)");
   const fs::path target(path);
   if (!target.has_filename() || target.filename() == "." || target.filename() == "..") throw error(path, "is a directory, not a file name");
+  // the temporary file beside it is named ".NAME.XXXXXX": 8 bytes more than the name
+  if (const std::size_t n = target.filename().string().size(); n + 8 > NAME_MAX)
+    throw error(printable(path), "its file name is " + std::to_string(n) + " bytes long, more than the " + std::to_string(NAME_MAX - 8) + " a saved file's name may have");
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   struct stat st{};
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw error(path, "its folder " + dir.string() + " does not exist");
-  mode_t mode = 0666;
-  bool keep_mode = false;
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw error(path, "its folder " + dir.string() + " is not writable");
   if (::stat(path.c_str(), &st) == 0) {
     if (S_ISDIR(st.st_mode)) throw error(path, "is a directory, not a file");
     if (!S_ISREG(st.st_mode)) throw error(path, describe(st) + "; not replacing it");
     if ((st.st_mode & 0222) == 0 || ::access(path.c_str(), W_OK) != 0) throw error(path, "is read-only; not replacing it (make it writable or choose another name)");
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  check_output_path(path);
+  const std::filesystem::path target(path);
+  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  struct stat st{};
+  mode_t mode = 0666;
+  bool keep_mode = false;
+  if (::stat(path.c_str(), &st) == 0) {
     mode = st.st_mode & 07777;
     keep_mode = true;
   }

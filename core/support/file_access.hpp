@@ -34,7 +34,12 @@ inline constexpr std::size_t kMaxModelFileBytes = 1024u << 20;  // 1 GiB of .npz
 // file, unreadable or longer than `limit` bytes (`what` names the kind, e.g. "map file").
 std::string read_input_file(const std::string& path, std::size_t limit, const std::string& what);
 
-// Replaces `path` with `bytes` atomically. Refuses (FileError) an empty path, a directory, a
+// What a write checks before it touches anything, for writers to call before long work: throws
+// FileError for an empty path, a directory, a device, a read-only file, a missing or read-only
+// folder, a file name too long for the file system.
+void check_output_path(const std::string& path);
+
+// Replaces `path` with `bytes` atomically (a symbolic link there is replaced by the file). Refuses (FileError) an empty path, a directory, a
 // read-only target and a missing folder; the new file keeps an existing target's permissions.
 void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
