@@ -193,5 +193,16 @@ for out in "" "$tmp" /dev/full "$tmp/x.npz" "$tmp/no/such/x.png"; do
 done
 [ ! -e /dev/full.png ] && [ ! -e "$tmp.png" ] && [ ! -e "$tmp/x.npz.png" ] || fail "--export appended .png to a path that names something"
 
+# 27. a network trained on an expression: refused at training, and in a set with the reason
+expect 2 5 "$cli" dqn train --setting dsp --task "Blue | Square" --out "$tmp/bs.npz"
+contains "$err" "a network of the expression 'Blue | Square' cannot be composed with others"
+$rewrite "$blue" "$tmp/blue-or-square.npz" 'dict(m, task="Blue | Square")'
+expect 2 10 "$cli" dqn eval --setting dsp --generated --load "$tmp/blue-or-square.npz" "$(dirname "$blue")/Purple.npz" "$(dirname "$blue")/SUP.npz"
+contains "$err" "cannot be composed with others"
+
+# 28. a long expression that parsed is saved as text that parses again (its printed form was twice as long)
+expect 0 20 "$cli" learn --map four-rooms --task "T$(printf '|L%.0s' $(seq 30000))" --name TL --learner exact --out "$tmp/long.npz"
+expect 0 20 "$cli" compose --load "$tmp/long.npz" --expr TL
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

@@ -77,6 +77,19 @@ TEST_CASE("canonical printing parses back to the same tree (random expressions)"
   }
 }
 
+TEST_CASE("a long expression prints as text the parser takes: no spaces once they would pass the limit") {
+  const std::vector<std::string> names{"T", "L"};
+  std::string chain = "T";
+  while (chain.size() + 2 <= kMaxExprLength - 2) chain += chain.size() % 4 == 1 ? "|L" : "&T";
+  const TaskExpr e = parse_expr(chain, names);
+  const std::string printed = print_expr(e, names);
+  CHECK(printed.size() <= kMaxExprLength);
+  CHECK(printed == chain);  // the fewest parentheses, no spaces: the typed text itself
+  CHECK(parse_expr(printed, names) == e);
+  CHECK(print_expr(parse_expr("T|L&!T", names), names) == "T | L & !T");  // short ones keep their spaces
+  CHECK(print_expr(parse_expr("T | (L & !T)", names), names, Notation::Compact) == "T|L&!T");
+}
+
 TEST_CASE("open parsing collects names in order") {
   std::vector<std::string> names;
   const auto e = parse_expr_open("Zed & alpha | Zed", names);
@@ -138,7 +151,9 @@ TEST_CASE("nesting is bounded with a clear error; chains of any length cost no s
   // back to itself, evaluates and is released
   const TaskExpr e = parse_expr("L" + repeat("|T", 15'000) + repeat("&L", 14'999), kNames);
   CHECK(e.leaves() == 30'000);
-  CHECK(print_expr(e, kNames) == "L" + repeat(" | T", 15'000) + repeat(" & L", 14'999));
+  // (without spaces: with them it would be 120,001 bytes, more than the parser takes)
+  CHECK(print_expr(e, kNames) == "L" + repeat("|T", 15'000) + repeat("&L", 14'999));
+  CHECK(print_expr(e, kNames, Notation::Unicode).starts_with("L ∨ T ∨ T"));
   std::vector<GoalSet> bases(2, GoalSet(2));
   bases[0].insert(0);
   bases[1].insert(1);

@@ -114,6 +114,14 @@ TEST_CASE("a network set composes the predicates it has no network for, and refu
   for (const std::string& t : sixteen) CHECK_NOTHROW(partial.parse(t));
   CHECK(set.generated_tasks().size() == 64);
   CHECK_THROWS_WITH_AS(partial.parse("Purple"), doctest::Contains("Purple cannot be composed from the networks of Blue, Square"), std::invalid_argument);
+  // a network of an expression separates no predicate: refused with the reason, at training as here
+  std::vector<dqn::NamedNetwork> of_expression;
+  for (const char* t : {"Blue | Square", "Purple", "1"}) of_expression.push_back(net(t, of_expression.size() + 3));
+  CHECK_THROWS_WITH_AS(dqn::NetworkSet(game::Setting::Dsp, std::move(of_expression), spec), doctest::Contains("a network of the expression 'Blue | Square' cannot be composed"),
+                       std::invalid_argument);
+  CHECK(dqn::network_task_problem("SUP").empty());
+  CHECK(dqn::network_task_problem("Circle").empty());
+  CHECK_FALSE(dqn::network_task_problem("!Circle").empty());
   std::vector<dqn::NamedNetwork> no_sup;
   no_sup.push_back(net("Blue", 1));
   CHECK_THROWS_WITH_AS(dqn::NetworkSet(game::Setting::Dsp, std::move(no_sup), spec), doctest::Contains("no SUP network"), std::invalid_argument);

@@ -15,6 +15,7 @@
 #include "dqn/dqn_eval.hpp"
 #include "dqn/dqn_training.hpp"
 #include "dqn/network_probe.hpp"
+#include "dqn/network_set.hpp"
 #include "io/network_file.hpp"
 #include "game/objects.hpp"
 #include "nn/threads.hpp"
@@ -105,6 +106,9 @@ std::string command_of(const TrainArgs& a) {
   return c + " --out " + std::filesystem::path(a.out).filename().string();
 }
 
+// More layouts than one block of games: the report takes long enough to say how far it is.
+bool run_judges_long(const TrainArgs& a) { return a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts) > 1024; }
+
 std::string gigabytes(double bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
@@ -115,6 +119,7 @@ int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);
   nn::set_threads(a.threads);
   const GoalSet task = task_goals(a.task);
+  if (const std::string why = dqn::network_task_problem(a.task); !why.empty()) throw UsageError("--task: " + why);
   const int actions = static_cast<int>(game::action_count(setting));
   const nn::Architecture arch = a.net == "thesis" ? nn::thesis_architecture(actions) : a.net == "strided" ? nn::strided_architecture(actions)
                                  : a.net == "grid"  ? nn::grid_architecture(actions)
@@ -126,6 +131,8 @@ int train(const TrainArgs& a) {
                      " with this network) or --net compact");
   dqn::DqnTraining run(setting, task, arch, opt, a.steps, a.report, a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts));
   dqn::ExtendedDqn& learner = run.learner();
+  if (setting == game::Setting::Relaxed && run_judges_long(a))
+    run.judge_progress = [](std::size_t done, std::size_t total) { std::cerr << "judging: " << done << " of " << total << " layouts played\n"; };
   io::NetworkMeta meta{a.setting, a.task == "SUP" ? "1" : a.task, "dqn", a.seed, 0, {}, learner.value_spec().gamma, learner.value_spec().rbar_min, command_of(a)};
   const auto start = std::chrono::steady_clock::now();
   auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
@@ -173,7 +180,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<TrainArgs>();
   auto* t = dqn->add_subcommand("train", "train one base network (its EVF) and save it as .npz");
   t->add_option("--setting", args->setting, "dsp, discounted or relaxed")->capture_default_str();
-  t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, an expression of them, or SUP")->required();
+  t->add_option("--task", args->task, "Blue, Purple, Beige, Square, Circle, or SUP (their expressions are composed from these networks)")->required();
   t->add_option("--net", args->net, "compact, thesis, strided or grid")->check(CLI::IsMember({"compact", "thesis", "strided", "grid"}))->capture_default_str();
   t->add_option("--preset", args->preset, "cpu (the default schedule), thesis (4.4.2's hyper-parameters) or relaxed (the shipped relaxed networks' recipe; relaxed only)")->check(CLI::IsMember({"cpu", "thesis", "relaxed"}))->capture_default_str();
   t->add_option("--steps", args->steps, "environment steps")->check(CLI::Range(1L, 100'000'000L))->capture_default_str();
@@ -196,7 +203,7 @@ void register_dqn(CLI::App& app, std::function<int()>& run) {
   t->add_option("--epsilon-steps", args->epsilon_steps, "steps of linear annealing (default 20000; thesis 100000)")->check(CLI::Range(1L, 100'000'000L));
   t->add_option("--step-limit", args->step_limit, "steps per episode before truncation (default 50)")->check(CLI::Range(1, 100'000));
   t->add_option("--n-step", args->n_step, "rewards summed per bootstrap (n-step returns; default 1)")->check(CLI::Range(1, 100));
-  t->add_option("--judge-layouts", args->judge_layouts, "relaxed: seeded layouts for each report's success rate (default 200; the EVF error uses a twentieth of them)")->check(CLI::Range(1, 100'000));
+  t->add_option("--judge-layouts", args->judge_layouts, "relaxed: seeded layouts for each report's success rate (default 200, at most 10,000: about 2 minutes a report, its progress on stderr; the EVF error uses a twentieth of them)")->check(CLI::Range(1, 10'000));
   t->add_option("--near-share", args->near_share, "relaxed: share of each minibatch from transitions that start next to an object an episode ended at, the goal that object (default 0)")->check(CLI::Range(0.0, 1.0));
   t->add_flag("--all-moves", args->all_moves, "relaxed: targets for all four moves of each drawn state, their outcomes from the game's rules (beyond Algorithm 2: a model of the moves)");
   t->add_flag("--double", args->double_dqn, "double DQN targets: the online network picks b, the target network values it");

@@ -122,8 +122,6 @@ std::vector<Cube> prime_implicants(int k, const std::vector<std::uint32_t>& on, 
 
 using Cover = std::vector<std::size_t>;
 
-constexpr std::size_t kMaxCoverCodes = 1024;  // the width of the solver's bitsets
-
 struct CoverSolver {
   int k = 0;
   std::vector<Cube> primes;
@@ -283,12 +281,12 @@ TaskExpr sop_expr(int k, const std::vector<Cube>& terms) {
 
 MinimalExpr minimal_expression(int k, const std::vector<std::uint32_t>& on, const std::vector<std::uint32_t>& off) {
   if (k < 0 || k > 31) throw std::invalid_argument("minimal_expression supports 0 to 31 base tasks");
+  if (on.empty()) return {TaskExpr::bottom(), "formula", true};
+  if (off.empty()) return {TaskExpr::top(), "formula", true};
   // the cover solver holds at most kMaxCoverCodes codes a side; refused before any work
   if (on.size() > kMaxCoverCodes || off.size() > kMaxCoverCodes)
     throw std::invalid_argument("a minimal expression covers at most " + std::to_string(kMaxCoverCodes) + " goal classes on each side; this task has " +
                                 std::to_string(on.size()) + " inside and " + std::to_string(off.size()) + " outside");
-  if (on.empty()) return {TaskExpr::bottom(), "formula", true};
-  if (off.empty()) return {TaskExpr::top(), "formula", true};
   if (k <= 3) {
     std::vector<std::uint32_t> points = on;
     points.insert(points.end(), off.begin(), off.end());

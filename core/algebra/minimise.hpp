@@ -6,6 +6,7 @@
 //   k <= 8: exact two-level minimum (Quine-McCluskey, exact cover by branch and bound) of the
 //           function or of its complement, whichever is smaller.
 //   larger: a greedy two-level cover (flagged as not exact).
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -19,6 +20,9 @@ struct MinimalExpr {
   std::string method;  // "formula", "two-level" or "greedy"
   bool exact = true;
 };
+
+// Goal classes a minimal expression covers on each side at most (the width of the cover solver's bitsets).
+inline constexpr std::size_t kMaxCoverCodes = 1024;
 
 MinimalExpr minimal_expression(int k, const std::vector<std::uint32_t>& on_codes, const std::vector<std::uint32_t>& off_codes);
 

@@ -219,7 +219,8 @@ void print(const TaskExpr& e, const std::vector<std::string>& names, Notation n,
   }
   for (auto it = spine.rbegin(); it != spine.rend(); ++it) {
     const TaskExpr& b = **it;
-    out << (b.op == Op::Or ? (u ? " ∨ " : " | ") : b.op == Op::And ? (u ? " ∧ " : " & ") : (u ? " ⊻ " : " ^ "));
+    const std::string op = b.op == Op::Or ? (u ? "∨" : "|") : b.op == Op::And ? (u ? "∧" : "&") : (u ? "⊻" : "^");
+    out << (n == Notation::Compact ? op : " " + op + " ");
     print_child(*b.rhs, precedence(b.rhs->op) <= precedence(b.op), names, n, out);
   }
 }
@@ -238,6 +239,9 @@ TaskExpr parse_expr_open(const std::string& text, std::vector<std::string>& name
 std::string print_expr(const TaskExpr& e, const std::vector<std::string>& names, Notation n) {
   std::ostringstream out;
   print(e, names, n, out);
+  // spaces can double a long chain's length; without them the text is no longer than any that
+  // parses to `e` (its parentheses are the fewest), so it parses back
+  if (n == Notation::Ascii && out.str().size() > kMaxExprLength) return print_expr(e, names, Notation::Compact);
   return out.str();
 }
 

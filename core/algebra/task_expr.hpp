@@ -64,7 +64,9 @@ TaskExpr parse_expr(const std::string& text, const std::vector<std::string>& nam
 // Parses accepting any name: names met for the first time are appended to `names`.
 TaskExpr parse_expr_open(const std::string& text, std::vector<std::string>& names);
 
-enum class Notation { Ascii, Unicode };
+// Compact: ASCII without spaces, what Ascii falls back to when its spaced form would be longer than
+// kMaxExprLength (so a parsed expression always prints as text that parses).
+enum class Notation { Ascii, Unicode, Compact };
 // Canonical printing with the fewest parentheses; parse_expr(print_expr(e)) == e.
 std::string print_expr(const TaskExpr& e, const std::vector<std::string>& names, Notation n = Notation::Ascii);
 

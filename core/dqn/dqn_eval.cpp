@@ -105,7 +105,8 @@ std::vector<int> gpi_actions(game::Setting setting, const std::vector<game::Game
 
 }  // namespace
 
-RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed) {
+RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed,
+                          const std::function<void(std::size_t done, std::size_t total)>& progress) {
   RelaxedScore out;
   if (task.empty()) return out;  // nothing to collect: no success to count
   const game::GameRewards r = game::rewards_of(game::Setting::Relaxed);
@@ -138,6 +139,7 @@ RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::s
       out.optimal += is_optimal_return(ret[i], best[i]);
       out.mean_return_gap += (best[i] - ret[i]) / static_cast<double>(layouts);
     }
+    if (progress) progress(first + n, layouts);
   }
   out.layouts = layouts;
   return out;

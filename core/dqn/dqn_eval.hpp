@@ -46,7 +46,9 @@ struct RelaxedScore {
 using BatchPolicy = std::function<std::vector<int>(const std::vector<game::GameState>&)>;
 // Every layout is played at once, step by step (the layouts: random_layout from Rng(seed), the
 // same as GameEnv::reset after reseeding).
-RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed);
+// `progress` hears (layouts played, layouts) after each block of 1,024.
+RelaxedScore play_relaxed(const GoalSet& task, const BatchPolicy& policy, std::size_t layouts, std::uint64_t seed,
+                          const std::function<void(std::size_t done, std::size_t total)>& progress = {});
 // GPI on any board: argmax_a max_g Q(s, g, a), of one network over the goals it knows (its goal
 // buffer), or of an expression composed from a network set over all six.
 BatchPolicy network_policy(nn::Network<float>& net, const GameInputs& inputs, game::Setting setting, const std::vector<bool>& goals);

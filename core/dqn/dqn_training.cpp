@@ -36,7 +36,7 @@ void DqnTraining::advance(long max_steps) {
 
 double DqnTraining::score() {
   const game::Setting s = learner_.setting();
-  if (!oracle_) return play_relaxed(task_, network_policy(learner_.network(), learner_.inputs(), s, learner_.goals_seen()), judge_layouts_, 12345).success_rate();
+  if (!oracle_) return play_relaxed(task_, network_policy(learner_.network(), learner_.inputs(), s, learner_.goals_seen()), judge_layouts_, 12345, judge_progress).success_rate();
   return score_policy(*oracle_, task_, network_evf(learner_.network(), learner_.inputs()).greedy_policy()).optimal_fraction();
 }
 

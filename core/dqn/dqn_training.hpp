@@ -4,6 +4,7 @@
 // share of the 58 starts solved optimally; relaxed: the success rate on judge_layouts seeded layouts). The
 // same setting, task, options and steps give the same weights however the steps are split.
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -29,6 +30,8 @@ class DqnTraining {
   const std::vector<std::pair<long, double>>& log() const { return log_; }
   double evf_error();   // median |Q̄_net - Q̄*| (relaxed: over a twentieth of judge_layouts' boards, at least 1)
   ExtendedDqn& learner() { return learner_; }
+  // Relaxed: hears (layouts played, judge_layouts) while a report is judged (a long judging says how far it is).
+  std::function<void(std::size_t done, std::size_t total)> judge_progress;
 
  private:
   double score();  // judged now: optimal fraction (relaxed: success rate); log() keeps each report's

@@ -12,6 +12,7 @@ namespace {
 BaseTasks learned_bases(const std::vector<NamedNetwork>& nets) {
   BaseTasks b;
   for (const NamedNetwork& n : nets) {
+    if (const std::string why = network_task_problem(n.task); !why.empty()) throw std::invalid_argument(why);
     b.names.push_back(n.task);
     b.sets.push_back(game::desired_objects(game::parse_game_task(n.task)));
   }
@@ -38,6 +39,15 @@ std::vector<NamedNetwork> without_sup(std::vector<NamedNetwork>& all, std::optio
 }
 
 }  // namespace
+
+std::string network_task_problem(const std::string& task) {
+  const auto& names = game::predicate_names();
+  if (task == "1" || task == "SUP" || std::find(names.begin(), names.end(), task) != names.end()) return "";
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return "a network of the expression '" + task + "' cannot be composed with others: composition reads each object predicate (" + list +
+         ") from networks of single predicates; train those (each alone) and compose " + task + " from them";
+}
 
 NetworkSet::NetworkSet(game::Setting setting, std::vector<NamedNetwork> networks, RewardSpec values)
     : setting_(setting), nets_(without_sup(networks, sup_)), values_(values), lattice_(game::kObjects, learned_bases(nets_)) {

@@ -18,6 +18,11 @@ struct NamedNetwork {
   std::vector<bool> goals = std::vector<bool>(game::kObjects, true);  // its goal buffer (GoalNetwork)
 };
 
+// Why a network trained on `task` cannot join a set ("" when it can: one object predicate, or SUP).
+// Composition reads each predicate from the set's networks; a network of an expression such as
+// Blue | Square separates no predicate from the others, so the set could not name what it generates.
+std::string network_task_problem(const std::string& task);
+
 class NetworkSet {
  public:
   // Needs one SUP network and at least one other; every network's outputs must be the setting's

@@ -1,5 +1,6 @@
 #include "evf/law_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "algebra/boolean_laws.hpp"
@@ -91,7 +92,10 @@ LawReport check_laws(const TaskFamily& family, const TaskLattice& lattice, const
                      std::size_t max_instances, const TaskFamily* sparse) {
   const TaskFamily& judge = sparse ? *sparse : family;
   const auto& names = lattice.bases().names;
-  const std::vector<GoalSet> sets = goal_sets_to_check(lattice, seed);
+  // samples sized by the EVF table (four-rooms-40: 64 instances a law, 256 tasks; a 625-goal room: 5 and 10)
+  const std::size_t table = std::max<std::size_t>(1, family.states() * family.goals() * kActions);
+  const std::vector<GoalSet> sets = goal_sets_to_check(lattice, seed, std::clamp<std::size_t>(kLawTaskValues / table, 8, 256));
+  max_instances = std::clamp<std::size_t>(kLawInstanceValues / table, 4, max_instances);
   const std::size_t total = boolean_laws().size() + sets.size() + 1;
   std::size_t done = 0;
   auto tick = [&] {

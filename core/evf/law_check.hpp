@@ -18,6 +18,9 @@ namespace ta {
 // A law's largest error at or below this is the floating point's round-off (1e-15 on exact
 // EVFs), not a violation.
 inline constexpr double kLawRoundOff = 1e-9;
+// A law check's samples shrink on large maps so it takes seconds, not minutes: the tasks solved
+// directly and each law's instances, counted in EVF values (samples x |S| x |G| x 5).
+inline constexpr std::size_t kLawTaskValues = 20'000'000, kLawInstanceValues = 10'000'000;
 
 struct LawResult {
   std::string name;         // e.g. "complement  a ∨ ¬a = ⊤"

@@ -54,6 +54,10 @@ VerifyReport verify_composition(const GridMap& map, const VerifyOptions& opt) {
   const TaskLattice& lattice = gens.lattice;
   r.generators_named = gens.from_map;
   r.generators = lattice.bases().names;
+  // every checked task is named by its minimal expression: refused before any solve when that cannot be
+  if (lattice.classes().size() > kMaxCoverCodes)
+    throw std::invalid_argument("verify names each task by its minimal expression, which covers at most " + std::to_string(kMaxCoverCodes) + " goal classes; " +
+                                map.name + " has " + std::to_string(lattice.classes().size()));
 
   // the learned-once knowledge: Q̄_SUP, Q̄_INF and one EVF per generator
   const Evf sup = solve_evf(family, task_sup(n, spec));

@@ -51,7 +51,9 @@ struct NamedTask {
 // with the limit named: the exact solver, the diameter's |S| breadth-first searches and the EVF
 // tables stay within seconds and hundreds of MB.
 inline constexpr std::size_t kMaxMapStates = 20'000;       // free cells (a 141 x 141 room)
-inline constexpr std::size_t kMaxEvfEntries = 10'000'000;  // |S| x |G| x 5 of one EVF table (80 MB)
+// |S| x |G| x 5 of one EVF table (16 MB; a 25 x 25 room with every cell a goal): the app's views of
+// such a map take seconds and under 1 GB each (10 M, a 37 x 37 one, took 15-45 s and 3 GB a view)
+inline constexpr std::size_t kMaxEvfEntries = 2'000'000;
 inline constexpr std::size_t kMaxMapTasks = 1'024;         // task and dense lines
 
 struct GridMap {
