@@ -204,5 +204,17 @@ contains "$err" "cannot be composed with others"
 expect 0 20 "$cli" learn --map four-rooms --task "T$(printf '|L%.0s' $(seq 30000))" --name TL --learner exact --out "$tmp/long.npz"
 expect 0 20 "$cli" compose --load "$tmp/long.npz" --expr TL
 
+# 29. messages that name the file and what it is: an EVF model given as a network, pictures the
+# game does not draw, junk refused from its last 64 KiB (a gigabyte of it was read twice)
+expect 2 10 "$cli" dqn q --load "$tmp/T.npz" --state 1,1 --goal blue-square
+contains "$err" "T.npz: this is an EVF model of a gridworld map (from learn or the app's map), not a network of the object game"
+$rewrite "$blue" "$tmp/three-channels.npz" 'dict(m, input=dict(m["input"], channels=3))'
+expect 2 10 "$cli" dqn eval --setting dsp --expr Blue --load "$tmp/three-channels.npz" "$(dirname "$blue")/SUP.npz"
+contains "$err" "three-channels.npz: meta 'input': a game network takes 6 x S x S pictures"
+head -c 300000000 /dev/zero > "$tmp/zeros.npz"
+expect 2 5 "$cli" compose --load "$tmp/zeros.npz" --expr T
+contains "$err" "zeros.npz: not an .npz file (no ZIP directory; truncated?)"
+rm -f "$tmp/zeros.npz"
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

@@ -149,6 +149,20 @@ TEST_CASE(".npz members are bounded, skipped when unused, and never repeated") {
   CHECK(some.at("small").as_f8() == std::vector<double>{1.0, 2.0});
   CHECK_THROWS_WITH_AS(io::decode_npz(bytes, {{"big", 100}}), doctest::Contains("entry 'big' declares"), io::NpzError);
   CHECK(io::npz_members(bytes) == std::vector<std::string>{"big", "empty", "small"});
+  // from a file, only its directory is read: the same names, for small files and ones past 64 KiB
+  const std::string path = (std::filesystem::temp_directory_path() / "taskalgebra-test-members.npz").string();
+  std::vector<double> varied(20000);
+  for (std::size_t i = 0; i < varied.size(); ++i) varied[i] = std::sin(static_cast<double>(i));
+  a["large"] = io::NpyArray::f8({varied.size()}, varied);
+  io::write_file_atomically(path, io::encode_npz(a));
+  REQUIRE(std::filesystem::file_size(path) > 100000);
+  CHECK(io::npz_file_members(path) == std::vector<std::string>{"big", "empty", "large", "small"});
+  io::write_file_atomically(path, bytes);
+  CHECK(io::npz_file_members(path) == io::npz_members(bytes));
+  io::write_file_atomically(path, std::vector<std::uint8_t>(100000, 0));
+  CHECK_THROWS_WITH_AS(io::npz_file_members(path), doctest::Contains("no ZIP directory"), io::NpzError);
+  CHECK_THROWS_WITH_AS(io::read_file(path), doctest::Contains("not an .npz file"), FileError);
+  std::filesystem::remove(path);
   // the same member twice: refused, not "the last one wins"
   auto twice = io::encode_npz({{"Q", io::NpyArray::f8({1}, {1.0})}});
   const auto second = io::encode_npz({{"Q", io::NpyArray::f8({1}, {2.0})}});

@@ -109,7 +109,7 @@ SavedNetwork load_network(const std::string& path) {
 
 bool is_network_file(const std::string& path) {
   try {
-    const std::vector<std::string> members = npz_members(read_file(path));
+    const std::vector<std::string> members = npz_file_members(path);
     auto has = [&](const char* name) { return std::find(members.begin(), members.end(), name) != members.end(); };
     return has("meta") && !has("Q");
   } catch (const std::exception&) {
@@ -126,6 +126,10 @@ nn::Network<float> network_of(const nlohmann::json& meta) {
   nn::Architecture arch{meta.value("architecture_name", std::string("custom")),
                         {size_field(input, "channels", 1, 64, "input"), size_field(input, "height", 1, 1024, "input"), size_field(input, "width", 1, 1024, "input")},
                         {}};
+  // the game draws a board and a goal, 3 colour channels each, as square pictures of 10 to 1024 pixels
+  if (arch.input[0] != 6 || arch.input[1] != arch.input[2] || arch.input[1] < 10)
+    throw std::runtime_error("meta 'input': a game network takes 6 x S x S pictures (the board's and the goal's colours, S from 10 to 1024), not " +
+                             std::to_string(arch.input[0]) + " x " + std::to_string(arch.input[1]) + " x " + std::to_string(arch.input[2]));
   if (!meta.contains("architecture") || !meta["architecture"].is_array() || meta["architecture"].size() > 64) throw std::runtime_error("'architecture' must be a list of at most 64 layers");
   for (std::size_t i = 0; i < meta["architecture"].size(); ++i) arch.layers.push_back(layer_from(meta["architecture"][i], i));
   // the weights are allocated from the architecture before the tensors are read: bound them
@@ -154,6 +158,9 @@ SavedNetwork parse_network(const std::vector<std::uint8_t>& bytes, const std::st
     NpzArchive a = decode_npz(bytes, {{"meta", npy_bytes(4u << 20, 4)}});
     if (!a.count("meta")) throw std::runtime_error("no 'meta' entry: not a saved network");
     const nlohmann::json meta = parse_meta_json(a.at("meta").as_unicode());
+    if (meta.is_object() && meta.contains("map_text") && !meta.contains("setting"))
+      throw std::runtime_error("this is an EVF model of a gridworld map (from learn or the app's map), not a network of the object game: "
+                               "load it with compose --load, or File > Open models in the app's map");
     if (!meta.is_object() || json_integer(meta, "format_version", 0, 1'000'000, "meta") != kNetworkFormatVersion)
       throw std::runtime_error("format_version must be " + std::to_string(kNetworkFormatVersion));
     for (const char* key : {"setting", "task", "learner"})

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <sstream>
 #include <unistd.h>
@@ -225,7 +226,8 @@ struct Member {
 };
 
 // The ZIP directory: every member once (a repeated name is refused, not "the last one wins").
-std::vector<Member> directory(const std::vector<std::uint8_t>& b) {
+// `b` holds the file from byte `base` on (the whole file: 0; its tail, for the names alone).
+std::vector<Member> directory(const std::vector<std::uint8_t>& b, std::size_t base = 0) {
   if (b.size() < 22) throw NpzError("not an .npz file (too short to be a ZIP archive)");
   // the end-of-central-directory record, searched from the end (it may carry a comment)
   std::size_t eocd = std::string::npos;
@@ -233,7 +235,8 @@ std::vector<Member> directory(const std::vector<std::uint8_t>& b) {
     if (get32(b, i) == 0x06054b50) { eocd = i; break; }
   if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
   const std::uint32_t entries = get16(b, eocd + 10);
-  std::size_t at = get32(b, eocd + 16);
+  if (get32(b, eocd + 16) < base) throw NpzError("corrupt ZIP directory");
+  std::size_t at = get32(b, eocd + 16) - base;
   std::vector<Member> out;
   std::set<std::string> names;
   for (std::uint32_t e = 0; e < entries; ++e) {
@@ -287,6 +290,34 @@ std::vector<std::string> npz_members(const std::vector<std::uint8_t>& bytes) {
   return out;
 }
 
+std::vector<std::string> npz_file_members(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw NpzError("not a regular file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec || size > kMaxModelFileBytes) throw NpzError("not a model or network file (more than " + std::to_string(kMaxModelFileBytes) + " bytes)");
+  std::ifstream in(path, std::ios::binary);
+  auto read_from = [&](std::uintmax_t from) {
+    std::vector<std::uint8_t> b(static_cast<std::size_t>(size - from));
+    in.seekg(static_cast<std::streamoff>(from));
+    in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    if (!in) throw NpzError("cannot read the file");
+    return b;
+  };
+  // the end record lies in the last 64 KiB (22 bytes and a comment); the directory just before it
+  const std::uintmax_t tail_start = size > 22 + 0xFFFF ? size - 22 - 0xFFFF : 0;
+  std::vector<std::uint8_t> tail = read_from(tail_start);
+  std::size_t eocd = std::string::npos;
+  for (std::size_t i = tail.size() < 22 ? 0 : tail.size() - 22 + 1; i-- > 0;)
+    if (get32(tail, i) == 0x06054b50) { eocd = i; break; }
+  if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
+  const std::uintmax_t directory_start = get32(tail, eocd + 16);
+  if (directory_start > size || size - directory_start > (16u << 20)) throw NpzError("corrupt ZIP directory");
+  if (directory_start < tail_start) tail = read_from(directory_start);
+  std::vector<std::string> out;
+  for (const Member& m : directory(tail, static_cast<std::size_t>(std::min(directory_start, tail_start)))) out.push_back(m.name);
+  return out;
+}
+
 NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes, const NpzLimits& limits) {
   NpzArchive out;
   for (const Member& m : directory(bytes)) {
@@ -311,8 +342,14 @@ NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes) {
 }
 
 std::vector<std::uint8_t> read_file(const std::string& path) {
-  const std::string bytes = read_input_file(path, kMaxModelFileBytes, "file");
-  return {bytes.begin(), bytes.end()};
+  // a regular file that is no ZIP archive is refused from its last 64 KiB, before a gigabyte is read
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) <= kMaxModelFileBytes) try {
+      (void)npz_file_members(path);
+    } catch (const NpzError& e) {
+      throw FileError(path, e.what());
+    }
+  return read_input_bytes(path, kMaxModelFileBytes, "file");
 }
 
 }  // namespace ta::io

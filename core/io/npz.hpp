@@ -48,6 +48,9 @@ using NpzLimits = std::map<std::string, std::size_t>;
 NpzArchive decode_npz(const std::vector<std::uint8_t>& bytes, const NpzLimits& limits);
 // The members' names (without ".npy"), in the archive's order.
 std::vector<std::string> npz_members(const std::vector<std::uint8_t>& bytes);
+// The same from a file, reading only its ZIP directory (at most 16 MiB of it), not the members:
+// telling a network from a model costs no read of a gigabyte. Throws NpzError.
+std::vector<std::string> npz_file_members(const std::string& path);
 // The bytes of a .npy member holding `count` values of `element` bytes: the data and at most a
 // 64 KiB header.
 inline std::size_t npy_bytes(std::size_t count, std::size_t element) { return count * element + 65'536 + 12; }

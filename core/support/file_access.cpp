@@ -114,7 +114,11 @@ FileError error(const std::string& path, const std::string& why) { return FileEr
 
 }  // namespace
 
-std::string read_input_file(const std::string& path, std::size_t limit, const std::string& what) {
+namespace {
+
+// The bytes of a regular file of at most `limit` bytes, into a string or a byte vector (one copy).
+template <class Bytes>
+Bytes read_regular_file(const std::string& path, std::size_t limit, const std::string& what) {
   if (path.empty()) throw FileError(path, "no " + what + " name given (an empty path)");
   struct stat st{};
   if (::stat(path.c_str(), &st) != 0) throw error(path, "cannot open the " + what + ": " + std::strerror(errno));
@@ -128,15 +132,14 @@ std::string read_input_file(const std::string& path, std::size_t limit, const st
     ::close(fd);
     throw error(path, "is not a regular file");
   }
-  std::string out;
+  Bytes out;
   out.resize(static_cast<std::size_t>(opened.st_size));
   std::size_t have = 0;
+  std::array<char, 65536> more{};  // what a file that grew while being read adds (no reallocation at its end)
   for (;;) {
-    if (have == out.size()) {
-      if (out.size() > limit) break;
-      out.resize(std::min(limit + 1, out.size() + 65536));  // the file grew while being read
-    }
-    const ssize_t n = ::read(fd, out.data() + have, out.size() - have);
+    if (have > limit) break;
+    const bool full = have == out.size();
+    const ssize_t n = full ? ::read(fd, more.data(), more.size()) : ::read(fd, reinterpret_cast<char*>(out.data()) + have, out.size() - have);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
       const int e = errno;
@@ -144,12 +147,21 @@ std::string read_input_file(const std::string& path, std::size_t limit, const st
       throw error(path, "cannot read the " + what + ": " + std::strerror(e));
     }
     if (n == 0) break;
+    if (full) out.insert(out.end(), more.begin(), more.begin() + n);
     have += static_cast<std::size_t>(n);
   }
   ::close(fd);
   if (have > limit) throw error(path, "the " + what + " is more than the limit of " + std::to_string(limit) + " bytes");
   out.resize(have);
   return out;
+}
+
+}  // namespace
+
+std::string read_input_file(const std::string& path, std::size_t limit, const std::string& what) { return read_regular_file<std::string>(path, limit, what); }
+
+std::vector<std::uint8_t> read_input_bytes(const std::string& path, std::size_t limit, const std::string& what) {
+  return read_regular_file<std::vector<std::uint8_t>>(path, limit, what);
 }
 
 void check_output_path(const std::string& path) {

@@ -33,6 +33,7 @@ inline constexpr std::size_t kMaxModelFileBytes = 1024u << 20;  // 1 GiB of .npz
 // The file's bytes. Throws FileError "PATH: why" when the path is empty, missing, not a regular
 // file, unreadable or longer than `limit` bytes (`what` names the kind, e.g. "map file").
 std::string read_input_file(const std::string& path, std::size_t limit, const std::string& what);
+std::vector<std::uint8_t> read_input_bytes(const std::string& path, std::size_t limit, const std::string& what);  // the same, as bytes
 
 // What a write checks before it touches anything, for writers to call before long work: throws
 // FileError for an empty path, a directory, a device, a read-only file, a missing or read-only
