@@ -15,6 +15,7 @@ set(core_test_sources
   test_task_lattice.cpp
   test_posets.cpp
   test_dqn.cpp
+  test_network_meta.cpp
   test_dqn_targets.cpp
   test_network_algebra.cpp
   test_exact_composition.cpp

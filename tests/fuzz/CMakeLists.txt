@@ -17,7 +17,7 @@ set_source_files_properties(${root}/core/support/asset_dir.cpp PROPERTIES COMPIL
 target_compile_options(fuzz_core PUBLIC -O1 -g ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(fuzz_core PUBLIC ${sanitizers})
 target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json ZLIB::ZLIB)
-foreach(harness expr formula map npz model)
+foreach(harness expr formula map npz model network_meta)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)
   target_link_libraries(fuzz_${harness} PRIVATE fuzz_core)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
