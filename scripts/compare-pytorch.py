@@ -4,9 +4,13 @@
 1. Interop: builds nn.Sequential from a saved network's `architecture`, loads its tensors, and
    checks its Q values for the fixed layout's picture (player at --state, goal --goal) against
    `taskalgebra-cli dqn q` (the same input from `game observe`).
-2. Speed: one DQN update of the thesis network (batch 32: forward, backward and Adam on the batch,
-   plus the target network's forward on the next states), the median of --runs, on 1 and 2
-   threads; compare with `taskalgebra-cli bench --only dqn` (dqn_update_ms) run beside it.
+2. Fairness: numpy's and PyTorch's 1024 x 1024 float32 product must reach 50 GFLOP/s (an optimised
+   BLAS such as Debian's libopenblas0-pthread; the reference BLAS gives about 4): otherwise it refuses.
+3. Speed, thesis and compact networks: one DQN update (batch 32: forward, backward and Adam on the
+   batch, plus the target network's forward on the next states) and the GPI action over 6 goals,
+   the median of --runs on 1 and on 2 threads and the better of the two; compare with
+   `taskalgebra-cli bench --only dqn` (dqn_update_ms, compact_update_ms, dqn_select_ms,
+   compact_select_ms) run beside it.
 
 Usage: scripts/compare-pytorch.py --cli build/app/cli/taskalgebra-cli --net FILE.npz [--runs 21]
 Prints JSON lines.
@@ -59,22 +63,42 @@ def interop(cli, path, state, goal):
     return {"name": "pytorch_interop", "state": state, "goal": goal, "max_abs_difference": float(np.abs(theirs - ours).max()), "q_torch": theirs.tolist(), "q_ours": ours.tolist()}
 
 
-def update_ms(threads, runs):
+THESIS = ([{"type": "conv2d", "name": "conv1", "in": 6, "out": 32, "kernel": 8, "stride": 4, "padding": 0}, {"type": "relu"},
+           {"type": "conv2d", "name": "conv2", "in": 32, "out": 64, "kernel": 4, "stride": 2, "padding": 0}, {"type": "relu"},
+           {"type": "conv2d", "name": "conv3", "in": 64, "out": 64, "kernel": 3, "stride": 1, "padding": 0}, {"type": "relu"},
+           {"type": "flatten"}, {"type": "linear", "name": "linear1", "in": 3136, "out": 512}, {"type": "relu"},
+           {"type": "linear", "name": "linear2", "in": 512, "out": 5}], 84)
+COMPACT = ([{"type": "conv2d", "name": "conv1", "in": 6, "out": 32, "kernel": 4, "stride": 4, "padding": 0}, {"type": "relu"},
+            {"type": "conv2d", "name": "conv2", "in": 32, "out": 16, "kernel": 1, "stride": 1, "padding": 0}, {"type": "relu"},
+            {"type": "flatten"}, {"type": "linear", "name": "linear1", "in": 1600, "out": 256}, {"type": "relu"},
+            {"type": "linear", "name": "linear2", "in": 256, "out": 256}, {"type": "relu"},
+            {"type": "linear", "name": "linear3", "in": 256, "out": 256}, {"type": "relu"},
+            {"type": "linear", "name": "linear4", "in": 256, "out": 5}], 40)
+
+
+def median_ms(step, runs):
+    for _ in range(2):  # warm-up
+        step()
+    times = []
+    for _ in range(runs):
+        start = time.perf_counter()
+        step()
+        times.append((time.perf_counter() - start) * 1e3)
+    return sorted(times)[len(times) // 2]
+
+
+def update_ms(network, threads, runs):
+    """One DQN update, batch 32: forward, backward and Adam, plus the target network's forward."""
+    arch, size = network
     torch.set_num_threads(threads)
     torch.manual_seed(0)
-    arch = [{"type": "conv2d", "name": "conv1", "in": 6, "out": 32, "kernel": 8, "stride": 4, "padding": 0}, {"type": "relu"},
-            {"type": "conv2d", "name": "conv2", "in": 32, "out": 64, "kernel": 4, "stride": 2, "padding": 0}, {"type": "relu"},
-            {"type": "conv2d", "name": "conv3", "in": 64, "out": 64, "kernel": 3, "stride": 1, "padding": 0}, {"type": "relu"},
-            {"type": "flatten"}, {"type": "linear", "name": "linear1", "in": 3136, "out": 512}, {"type": "relu"},
-            {"type": "linear", "name": "linear2", "in": 512, "out": 5}]
     online, target = build(arch), build(arch)
     target.load_state_dict(online.state_dict())
     opt = torch.optim.Adam(online.parameters(), lr=1e-4)
-    now, nxt = torch.rand(32, 6, 84, 84), torch.rand(32, 6, 84, 84)
+    now, nxt = torch.rand(32, 6, size, size), torch.rand(32, 6, size, size)
     actions, rewards = torch.randint(0, 5, (32,)), torch.rand(32)
-    times = []
-    for r in range(runs + 2):
-        start = time.perf_counter()
+
+    def step():
         with torch.no_grad():
             y = rewards + 0.95 * target(nxt).max(1).values
         q = online(now).gather(1, actions[:, None])[:, 0]
@@ -82,9 +106,37 @@ def update_ms(threads, runs):
         opt.zero_grad()
         loss.backward()
         opt.step()
-        if r >= 2:  # two warm-up updates
-            times.append((time.perf_counter() - start) * 1e3)
-    return sorted(times)[len(times) // 2]
+    return median_ms(step, runs)
+
+
+def gpi_ms(network, threads, runs):
+    """The GPI action over 6 goals: one board with each goal image, argmax_a max_g Q(s, g, a)."""
+    arch, size = network
+    torch.set_num_threads(threads)
+    net = build(arch)
+    x = torch.rand(6, 6, size, size)
+
+    def step():
+        with torch.no_grad():
+            int(net(x).max(0).values.argmax())
+    return median_ms(step, runs)
+
+
+def sgemm_gflops(library, runs=9):
+    """A 1024 x 1024 float32 product in numpy or PyTorch: what their BLAS gives."""
+    if library == "numpy":
+        a, b = np.random.rand(1024, 1024).astype(np.float32), np.random.rand(1024, 1024).astype(np.float32)
+        step = lambda: a @ b
+    else:
+        a, b = torch.rand(1024, 1024), torch.rand(1024, 1024)
+        step = lambda: torch.mm(a, b)
+    return 2 * 1024 ** 3 / (median_ms(step, runs) / 1e3) / 1e9
+
+
+def best_of_threads(measure, network, runs):
+    """PyTorch on 1 and 2 threads, the faster one (a fair comparison takes PyTorch at its best)."""
+    one, two = measure(network, 1, runs), measure(network, 2, runs)
+    return {"ms_1_thread": one, "ms_2_threads": two, "best_ms": min(one, two)}
 
 
 def main():
@@ -94,11 +146,20 @@ def main():
     p.add_argument("--state", default="3,4")
     p.add_argument("--goal", default="blue-circle")
     p.add_argument("--runs", type=int, default=21)
+    p.add_argument("--unfair", action="store_true", help="time even on a reference BLAS (below 50 GFLOP/s), as an unfair baseline")
     a = p.parse_args()
+    torch.set_num_threads(max(1, os.cpu_count() or 1))
+    blas = {"numpy_sgemm_gflops": sgemm_gflops("numpy"), "torch_sgemm_gflops": sgemm_gflops("torch")}
+    print(json.dumps(dict(name="blas", **blas)))
+    if min(blas.values()) < 50 and not a.unfair:
+        print("refused: numpy or PyTorch multiplies 1024 x 1024 float32 matrices at under 50 GFLOP/s, the reference BLAS's rate: "
+              "install an optimised BLAS (sudo apt-get install libopenblas0-pthread) so the comparison is fair, or pass --unfair", file=sys.stderr)
+        return 3
     if a.net:
         print(json.dumps(interop(a.cli, a.net, a.state, a.goal)))
-    print(json.dumps({"name": "pytorch_dqn_update", "torch": torch.__version__, "update_ms_1_thread": update_ms(1, a.runs),
-                      "update_ms_2_threads": update_ms(2, a.runs), "runs": a.runs}))
+    for label, network in (("thesis", THESIS), ("compact", COMPACT)):
+        print(json.dumps({"name": "pytorch_" + label, "torch": torch.__version__, "runs": a.runs,
+                          "update": best_of_threads(update_ms, network, a.runs), "gpi_6_goals": best_of_threads(gpi_ms, network, a.runs)}))
 
 
 if __name__ == "__main__":

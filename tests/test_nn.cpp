@@ -252,6 +252,10 @@ TEST_CASE("a picture's cost: the thesis network's 11 M multiply-adds; predict() 
   // conv1 20x20x32 from 6x8x8 patches, conv2 9x9x64 from 32x4x4, conv3 7x7x64 from 64x3x3, two linear layers
   CHECK(thesis.multiply_adds() == 400.0 * 32 * 384 + 81.0 * 64 * 512 + 49.0 * 64 * 576 + 3136.0 * 512 + 512.0 * 5);
   CHECK(compact.multiply_adds() == 100.0 * 32 * 96 + 100.0 * 16 * 32 + 1600.0 * 256 + 2 * 256.0 * 256 + 256.0 * 5);
+  // per layer: conv1 first (its input gradient is the one an update skips), 0 for relu and flatten
+  REQUIRE(thesis.layer_multiply_adds().size() == thesis.layer_count());
+  CHECK(thesis.layer_multiply_adds()[0] == 400.0 * 32 * 384);
+  CHECK(thesis.layer_multiply_adds()[1] == 0);
   CHECK(thesis.activation_bytes() > 1.2e6);
   CHECK(thesis.activation_bytes() < 1.5e6);
   // 300 pictures through a network whose slices hold fewer: the same values as one pass

@@ -1,5 +1,6 @@
-// bench --only dqn: the extended DQN's costs (issue's keys dqn_update_ms, dqn_select_ms,
-// dqn_env_steps_per_sec), medians over repeated runs.
+// bench --only dqn: the extended DQN's costs (dqn_update_ms, dqn_select_ms, dqn_env_steps_per_sec),
+// medians over repeated runs, with the update's rate (dqn_update_gflops) beside the rate of the
+// matrix product it runs on (gemm_gflops), so its share of the peak shows.
 #include <algorithm>
 #include <chrono>
 #include <memory>
@@ -7,6 +8,7 @@
 
 #include "dqn/extended_dqn.hpp"
 #include "game/objects.hpp"
+#include "nn/matrix_product.hpp"
 #include "nn/threads.hpp"
 
 namespace ta::cli {
@@ -42,6 +44,44 @@ double update_ms(dqn::ExtendedDqn& learner, int runs) {
   return median(update);
 }
 
+// Median milliseconds of one GPI action (argmax_a max_g over the goal buffer) of `learner`.
+double select_ms(dqn::ExtendedDqn& learner, int runs) {
+  learner.greedy_action(0);  // warm
+  std::vector<double> select;
+  for (int r = 0; r < runs; ++r) {
+    const auto t = Clock::now();
+    learner.greedy_action(static_cast<std::size_t>(r % 58));
+    select.push_back(seconds_since(t) * 1e3);
+  }
+  return median(select);
+}
+
+// The arithmetic of one update (2 flops a multiply-add): the online network's forward and backward
+// (weights' and inputs' gradients, but not the picture's) and the target network's forward.
+double update_flops(const nn::Network<float>& net, int batch) {
+  const std::vector<double>& layers = net.layer_multiply_adds();
+  const double forward = net.multiply_adds(), first = *std::find_if(layers.begin(), layers.end(), [](double m) { return m > 0; });
+  return 2.0 * batch * (forward + (2 * forward - first) + forward);
+}
+
+// GFLOP/s of the networks' matrix product on the largest product of a thesis update: conv1's
+// forward over a batch of 32, (32 x 20 x 20 patches) x (6 x 8 x 8) times its (32 x 384) weights.
+double gemm_gflops(int runs) {
+  const int m = 32 * 400, k = 6 * 64, n = 32;
+  nn::AlignedVector<float> a(static_cast<std::size_t>(m) * k, 0.5f), b(static_cast<std::size_t>(n) * k, 0.25f), c(static_cast<std::size_t>(m) * n);
+  auto product = [&] {
+    nn::multiply<float>({a.data(), a.size(), m, k}, nn::Transpose::No, {b.data(), b.size(), n, k}, nn::Transpose::Yes, {c.data(), c.size(), m, n}, nn::Accumulate::No);
+  };
+  product();  // warm
+  std::vector<double> seconds;
+  for (int r = 0; r < runs; ++r) {
+    const auto t = Clock::now();
+    product();
+    seconds.push_back(seconds_since(t));
+  }
+  return 2.0 * m * n * k / median(seconds) / 1e9;
+}
+
 }  // namespace
 
 nlohmann::ordered_json bench_dqn(int runs, int threads) {
@@ -55,17 +95,11 @@ nlohmann::ordered_json bench_dqn(int runs, int threads) {
     const auto owner = filled_learner(nn::thesis_architecture(actions), 2000);
     dqn::ExtendedDqn& learner = *owner;
     learner.train_batch();  // warm: buffers sized
-    std::vector<double> update, select;
-    for (int r = 0; r < runs; ++r) {
-      auto t = Clock::now();
-      learner.train_batch();
-      update.push_back(seconds_since(t) * 1e3);
-      t = Clock::now();
-      learner.greedy_action(static_cast<std::size_t>(r % 58));
-      select.push_back(seconds_since(t) * 1e3);
-    }
-    j["dqn_update_ms"] = median(update);
-    j["dqn_select_ms"] = median(select);
+    const double update = update_ms(learner, runs);
+    j["dqn_update_ms"] = update;
+    j["dqn_update_gflops"] = update_flops(learner.network(), dqn::DqnOptions{}.batch) / (update / 1e3) / 1e9;
+    j["gemm_gflops"] = gemm_gflops(runs);
+    j["dqn_select_ms"] = select_ms(learner, runs);
     j["goals_in_buffer"] = std::count(learner.goals_seen().begin(), learner.goals_seen().end(), true);
   }
   {
@@ -82,6 +116,8 @@ nlohmann::ordered_json bench_dqn(int runs, int threads) {
     }
     j["dqn_env_steps_per_sec"] = median(rate);
     j["compact_update_ms"] = update_ms(learner, runs);
+    const auto filled = filled_learner(nn::compact_architecture(actions), 2000);
+    j["compact_select_ms"] = select_ms(*filled, runs);
   }
   {
     // the strided design, batch 32, for docs/benchmarks.md's comparison

@@ -69,6 +69,7 @@ void Network<T>::build() {
   if (arch_.input.size() != 3) throw std::invalid_argument("an architecture's input is C, H, W");
   std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
   multiply_adds_ = 0;
+  layer_multiply_adds_.clear();
   activation_floats_ = static_cast<double>(arch_.input[0]) * arch_.input[1] * arch_.input[2];
   for (std::size_t i = 0; i < arch_.layers.size(); ++i) {
     const LayerSpec& s = arch_.layers[i];
@@ -86,12 +87,15 @@ void Network<T>::build() {
     double size = 1;
     for (std::size_t d = 1; d < shape.size(); ++d) size *= shape[d];
     activation_floats_ += size;
-    if (s.type == "linear") multiply_adds_ += static_cast<double>(s.in) * s.out;
+    double macs = 0;
+    if (s.type == "linear") macs = static_cast<double>(s.in) * s.out;
     if (s.type == "conv2d") {
       const double plane = static_cast<double>(shape[2]) * shape[3], patch = static_cast<double>(s.in) * s.kernel * s.kernel;
-      multiply_adds_ += plane * s.out * patch;
+      macs = plane * s.out * patch;
       activation_floats_ += plane * (patch + s.out);  // the patch matrix and the rows before the transpose
     }
+    layer_multiply_adds_.push_back(macs);
+    multiply_adds_ += macs;
   }
   if (arch_.layers.empty()) throw std::invalid_argument("an architecture needs at least one layer");
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));

@@ -61,6 +61,7 @@ class Network {
   static constexpr double kPredictBytes = 128.0 * (1 << 20);
   // One picture's cost through the network (thesis: 11 M multiply-adds, 1.2 MB of activations).
   double multiply_adds() const { return multiply_adds_; }
+  const std::vector<double>& layer_multiply_adds() const { return layer_multiply_adds_; }  // per layer (0: relu, flatten)
   double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
   // Layer i's output in the last forward (what a probe of dead ReLU units reads).
   const Tensor<T>& activation(std::size_t i) const { return activations_.at(i); }
@@ -79,6 +80,7 @@ class Network {
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
   double multiply_adds_ = 0, activation_floats_ = 0;  // per picture, added up as the layers are chained
+  std::vector<double> layer_multiply_adds_;
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
   Tensor<T> grad_a_, grad_b_;
