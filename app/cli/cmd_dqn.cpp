@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -19,6 +18,7 @@
 #include "io/network_file.hpp"
 #include "game/objects.hpp"
 #include "nn/threads.hpp"
+#include "support/numbers_text.hpp"
 
 namespace ta::cli {
 namespace {
@@ -108,12 +108,6 @@ std::string command_of(const TrainArgs& a) {
 
 // More layouts than one block of games: the report takes long enough to say how far it is.
 bool run_judges_long(const TrainArgs& a) { return a.judge_layouts.value_or(dqn::DqnTraining::kJudgeLayouts) > 1024; }
-
-std::string gigabytes(double bytes) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
-  return text;
-}
 
 int train(const TrainArgs& a) {
   const game::Setting setting = setting_from(a.setting);

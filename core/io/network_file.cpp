@@ -10,6 +10,7 @@
 #include "io/json_fields.hpp"
 #include "io/npz.hpp"
 #include "game/objects.hpp"
+#include "support/numbers_text.hpp"
 
 namespace ta::io {
 namespace {
@@ -143,7 +144,6 @@ nn::Network<float> network_of(const nlohmann::json& meta) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("meta 'architecture': ") + e.what());
   }
-  auto millions = [](double x) { return std::to_string(static_cast<long long>(std::ceil(x / 1e6))) + " M"; };
   if (net->multiply_adds() > kMaxMultiplyAdds)
     throw std::runtime_error("meta 'architecture': " + millions(net->multiply_adds()) + " multiply-adds a picture, more than the limit of " + millions(kMaxMultiplyAdds));
   if (net->activation_bytes() > kMaxActivationBytes)
