@@ -1,4 +1,5 @@
-# The engine: domains, tasks, the expression language, EVFs, solvers. Standard library and Eigen only.
+# The engine: domains, tasks, the expression language, EVFs, solvers. Standard library only, and
+# Eigen inside the network kernels.
 add_library(taskalgebra_core STATIC
   support/asset_dir.cpp
   support/file_access.cpp
@@ -41,6 +42,7 @@ add_library(taskalgebra_core STATIC
   game/game_oracle.cpp
   game/objects.cpp
   game/sprites.cpp
+  nn/kernels.cpp
   nn/layers.cpp
   nn/matrix_product.cpp
   nn/network.cpp
@@ -57,25 +59,38 @@ add_library(taskalgebra_core STATIC
   dqn/network_set.cpp
   dqn/replay.cpp
 )
-# The networks' matrix products, on OpenMP threads (nn/threads.hpp) and, by default, for the
-# host's vector units. Only these files see Eigen (its types change their alignment with the
-# vector width, so none may cross into a file built for the generic CPU); GCC 12 warns of (maybe)
-# uninitialized registers in its own AVX-512 headers.
+# The networks' arithmetic (nn/kernels/), built once per x86-64 level and picked at run time for
+# the CPU (nn/kernels.cpp): generic (SSE2), avx2 (x86-64-v3: AVX2, FMA) and avx512 (x86-64-v4).
+# Each build keeps its symbols in its own namespaces (nn/kernels/variant.hpp; tests/kernel_symbols.sh
+# checks the objects). Eigen appears nowhere else in the project.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-set(nn_sources nn/layers.cpp nn/matrix_product.cpp nn/network.cpp nn/optim.cpp nn/threads.cpp)
-set(nn_options ${OpenMP_CXX_FLAGS})
-if(TASKALGEBRA_NATIVE)
-  list(APPEND nn_options -march=native -Wno-maybe-uninitialized -Wno-uninitialized)
+set(nn_kernel_variants generic)
+set(nn_kernel_options_generic "")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND nn_kernel_variants avx2 avx512)
+  set(nn_kernel_options_avx2 -march=x86-64-v3)
+  # GCC 12 warns of (maybe) uninitialized registers in its own AVX-512 headers
+  set(nn_kernel_options_avx512 -march=x86-64-v4 -Wno-maybe-uninitialized -Wno-uninitialized)
+  set_source_files_properties(nn/kernels.cpp PROPERTIES COMPILE_DEFINITIONS TASKALGEBRA_X86_VARIANTS)
 endif()
-set_source_files_properties(${nn_sources} PROPERTIES COMPILE_OPTIONS "${nn_options}")
 if(TASKALGEBRA_SANITIZE)
   # Eigen's product kernels, instrumented, made every network about 25 times slower and the
-  # sanitizer run's tests took 45 minutes; the file checks every size it is given instead
-  set_source_files_properties(nn/matrix_product.cpp PROPERTIES COMPILE_OPTIONS "${nn_options};-fno-sanitize=all")
+  # sanitizer run's tests took 45 minutes; nn/matrix_product.cpp checks every size they are given
+  set_source_files_properties(nn/kernels/products.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=all)
 endif()
+foreach(variant ${nn_kernel_variants})
+  add_library(nn_kernels_${variant} OBJECT nn/kernels/products.cpp nn/kernels/loops.cpp)
+  target_compile_definitions(nn_kernels_${variant} PRIVATE TASKALGEBRA_KERNELS=${variant})
+  target_compile_options(nn_kernels_${variant} PRIVATE ${nn_kernel_options_${variant}})
+  target_include_directories(nn_kernels_${variant} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(nn_kernels_${variant} PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX)
+  target_sources(taskalgebra_core PRIVATE $<TARGET_OBJECTS:nn_kernels_${variant}>)
+endforeach()
+set(TASKALGEBRA_KERNEL_VARIANTS ${nn_kernel_variants} PARENT_SCOPE)
+set_source_files_properties(nn/threads.cpp PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 # one include root: every include names its folder ("problem/grid_map.hpp", "nn/network.hpp")
 target_include_directories(taskalgebra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(taskalgebra_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(taskalgebra_core PRIVATE OpenMP::OpenMP_CXX)
 set_source_files_properties(support/asset_dir.cpp PROPERTIES COMPILE_DEFINITIONS "TASKALGEBRA_ASSET_DIR=\"${TASKALGEBRA_ASSET_DIR}\"")
 
 # File formats that need more than the standard library: saved models (.npz with JSON metadata).

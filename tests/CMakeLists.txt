@@ -30,6 +30,7 @@ set(core_test_sources
   test_map.cpp
   test_model_file.cpp
   test_nn.cpp
+  test_nn_kernels.cpp
   test_solver.cpp
   test_task_algebra.cpp
   test_temporal.cpp
@@ -56,6 +57,12 @@ set_tests_properties(figures_reproducible PROPERTIES LABELS "contract;pixels" TI
 # scripts/run runs what scripts/build built ($BUILD_DIR), with stand-ins for both
 add_test(NAME scripts_contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts_contract.sh)
 set_tests_properties(scripts_contract PROPERTIES LABELS contract TIMEOUT 60)
+
+# the kernel variants' objects share no symbol another variant could replace (the one-definition rule)
+foreach(variant ${TASKALGEBRA_KERNEL_VARIANTS})
+  add_test(NAME kernel_symbols_${variant} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernel_symbols.sh ${variant} $<TARGET_OBJECTS:nn_kernels_${variant}> COMMAND_EXPAND_LISTS)
+  set_tests_properties(kernel_symbols_${variant} PROPERTIES LABELS unit TIMEOUT 60)
+endforeach()
 
 # the code's shape: includes one way (render/ never learns), no file over 400 lines, no function over 80
 add_test(NAME structure COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure.py ${CMAKE_SOURCE_DIR})

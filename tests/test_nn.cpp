@@ -1,5 +1,6 @@
 // The networks' layers against central finite differences in float64, the float32 layers against
-// the float64 ones, the architectures' shapes, the losses and Adam.
+// the float64 ones (each with every kernel variant the CPU runs), the architectures' shapes, the
+// losses and Adam.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include "nn/matrix_product.hpp"
 #include "nn/network.hpp"
 #include "nn/optim.hpp"
+#include "kernel_variants.hpp"
 
 using namespace ta;
 using namespace ta::nn;
@@ -73,155 +75,166 @@ Architecture small_architecture() {
 }  // namespace
 
 TEST_CASE("every layer's gradients equal central finite differences (float64)") {
-  Rng rng(1);
-  Conv2d<double> conv("c", 2, 3, 3, 2, 0), padded("p", 3, 2, 3, 1, 1);
-  Linear<double> linear("l", 7, 4);
-  for (auto* layer : std::vector<Layer<double>*>{&conv, &padded, &linear})
-    for (auto* p : layer->parameters()) p->value = random_tensor<double>(p->value.shape, rng);
-  CHECK(layer_gradient_error(conv, random_tensor<double>({2, 2, 7, 8}, rng), rng) < 1e-7);
-  CHECK(layer_gradient_error(padded, random_tensor<double>({3, 3, 5, 5}, rng), rng) < 1e-7);
-  CHECK(layer_gradient_error(linear, random_tensor<double>({5, 7}, rng), rng) < 1e-7);
-  Relu<double> relu;
-  Tensor<double> x = random_tensor<double>({4, 9}, rng);
-  for (double& v : x.data) v += v > 0 ? 0.1 : -0.1;  // away from the kink
-  CHECK(layer_gradient_error(relu, x, rng) < 1e-7);
-  Flatten<double> flatten;
-  CHECK(layer_gradient_error(flatten, random_tensor<double>({2, 3, 2, 2}, rng), rng) < 1e-7);
+  test::for_each_kernel_variant([] {
+    Rng rng(1);
+    Conv2d<double> conv("c", 2, 3, 3, 2, 0), padded("p", 3, 2, 3, 1, 1);
+    Linear<double> linear("l", 7, 4);
+    for (auto* layer : std::vector<Layer<double>*>{&conv, &padded, &linear})
+      for (auto* p : layer->parameters()) p->value = random_tensor<double>(p->value.shape, rng);
+    CHECK(layer_gradient_error(conv, random_tensor<double>({2, 2, 7, 8}, rng), rng) < 1e-7);
+    CHECK(layer_gradient_error(padded, random_tensor<double>({3, 3, 5, 5}, rng), rng) < 1e-7);
+    CHECK(layer_gradient_error(linear, random_tensor<double>({5, 7}, rng), rng) < 1e-7);
+    Relu<double> relu;
+    Tensor<double> x = random_tensor<double>({4, 9}, rng);
+    for (double& v : x.data) v += v > 0 ? 0.1 : -0.1;  // away from the kink
+    CHECK(layer_gradient_error(relu, x, rng) < 1e-7);
+    Flatten<double> flatten;
+    CHECK(layer_gradient_error(flatten, random_tensor<double>({2, 3, 2, 2}, rng), rng) < 1e-7);
+  });
 }
 
 TEST_CASE("convolutions against the definition, with padding up to the kernel's width and strides") {
-  Rng rng(7);
-  constexpr int batch = 2, cin = 2, cout = 3, h = 5, w = 6;
-  // (kernel, stride, padding): none, the usual half, wider than half, a stride with padding, and
-  // padding that leaves whole kernel rows outside the picture
-  for (auto [k, st, pad] : std::vector<std::array<int, 3>>{{3, 1, 0}, {3, 1, 1}, {7, 1, 3}, {9, 1, 4}, {3, 2, 1}, {5, 3, 4}}) {
-    CAPTURE(k);
-    CAPTURE(st);
-    CAPTURE(pad);
-    Conv2d<double> conv("c", cin, cout, k, st, pad);
-    for (auto* p : conv.parameters()) p->value = random_tensor<double>(p->value.shape, rng);
-    const Tensor<double> x = random_tensor<double>({batch, cin, h, w}, rng);
-    Tensor<double> y;
-    conv.forward(x, y);
-    const int ho = (h + 2 * pad - k) / st + 1, wo = (w + 2 * pad - k) / st + 1;
-    REQUIRE(y.shape == std::vector<int>{batch, cout, ho, wo});
-    auto weight = [&](int o, int c, int ki, int kj) { return conv.weight.value.data[static_cast<std::size_t>(((o * cin + c) * k + ki) * k + kj)]; };
-    auto input = [&](int n, int c, int iy, int ix) { return x.data[static_cast<std::size_t>(((n * cin + c) * h + iy) * w + ix)]; };
-    double worst = 0;
-    for (int n = 0; n < batch; ++n)
-      for (int o = 0; o < cout; ++o)
-        for (int i = 0; i < ho; ++i)
-          for (int j = 0; j < wo; ++j) {
-            double sum = conv.bias.value.data[static_cast<std::size_t>(o)];
-            for (int c = 0; c < cin; ++c)
-              for (int ki = 0; ki < k; ++ki)
-                for (int kj = 0; kj < k; ++kj) {
-                  const int iy = i * st - pad + ki, ix = j * st - pad + kj;
-                  if (iy >= 0 && iy < h && ix >= 0 && ix < w) sum += weight(o, c, ki, kj) * input(n, c, iy, ix);  // else the zero padding
-                }
-            worst = std::max(worst, std::abs(sum - y.data[static_cast<std::size_t>(((n * cout + o) * ho + i) * wo + j)]));
-          }
-    CHECK(worst < 1e-12);
-    CHECK(layer_gradient_error(conv, x, rng) < 1e-7);
-  }
+  test::for_each_kernel_variant([] {
+    Rng rng(7);
+    constexpr int batch = 2, cin = 2, cout = 3, h = 5, w = 6;
+    // (kernel, stride, padding): none, the usual half, wider than half, a stride with padding, and
+    // padding that leaves whole kernel rows outside the picture; 1 x 1 (a transpose) and 4 x 4 have
+  // their own copies
+    for (auto [k, st, pad] : std::vector<std::array<int, 3>>{{3, 1, 0}, {3, 1, 1}, {7, 1, 3}, {9, 1, 4}, {3, 2, 1}, {5, 3, 4}, {1, 1, 0}, {1, 2, 0}, {4, 2, 0}}) {
+      CAPTURE(k);
+      CAPTURE(st);
+      CAPTURE(pad);
+      Conv2d<double> conv("c", cin, cout, k, st, pad);
+      for (auto* p : conv.parameters()) p->value = random_tensor<double>(p->value.shape, rng);
+      const Tensor<double> x = random_tensor<double>({batch, cin, h, w}, rng);
+      Tensor<double> y;
+      conv.forward(x, y);
+      const int ho = (h + 2 * pad - k) / st + 1, wo = (w + 2 * pad - k) / st + 1;
+      REQUIRE(y.shape == std::vector<int>{batch, cout, ho, wo});
+      auto weight = [&](int o, int c, int ki, int kj) { return conv.weight.value.data[static_cast<std::size_t>(((o * cin + c) * k + ki) * k + kj)]; };
+      auto input = [&](int n, int c, int iy, int ix) { return x.data[static_cast<std::size_t>(((n * cin + c) * h + iy) * w + ix)]; };
+      double worst = 0;
+      for (int n = 0; n < batch; ++n)
+        for (int o = 0; o < cout; ++o)
+          for (int i = 0; i < ho; ++i)
+            for (int j = 0; j < wo; ++j) {
+              double sum = conv.bias.value.data[static_cast<std::size_t>(o)];
+              for (int c = 0; c < cin; ++c)
+                for (int ki = 0; ki < k; ++ki)
+                  for (int kj = 0; kj < k; ++kj) {
+                    const int iy = i * st - pad + ki, ix = j * st - pad + kj;
+                    if (iy >= 0 && iy < h && ix >= 0 && ix < w) sum += weight(o, c, ki, kj) * input(n, c, iy, ix);  // else the zero padding
+                  }
+              worst = std::max(worst, std::abs(sum - y.data[static_cast<std::size_t>(((n * cout + o) * ho + i) * wo + j)]));
+            }
+      CHECK(worst < 1e-12);
+      CHECK(layer_gradient_error(conv, x, rng) < 1e-7);
+    }
+  });
 }
 
 TEST_CASE("the whole network's gradients equal finite differences, with MSE and Huber losses") {
-  Rng rng(2);
-  Network<double> net(small_architecture());
-  net.init(rng);
-  const Tensor<double> x = random_tensor<double>({3, 2, 9, 9}, rng);
-  for (bool huber : {false, true}) {
-    CAPTURE(huber);
-    Tensor<double> target = random_tensor<double>({3, 3}, rng, huber ? 3.0 : 1.0), grad;
-    auto loss_of = [&](Network<double>& n) {
-      Tensor<double> g;
-      const Tensor<double>& y = n.forward(x);
-      return huber ? huber_loss(y, target, g) : mse_loss(y, target, g);
-    };
-    net.zero_grad();
-    const Tensor<double>& y = net.forward(x);
-    if (huber) huber_loss(y, target, grad);
-    else mse_loss(y, target, grad);
-    net.backward(grad);
-    double worst = 0;
-    std::size_t checked = 0;
-    for (auto* p : net.parameters())
-      for (std::size_t i = 0; i < p->value.size(); ++i) {
-        const double keep = p->value.data[i], eps = 1e-6;
-        p->value.data[i] = keep + eps;
-        const double up = loss_of(net);
-        p->value.data[i] = keep - eps;
-        const double down = loss_of(net);
-        p->value.data[i] = keep;
-        const double numeric = (up - down) / (2 * eps);
-        worst = std::max(worst, std::abs(p->grad.data[i] - numeric) / std::max(1e-3, std::abs(numeric)));
-        ++checked;
-      }
-    CHECK(checked == 3 * 2 * 9 + 3 + 4 * 3 * 4 + 4 + 6 * 64 + 6 + 3 * 6 + 3);
-    CHECK(worst < 1e-5);
-  }
+  test::for_each_kernel_variant([] {
+    Rng rng(2);
+    Network<double> net(small_architecture());
+    net.init(rng);
+    const Tensor<double> x = random_tensor<double>({3, 2, 9, 9}, rng);
+    for (bool huber : {false, true}) {
+      CAPTURE(huber);
+      Tensor<double> target = random_tensor<double>({3, 3}, rng, huber ? 3.0 : 1.0), grad;
+      auto loss_of = [&](Network<double>& n) {
+        Tensor<double> g;
+        const Tensor<double>& y = n.forward(x);
+        return huber ? huber_loss(y, target, g) : mse_loss(y, target, g);
+      };
+      net.zero_grad();
+      const Tensor<double>& y = net.forward(x);
+      if (huber) huber_loss(y, target, grad);
+      else mse_loss(y, target, grad);
+      net.backward(grad);
+      double worst = 0;
+      std::size_t checked = 0;
+      for (auto* p : net.parameters())
+        for (std::size_t i = 0; i < p->value.size(); ++i) {
+          const double keep = p->value.data[i], eps = 1e-6;
+          p->value.data[i] = keep + eps;
+          const double up = loss_of(net);
+          p->value.data[i] = keep - eps;
+          const double down = loss_of(net);
+          p->value.data[i] = keep;
+          const double numeric = (up - down) / (2 * eps);
+          worst = std::max(worst, std::abs(p->grad.data[i] - numeric) / std::max(1e-3, std::abs(numeric)));
+          ++checked;
+        }
+      CHECK(checked == 3 * 2 * 9 + 3 + 4 * 3 * 4 + 4 + 6 * 64 + 6 + 3 * 6 + 3);
+      CHECK(worst < 1e-5);
+    }
+  });
 }
 
 TEST_CASE("float32 layers agree with the float64 reference") {
-  Rng rng(3);
-  Network<double> ref(small_architecture());
-  ref.init(rng);
-  Network<float> net(small_architecture());
-  net.copy_weights(ref);
-  const Tensor<double> x = random_tensor<double>({4, 2, 9, 9}, rng);
-  Tensor<float> xf(x.shape);
-  for (std::size_t i = 0; i < x.size(); ++i) xf.data[i] = static_cast<float>(x.data[i]);
-  const Tensor<double> target = random_tensor<double>({4, 3}, rng);
-  Tensor<float> tf(target.shape);
-  for (std::size_t i = 0; i < target.size(); ++i) tf.data[i] = static_cast<float>(target.data[i]);
-  Tensor<double> gd;
-  Tensor<float> gf;
-  ref.zero_grad();
-  net.zero_grad();
-  const double ld = huber_loss(ref.forward(x), target, gd);
-  const float lf = huber_loss(net.forward(xf), tf, gf);
-  CHECK(lf == doctest::Approx(ld).epsilon(1e-5));
-  ref.backward(gd);
-  net.backward(gf);
-  const auto pd = ref.parameters();
-  const auto pf = net.parameters();
-  double worst = 0;
-  for (std::size_t k = 0; k < pd.size(); ++k)
-    for (std::size_t i = 0; i < pd[k]->grad.size(); ++i) worst = std::max(worst, std::abs(pd[k]->grad.data[i] - pf[k]->grad.data[i]) / std::max(1e-2, std::abs(pd[k]->grad.data[i])));
-  CHECK(worst < 1e-4);
+  test::for_each_kernel_variant([] {
+    Rng rng(3);
+    Network<double> ref(small_architecture());
+    ref.init(rng);
+    Network<float> net(small_architecture());
+    net.copy_weights(ref);
+    const Tensor<double> x = random_tensor<double>({4, 2, 9, 9}, rng);
+    Tensor<float> xf(x.shape);
+    for (std::size_t i = 0; i < x.size(); ++i) xf.data[i] = static_cast<float>(x.data[i]);
+    const Tensor<double> target = random_tensor<double>({4, 3}, rng);
+    Tensor<float> tf(target.shape);
+    for (std::size_t i = 0; i < target.size(); ++i) tf.data[i] = static_cast<float>(target.data[i]);
+    Tensor<double> gd;
+    Tensor<float> gf;
+    ref.zero_grad();
+    net.zero_grad();
+    const double ld = huber_loss(ref.forward(x), target, gd);
+    const float lf = huber_loss(net.forward(xf), tf, gf);
+    CHECK(lf == doctest::Approx(ld).epsilon(1e-5));
+    ref.backward(gd);
+    net.backward(gf);
+    const auto pd = ref.parameters();
+    const auto pf = net.parameters();
+    double worst = 0;
+    for (std::size_t k = 0; k < pd.size(); ++k)
+      for (std::size_t i = 0; i < pd[k]->grad.size(); ++i) worst = std::max(worst, std::abs(pd[k]->grad.data[i] - pf[k]->grad.data[i]) / std::max(1e-2, std::abs(pd[k]->grad.data[i])));
+    CHECK(worst < 1e-4);
+  });
 }
 
 TEST_CASE("matrix products: every transposition against the definition; overrunning views and unchained shapes refused") {
-  Rng rng(5);
-  const int m = 7, k = 5, n = 3;
-  for (Transpose ta : {Transpose::No, Transpose::Yes})
-    for (Transpose tb : {Transpose::No, Transpose::Yes}) {
-      const Tensor<double> a = random_tensor<double>({m * k}, rng), b = random_tensor<double>({k * n}, rng);
-      const auto at = [&](int i, int l) { return ta == Transpose::Yes ? a.data[l * m + i] : a.data[i * k + l]; };
-      const auto bt = [&](int l, int j) { return tb == Transpose::Yes ? b.data[j * k + l] : b.data[l * n + j]; };
-      const MatrixRef<const double> av{a.data.data(), a.size(), ta == Transpose::Yes ? k : m, ta == Transpose::Yes ? m : k};
-      const MatrixRef<const double> bv{b.data.data(), b.size(), tb == Transpose::Yes ? n : k, tb == Transpose::Yes ? k : n};
-      for (Accumulate acc : {Accumulate::No, Accumulate::Yes}) {
-        Tensor<double> c({m * n}, 1.0);  // accumulated onto, or overwritten
-        multiply(av, ta, bv, tb, MatrixRef<double>{c.data.data(), c.size(), m, n}, acc);
-        double worst = 0;
-        for (int i = 0; i < m; ++i)
-          for (int j = 0; j < n; ++j) {
-            double want = acc == Accumulate::Yes ? 1.0 : 0.0;
-            for (int l = 0; l < k; ++l) want += at(i, l) * bt(l, j);
-            worst = std::max(worst, std::abs(c.data[i * n + j] - want));
-          }
-        CHECK(worst < 1e-12);
+  test::for_each_kernel_variant([] {
+    Rng rng(5);
+    const int m = 7, k = 5, n = 3;
+    for (Transpose ta : {Transpose::No, Transpose::Yes})
+      for (Transpose tb : {Transpose::No, Transpose::Yes}) {
+        const Tensor<double> a = random_tensor<double>({m * k}, rng), b = random_tensor<double>({k * n}, rng);
+        const auto at = [&](int i, int l) { return ta == Transpose::Yes ? a.data[l * m + i] : a.data[i * k + l]; };
+        const auto bt = [&](int l, int j) { return tb == Transpose::Yes ? b.data[j * k + l] : b.data[l * n + j]; };
+        const MatrixRef<const double> av{a.data.data(), a.size(), ta == Transpose::Yes ? k : m, ta == Transpose::Yes ? m : k};
+        const MatrixRef<const double> bv{b.data.data(), b.size(), tb == Transpose::Yes ? n : k, tb == Transpose::Yes ? k : n};
+        for (Accumulate acc : {Accumulate::No, Accumulate::Yes}) {
+          Tensor<double> c({m * n}, 1.0);  // accumulated onto, or overwritten
+          multiply(av, ta, bv, tb, MatrixRef<double>{c.data.data(), c.size(), m, n}, acc);
+          double worst = 0;
+          for (int i = 0; i < m; ++i)
+            for (int j = 0; j < n; ++j) {
+              double want = acc == Accumulate::Yes ? 1.0 : 0.0;
+              for (int l = 0; l < k; ++l) want += at(i, l) * bt(l, j);
+              worst = std::max(worst, std::abs(c.data[i * n + j] - want));
+            }
+          CHECK(worst < 1e-12);
+        }
       }
-    }
-  std::vector<float> a(12), b(12), c(9);
-  const MatrixRef<const float> a34{a.data(), a.size(), 3, 4}, b43{b.data(), b.size(), 4, 3};
-  CHECK_NOTHROW(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No));
-  CHECK_THROWS_WITH_AS(multiply(MatrixRef<const float>{a.data(), 11, 3, 4}, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No),
-                       doctest::Contains("overruns its 11 elements"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), 8, 3, 3}, Accumulate::No), doctest::Contains("C (3 x 3)"), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(multiply(a34, Transpose::Yes, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No), doctest::Contains("do not chain"), std::invalid_argument);
+    std::vector<float> a(12), b(12), c(9);
+    const MatrixRef<const float> a34{a.data(), a.size(), 3, 4}, b43{b.data(), b.size(), 4, 3};
+    CHECK_NOTHROW(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No));
+    CHECK_THROWS_WITH_AS(multiply(MatrixRef<const float>{a.data(), 11, 3, 4}, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No),
+                         doctest::Contains("overruns its 11 elements"), std::invalid_argument);
+    CHECK_THROWS_WITH_AS(multiply(a34, Transpose::No, b43, Transpose::No, MatrixRef<float>{c.data(), 8, 3, 3}, Accumulate::No), doctest::Contains("C (3 x 3)"), std::invalid_argument);
+    CHECK_THROWS_WITH_AS(multiply(a34, Transpose::Yes, b43, Transpose::No, MatrixRef<float>{c.data(), c.size(), 3, 3}, Accumulate::No), doctest::Contains("do not chain"), std::invalid_argument);
+  });
 }
 
 TEST_CASE("the thesis and compact architectures chain and give one value per action") {

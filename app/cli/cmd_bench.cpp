@@ -15,6 +15,7 @@
 #include "problem/map_catalog.hpp"
 #include "support/rng.hpp"
 #include "learn/tabular_learner.hpp"
+#include "nn/kernels.hpp"
 
 namespace ta::cli {
 
@@ -142,6 +143,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
     bool json = false;
     int runs = 0;
     int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
+    std::string kernels;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("bench", "benchmarks, one JSON object per line: solve-four-rooms, solve-forty-goals, compose, eql, figures, frame, app-training, dqn, temporal");
@@ -152,8 +154,19 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::Range(1, 1000));
   // no default shown: it is the machine's, and the help (docs/cli.md) is the same on every machine
   add_threads_option(*cmd, args->threads, "threads for the networks (dqn; default: every core)");
+  cmd->add_option("--kernels", args->kernels, "the networks' kernel variant (dqn): generic, avx2 or avx512, where the CPU runs it (default: the fastest it runs)")
+      ->check(CLI::Validator(
+          [](std::string& name) {
+            const std::vector<std::string> all = nn::kernel_variants();
+            if (std::find(all.begin(), all.end(), name) != all.end()) return std::string();
+            std::string choices;
+            for (const std::string& v : all) choices += (choices.empty() ? "" : ", ") + v;
+            return "no kernel variant '" + name + "' runs here (this build and CPU: " + choices + ")";
+          },
+          "VARIANT"));
   cmd->callback([&run, args] {
     run = [args] {
+      if (!args->kernels.empty()) nn::use_kernel_variant(args->kernels);
       auto wanted = [&](const std::string& n) { return args->only.empty() || std::find(args->only.begin(), args->only.end(), n) != args->only.end(); };
       if (wanted("solve-four-rooms")) std::cout << bench_solve("four-rooms", "four_rooms_evf", args->runs ? args->runs : 21).dump() << std::endl;
       if (wanted("solve-forty-goals")) std::cout << bench_solve("four-rooms-40", "forty_goal_evf", args->runs ? args->runs : 21).dump() << std::endl;

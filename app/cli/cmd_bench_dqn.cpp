@@ -9,6 +9,7 @@
 #include "dqn/extended_dqn.hpp"
 #include "game/objects.hpp"
 #include "nn/matrix_product.hpp"
+#include "nn/kernels.hpp"
 #include "nn/threads.hpp"
 
 namespace ta::cli {
@@ -126,6 +127,7 @@ nlohmann::ordered_json bench_dqn(int runs, int threads) {
     j["strided_update_ms"] = update_ms(*owner, runs);
   }
   j["threads"] = threads;
+  j["kernels"] = nn::kernel_variant();
   j["runs"] = runs;
   return j;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/kernels.hpp"
 #include "nn/tensor.hpp"
 
 namespace ta::nn {
@@ -55,7 +56,7 @@ class Conv2d : public Layer<T> {
   Parameter<T> weight, bias;
 
  private:
-  void im2row(const Tensor<T>& x, int ho, int wo);
+  ConvShape shape_for(const std::vector<int>& input, const std::vector<int>& output) const;
   std::vector<int> in_shape_;
   AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
   AlignedVector<T> rows_;     // the output or its gradient as [N * Ho * Wo, out]

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "nn/eigen_maps.hpp"
+#include "nn/kernels.hpp"
 
 namespace ta::nn {
 namespace {
@@ -13,12 +13,6 @@ void check(const MatrixRef<T>& m, const char* which) {
   if (m.rows < 0 || m.cols < 0 || static_cast<std::size_t>(m.rows) * static_cast<std::size_t>(m.cols) > m.size)
     throw std::invalid_argument(std::string("matrix product: ") + which + " (" + std::to_string(m.rows) + " x " + std::to_string(m.cols) +
                                 ") overruns its " + std::to_string(m.size) + " elements");
-}
-
-template <class T, class A, class B>
-void assign(MatrixMap<T>& c, const A& a, const B& b, Accumulate acc) {
-  if (acc == Accumulate::Yes) c.noalias() += a * b;
-  else c.noalias() = a * b;
 }
 
 }  // namespace
@@ -31,12 +25,7 @@ void multiply(MatrixRef<const T> a, Transpose ta, MatrixRef<const T> b, Transpos
   if (k != kb || c.rows != m || c.cols != n)
     throw std::invalid_argument("matrix product: shapes do not chain (" + std::to_string(m) + " x " + std::to_string(k) + " times " + std::to_string(kb) + " x " +
                                 std::to_string(n) + " into " + std::to_string(c.rows) + " x " + std::to_string(c.cols) + ")");
-  const ConstMatrixMap<T> am(a.data, a.rows, a.cols), bm(b.data, b.rows, b.cols);
-  MatrixMap<T> cm(c.data, c.rows, c.cols);
-  if (ta == Transpose::No && tb == Transpose::No) assign(cm, am, bm, acc);
-  else if (ta == Transpose::No) assign(cm, am, bm.transpose(), acc);
-  else if (tb == Transpose::No) assign(cm, am.transpose(), bm, acc);
-  else assign(cm, am.transpose(), bm.transpose(), acc);
+  kernels<T>().multiply(a.data, ta == Transpose::Yes, a.rows, a.cols, b.data, tb == Transpose::Yes, b.rows, b.cols, c.data, acc == Accumulate::Yes);
 }
 
 template void multiply<float>(MatrixRef<const float>, Transpose, MatrixRef<const float>, Transpose, MatrixRef<float>, Accumulate);

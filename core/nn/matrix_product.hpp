@@ -1,8 +1,7 @@
 #pragma once
-// C = op(A) op(B), or C += it: the networks' matrix products, the one place Eigen's product
-// kernels are instantiated. Kept apart so the sanitizer build can leave those kernels (Eigen's own,
-// about 60% of a training's time) uninstrumented while every index computed here stays checked:
-// the sizes below are verified on every call, in every build.
+// C = op(A) op(B), or C += it: the networks' matrix products, through the kernel variant in use
+// (nn/kernels.hpp). The sanitizer build leaves the products themselves uninstrumented, so the
+// sizes are verified here on every call, in every build.
 #include <cstddef>
 
 namespace ta::nn {

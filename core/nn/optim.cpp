@@ -1,9 +1,9 @@
 #include "nn/optim.hpp"
 
-#include <Eigen/Dense>
-
 #include <cmath>
 #include <stdexcept>
+
+#include "nn/kernels.hpp"
 
 namespace ta::nn {
 namespace {
@@ -64,17 +64,8 @@ void Adam<T>::step() {
   ++t_;
   const double c1 = 1 - std::pow(beta1_, static_cast<double>(t_)), c2 = 1 - std::pow(beta2_, static_cast<double>(t_));
   const T b1 = static_cast<T>(beta1_), b2 = static_cast<T>(beta2_), step = static_cast<T>(lr_ / c1), eps = static_cast<T>(eps_);
-  const T root_c2 = static_cast<T>(std::sqrt(c2));
-  using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
-  for (std::size_t k = 0; k < params_.size(); ++k) {
-    const auto n = static_cast<Eigen::Index>(m_[k].size());
-    Eigen::Map<Array> w(params_[k]->value.data.data(), n), m(m_[k].data(), n), v(v_[k].data(), n);
-    const Eigen::Map<const Array> g(params_[k]->grad.data.data(), n);
-    m = b1 * m + (1 - b1) * g;
-    v = b2 * v + (1 - b2) * g.square();
-    // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps)
-    w -= step * m / (v.sqrt() / root_c2 + eps);
-  }
+  const AdamConstants<T> c{b1, b2, step, static_cast<T>(std::sqrt(c2)), eps};
+  for (std::size_t k = 0; k < params_.size(); ++k) kernels<T>().adam(c, params_[k]->value.data.data(), m_[k].data(), v_[k].data(), params_[k]->grad.data.data(), m_[k].size());
 }
 
 template float huber_loss(const Tensor<float>&, const Tensor<float>&, Tensor<float>&);

@@ -1,7 +1,6 @@
 #pragma once
 // A dense tensor of T in row-major (C) order: (N, C, H, W) for images, (N, F) for features.
-// The network layers read and write these; inside core/nn's sources Eigen maps them for the
-// matrix products (eigen_maps.hpp; no Eigen type appears in a header other files include).
+// The network layers read and write these; the kernels (nn/kernels.hpp) compute on their arrays.
 #include <cstddef>
 #include <new>
 #include <numeric>

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <Eigen/Core>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+
+#include "nn/kernels.hpp"
 
 namespace ta::nn {
 namespace {
@@ -16,7 +17,7 @@ void set_threads(int threads) { g_threads = std::clamp(threads, 1, 64); }
 int threads() { return g_threads; }
 
 void apply_threads() {
-  Eigen::setNbThreads(g_threads);
+  set_kernel_threads(g_threads);
 #ifdef _OPENMP
   omp_set_num_threads(g_threads);
 #endif

@@ -6,7 +6,7 @@ namespace ta::nn {
 
 void set_threads(int threads);  // clamped to [1, 64]
 int threads();
-// Applies the count to the libraries that keep their own (Eigen, OpenMP); the network calls it
+// Applies the count to the libraries that keep their own (the kernels' Eigen, OpenMP); the network calls it
 // before each pass, so a count set on one thread holds for passes run on another.
 void apply_threads();
 

@@ -1,0 +1,147 @@
+// The networks' other loops for one variant: patch copies and their adjoint, layout changes with
+// the bias, ReLU and Adam (instrumented in the sanitizer build, unlike the products).
+#include "nn/kernels/variant.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <Eigen/Core>
+
+namespace ta::nn::TASKALGEBRA_KERNELS {
+namespace {
+
+template <class T>
+using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <class T>
+using MatrixMap = Eigen::Map<Matrix<T>>;
+template <class T>
+using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
+template <class T>
+using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
+
+std::size_t at(int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(j); }
+
+template <class T>
+void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, T* y) {
+  const ConstMatrixMap<T> yt(rows, at(n, plane), channels);  // [N * plane, channels]
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) {  // (pixel, channel) to (channel, pixel) per sample, plus the bias
+    MatrixMap<T> out(y + at(s, channels * plane), channels, plane);
+    if (bias) out = (yt.middleRows(s * plane, plane).transpose()).colwise() + Eigen::Map<const Vector<T>>(bias, channels);
+    else out = yt.middleRows(s * plane, plane).transpose();
+  }
+}
+
+template <class T>
+void planes_to_rows(const T* y, int n, int plane, int channels, T* rows) {
+  MatrixMap<T> rt(rows, at(n, plane), channels);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) rt.middleRows(s * plane, plane) = ConstMatrixMap<T>(y + at(s, channels * plane), channels, plane).transpose();
+}
+
+// One patch row of a picture without padding: `in` channels x K kernel rows of K contiguous
+// pixels (K known at compile time for the shipped networks' 4 and 8, so each run is a move of a
+// few vector registers, not a loop).
+template <int K, class T>
+void patch_row(const T* src, int in, int plane_in, int w, int k_runtime, T* dst) {
+  const int k = K ? K : k_runtime;
+  for (int c = 0; c < in; ++c, src += plane_in)
+    for (int ki = 0; ki < k; ++ki, dst += k) {
+      const T* run = src + ki * w;
+      for (int kj = 0; kj < k; ++kj) dst[kj] = run[kj];
+    }
+}
+
+// The patch matrix: row (sample, oy, ox), column (c, ki, kj), so each kernel row is one run of
+// `kernel` contiguous pixels, and the products' long side is the batch's pixels.
+template <class T>
+void im2row(const ConvShape& cs, const T* x, T* patches) {
+  const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo;
+  if (k == 1 && cs.stride == 1 && cs.padding == 0) return planes_to_rows(x, cs.n, plane, cs.in, patches);  // a 1 x 1 kernel: a transpose
+  auto row_without_padding = k == 3 ? patch_row<3, T> : k == 4 ? patch_row<4, T> : k == 8 ? patch_row<8, T> : patch_row<0, T>;
+#pragma omp parallel for schedule(static)
+  for (int row = 0; row < cs.n * plane; ++row) {
+    const int s = row / plane, oy = row / cs.wo % cs.ho, ox = row % cs.wo;
+    T* dst = patches + at(row, ckk);
+    const T* picture = x + at(s, cs.in * cs.h * cs.w);
+    if (cs.padding == 0) {
+      row_without_padding(picture + (oy * cs.stride) * cs.w + ox * cs.stride, cs.in, cs.h * cs.w, cs.w, k, dst);
+      continue;
+    }
+    for (int c = 0; c < cs.in; ++c) {
+      const T* src = picture + at(c, cs.h * cs.w);
+      for (int ki = 0; ki < k; ++ki, dst += k) {
+        const int iy = oy * cs.stride - cs.padding + ki, ix0 = ox * cs.stride - cs.padding;
+        for (int kj = 0; kj < k; ++kj) {
+          const int ix = ix0 + kj;
+          dst[kj] = iy >= 0 && iy < cs.h && ix >= 0 && ix < cs.w ? src[iy * cs.w + ix] : T(0);
+        }
+      }
+    }
+  }
+}
+
+template <class T>
+void row2im(const ConvShape& cs, const T* dp, T* gx) {
+  const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo, h = cs.h, w = cs.w;
+  if (k == 1 && cs.stride == 1 && cs.padding == 0) return rows_to_planes<T>(dp, nullptr, cs.n, plane, cs.in, gx);  // each pixel read once
+  std::fill(gx, gx + at(cs.n, cs.in * h * w), T(0));
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < cs.n; ++s)  // a sample's pixels are its own: no two threads add to one
+    for (int p = 0; p < plane; ++p) {
+      const int oy = p / cs.wo, ox = p % cs.wo;
+      const T* src = dp + (at(s, plane) + static_cast<std::size_t>(p)) * static_cast<std::size_t>(ckk);
+      for (int c = 0; c < cs.in; ++c) {
+        T* dst = gx + (at(s, cs.in) + static_cast<std::size_t>(c)) * at(h, w);
+        for (int ki = 0; ki < k; ++ki, src += k) {
+          const int iy = oy * cs.stride - cs.padding + ki, ix0 = ox * cs.stride - cs.padding;
+          if (iy < 0 || iy >= h) continue;
+          for (int kj = 0; kj < k; ++kj)
+            if (ix0 + kj >= 0 && ix0 + kj < w) dst[iy * w + ix0 + kj] += src[kj];
+        }
+      }
+    }
+}
+
+template <class T>
+void add_column_sums(const T* m, int rows, int cols, T* sums) {
+  Eigen::Map<Vector<T>>(sums, cols) += ConstMatrixMap<T>(m, rows, cols).colwise().sum().transpose();
+}
+
+template <class T>
+void add_to_rows(T* m, int rows, int cols, const T* row) {
+  MatrixMap<T>(m, rows, cols).rowwise() += Eigen::Map<const Vector<T>>(row, cols).transpose();
+}
+
+template <class T>
+void relu(const T* x, std::size_t n, T* y) {
+  for (std::size_t i = 0; i < n; ++i) y[i] = x[i] > T(0) ? x[i] : T(0);
+}
+
+template <class T>
+void relu_backward(const T* y, const T* gy, std::size_t n, T* gx) {
+  for (std::size_t i = 0; i < n; ++i) gx[i] = y[i] > T(0) ? gy[i] : T(0);
+}
+
+template <class T>
+void adam(const AdamConstants<T>& c, T* wp, T* mp, T* vp, const T* gp, std::size_t count) {
+  using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
+  const auto n = static_cast<Eigen::Index>(count);
+  Eigen::Map<Array> w(wp, n), m(mp, n), v(vp, n);
+  const Eigen::Map<const Array> g(gp, n);
+  m = c.beta1 * m + (1 - c.beta1) * g;
+  v = c.beta2 * v + (1 - c.beta2) * g.square();
+  // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps)
+  w -= c.step * m / (v.sqrt() / c.root_c2 + c.eps);
+}
+
+}  // namespace
+
+template <class T>
+Kernels<T> table() {
+  return {multiply<T>, im2row<T>, row2im<T>, rows_to_planes<T>, planes_to_rows<T>, add_column_sums<T>, add_to_rows<T>, relu<T>, relu_backward<T>, adam<T>};
+}
+
+template Kernels<float> table<float>();
+template Kernels<double> table<double>();
+
+}  // namespace ta::nn::TASKALGEBRA_KERNELS

@@ -1,0 +1,28 @@
+#pragma once
+// Included first by every file built once per variant (TASKALGEBRA_KERNELS = generic, avx2,
+// avx512; core/CMakeLists.txt). Everything such a file defines lives in ta::nn::VARIANT, and its
+// Eigen in ta_eigen_VARIANT: no inline function or template instance compiled for one vector
+// width can stand in for another's at link time (the one-definition rule; tests/kernel_symbols.sh).
+#ifndef TASKALGEBRA_KERNELS
+#error "built once per variant: TASKALGEBRA_KERNELS names it"
+#endif
+#define TA_KERNELS_JOIN2(a, b) a##b
+#define TA_KERNELS_JOIN(a, b) TA_KERNELS_JOIN2(a, b)
+#define Eigen TA_KERNELS_JOIN(ta_eigen_, TASKALGEBRA_KERNELS)
+
+#include "nn/kernels.hpp"
+
+namespace ta::nn::TASKALGEBRA_KERNELS {
+
+template <class T>
+void multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
+void set_threads(int threads);
+
+}  // namespace ta::nn::TASKALGEBRA_KERNELS
+
+namespace ta::nn::TASKALGEBRA_KERNELS {
+
+template <class T>
+Kernels<T> table();  // this variant's kernels (nn/kernels/loops.cpp)
+
+}  // namespace ta::nn::TASKALGEBRA_KERNELS

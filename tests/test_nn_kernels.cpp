@@ -1,0 +1,82 @@
+// The kernel variants (nn/kernels.hpp): the fastest one the CPU runs is in use, others can be
+// chosen and unknown ones are refused; with every variant a training step of the compact network
+// is the same bit for bit when repeated (per thread count), and the variants agree with each other.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel_variants.hpp"
+#include "nn/network.hpp"
+#include "nn/optim.hpp"
+#include "nn/threads.hpp"
+
+using namespace ta;
+
+namespace {
+
+struct Step {
+  std::vector<float> computed;  // the outputs and the gradients
+  std::vector<float> after;     // the weights and outputs after Adam's step
+};
+
+// The compact network's outputs and gradients, then its weights and outputs after one Huber-loss
+// Adam step, on a batch of 5.
+Step training_step(int threads) {
+  nn::set_threads(threads);
+  Rng rng(11);
+  nn::Network<float> net(nn::compact_architecture(4));
+  net.init(rng);
+  nn::Tensor<float> x({5, 6, 40, 40}), target({5, 4}), grad;
+  for (float& v : x.data) v = static_cast<float>(rng.uniform());
+  for (float& v : target.data) v = static_cast<float>(2 * rng.uniform() - 1);
+  nn::Adam<float> adam(net.parameters(), 1e-3);
+  net.zero_grad();
+  const nn::Tensor<float>& y = net.forward(x);
+  Step step{std::vector<float>(y.data.begin(), y.data.end()), {}};
+  nn::huber_loss(y, target, grad);
+  net.backward(grad);
+  for (const auto* p : net.parameters()) step.computed.insert(step.computed.end(), p->grad.data.begin(), p->grad.data.end());
+  adam.step();
+  for (const auto* p : net.parameters()) step.after.insert(step.after.end(), p->value.data.begin(), p->value.data.end());
+  const nn::Tensor<float>& after = net.forward(x);
+  step.after.insert(step.after.end(), after.data.begin(), after.data.end());
+  nn::set_threads(1);
+  return step;
+}
+
+}  // namespace
+
+TEST_CASE("kernel variants: generic always, the fastest the CPU runs in use, unknown names refused naming the choices") {
+  const std::vector<std::string> variants = nn::kernel_variants();
+  REQUIRE(!variants.empty());
+  CHECK(variants.front() == "generic");
+  CHECK(nn::kernel_variant() == variants.back());
+#if defined(__x86_64__)
+  __builtin_cpu_init();
+  CHECK((std::find(variants.begin(), variants.end(), "avx2") != variants.end()) == (__builtin_cpu_supports("x86-64-v3") != 0));
+  CHECK((std::find(variants.begin(), variants.end(), "avx512") != variants.end()) == (__builtin_cpu_supports("x86-64-v4") != 0));
+#endif
+  CHECK_THROWS_WITH_AS(nn::use_kernel_variant("sse9"), doctest::Contains("generic"), std::invalid_argument);
+  CHECK(nn::kernel_variant() == variants.back());  // a refused choice changes nothing
+}
+
+TEST_CASE("every kernel variant: a training step repeats bit for bit on 1 and 2 threads, and the variants agree") {
+  nn::use_kernel_variant("generic");
+  const std::vector<float> reference = training_step(1).computed;
+  test::for_each_kernel_variant([&] {
+    for (int threads : {1, 2}) {
+      CAPTURE(threads);
+      const Step first = training_step(threads), again = training_step(threads);
+      CHECK(first.computed == again.computed);
+      CHECK(first.after == again.after);
+      // outputs and gradients within float32 rounding of each other (Adam's step, which divides by
+      // a gradient's size, is compared only bit for bit with itself)
+      REQUIRE(first.computed.size() == reference.size());
+      double worst = 0;
+      for (std::size_t i = 0; i < reference.size(); ++i)
+        worst = std::max(worst, std::abs(static_cast<double>(first.computed[i]) - reference[i]) / std::max(1e-2, std::abs(static_cast<double>(reference[i]))));
+      CHECK(worst < 1e-4);
+    }
+  });
+}
