@@ -253,18 +253,22 @@ TEST_CASE("the relaxed game: objects are collected on entering; only a desired o
   CHECK(st.reward == doctest::Approx(-0.1));
 }
 
-TEST_CASE("the board painter draws every layout as render_board does, bit for bit") {
+TEST_CASE("the board painter draws every layout as render_board does, bit for bit, as floats and as a frame") {
   Rng rng(11);
-  for (int size : {10, 42, 84}) {
+  for (int size : {10, 42, 84, 10}) {  // a small board after a large one: the scratch sums are reused
     const game::BoardPainter painter(size);
     std::vector<float> painted(static_cast<std::size_t>(3 * size * size));
+    game::Frame frame;
     for (int i = 0; i < 60; ++i) {
       game::Layout layout = game::random_layout(rng);
       game::ObjectMask present;
       for (bool& p : present) p = rng.uniform() < 0.7;
       if (i % 3 == 0) layout.player = layout.objects[static_cast<std::size_t>(i / 3 % 6)];  // the player on an object
       painter.paint(layout, present, painted.data());
-      CHECK(painted == dqn::chw_of(game::render_board(layout, present, size)));
+      const game::Frame drawn = game::render_board(layout, present, size);
+      CHECK(painted == dqn::chw_of(drawn));
+      painter.paint(layout, present, frame);
+      CHECK(frame == drawn);
     }
   }
 }

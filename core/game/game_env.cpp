@@ -32,7 +32,7 @@ Cell move_on_board(Cell c, int action) {
 }
 
 GameEnv::GameEnv(Setting setting, GoalSet desired, int image_size, int step_limit)
-    : setting_(setting), desired_(std::move(desired)), rewards_(rewards_of(setting)), image_size_(image_size), step_limit_(step_limit), cache_(image_size) {
+    : setting_(setting), desired_(std::move(desired)), rewards_(rewards_of(setting)), image_size_(image_size), step_limit_(step_limit), cache_(image_size), painter_(image_size) {
   if (desired_.universe() != kObjects) throw std::invalid_argument("a game task desires a subset of the six objects");
   if (step_limit <= 0) throw std::invalid_argument("the step limit must be positive");
 }
@@ -81,7 +81,7 @@ const Frame& GameEnv::observe() {
   } else if (setting_ != Setting::Relaxed && state_.layout.objects == fixed_layout().objects) {
     observation_ = &cache_.board(state_.layout.player);
   } else {
-    scratch_ = render_board(state_.layout, state_.present, image_size_);
+    painter_.paint(state_.layout, state_.present, scratch_);  // render_board's frame, in microseconds
     observation_ = &scratch_;
   }
   return *observation_;

@@ -75,6 +75,7 @@ class GameEnv {
   GameRewards rewards_;
   int image_size_, step_limit_;
   FrameCache cache_;  // the fixed layout's boards and the goal images
+  BoardPainter painter_;
   Frame scratch_;     // a relaxed layout's board, drawn per step
   const Frame* observation_ = nullptr;
   GameState state_;

@@ -160,14 +160,23 @@ BoardPainter::BoardPainter(int size) : size_(size), empty_(static_cast<std::size
           patches_[static_cast<std::size_t>(cell)][static_cast<std::size_t>(k)].push_back({pixel, minus(sums[static_cast<std::size_t>(k)], sums[0])});
       }
     }
+  const std::size_t plane = empty_.size();
+  empty_chw_.resize(3 * plane);
+  empty_rgb_.resize(3 * plane);
+  for (std::size_t i = 0; i < plane; ++i)
+    for (std::size_t ch = 0; ch < 3; ++ch) {
+      const std::uint8_t byte = byte_of(empty_[i][ch]);
+      empty_chw_[ch * plane + i] = static_cast<float>(byte) / 255.0f;
+      empty_rgb_[i * 3 + ch] = byte;
+    }
 }
 
-void BoardPainter::paint(const Layout& layout, const ObjectMask& present, float* chw) const {
-  std::vector<std::array<float, 3>> sums = empty_;
-  auto place = [&](Cell c, int kind) {
-    for (const Patch& p : patches_[static_cast<std::size_t>(c.row * kBoardSize + c.col)][static_cast<std::size_t>(kind)])
-      sums[static_cast<std::size_t>(p.pixel)] = add(sums[static_cast<std::size_t>(p.pixel)], p.sum);
-  };
+template <class Write>
+void BoardPainter::paint_changes(const Layout& layout, const ObjectMask& present, Write write) const {
+  // at most one content a cell: the objects not under the player, then the player (on its object)
+  std::array<const std::vector<Patch>*, kObjects + 1> placed{};
+  std::size_t count = 0;
+  auto place = [&](Cell c, int kind) { placed[count++] = &patches_[static_cast<std::size_t>(c.row * kBoardSize + c.col)][static_cast<std::size_t>(kind)]; };
   int under_player = -1;
   for (std::size_t o = 0; o < kObjects; ++o) {
     if (!present[o]) continue;
@@ -175,9 +184,32 @@ void BoardPainter::paint(const Layout& layout, const ObjectMask& present, float*
     else place(layout.objects[o], 1 + static_cast<int>(o));
   }
   place(layout.player, under_player < 0 ? 7 : 8 + under_player);
-  const std::size_t plane = sums.size();
-  for (std::size_t i = 0; i < plane; ++i)
-    for (std::size_t ch = 0; ch < 3; ++ch) chw[ch * plane + i] = static_cast<float>(byte_of(sums[i][ch])) / 255.0f;
+  // a pixel on a cell border can take samples from two placed cells: its sum is the empty
+  // board's plus each of theirs (whole numbers, so the order of the additions is immaterial);
+  // only the changed pixels' entries of the scratch sums are set, then added to, then read
+  thread_local std::vector<std::array<float, 3>> sums;
+  sums.resize(std::max(sums.size(), empty_.size()));
+  for (std::size_t k = 0; k < count; ++k)
+    for (const Patch& p : *placed[k]) sums[static_cast<std::size_t>(p.pixel)] = empty_[static_cast<std::size_t>(p.pixel)];
+  for (std::size_t k = 0; k < count; ++k)
+    for (const Patch& p : *placed[k]) sums[static_cast<std::size_t>(p.pixel)] = add(sums[static_cast<std::size_t>(p.pixel)], p.sum);
+  for (std::size_t k = 0; k < count; ++k)
+    for (const Patch& p : *placed[k])
+      for (std::size_t ch = 0; ch < 3; ++ch) write(static_cast<std::size_t>(p.pixel), ch, byte_of(sums[static_cast<std::size_t>(p.pixel)][ch]));
+}
+
+void BoardPainter::paint(const Layout& layout, const ObjectMask& present, float* chw) const {
+  // the empty board's pixels, then only those the placed contents change (a board of 40 x 40
+  // pixels changes about 150 of its 1,600)
+  std::copy(empty_chw_.begin(), empty_chw_.end(), chw);
+  const std::size_t plane = empty_.size();
+  paint_changes(layout, present, [&](std::size_t pixel, std::size_t ch, std::uint8_t byte) { chw[ch * plane + pixel] = static_cast<float>(byte) / 255.0f; });
+}
+
+void BoardPainter::paint(const Layout& layout, const ObjectMask& present, Frame& frame) const {
+  frame.width = frame.height = size_;
+  frame.rgb = empty_rgb_;
+  paint_changes(layout, present, [&](std::size_t pixel, std::size_t ch, std::uint8_t byte) { frame.rgb[pixel * 3 + ch] = byte; });
 }
 
 }  // namespace ta::game

@@ -31,17 +31,24 @@ class BoardPainter {
  public:
   explicit BoardPainter(int size);
   int size() const { return size_; }
-  // The board as CHW floats in [0, 1] (byte / 255, as chw_of(render_board(...))).
+  // The board as CHW floats in [0, 1] (byte / 255, as chw_of(render_board(...))), or as
+  // render_board's frame.
   void paint(const Layout& layout, const ObjectMask& present, float* chw) const;
+  void paint(const Layout& layout, const ObjectMask& present, Frame& frame) const;
 
  private:
   struct Patch {
     int pixel;
     std::array<float, 3> sum;
   };
+  // write(pixel, channel, byte) for every pixel the layout's contents change from the empty board
+  template <class Write>
+  void paint_changes(const Layout& layout, const ObjectMask& present, Write write) const;
   int size_;
   std::vector<std::array<float, 3>> empty_;       // per pixel: walls and floor
   std::vector<std::vector<std::vector<Patch>>> patches_;  // per cell, per content
+  std::vector<float> empty_chw_;                  // the empty board, painted
+  std::vector<std::uint8_t> empty_rgb_;
 };
 
 // The fixed layout's observations, one per free cell of the player, and the six goal images,
