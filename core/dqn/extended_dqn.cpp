@@ -222,8 +222,7 @@ void ExtendedDqn::train_batch() {
     progress_.diverged = true;
     return;
   }
-  online_.zero_grad();
-  online_.backward(grad);
+  online_.backward(grad);  // sets every gradient
   adam_->set_learning_rate(learning_rate());
   adam_->step();
   ++progress_.updates;

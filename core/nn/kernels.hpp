@@ -30,7 +30,7 @@ struct Kernels {
   // y[s, c, p] = rows[s * plane + p, c] + bias[c], and back (no bias)
   void (*rows_to_planes)(const T* rows, const T* bias, int n, int plane, int channels, T* y);
   void (*planes_to_rows)(const T* y, int n, int plane, int channels, T* rows);
-  void (*add_column_sums)(const T* m, int rows, int cols, T* sums);  // sums[j] += sum_i m[i, j]
+  void (*column_sums)(const T* m, int rows, int cols, T* sums);  // sums[j] = sum_i m[i, j]
   void (*add_to_rows)(T* m, int rows, int cols, const T* row);       // m[i, j] += row[j]
   void (*relu)(const T* x, std::size_t n, T* y);
   void (*relu_backward)(const T* y, const T* gy, std::size_t n, T* gx);  // gx = gy where y > 0

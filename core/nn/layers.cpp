@@ -75,8 +75,8 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   if (gy.shape != os) throw std::invalid_argument("conv2d " + weight.name + ": gradient of shape " + shape_text(gy.shape) + ", expected " + shape_text(os));
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
   kernels<T>().planes_to_rows(gy.data.data(), n, plane, out, rows_.data());  // dLoss/dY as [N * plane, out]
-  multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::Yes);
-  kernels<T>().add_column_sums(rows_.data(), n * plane, out, bias.grad.data.data());
+  multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::No);
+  kernels<T>().column_sums(rows_.data(), n * plane, out, bias.grad.data.data());
   gx.reshape(in_shape_);
   if (!this->needs_input_grad) return;  // the network's input: nobody reads its gradient
   // dLoss/d(patches), then every patch entry adds back to the pixel it was read from
@@ -110,8 +110,8 @@ template <class T>
 void Linear<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   const int n = input_->shape[0];
   if (gy.shape != std::vector<int>{n, out}) throw std::invalid_argument("linear " + weight.name + ": gradient of shape " + shape_text(gy.shape));
-  multiply(in_view(gy.data, n, out), Transpose::Yes, in_view(input_->data, n, in), Transpose::No, out_view(weight.grad.data, out, in), Accumulate::Yes);
-  kernels<T>().add_column_sums(gy.data.data(), n, out, bias.grad.data.data());
+  multiply(in_view(gy.data, n, out), Transpose::Yes, in_view(input_->data, n, in), Transpose::No, out_view(weight.grad.data, out, in), Accumulate::No);
+  kernels<T>().column_sums(gy.data.data(), n, out, bias.grad.data.data());
   gx.reshape(input_->shape);
   multiply(in_view(gy.data, n, out), Transpose::No, in_view(weight.value.data, out, in), Transpose::No, out_view(gx.data, n, in), Accumulate::No);
 }

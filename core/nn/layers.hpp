@@ -1,7 +1,7 @@
 #pragma once
 // The layers of the game's networks (thesis 4.4.2): Conv2d (no padding by default), Linear, ReLU
 // and Flatten, each with a batched forward pass that keeps what its backward pass needs, and a
-// backward pass that returns the input's gradient and adds to the parameters' gradients.
+// backward pass that returns the input's gradient and sets the parameters' gradients.
 // Parameters use PyTorch's layouts: conv weight [out, in, kh, kw], linear weight [out, in].
 // Templated on the scalar: float for training, double for the gradient checks' reference.
 #include <memory>
@@ -28,7 +28,8 @@ class Layer {
   // The output's shape for an input shape (the batch dimension first); throws for a mismatch.
   virtual std::vector<int> output_shape(const std::vector<int>& input) const = 0;
   virtual void forward(const Tensor<T>& in, Tensor<T>& out) = 0;
-  // grad_out: dLoss/d(out) of the last forward; returns dLoss/d(in) in grad_in.
+  // grad_out: dLoss/d(out) of the last forward; returns dLoss/d(in) in grad_in and replaces the
+  // parameters' gradients with dLoss/d(parameter) (no pass spent zeroing them first).
   virtual void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) = 0;
   virtual std::vector<Parameter<T>*> parameters() { return {}; }
   // Frees what the last forward kept for backward (a large evaluation's buffers).

@@ -68,7 +68,7 @@ class Network {
   std::size_t layer_count() const { return layers_.size(); }
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
-  void zero_grad();
+  void zero_grad();  // backward() sets the gradients anyway; for reading them before one
   // He initialisation: weights U(-sqrt(6/fan_in), sqrt(6/fan_in)), biases 0.
   void init(Rng& rng);
   // The weights of a network of the same architecture (another scalar type allowed).

@@ -103,8 +103,8 @@ void row2im(const ConvShape& cs, const T* dp, T* gx) {
 }
 
 template <class T>
-void add_column_sums(const T* m, int rows, int cols, T* sums) {
-  Eigen::Map<Vector<T>>(sums, cols) += ConstMatrixMap<T>(m, rows, cols).colwise().sum().transpose();
+void column_sums(const T* m, int rows, int cols, T* sums) {
+  Eigen::Map<Vector<T>>(sums, cols) = ConstMatrixMap<T>(m, rows, cols).colwise().sum().transpose();
 }
 
 template <class T>
@@ -112,33 +112,49 @@ void add_to_rows(T* m, int rows, int cols, const T* row) {
   MatrixMap<T>(m, rows, cols).rowwise() += Eigen::Map<const Vector<T>>(row, cols).transpose();
 }
 
+// Element-wise loops split over the threads in fixed blocks (the same arithmetic on any count)
+// once they are long enough to pay for waking them.
+constexpr std::ptrdiff_t kParallelElements = 1 << 15;
+
 template <class T>
 void relu(const T* x, std::size_t n, T* y) {
-  for (std::size_t i = 0; i < n; ++i) y[i] = x[i] > T(0) ? x[i] : T(0);
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > kParallelElements)
+  for (std::ptrdiff_t i = 0; i < count; ++i) y[i] = x[i] > T(0) ? x[i] : T(0);
 }
 
 template <class T>
 void relu_backward(const T* y, const T* gy, std::size_t n, T* gx) {
-  for (std::size_t i = 0; i < n; ++i) gx[i] = y[i] > T(0) ? gy[i] : T(0);
+  const auto count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > kParallelElements)
+  for (std::ptrdiff_t i = 0; i < count; ++i) gx[i] = y[i] > T(0) ? gy[i] : T(0);
 }
 
+// Block by block, so each block's four arrays stay in cache across the three statements (a thesis
+// network's 1.7 M weights are 27 MB of them); the blocks are multiples of the widest vector and
+// the arrays 64-byte aligned, so every element takes the same vector or scalar path as in one pass.
 template <class T>
-void adam(const AdamConstants<T>& c, T* wp, T* mp, T* vp, const T* gp, std::size_t count) {
+void adam(const AdamConstants<T>& c, T* wp, T* mp, T* vp, const T* gp, std::size_t n) {
   using Array = Eigen::Array<T, Eigen::Dynamic, 1>;
-  const auto n = static_cast<Eigen::Index>(count);
-  Eigen::Map<Array> w(wp, n), m(mp, n), v(vp, n);
-  const Eigen::Map<const Array> g(gp, n);
-  m = c.beta1 * m + (1 - c.beta1) * g;
-  v = c.beta2 * v + (1 - c.beta2) * g.square();
-  // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps)
-  w -= c.step * m / (v.sqrt() / c.root_c2 + c.eps);
+  constexpr std::ptrdiff_t kBlock = 4096;
+  const auto count = static_cast<std::ptrdiff_t>(n), blocks = (count + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static) if (count > kParallelElements)
+  for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    const std::ptrdiff_t first = b * kBlock, size = std::min(kBlock, count - first);
+    Eigen::Map<Array> w(wp + first, size), m(mp + first, size), v(vp + first, size);
+    const Eigen::Map<const Array> g(gp + first, size);
+    m = c.beta1 * m + (1 - c.beta1) * g;
+    v = c.beta2 * v + (1 - c.beta2) * g.square();
+    // PyTorch: p -= lr / c1 * m / (sqrt(v) / sqrt(c2) + eps)
+    w -= c.step * m / (v.sqrt() / c.root_c2 + c.eps);
+  }
 }
 
 }  // namespace
 
 template <class T>
 Kernels<T> table() {
-  return {multiply<T>, im2row<T>, row2im<T>, rows_to_planes<T>, planes_to_rows<T>, add_column_sums<T>, add_to_rows<T>, relu<T>, relu_backward<T>, adam<T>};
+  return {multiply<T>, im2row<T>, row2im<T>, rows_to_planes<T>, planes_to_rows<T>, column_sums<T>, add_to_rows<T>, relu<T>, relu_backward<T>, adam<T>};
 }
 
 template Kernels<float> table<float>();
