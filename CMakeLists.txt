@@ -15,6 +15,7 @@ option(TASKALGEBRA_WERROR "Treat warnings as errors" OFF)
 option(TASKALGEBRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TASKALGEBRA_TSAN "Build with ThreadSanitizer (for the worker tests)" OFF)
 include(scripts/ccache.cmake)
+option(TASKALGEBRA_ONEDNN "The networks' float32 matrix products through oneDNN's sgemm (libdnnl-dev; OFF: Eigen's)" ON)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105329)

@@ -80,3 +80,54 @@ TEST_CASE("every kernel variant: a training step repeats bit for bit on 1 and 2 
     }
   });
 }
+
+namespace {
+
+// The largest difference between a 1 x 1 convolution's forward and backward passes and their
+// definitions (evaluated in double), on 9 x 17 channels and 10 x 13 pixels: whole 8 x 8 transposes
+// and edges.
+template <class T>
+double one_by_one_error() {
+  Rng rng(5);
+  constexpr int n = 2, in = 9, out = 17, h = 10, w = 13, plane = h * w;
+  nn::Conv2d<T> conv("c", in, out, 1, 1);
+  nn::Tensor<T> x({n, in, h, w}), gy({n, out, h, w}), y, gx;
+  for (auto* t : {&conv.weight.value, &conv.bias.value, &x, &gy})
+    for (T& v : t->data) v = static_cast<T>(2 * rng.uniform() - 1);
+  conv.forward(x, y);
+  conv.backward(gy, gx);
+  const auto weight = [&](int o, int c) { return static_cast<double>(conv.weight.value.data[static_cast<std::size_t>(o * in + c)]); };
+  const auto input = [&](int s, int c, int p) { return static_cast<double>(x.data[static_cast<std::size_t>((s * in + c) * plane + p)]); };
+  const auto grad = [&](int s, int o, int p) { return static_cast<double>(gy.data[static_cast<std::size_t>((s * out + o) * plane + p)]); };
+  double worst = 0;
+  for (int s = 0; s < n; ++s)
+    for (int p = 0; p < plane; ++p) {
+      for (int o = 0; o < out; ++o) {
+        double want = conv.bias.value.data[static_cast<std::size_t>(o)];
+        for (int c = 0; c < in; ++c) want += weight(o, c) * input(s, c, p);
+        worst = std::max(worst, std::abs(want - y.data[static_cast<std::size_t>((s * out + o) * plane + p)]));
+      }
+      for (int c = 0; c < in; ++c) {
+        double want = 0;
+        for (int o = 0; o < out; ++o) want += weight(o, c) * grad(s, o, p);
+        worst = std::max(worst, std::abs(want - gx.data[static_cast<std::size_t>((s * in + c) * plane + p)]));
+      }
+    }
+  for (int o = 0; o < out; ++o)
+    for (int c = 0; c < in; ++c) {
+      double want = 0;
+      for (int s = 0; s < n; ++s)
+        for (int p = 0; p < plane; ++p) want += grad(s, o, p) * input(s, c, p);
+      worst = std::max(worst, std::abs(want - conv.weight.grad.data[static_cast<std::size_t>(o * in + c)]));
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("every kernel variant: a 1 x 1 convolution over 9 x 17 channels and 10 x 13 pixels (whole 8 x 8 transposes and edges) against the definition") {
+  test::for_each_kernel_variant([] {
+    CHECK(one_by_one_error<double>() < 1e-12);
+    CHECK(one_by_one_error<float>() < 1e-4);  // sums of up to 260 products of values in [-1, 1]
+  });
+}

@@ -21,8 +21,9 @@ struct AdamConstants {
 
 template <class T>
 struct Kernels {
-  // C (m x n) = op(A) op(B), or C += it; row-major and dense (a row's length is its columns)
-  void (*multiply)(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
+  // C (m x n) = op(A) op(B), or C += it; row-major and dense (a row's length is its columns);
+  // false when the library refused it
+  bool (*multiply)(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
   // patches[(s, oy, ox), (c, ki, kj)] = x[s, c, oy * stride - padding + ki, ox * stride - padding + kj] (0 outside)
   void (*im2row)(const ConvShape& shape, const T* x, T* patches);
   // gx = every patch entry's gradient added back to the pixel it was read from (im2row's adjoint)

@@ -25,7 +25,8 @@ void multiply(MatrixRef<const T> a, Transpose ta, MatrixRef<const T> b, Transpos
   if (k != kb || c.rows != m || c.cols != n)
     throw std::invalid_argument("matrix product: shapes do not chain (" + std::to_string(m) + " x " + std::to_string(k) + " times " + std::to_string(kb) + " x " +
                                 std::to_string(n) + " into " + std::to_string(c.rows) + " x " + std::to_string(c.cols) + ")");
-  kernels<T>().multiply(a.data, ta == Transpose::Yes, a.rows, a.cols, b.data, tb == Transpose::Yes, b.rows, b.cols, c.data, acc == Accumulate::Yes);
+  if (!kernels<T>().multiply(a.data, ta == Transpose::Yes, a.rows, a.cols, b.data, tb == Transpose::Yes, b.rows, b.cols, c.data, acc == Accumulate::Yes))
+    throw std::runtime_error("matrix product: oneDNN refused " + std::to_string(m) + " x " + std::to_string(k) + " times " + std::to_string(k) + " x " + std::to_string(n));
 }
 
 template void multiply<float>(MatrixRef<const float>, Transpose, MatrixRef<const float>, Transpose, MatrixRef<float>, Accumulate);

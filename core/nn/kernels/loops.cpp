@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <Eigen/Core>
+#ifdef __AVX__
+#include <immintrin.h>
+#endif
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
@@ -20,22 +23,55 @@ using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 std::size_t at(int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(j); }
 
+// dst (cols x rows) = src (rows x cols) transposed, both row-major: 8 x 8 blocks, each through
+// registers where the variant has AVX (three times Eigen's transposed copy on a compact layer).
+#ifdef __AVX__
+void transpose_block(const float* src, int src_stride, float* dst, int dst_stride) {
+  __m256 r[8], t[8], u[8];
+  for (int i = 0; i < 8; ++i) r[i] = _mm256_loadu_ps(src + i * src_stride);
+  for (int i = 0; i < 8; i += 2) t[i] = _mm256_unpacklo_ps(r[i], r[i + 1]), t[i + 1] = _mm256_unpackhi_ps(r[i], r[i + 1]);
+  for (int i = 0; i < 8; i += 4) {
+    u[i] = _mm256_shuffle_ps(t[i], t[i + 2], 0x44), u[i + 1] = _mm256_shuffle_ps(t[i], t[i + 2], 0xEE);
+    u[i + 2] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0x44), u[i + 3] = _mm256_shuffle_ps(t[i + 1], t[i + 3], 0xEE);
+  }
+  for (int i = 0; i < 4; ++i) {
+    _mm256_storeu_ps(dst + i * dst_stride, _mm256_permute2f128_ps(u[i], u[i + 4], 0x20));
+    _mm256_storeu_ps(dst + (i + 4) * dst_stride, _mm256_permute2f128_ps(u[i], u[i + 4], 0x31));
+  }
+}
+#endif
+template <class T>
+void transpose_block(const T* src, int src_stride, T* dst, int dst_stride) {
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) dst[j * dst_stride + i] = src[i * src_stride + j];
+}
+
+template <class T>
+void transpose(const T* src, int rows, int cols, T* dst) {
+  constexpr int B = 8;
+  const int full_rows = rows / B * B, full_cols = cols / B * B;
+  for (int i = 0; i < full_rows; i += B)
+    for (int j = 0; j < full_cols; j += B) transpose_block(src + at(i, cols) + j, cols, dst + at(j, rows) + i, rows);
+  for (int i = 0; i < rows; ++i)  // the edges
+    for (int j = i < full_rows ? full_cols : 0; j < cols; ++j) dst[at(j, rows) + static_cast<std::size_t>(i)] = src[at(i, cols) + static_cast<std::size_t>(j)];
+}
+
 template <class T>
 void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, T* y) {
-  const ConstMatrixMap<T> yt(rows, at(n, plane), channels);  // [N * plane, channels]
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < n; ++s) {  // (pixel, channel) to (channel, pixel) per sample, plus the bias
-    MatrixMap<T> out(y + at(s, channels * plane), channels, plane);
-    if (bias) out = (yt.middleRows(s * plane, plane).transpose()).colwise() + Eigen::Map<const Vector<T>>(bias, channels);
-    else out = yt.middleRows(s * plane, plane).transpose();
+    T* out = y + at(s, channels * plane);
+    transpose(rows + at(s, plane * channels), plane, channels, out);
+    if (bias)
+      for (int c = 0; c < channels; ++c)
+        for (int p = 0; p < plane; ++p) out[at(c, plane) + static_cast<std::size_t>(p)] += bias[c];
   }
 }
 
 template <class T>
 void planes_to_rows(const T* y, int n, int plane, int channels, T* rows) {
-  MatrixMap<T> rt(rows, at(n, plane), channels);
 #pragma omp parallel for schedule(static)
-  for (int s = 0; s < n; ++s) rt.middleRows(s * plane, plane) = ConstMatrixMap<T>(y + at(s, channels * plane), channels, plane).transpose();
+  for (int s = 0; s < n; ++s) transpose(y + at(s, channels * plane), channels, plane, rows + at(s, plane * channels));
 }
 
 // One patch row of a picture without padding: `in` channels x K kernel rows of K contiguous

@@ -1,9 +1,16 @@
-// The matrix products of one variant: Eigen's kernels, built for that variant's vector width.
-// Apart from the other loops so the sanitizer build can leave them uninstrumented (about 60% of a
-// training's time); the sizes reaching here were checked by nn/matrix_product.cpp.
+// The matrix products of one variant. float: oneDNN's sgemm where the build has it (it picks its
+// own kernels for the CPU at run time, and beat Eigen's by 1.35x over a thesis update's products on
+// 2 threads; docs/benchmarks.md), else Eigen's built for the variant's vector width; double (the
+// gradient checks' reference): Eigen's. Apart from the other loops so the sanitizer build can leave
+// them uninstrumented; the sizes reaching here were checked by nn/matrix_product.cpp.
 #include "nn/kernels/variant.hpp"
 
+#include <type_traits>
+
 #include <Eigen/Core>
+#ifdef TASKALGEBRA_ONEDNN
+#include <oneapi/dnnl/dnnl.h>
+#endif
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
@@ -20,18 +27,29 @@ void assign(C& c, const A& a, const B& b, bool accumulate) {
 }  // namespace
 
 template <class T>
-void multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate) {
+bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate) {
+#ifdef TASKALGEBRA_ONEDNN
+  if constexpr (std::is_same_v<T, float>) {
+    // Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by 5-35% on 1
+    // and 2 threads), oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x)
+    const int m = a_transposed ? a_cols : a_rows, k = a_transposed ? a_rows : a_cols, n = b_transposed ? b_rows : b_cols;
+    const bool batch_linear = !a_transposed && b_transposed && m >= 16 && m <= 256;
+    // row-major, each matrix dense; beta 0 ignores what C held
+    if (!batch_linear) return dnnl_sgemm(a_transposed ? 'T' : 'N', b_transposed ? 'T' : 'N', m, n, k, 1.0f, a, a_cols, b, b_cols, accumulate ? 1.0f : 0.0f, c, n) == dnnl_success;
+  }
+#endif
   const Eigen::Map<const Matrix<T>> am(a, a_rows, a_cols), bm(b, b_rows, b_cols);
   Eigen::Map<Matrix<T>> cm(c, a_transposed ? a_cols : a_rows, b_transposed ? b_rows : b_cols);
   if (!a_transposed && !b_transposed) assign(cm, am, bm, accumulate);
   else if (!a_transposed) assign(cm, am, bm.transpose(), accumulate);
   else if (!b_transposed) assign(cm, am.transpose(), bm, accumulate);
   else assign(cm, am.transpose(), bm.transpose(), accumulate);
+  return true;
 }
 
 void set_threads(int threads) { Eigen::setNbThreads(threads); }
 
-template void multiply<float>(const float*, bool, int, int, const float*, bool, int, int, float*, bool);
-template void multiply<double>(const double*, bool, int, int, const double*, bool, int, int, double*, bool);
+template bool multiply<float>(const float*, bool, int, int, const float*, bool, int, int, float*, bool);
+template bool multiply<double>(const double*, bool, int, int, const double*, bool, int, int, double*, bool);
 
 }  // namespace ta::nn::TASKALGEBRA_KERNELS

@@ -15,7 +15,7 @@
 namespace ta::nn::TASKALGEBRA_KERNELS {
 
 template <class T>
-void multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
+bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
 void set_threads(int threads);
 
 }  // namespace ta::nn::TASKALGEBRA_KERNELS
