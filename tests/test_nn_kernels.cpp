@@ -4,9 +4,12 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "kernel_variants.hpp"
+#include "nn/matrix_product.hpp"
 #include "nn/network.hpp"
 #include "nn/optim.hpp"
 #include "nn/threads.hpp"
@@ -129,5 +132,34 @@ TEST_CASE("every kernel variant: a 1 x 1 convolution over 9 x 17 channels and 10
   test::for_each_kernel_variant([] {
     CHECK(one_by_one_error<double>() < 1e-12);
     CHECK(one_by_one_error<float>() < 1e-4);  // sums of up to 260 products of values in [-1, 1]
+  });
+}
+
+TEST_CASE("every kernel variant: float products of every transposition against the definition, overwriting a C of NaN or adding to it") {
+  test::for_each_kernel_variant([] {
+    Rng rng(9);
+    // (m, k, n): a batch's linear layer shape (Eigen's in a oneDNN build) and others (oneDNN's)
+    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}}) {
+      CAPTURE(m);
+      for (bool ta : {false, true})
+        for (bool tb : {false, true})
+          for (bool add : {false, true}) {
+            std::vector<float> a(static_cast<std::size_t>(m * k)), b(static_cast<std::size_t>(k * n));
+            for (float& v : a) v = static_cast<float>(2 * rng.uniform() - 1);
+            for (float& v : b) v = static_cast<float>(2 * rng.uniform() - 1);
+            std::vector<float> c(static_cast<std::size_t>(m * n), add ? 1.0f : std::numeric_limits<float>::quiet_NaN());
+            nn::multiply<float>({a.data(), a.size(), ta ? k : m, ta ? m : k}, ta ? nn::Transpose::Yes : nn::Transpose::No, {b.data(), b.size(), tb ? n : k, tb ? k : n},
+                                tb ? nn::Transpose::Yes : nn::Transpose::No, {c.data(), c.size(), m, n}, add ? nn::Accumulate::Yes : nn::Accumulate::No);
+            double worst = 0;
+            for (int i = 0; i < m; ++i)
+              for (int j = 0; j < n; ++j) {
+                double want = add ? 1.0 : 0.0;
+                for (int l = 0; l < k; ++l) want += static_cast<double>(ta ? a[static_cast<std::size_t>(l * m + i)] : a[static_cast<std::size_t>(i * k + l)]) * (tb ? b[static_cast<std::size_t>(j * k + l)] : b[static_cast<std::size_t>(l * n + j)]);
+                const double error = std::abs(want - c[static_cast<std::size_t>(i * n + j)]);
+                worst = std::isnan(error) ? std::numeric_limits<double>::infinity() : std::max(worst, error);  // a NaN left in C fails
+              }
+            CHECK(worst < 1e-4);
+          }
+    }
   });
 }
