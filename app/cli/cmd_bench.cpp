@@ -155,15 +155,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
   // no default shown: it is the machine's, and the help (docs/cli.md) is the same on every machine
   add_threads_option(*cmd, args->threads, "threads for the networks (dqn; default: every core)");
   cmd->add_option("--kernels", args->kernels, "the networks' kernel variant (dqn): generic, avx2 or avx512, where the CPU runs it (default: the fastest it runs)")
-      ->check(CLI::Validator(
-          [](std::string& name) {
-            const std::vector<std::string> all = nn::kernel_variants();
-            if (std::find(all.begin(), all.end(), name) != all.end()) return std::string();
-            std::string choices;
-            for (const std::string& v : all) choices += (choices.empty() ? "" : ", ") + v;
-            return "no kernel variant '" + name + "' runs here (this build and CPU: " + choices + ")";
-          },
-          "VARIANT"));
+      ->check(CLI::Validator([](std::string& name) { return nn::kernel_variant_problem(name); }, "VARIANT"));
   cmd->callback([&run, args] {
     run = [args] {
       if (!args->kernels.empty()) nn::use_kernel_variant(args->kernels);

@@ -225,15 +225,19 @@ struct Member {
   std::uint32_t method, crc, packed, size, local;
 };
 
+// Where the end-of-central-directory record starts, searched from the end (a comment of up to
+// 64 KiB may follow it).
+std::size_t end_record(const std::vector<std::uint8_t>& b) {
+  if (b.size() < 22) throw NpzError("not an .npz file (too short to be a ZIP archive)");
+  for (std::size_t i = b.size() - 22 + 1; i-- > 0 && b.size() - i <= 22 + 0xFFFF;)
+    if (get32(b, i) == 0x06054b50) return i;
+  throw NpzError("not an .npz file (no ZIP directory; truncated?)");
+}
+
 // The ZIP directory: every member once (a repeated name is refused, not "the last one wins").
 // `b` holds the file from byte `base` on (the whole file: 0; its tail, for the names alone).
 std::vector<Member> directory(const std::vector<std::uint8_t>& b, std::size_t base = 0) {
-  if (b.size() < 22) throw NpzError("not an .npz file (too short to be a ZIP archive)");
-  // the end-of-central-directory record, searched from the end (it may carry a comment)
-  std::size_t eocd = std::string::npos;
-  for (std::size_t i = b.size() - 22 + 1; i-- > 0 && b.size() - i <= 22 + 0xFFFF;)
-    if (get32(b, i) == 0x06054b50) { eocd = i; break; }
-  if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
+  const std::size_t eocd = end_record(b);
   const std::uint32_t entries = get16(b, eocd + 10);
   if (get32(b, eocd + 16) < base) throw NpzError("corrupt ZIP directory");
   std::size_t at = get32(b, eocd + 16) - base;
@@ -306,11 +310,7 @@ std::vector<std::string> npz_file_members(const std::string& path) {
   // the end record lies in the last 64 KiB (22 bytes and a comment); the directory just before it
   const std::uintmax_t tail_start = size > 22 + 0xFFFF ? size - 22 - 0xFFFF : 0;
   std::vector<std::uint8_t> tail = read_from(tail_start);
-  std::size_t eocd = std::string::npos;
-  for (std::size_t i = tail.size() < 22 ? 0 : tail.size() - 22 + 1; i-- > 0;)
-    if (get32(tail, i) == 0x06054b50) { eocd = i; break; }
-  if (eocd == std::string::npos) throw NpzError("not an .npz file (no ZIP directory; truncated?)");
-  const std::uintmax_t directory_start = get32(tail, eocd + 16);
+  const std::uintmax_t directory_start = get32(tail, end_record(tail) + 16);
   if (directory_start > size || size - directory_start > (16u << 20)) throw NpzError("corrupt ZIP directory");
   if (directory_start < tail_start) tail = read_from(directory_start);
   std::vector<std::string> out;

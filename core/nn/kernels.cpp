@@ -83,16 +83,19 @@ std::vector<std::string> kernel_variants() {
 
 const std::string& kernel_variant() { return current().name; }
 
-void use_kernel_variant(const std::string& name) {
+std::string kernel_variant_problem(const std::string& name) {
   std::string choices;
   for (const Variant& v : variants()) {
-    if (v.name == name && v.runs) {
-      g_current.store(&v);
-      return;
-    }
+    if (v.name == name && v.runs) return "";
     if (v.runs) choices += (choices.empty() ? "" : ", ") + v.name;
   }
-  throw std::invalid_argument("no kernel variant '" + name + "' runs here (this build and CPU: " + choices + ")");
+  return "no kernel variant '" + name + "' runs here (this build and CPU: " + choices + ")";
+}
+
+void use_kernel_variant(const std::string& name) {
+  if (const std::string why = kernel_variant_problem(name); !why.empty()) throw std::invalid_argument(why);
+  for (const Variant& v : variants())
+    if (v.name == name) g_current.store(&v);
 }
 
 void set_kernel_threads(int threads) { current().set_threads(threads); }

@@ -45,7 +45,9 @@ const Kernels<T>& kernels();  // the variant in use
 // the fastest is in use unless use_kernel_variant() chose another.
 std::vector<std::string> kernel_variants();
 const std::string& kernel_variant();
-void use_kernel_variant(const std::string& name);  // throws std::invalid_argument naming the choices
+// Why `name` cannot be used ("" when it can: this build has it and the CPU runs it), naming the choices.
+std::string kernel_variant_problem(const std::string& name);
+void use_kernel_variant(const std::string& name);  // throws std::invalid_argument with that reason
 void set_kernel_threads(int threads);              // the variant's own thread count (Eigen's)
 
 }  // namespace ta::nn

@@ -68,7 +68,6 @@ void Network<T>::build() {
   layers_.clear();
   if (arch_.input.size() != 3) throw std::invalid_argument("an architecture's input is C, H, W");
   std::vector<int> shape{1, arch_.input[0], arch_.input[1], arch_.input[2]};
-  multiply_adds_ = 0;
   layer_multiply_adds_.clear();
   activation_floats_ = static_cast<double>(arch_.input[0]) * arch_.input[1] * arch_.input[2];
   for (std::size_t i = 0; i < arch_.layers.size(); ++i) {
@@ -95,7 +94,6 @@ void Network<T>::build() {
       activation_floats_ += plane * (patch + s.out);  // the patch matrix and the rows before the transpose
     }
     layer_multiply_adds_.push_back(macs);
-    multiply_adds_ += macs;
   }
   if (arch_.layers.empty()) throw std::invalid_argument("an architecture needs at least one layer");
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));

@@ -3,6 +3,7 @@
 // weights file stores, so a PyTorch user can build the same nn.Sequential), and the two
 // architectures of the game: `thesis` (4.4.2) and `compact` (for two CPU cores).
 #include <memory>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ class Network {
   std::vector<T> predict(const Tensor<T>& x, double max_bytes = kPredictBytes);
   static constexpr double kPredictBytes = 128.0 * (1 << 20);
   // One picture's cost through the network (thesis: 11 M multiply-adds, 1.2 MB of activations).
-  double multiply_adds() const { return multiply_adds_; }
+  double multiply_adds() const { return std::accumulate(layer_multiply_adds_.begin(), layer_multiply_adds_.end(), 0.0); }
   const std::vector<double>& layer_multiply_adds() const { return layer_multiply_adds_; }  // per layer (0: relu, flatten)
   double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
   // Layer i's output in the last forward (what a probe of dead ReLU units reads).
@@ -79,8 +80,8 @@ class Network {
   void build();
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
-  double multiply_adds_ = 0, activation_floats_ = 0;  // per picture, added up as the layers are chained
-  std::vector<double> layer_multiply_adds_;
+  double activation_floats_ = 0;            // per picture, added up as the layers are chained
+  std::vector<double> layer_multiply_adds_;  // per picture, each layer's
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
   Tensor<T> grad_a_, grad_b_;

@@ -4,22 +4,12 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <Eigen/Core>
 #ifdef __AVX__
 #include <immintrin.h>
 #endif
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
-
-template <class T>
-using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-template <class T>
-using MatrixMap = Eigen::Map<Matrix<T>>;
-template <class T>
-using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
-template <class T>
-using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 std::size_t at(int i, int j) { return static_cast<std::size_t>(i) * static_cast<std::size_t>(j); }
 

@@ -7,16 +7,12 @@
 
 #include <type_traits>
 
-#include <Eigen/Core>
 #ifdef TASKALGEBRA_ONEDNN
 #include <oneapi/dnnl/dnnl.h>
 #endif
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
-
-template <class T>
-using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 template <class C, class A, class B>
 void assign(C& c, const A& a, const B& b, bool accumulate) {

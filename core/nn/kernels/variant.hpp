@@ -10,9 +10,21 @@
 #define TA_KERNELS_JOIN(a, b) TA_KERNELS_JOIN2(a, b)
 #define Eigen TA_KERNELS_JOIN(ta_eigen_, TASKALGEBRA_KERNELS)
 
+#include <Eigen/Core>
+
 #include "nn/kernels.hpp"
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
+
+// Views of the kernels' raw row-major arrays.
+template <class T>
+using Matrix = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+template <class T>
+using MatrixMap = Eigen::Map<Matrix<T>>;
+template <class T>
+using ConstMatrixMap = Eigen::Map<const Matrix<T>>;
+template <class T>
+using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 
 template <class T>
 bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
