@@ -216,5 +216,11 @@ expect 2 5 "$cli" compose --load "$tmp/zeros.npz" --expr T
 contains "$err" "zeros.npz: not an .npz file (no ZIP directory; truncated?)"
 rm -f "$tmp/zeros.npz"
 
+# 30. a kernel variant this CPU cannot run, or a 100 KB name: refused with the choices, the name cut
+expect 2 5 "$cli" bench --only dqn --kernels sse9
+contains "$err" "no kernel variant 'sse9' runs here (this build and CPU: generic"
+expect 2 5 "$cli" bench --only dqn --kernels "$(head -c 100000 /dev/zero | tr '\0' a)"
+contains "$err" "aaaa...' runs here"
+
 [ "$failures" = 0 ] && echo "hostile input: all cases pass"
 exit $((failures > 0))

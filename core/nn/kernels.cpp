@@ -3,6 +3,8 @@
 #include <atomic>
 #include <stdexcept>
 
+#include "support/file_access.hpp"
+
 // each variant's entry points (nn/kernels/loops.cpp and products.cpp, built per variant)
 #define TA_KERNEL_VARIANT(v)       \
   namespace ta::nn::v {            \
@@ -89,7 +91,7 @@ std::string kernel_variant_problem(const std::string& name) {
     if (v.name == name && v.runs) return "";
     if (v.runs) choices += (choices.empty() ? "" : ", ") + v.name;
   }
-  return "no kernel variant '" + name + "' runs here (this build and CPU: " + choices + ")";
+  return "no kernel variant '" + printable(name, 40) + "' runs here (this build and CPU: " + choices + ")";
 }
 
 void use_kernel_variant(const std::string& name) {
