@@ -5,6 +5,7 @@
 // them uninstrumented; the sizes reaching here were checked by nn/matrix_product.cpp.
 #include "nn/kernels/variant.hpp"
 
+#include <atomic>
 #include <type_traits>
 
 #ifdef TASKALGEBRA_ONEDNN
@@ -13,6 +14,8 @@
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
+
+std::atomic<int> g_threads{1};  // set_threads' count: which library is the faster depends on it
 
 template <class C, class A, class B>
 void assign(C& c, const A& a, const B& b, bool accumulate) {
@@ -26,10 +29,11 @@ template <class T>
 bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate) {
 #ifdef TASKALGEBRA_ONEDNN
   if constexpr (std::is_same_v<T, float>) {
-    // Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by 5-35% on 1
-    // and 2 threads), oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x)
+    // on one thread Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by
+    // 5-10%); oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x) and on
+    // that too with more threads (a compact update's 1.2x: Eigen's splits 32 rows badly)
     const int m = a_transposed ? a_cols : a_rows, k = a_transposed ? a_rows : a_cols, n = b_transposed ? b_rows : b_cols;
-    const bool batch_linear = !a_transposed && b_transposed && m >= 16 && m <= 256;
+    const bool batch_linear = g_threads == 1 && !a_transposed && b_transposed && m >= 16 && m <= 256;
     // row-major, each matrix dense; beta 0 ignores what C held
     if (!batch_linear) return dnnl_sgemm(a_transposed ? 'T' : 'N', b_transposed ? 'T' : 'N', m, n, k, 1.0f, a, a_cols, b, b_cols, accumulate ? 1.0f : 0.0f, c, n) == dnnl_success;
   }
@@ -43,7 +47,10 @@ bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b,
   return true;
 }
 
-void set_threads(int threads) { Eigen::setNbThreads(threads); }
+void set_threads(int threads) {
+  g_threads = threads;
+  Eigen::setNbThreads(threads);
+}
 
 template bool multiply<float>(const float*, bool, int, int, const float*, bool, int, int, float*, bool);
 template bool multiply<double>(const double*, bool, int, int, const double*, bool, int, int, double*, bool);
