@@ -138,8 +138,10 @@ TEST_CASE("every kernel variant: a 1 x 1 convolution over 9 x 17 channels and 10
 TEST_CASE("every kernel variant: float products of every transposition against the definition, overwriting a C of NaN or adding to it") {
   test::for_each_kernel_variant([] {
     Rng rng(9);
-    // (m, k, n): a batch's linear layer shape (Eigen's in a oneDNN build) and others (oneDNN's)
-    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}}) {
+    // (m, k, n): a short batch's linear layer (Eigen's on one thread in a oneDNN build), others
+    // (oneDNN's), and A B^T with long rows (AVX-512's short products: two column slices, a last
+    // partial vector, rows of A and B past whole 4 x 4 blocks, 64 rows)
+    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}, {37, 1043, 11}, {64, 2100, 8}, {4, 1024, 4}}) {
       CAPTURE(m);
       for (bool ta : {false, true})
         for (bool tb : {false, true})

@@ -27,6 +27,13 @@ void assign(C& c, const A& a, const B& b, bool accumulate) {
 
 template <class T>
 bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate) {
+  if constexpr (std::is_same_v<T, float>) {
+    // a batch's linear layer over long rows: dot products streaming the weights once
+    if (!a_transposed && b_transposed && short_product_fits(a_rows, a_cols)) {
+      short_product(a, a_rows, a_cols, b, b_rows, c, accumulate);
+      return true;
+    }
+  }
 #ifdef TASKALGEBRA_ONEDNN
   if constexpr (std::is_same_v<T, float>) {
     // on one thread Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by
