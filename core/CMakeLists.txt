@@ -45,6 +45,7 @@ add_library(taskalgebra_core STATIC
   nn/kernels.cpp
   nn/layers.cpp
   nn/matrix_product.cpp
+  nn/direct_conv.cpp
   nn/network.cpp
   nn/optim.cpp
   nn/threads.cpp
@@ -81,6 +82,7 @@ endif()
 if(TASKALGEBRA_ONEDNN)
   find_package(dnnl 2.6 CONFIG REQUIRED)
   target_link_libraries(taskalgebra_core PRIVATE DNNL::dnnl)
+  set_source_files_properties(nn/direct_conv.cpp PROPERTIES COMPILE_DEFINITIONS TASKALGEBRA_ONEDNN)
 endif()
 foreach(variant ${nn_kernel_variants})
   add_library(nn_kernels_${variant} OBJECT nn/kernels/products.cpp nn/kernels/short_products.cpp nn/kernels/loops.cpp)

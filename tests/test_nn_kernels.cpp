@@ -165,3 +165,28 @@ TEST_CASE("every kernel variant: float products of every transposition against t
     }
   });
 }
+
+TEST_CASE("infer() gives forward()'s outputs on every architecture, the same on every call, and refuses a backward after it") {
+  Rng rng(11);
+  auto values = [](const nn::Tensor<float>& t) { return std::vector<float>(t.data.begin(), t.data.end()); };
+  for (const nn::Architecture& arch : {nn::thesis_architecture(5), nn::compact_architecture(5), nn::strided_architecture(5), nn::grid_architecture(5)}) {
+    CAPTURE(arch.name);
+    nn::Network<float> net(arch);
+    net.init(rng);
+    for (int n : {1, 6, 32}) {  // a GPI action's goal counts and a batch: each its own oneDNN primitive
+      CAPTURE(n);
+      nn::Tensor<float> x({n, arch.input[0], arch.input[1], arch.input[2]});
+      for (float& v : x.data) v = static_cast<float>(rng.uniform());
+      const std::vector<float> trained = values(net.forward(x)), inferred = values(net.infer(x));
+      CHECK(values(net.infer(x)) == inferred);
+      REQUIRE(trained.size() == inferred.size());
+      float worst = 0, scale = 0;
+      for (std::size_t i = 0; i < trained.size(); ++i) worst = std::max(worst, std::abs(trained[i] - inferred[i])), scale = std::max(scale, std::abs(trained[i]));
+      CHECK(worst <= 1e-5f * std::max(1.0f, scale));
+      nn::Tensor<float> grad({n, 5});
+      CHECK_THROWS_AS(net.backward(grad), std::logic_error);
+      net.forward(x);
+      CHECK_NOTHROW(net.backward(grad));  // a training pass keeps what backward needs again
+    }
+  }
+}

@@ -92,7 +92,7 @@ int q_values(const QArgs& a) {
   nn::Tensor<float> x = inputs.batch(1);
   const auto& cells = game::free_cells();
   inputs.write(x, 0, static_cast<std::size_t>(std::find(cells.begin(), cells.end(), cell) - cells.begin()), *object);
-  const nn::Tensor<float>& q = saved.network.forward(x);
+  const nn::Tensor<float>& q = saved.network.infer(x);
   const std::vector<double> values(q.data.begin(), q.data.end());
   if (a.json) std::cout << nlohmann::json{{"q", values}}.dump() << "\n";
   else

@@ -146,7 +146,7 @@ int ExtendedDqn::greedy_action(const BoardState& s) {
   // the goals in one batch, then argmax_a max_g Q(s, g, a)
   select_.reshape({static_cast<int>(goals.size()), 6, inputs_.size(), inputs_.size()});
   for (std::size_t i = 0; i < goals.size(); ++i) write(select_, static_cast<int>(i), s, goals[i]);
-  const nn::Tensor<float>& q = online_.forward(select_);
+  const nn::Tensor<float>& q = online_.infer(select_);
   return gpi_action(std::vector<float>(q.data.begin(), q.data.end()), actions, 0, static_cast<int>(goals.size()));
 }
 
@@ -243,9 +243,9 @@ std::vector<float> bootstrap_values(const nn::Tensor<float>& q_target, const nn:
 }
 
 std::vector<float> ExtendedDqn::bootstrap(const nn::Tensor<float>& next) {
-  const nn::Tensor<float> q_next = target_.forward(next);
+  const nn::Tensor<float> q_next = target_.infer(next);
   // double DQN: the online network picks b at s'
-  return bootstrap_values(q_next, opt_.double_dqn ? &online_.forward(next) : nullptr, opt_.clip_values ? std::optional(bounds_) : std::nullopt);
+  return bootstrap_values(q_next, opt_.double_dqn ? &online_.infer(next) : nullptr, opt_.clip_values ? std::optional(bounds_) : std::nullopt);
 }
 
 const nn::Tensor<float>& ExtendedDqn::taken_move_targets(const std::vector<const Transition*>& picked, const std::vector<std::size_t>& goal, nn::Tensor<float>& target) {

@@ -26,7 +26,7 @@ double hidden_activity(nn::Network<float>& net, const GameInputs& inputs, game::
       else inputs.write(batch, b * goals + g, board, static_cast<std::size_t>(g));
     }
   }
-  net.forward(batch);
+  net.infer(batch);
   const nn::Tensor<float>& a = net.activation(last);
   std::size_t active = 0;
   for (const float v : a.data) active += v > 0;

@@ -12,6 +12,7 @@ namespace ta::nn {
 // A convolution's sizes: n pictures of in x h x w, a square kernel, output ho x wo.
 struct ConvShape {
   int n, in, h, w, kernel, stride, padding, ho, wo;
+  bool operator==(const ConvShape&) const = default;
 };
 
 template <class T>

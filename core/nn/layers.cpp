@@ -1,6 +1,8 @@
 #include "nn/layers.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <type_traits>
 
 #include "nn/kernels.hpp"
 #include "nn/matrix_product.hpp"
@@ -52,10 +54,31 @@ ConvShape Conv2d<T>::shape_for(const std::vector<int>& x, const std::vector<int>
 }
 
 template <class T>
+DirectConv* Conv2d<T>::direct_for(const ConvShape& cs) {
+  constexpr std::size_t kShapes = 4;  // a learner's batch, its GPI goal counts, an evaluation's slices
+  for (auto& [shape, conv] : direct_)
+    if (shape == cs) return conv.get();
+  if (direct_.size() == kShapes) direct_.erase(direct_.begin());  // the oldest
+  direct_.emplace_back(cs, DirectConv::make(cs, out));
+  return direct_.back().second.get();
+}
+
+template <class T>
 void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   const std::vector<int> os = output_shape(x.shape);
   in_shape_ = x.shape;
   const ConvShape cs = shape_for(x.shape, os);
+  kept_for_backward_ = !this->inference;
+  // no backward follows: oneDNN's direct kernels, where it has them, skip the patch matrix's
+  // round trip through memory (the same values within float rounding). A training pass keeps the
+  // patches for the weights' gradient, and there computing them once more costs what it saves.
+  if constexpr (std::is_same_v<T, float>)
+    if (this->inference)
+      if (DirectConv* direct = direct_for(cs)) {
+        y.reshape(os);
+        direct->run(x.data.data(), weight.value.data.data(), bias.value.data.data(), y.data.data());
+        return;
+      }
   const int n = cs.n, plane = cs.ho * cs.wo, ckk = in * kernel * kernel;
   // the patch matrix: row (sample, oy, ox), column (c, ki, kj), so the products' long side is the
   // batch's pixels (the micro-kernel stays full for the few output channels of the compact network)
@@ -73,6 +96,7 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   const ConvShape cs = shape_for(in_shape_, os);
   const int n = cs.n, plane = cs.ho * cs.wo, ckk = in * kernel * kernel;
   if (gy.shape != os) throw std::invalid_argument("conv2d " + weight.name + ": gradient of shape " + shape_text(gy.shape) + ", expected " + shape_text(os));
+  if (!kept_for_backward_) throw std::logic_error("conv2d " + weight.name + ": backward() after a forward pass for inference");
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
   kernels<T>().planes_to_rows(gy.data.data(), n, plane, out, rows_.data());  // dLoss/dY as [N * plane, out]
   multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::No);

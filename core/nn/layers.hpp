@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "nn/direct_conv.hpp"
 #include "nn/kernels.hpp"
 #include "nn/tensor.hpp"
 
@@ -37,6 +38,9 @@ class Layer {
   // False for a network's first layer: its input is the picture, whose gradient nobody reads
   // (backward then leaves grad_in's values unspecified).
   bool needs_input_grad = true;
+  // True while no backward follows the forward passes (Network::infer): a layer may skip what
+  // only backward needs and use forward-only kernels.
+  bool inference = false;
 };
 
 template <class T>
@@ -51,6 +55,8 @@ class Conv2d : public Layer<T> {
   void release() override {
     patches_ = {};
     rows_ = {};
+    direct_.clear();
+    kept_for_backward_ = false;
   }
 
   int in, out, kernel, stride, padding;
@@ -58,7 +64,11 @@ class Conv2d : public Layer<T> {
 
  private:
   ConvShape shape_for(const std::vector<int>& input, const std::vector<int>& output) const;
+  DirectConv* direct_for(const ConvShape& shape);
   std::vector<int> in_shape_;
+  bool kept_for_backward_ = false;  // the last forward kept the patches (not an inference pass)
+  // oneDNN's forward-only convolutions for the last few input shapes (null: none faster here)
+  std::vector<std::pair<ConvShape, std::unique_ptr<DirectConv>>> direct_;
   AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
   AlignedVector<T> rows_;     // the output or its gradient as [N * Ho * Wo, out]
 };

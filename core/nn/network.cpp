@@ -104,12 +104,23 @@ void Network<T>::build() {
 
 template <class T>
 const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
+  return pass(x, false);
+}
+
+template <class T>
+const Tensor<T>& Network<T>::infer(const Tensor<T>& x) {
+  return pass(x, true);
+}
+
+template <class T>
+const Tensor<T>& Network<T>::pass(const Tensor<T>& x, bool inference) {
   if (x.shape.size() != 4 || x.shape[1] != arch_.input[0] || x.shape[2] != arch_.input[1] || x.shape[3] != arch_.input[2])
     throw std::invalid_argument("the network takes (N, " + std::to_string(arch_.input[0]) + ", " + std::to_string(arch_.input[1]) + ", " +
                                 std::to_string(arch_.input[2]) + "), got " + shape_text(x.shape));
   apply_threads();
   const Tensor<T>* in = &x;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
+    layers_[i]->inference = inference;
     layers_[i]->forward(*in, activations_[i]);
     in = &activations_[i];
   }
@@ -119,8 +130,8 @@ const Tensor<T>& Network<T>::forward(const Tensor<T>& x) {
 template <class T>
 std::vector<T> Network<T>::predict(const Tensor<T>& x, double max_bytes) {
   const int n = x.shape.empty() ? 0 : x.shape[0], slice = static_cast<int>(std::clamp(max_bytes / std::max(1.0, activation_bytes()), 1.0, static_cast<double>(std::max(n, 1))));
-  if (x.shape.size() != 4 || slice >= n) {  // one pass (forward() names a shape that does not fit)
-    const Tensor<T>& y = forward(x);
+  if (x.shape.size() != 4 || slice >= n) {  // one pass (infer() names a shape that does not fit)
+    const Tensor<T>& y = infer(x);
     return std::vector<T>(y.data.begin(), y.data.end());
   }
   const std::size_t picture = x.size() / static_cast<std::size_t>(n);
@@ -131,7 +142,7 @@ std::vector<T> Network<T>::predict(const Tensor<T>& x, double max_bytes) {
     const int count = std::min(slice, n - first);
     part.reshape({count, x.shape[1], x.shape[2], x.shape[3]});
     std::copy_n(x.data.begin() + static_cast<std::ptrdiff_t>(picture * static_cast<std::size_t>(first)), picture * static_cast<std::size_t>(count), part.data.begin());
-    const Tensor<T>& y = forward(part);
+    const Tensor<T>& y = infer(part);
     out.insert(out.end(), y.data.begin(), y.data.end());
   }
   // a network kept for playing holds no slice-sized buffers (three thesis networks: 0.8 GB)

@@ -54,6 +54,10 @@ class Network {
   int outputs() const { return outputs_; }
   // A batch (N, C, H, W) through every layer; the activations stay for backward().
   const Tensor<T>& forward(const Tensor<T>& x);
+  // The same outputs when no backward() follows (a target network's pass, GPI's goal batch,
+  // predict()): the layers skip what only backward needs and may use forward-only kernels, so the
+  // values may differ from forward()'s in the last bits. backward() after it throws.
+  const Tensor<T>& infer(const Tensor<T>& x);
   // dLoss/d(output) of the last forward: adds every parameter's gradient.
   void backward(const Tensor<T>& grad_out);
   // The outputs of a batch (N, C, H, W), row by row, forwarded in slices whose activations
@@ -78,6 +82,7 @@ class Network {
 
  private:
   void build();
+  const Tensor<T>& pass(const Tensor<T>& x, bool inference);
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
   double activation_floats_ = 0;            // per picture, added up as the layers are chained
