@@ -64,6 +64,14 @@ foreach(variant ${TASKALGEBRA_KERNEL_VARIANTS})
   set_tests_properties(kernel_symbols_${variant} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
 
+# on a CPU without AVX-512 (valgrind's: it emulates none) the avx2 variant runs and no instruction of
+# the avx512 one is reached, the dispatch's own set-up included (valgrind stops at any it lacks)
+find_program(VALGRIND valgrind)
+if(VALGRIND AND "avx512" IN_LIST TASKALGEBRA_KERNEL_VARIANTS AND NOT TASKALGEBRA_SANITIZE AND NOT TASKALGEBRA_TSAN)
+  add_test(NAME kernels_without_avx512 COMMAND ${VALGRIND} -q $<TARGET_FILE:core_tests> "--test-case=kernel variants*,*1 x 1 convolution*")
+  set_tests_properties(kernels_without_avx512 PROPERTIES LABELS unit TIMEOUT 300)
+endif()
+
 # the code's shape: includes one way (render/ never learns), no file over 400 lines, no function over 80
 add_test(NAME structure COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure.py ${CMAKE_SOURCE_DIR})
 

@@ -30,13 +30,20 @@ struct Variant {
   void (*set_threads)(int);
 };
 
+// A variant's tables are filled only where the CPU runs it: its code (the table's own construction
+// included) may use instructions the CPU lacks.
+template <class Float, class Double>
+Variant variant(const char* name, bool runs, Float for_float, Double for_double, void (*set_threads)(int)) {
+  return runs ? Variant{name, true, for_float(), for_double(), set_threads} : Variant{name, false, {}, {}, nullptr};
+}
+
 std::vector<Variant> build_variants() {
-  std::vector<Variant> all{{"generic", true, generic::table<float>(), generic::table<double>(), generic::set_threads}};
+  std::vector<Variant> all{variant("generic", true, generic::table<float>, generic::table<double>, generic::set_threads)};
 #ifdef TASKALGEBRA_X86_VARIANTS
   __builtin_cpu_init();
   // x86-64-v3: AVX2, FMA, BMI; v4: AVX-512 F, BW, CD, DQ, VL (the levels the variants are built for)
-  all.push_back({"avx2", __builtin_cpu_supports("x86-64-v3") != 0, avx2::table<float>(), avx2::table<double>(), avx2::set_threads});
-  all.push_back({"avx512", __builtin_cpu_supports("x86-64-v4") != 0, avx512::table<float>(), avx512::table<double>(), avx512::set_threads});
+  all.push_back(variant("avx2", __builtin_cpu_supports("x86-64-v3") != 0, avx2::table<float>, avx2::table<double>, avx2::set_threads));
+  all.push_back(variant("avx512", __builtin_cpu_supports("x86-64-v4") != 0, avx512::table<float>, avx512::table<double>, avx512::set_threads));
 #endif
   return all;
 }
