@@ -37,7 +37,7 @@ bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b,
 #ifdef TASKALGEBRA_ONEDNN
   if constexpr (std::is_same_v<T, float>) {
     // on one thread Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by
-    // 5-10%); oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x) and on
+    // 3-10%); oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x) and on
     // that too with more threads (a compact update's 1.2x: Eigen's splits 32 rows badly)
     const int m = a_transposed ? a_cols : a_rows, k = a_transposed ? a_rows : a_cols, n = b_transposed ? b_rows : b_cols;
     const bool batch_linear = g_threads == 1 && !a_transposed && b_transposed && m >= 16 && m <= 256;
