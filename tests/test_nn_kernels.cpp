@@ -139,9 +139,9 @@ TEST_CASE("every kernel variant: float products of every transposition against t
   test::for_each_kernel_variant([] {
     Rng rng(9);
     // (m, k, n): a short batch's linear layer (Eigen's on one thread in a oneDNN build), others
-    // (oneDNN's), and A B^T with long rows (AVX-512's short products: two column slices, a last
-    // partial vector, rows of A and B past whole 4 x 4 blocks, 64 rows)
-    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}, {37, 1043, 11}, {64, 2100, 8}, {4, 1024, 4}}) {
+    // (oneDNN's), and A B^T with long rows (AVX-512's short products from 16 to 64 rows: two column
+    // slices, a last partial vector, rows of A and B past whole 4 x 4 blocks; 6 rows: oneDNN's)
+    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}, {37, 1043, 11}, {64, 2100, 8}, {16, 1024, 4}, {6, 1040, 5}}) {
       CAPTURE(m);
       for (bool ta : {false, true})
         for (bool tb : {false, true})

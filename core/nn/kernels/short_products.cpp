@@ -1,4 +1,4 @@
-// C = A B^T for a short A (a batch's linear layer: 32 rows against 512 x 3136 weights), as dot
+// C = A B^T for a short A (a batch's linear layer: 16-64 rows against 512 x 3136 weights), as dot
 // products along the rows both matrices keep contiguous. A general product packs the whole weight
 // matrix on every call to use it 32 times; this streams each weight row once, keeping 4 x 4 rows'
 // partial sums in registers over 1024-wide slices (the slice of 8 rows stays in L1). Measured
@@ -17,6 +17,7 @@ namespace {
 constexpr int kLanes = 16;        // one AVX-512 register of floats
 constexpr int kSlice = 1024;      // columns summed before the next row block (L1 holds 8 rows' slices)
 constexpr int kBlock = 4;         // rows of A and of B per register block
+constexpr int kMinRows = 16;      // fewer (GPI's 6 goals): oneDNN's was the faster (0.18 vs 0.22 ms)
 constexpr int kMaxRows = 64;      // rows of A this handles (its partial sums live on the stack)
 typedef float Lanes __attribute__((vector_size(kLanes * sizeof(float))));
 
@@ -52,7 +53,7 @@ void add_block(int ra, int rb, const float* a, const float* b, int k, int from, 
 
 }  // namespace
 
-bool short_product_fits(int m, int k) { return m >= kBlock && m <= kMaxRows && k >= kSlice; }
+bool short_product_fits(int m, int k) { return m >= kMinRows && m <= kMaxRows && k >= kSlice; }
 
 void short_product(const float* a, int m, int k, const float* b, int n, float* c, bool accumulate) {
   const int row_blocks = (m + kBlock - 1) / kBlock, column_blocks = (n + kBlock - 1) / kBlock, whole = k / kLanes * kLanes;
