@@ -65,7 +65,7 @@ std::unique_ptr<DirectConv> DirectConv::make(const ConvShape& s, int out) {
     impl->src_in = reorder_between(impl->user_src, impl->src);
     impl->weights_in = reorder_between(impl->user_weights, impl->weights);
     impl->dst_out = reorder_between(impl->dst, impl->user_dst);
-    return std::unique_ptr<DirectConv>(new DirectConv(s, std::move(impl)));
+    return std::unique_ptr<DirectConv>(new DirectConv(std::move(impl)));
   } catch (const dnnl::error&) {
     return nullptr;  // no such primitive here: the caller's own product runs
   }
@@ -97,7 +97,7 @@ void DirectConv::run(const float*, const float*, const float*, float*) {}
 
 #endif
 
-DirectConv::DirectConv(const ConvShape& shape, std::unique_ptr<Impl> impl) : shape_(shape), impl_(std::move(impl)) {}
+DirectConv::DirectConv(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 DirectConv::~DirectConv() = default;
 
 }  // namespace ta::nn

@@ -22,12 +22,10 @@ class DirectConv {
 
   // y (N, out, Ho, Wo) = the convolution of x (N, in, H, W) with weight [out, in, k, k] plus bias
   void run(const float* x, const float* weight, const float* bias, float* y);
-  const ConvShape& shape() const { return shape_; }
 
  private:
   struct Impl;
-  DirectConv(const ConvShape& shape, std::unique_ptr<Impl> impl);
-  ConvShape shape_;
+  explicit DirectConv(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 

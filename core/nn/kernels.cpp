@@ -1,5 +1,6 @@
 #include "nn/kernels.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <stdexcept>
 
@@ -93,11 +94,10 @@ std::vector<std::string> kernel_variants() {
 const std::string& kernel_variant() { return current().name; }
 
 std::string kernel_variant_problem(const std::string& name) {
+  const std::vector<std::string> runs = kernel_variants();
+  if (std::find(runs.begin(), runs.end(), name) != runs.end()) return "";
   std::string choices;
-  for (const Variant& v : variants()) {
-    if (v.name == name && v.runs) return "";
-    if (v.runs) choices += (choices.empty() ? "" : ", ") + v.name;
-  }
+  for (const std::string& v : runs) choices += (choices.empty() ? "" : ", ") + v;
   return "no kernel variant '" + printable(name, 40) + "' runs here (this build and CPU: " + choices + ")";
 }
 

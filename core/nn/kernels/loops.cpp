@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 #ifdef __AVX__
 #include <immintrin.h>
 #endif
@@ -65,8 +66,7 @@ void planes_to_rows(const T* y, int n, int plane, int channels, T* rows) {
 }
 
 // One patch row of a picture without padding: `in` channels x K kernel rows of K contiguous
-// pixels (K known at compile time for the shipped networks' 4 and 8, so each run is a move of a
-// few vector registers, not a loop).
+// pixels (K fixed at compile time where for_kernel_width can).
 template <int K, class T>
 void patch_row(const T* src, int in, int plane_in, int w, int k_runtime, T* dst) {
   const int k = K ? K : k_runtime;
@@ -77,13 +77,20 @@ void patch_row(const T* src, int in, int plane_in, int w, int k_runtime, T* dst)
     }
 }
 
+// `row<K>` for the shipped networks' kernel widths 3, 4 and 8 (each run of K pixels a few vector
+// moves), `row<0>` (the width read at run time) for any other.
+template <class Pick>
+auto for_kernel_width(int k, Pick row) {
+  return k == 3 ? row(std::integral_constant<int, 3>{}) : k == 4 ? row(std::integral_constant<int, 4>{}) : k == 8 ? row(std::integral_constant<int, 8>{}) : row(std::integral_constant<int, 0>{});
+}
+
 // The patch matrix: row (sample, oy, ox), column (c, ki, kj), so each kernel row is one run of
 // `kernel` contiguous pixels, and the products' long side is the batch's pixels.
 template <class T>
 void im2row(const ConvShape& cs, const T* x, T* patches) {
   const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo;
   if (k == 1 && cs.stride == 1 && cs.padding == 0) return planes_to_rows(x, cs.n, plane, cs.in, patches);  // a 1 x 1 kernel: a transpose
-  auto row_without_padding = k == 3 ? patch_row<3, T> : k == 4 ? patch_row<4, T> : k == 8 ? patch_row<8, T> : patch_row<0, T>;
+  const auto row_without_padding = for_kernel_width(k, [](auto width) { return &patch_row<width(), T>; });
 #pragma omp parallel for schedule(static)
   for (int row = 0; row < cs.n * plane; ++row) {
     const int s = row / plane, oy = row / cs.wo % cs.ho, ox = row % cs.wo;
@@ -123,7 +130,7 @@ template <class T>
 void row2im(const ConvShape& cs, const T* dp, T* gx) {
   const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo, h = cs.h, w = cs.w;
   if (k == 1 && cs.stride == 1 && cs.padding == 0) return rows_to_planes<T>(dp, nullptr, cs.n, plane, cs.in, gx);  // each pixel read once
-  auto row_without_padding = k == 3 ? add_patch_row<3, T> : k == 4 ? add_patch_row<4, T> : k == 8 ? add_patch_row<8, T> : add_patch_row<0, T>;
+  const auto row_without_padding = for_kernel_width(k, [](auto width) { return &add_patch_row<width(), T>; });
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < cs.n; ++s) {  // a sample's pixels are its own: no two threads add to one
     T* picture = gx + at(s, cs.in * h * w);

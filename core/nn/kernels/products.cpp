@@ -5,7 +5,6 @@
 // them uninstrumented; the sizes reaching here were checked by nn/matrix_product.cpp.
 #include "nn/kernels/variant.hpp"
 
-#include <atomic>
 #include <type_traits>
 
 #ifdef TASKALGEBRA_ONEDNN
@@ -14,8 +13,6 @@
 
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
-
-std::atomic<int> g_threads{1};  // set_threads' count: which library is the faster depends on it
 
 template <class C, class A, class B>
 void assign(C& c, const A& a, const B& b, bool accumulate) {
@@ -33,18 +30,17 @@ bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b,
       short_product(a, a_rows, a_cols, b, b_rows, c, accumulate);
       return true;
     }
-  }
 #ifdef TASKALGEBRA_ONEDNN
-  if constexpr (std::is_same_v<T, float>) {
-    // on one thread Eigen's is the faster on a batch's linear layer, A B^T with 16 to 256 rows (by
-    // 3-10%); oneDNN's on the rest (conv1's patches 1.6x, a 6-goal GPI's linear layers 2-3x) and on
-    // that too with more threads (a compact update's 1.2x: Eigen's splits 32 rows badly)
+    // on one thread (set_threads' count, kept by Eigen) Eigen's is the faster on a batch's linear
+    // layer, A B^T with 16 to 256 rows (by 3-10%); oneDNN's on the rest (conv1's patches 1.6x, a
+    // 6-goal GPI's linear layers 2-3x) and on that too with more threads (a compact update's 1.2x:
+    // Eigen's splits 32 rows badly)
     const int m = a_transposed ? a_cols : a_rows, k = a_transposed ? a_rows : a_cols, n = b_transposed ? b_rows : b_cols;
-    const bool batch_linear = g_threads == 1 && !a_transposed && b_transposed && m >= 16 && m <= 256;
+    const bool batch_linear = Eigen::nbThreads() == 1 && !a_transposed && b_transposed && m >= 16 && m <= 256;
     // row-major, each matrix dense; beta 0 ignores what C held
     if (!batch_linear) return dnnl_sgemm(a_transposed ? 'T' : 'N', b_transposed ? 'T' : 'N', m, n, k, 1.0f, a, a_cols, b, b_cols, accumulate ? 1.0f : 0.0f, c, n) == dnnl_success;
-  }
 #endif
+  }
   const Eigen::Map<const Matrix<T>> am(a, a_rows, a_cols), bm(b, b_rows, b_cols);
   Eigen::Map<Matrix<T>> cm(c, a_transposed ? a_cols : a_rows, b_transposed ? b_rows : b_cols);
   if (!a_transposed && !b_transposed) assign(cm, am, bm, accumulate);
@@ -54,10 +50,7 @@ bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b,
   return true;
 }
 
-void set_threads(int threads) {
-  g_threads = threads;
-  Eigen::setNbThreads(threads);
-}
+void set_threads(int threads) { Eigen::setNbThreads(threads); }
 
 template bool multiply<float>(const float*, bool, int, int, const float*, bool, int, int, float*, bool);
 template bool multiply<double>(const double*, bool, int, int, const double*, bool, int, int, double*, bool);
