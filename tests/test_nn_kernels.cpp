@@ -190,3 +190,46 @@ TEST_CASE("infer() gives forward()'s outputs on every architecture, the same on 
     }
   }
 }
+
+TEST_CASE("a first layer trained on oneDNN's direct convolution (its patches rebuilt in slices for the weights' gradient) gives float64's gradients, the same on every call") {
+  for (const nn::Architecture& arch : {nn::thesis_architecture(5), nn::strided_architecture(5)}) {
+    CAPTURE(arch.name);
+    Rng rng(13);
+    nn::Network<double> ref(arch);
+    ref.init(rng);
+    nn::Network<float> net(arch);
+    net.copy_weights(ref);
+    constexpr int n = 13;  // uneven shares of 2 threads, each more than one thesis slice of 4 samples
+    nn::Tensor<double> x({n, arch.input[0], arch.input[1], arch.input[2]}), gd({n, 5});
+    for (double& v : x.data) v = rng.uniform();
+    for (double& v : gd.data) v = 2 * rng.uniform() - 1;
+    nn::Tensor<float> xf(x.shape), gf(gd.shape);
+    std::copy(x.data.begin(), x.data.end(), xf.data.begin());
+    std::copy(gd.data.begin(), gd.data.end(), gf.data.begin());
+    ref.forward(x);
+    ref.backward(gd);
+    for (int threads : {1, 2}) {
+      CAPTURE(threads);
+      nn::set_threads(threads);
+      auto gradients = [&] {
+        net.forward(xf);
+        net.backward(gf);
+        std::vector<float> all;
+        for (const auto* p : net.parameters()) all.insert(all.end(), p->grad.data.begin(), p->grad.data.end());
+        return all;
+      };
+      const std::vector<float> first = gradients();
+      CHECK(gradients() == first);
+      // the first layer's weights and bias (what the slices compute), on the float64 test's scale
+      double worst = 0;
+      const auto want = ref.parameters();
+      REQUIRE(first.size() >= want[0]->grad.size() + want[1]->grad.size());
+      for (std::size_t i = 0; i < want[0]->grad.size() + want[1]->grad.size(); ++i) {
+        const double w = i < want[0]->grad.size() ? want[0]->grad.data[i] : want[1]->grad.data[i - want[0]->grad.size()];
+        worst = std::max(worst, std::abs(w - first[i]) / std::max(1e-2, std::abs(w)));
+      }
+      CHECK(worst < 1e-4);
+    }
+    nn::set_threads(1);
+  }
+}

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dqn/network_algebra.hpp"
+#include "nn/threads.hpp"
 
 namespace ta::dqn {
 
@@ -207,9 +208,13 @@ void ExtendedDqn::train_batch() {
     const std::vector<Transition>& from = terminal ? terminal_.items : near ? near_.items : replay_.items;
     picked.push_back(&from[static_cast<std::size_t>(rng_.below(from.size()))]);
     goal.push_back(near ? static_cast<std::size_t>(picked.back()->near_goal) : goals[static_cast<std::size_t>(rng_.below(goals.size()))]);
-    write(now_, i, picked.back()->now, goal.back());
-    if (!opt_.all_moves) write(next_, i, picked.back()->next, goal.back());  // after a terminal step any board (unused)
   }
+  // the pictures, 11 MB for a thesis batch: copying them is memory-bound, so both threads help
+  nn::parallel_for(b, [&](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    write(now_, i, picked[k]->now, goal[k]);
+    if (!opt_.all_moves) write(next_, i, picked[k]->next, goal[k]);  // after a terminal step any board (unused)
+  });
   nn::Tensor<float> target({b, actions});
   const nn::Tensor<float>& q = opt_.all_moves ? all_move_targets(picked, goal, target) : taken_move_targets(picked, goal, target);
   nn::Tensor<float> grad;

@@ -6,6 +6,7 @@
 
 #include "nn/kernels.hpp"
 #include "nn/matrix_product.hpp"
+#include "nn/threads.hpp"
 
 namespace ta::nn {
 
@@ -69,14 +70,18 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   in_shape_ = x.shape;
   const ConvShape cs = shape_for(x.shape, os);
   kept_for_backward_ = !this->inference;
-  // no backward follows: oneDNN's direct kernels, where it has them, skip the patch matrix's
-  // round trip through memory (the same values within float rounding). A training pass keeps the
-  // patches for the weights' gradient, and there computing them once more costs what it saves.
+  input_ = nullptr;
+  // oneDNN's direct kernels, where it has them, skip the patch matrix's round trip through memory
+  // (the same values within float rounding): when no backward follows, and on the first layer,
+  // whose backward needs the patches only for the weights' gradient and builds them again in
+  // slices that stay in cache (thesis conv1's two passes 2.2 vs 2.6 ms). Elsewhere the input's
+  // gradient needs every patch's, and keeping the patches costs less than building them twice.
   if constexpr (std::is_same_v<T, float>)
-    if (this->inference)
+    if (this->inference || !this->needs_input_grad)
       if (DirectConv* direct = direct_for(cs)) {
         y.reshape(os);
         direct->run(x.data.data(), weight.value.data.data(), bias.value.data.data(), y.data.data());
+        if (!this->inference) input_ = &x;
         return;
       }
   const int n = cs.n, plane = cs.ho * cs.wo, ckk = in * kernel * kernel;
@@ -99,7 +104,8 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   if (!kept_for_backward_) throw std::logic_error("conv2d " + weight.name + ": backward() after a forward pass for inference");
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
   kernels<T>().planes_to_rows(gy.data.data(), n, plane, out, rows_.data());  // dLoss/dY as [N * plane, out]
-  multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::No);
+  if (input_) weight_gradient_in_slices(cs);
+  else multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::No);
   kernels<T>().column_sums(rows_.data(), n * plane, out, bias.grad.data.data());
   gx.reshape(in_shape_);
   if (!this->needs_input_grad) return;  // the network's input: nobody reads its gradient
@@ -107,6 +113,39 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   AlignedVector<T>& dp = patches_;  // the patches are no longer needed
   multiply(in_view(rows_, n * plane, out), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::No, out_view(dp, n * plane, ckk), Accumulate::No);
   kernels<T>().row2im(cs, dp.data(), gx.data.data());
+}
+
+template <class T>
+void Conv2d<T>::weight_gradient_in_slices(const ConvShape& cs) {
+  // each thread its own share of the samples, a few at a time (about 2.5 MB of patches, so the
+  // product reads them from cache), into its own sum; the sums are added in thread order, so the
+  // result depends on the thread count only, as the products' blocking does
+  const int parts = threads(), plane = cs.ho * cs.wo, ckk = in * kernel * kernel;
+  const std::size_t patch_row = static_cast<std::size_t>(plane) * static_cast<std::size_t>(ckk);
+  const int slice = static_cast<int>(std::clamp<std::size_t>((std::size_t{5} << 19) / (patch_row * sizeof(T)), 1, static_cast<std::size_t>(cs.n)));
+  const std::size_t per_part = static_cast<std::size_t>(slice) * patch_row + weight.grad.size();
+  slices_.resize(per_part * static_cast<std::size_t>(parts));
+  const std::size_t picture = static_cast<std::size_t>(in) * static_cast<std::size_t>(cs.h) * static_cast<std::size_t>(cs.w);
+  parallel_for(parts, [&](int part) {
+    T* patches = slices_.data() + per_part * static_cast<std::size_t>(part);
+    T* sum = patches + static_cast<std::size_t>(slice) * patch_row;
+    const int first = part * cs.n / parts, last = (part + 1) * cs.n / parts;
+    std::fill_n(sum, weight.grad.size(), T(0));
+    for (int s = first; s < last; s += slice) {
+      ConvShape some = cs;
+      some.n = std::min(slice, last - s);
+      kernels<T>().im2row(some, input_->data.data() + picture * static_cast<std::size_t>(s), patches);
+      const MatrixRef<const T> rows{rows_.data() + static_cast<std::size_t>(s) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out),
+                                    static_cast<std::size_t>(some.n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out), some.n * plane, out};
+      multiply(rows, Transpose::Yes, MatrixRef<const T>{patches, static_cast<std::size_t>(some.n) * patch_row, some.n * plane, ckk}, Transpose::No,
+               MatrixRef<T>{sum, weight.grad.size(), out, ckk}, Accumulate::Yes);
+    }
+  });
+  std::copy_n(slices_.data() + static_cast<std::size_t>(slice) * patch_row, weight.grad.size(), weight.grad.data.data());
+  for (int part = 1; part < parts; ++part) {
+    const T* sum = slices_.data() + per_part * static_cast<std::size_t>(part) + static_cast<std::size_t>(slice) * patch_row;
+    for (std::size_t i = 0; i < weight.grad.size(); ++i) weight.grad.data[i] += sum[i];
+  }
 }
 
 template <class T>

@@ -55,8 +55,10 @@ class Conv2d : public Layer<T> {
   void release() override {
     patches_ = {};
     rows_ = {};
+    slices_ = {};
     direct_.clear();
     kept_for_backward_ = false;
+    input_ = nullptr;
   }
 
   int in, out, kernel, stride, padding;
@@ -65,12 +67,17 @@ class Conv2d : public Layer<T> {
  private:
   ConvShape shape_for(const std::vector<int>& input, const std::vector<int>& output) const;
   DirectConv* direct_for(const ConvShape& shape);
+  void weight_gradient_in_slices(const ConvShape& shape);
   std::vector<int> in_shape_;
-  bool kept_for_backward_ = false;  // the last forward kept the patches (not an inference pass)
+  bool kept_for_backward_ = false;  // the last forward kept what backward needs (not an inference pass)
+  // the first layer's training pass: the input (the caller's, alive until backward), whose
+  // patches backward builds again slice by slice; null when the patches were kept
+  const Tensor<T>* input_ = nullptr;
   // oneDNN's forward-only convolutions for the last few input shapes (null: none faster here)
   std::vector<std::pair<ConvShape, std::unique_ptr<DirectConv>>> direct_;
   AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
   AlignedVector<T> rows_;     // the output or its gradient as [N * Ho * Wo, out]
+  AlignedVector<T> slices_;   // per thread: a few samples' patches, then that thread's weight gradient
 };
 
 template <class T>

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -21,6 +23,21 @@ void apply_threads() {
 #ifdef _OPENMP
   omp_set_num_threads(g_threads);
 #endif
+}
+
+void parallel_for(int count, const std::function<void(int)>& body) {
+  std::exception_ptr failure;
+  std::mutex failure_lock;
+#pragma omp parallel for schedule(static) num_threads(g_threads.load())
+  for (int i = 0; i < count; ++i) {
+    try {
+      body(i);
+    } catch (...) {  // an exception must not leave an OpenMP region
+      const std::lock_guard<std::mutex> hold(failure_lock);
+      if (!failure) failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace ta::nn
