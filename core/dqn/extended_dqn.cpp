@@ -278,14 +278,14 @@ const nn::Tensor<float>& ExtendedDqn::all_move_targets(const std::vector<const T
   const int b = opt_.batch, actions = online_.outputs();
   next_.reshape({b * actions, 6, inputs_.size(), inputs_.size()});
   std::vector<float> ending(static_cast<std::size_t>(b * actions), std::numeric_limits<float>::quiet_NaN());  // a terminal reward, or NaN: bootstrap
-  for (int i = 0; i < b; ++i) {
+  nn::parallel_for(b, [&](int i) {  // each sample's moves are painted into its own pictures
     const std::vector<MoveOutcome> moves = relaxed_outcomes(picked[static_cast<std::size_t>(i)]->now, goal[static_cast<std::size_t>(i)], task_, value_spec_);
     for (int a = 0; a < actions; ++a) {
       const std::size_t k = static_cast<std::size_t>(i * actions + a);
       ending[k] = moves[static_cast<std::size_t>(a)].ending;
       write(next_, static_cast<int>(k), moves[static_cast<std::size_t>(a)].next, goal[static_cast<std::size_t>(i)]);  // after a terminal move any board (unused)
     }
-  }
+  });
   const std::vector<float> next_value = bootstrap(next_);
   for (std::size_t k = 0; k < target.data.size(); ++k)
     target.data[k] = std::isnan(ending[k]) ? static_cast<float>(value_spec_.step_reward + value_spec_.gamma * next_value[k]) : ending[k];
