@@ -139,9 +139,10 @@ TEST_CASE("every kernel variant: float products of every transposition against t
   test::for_each_kernel_variant([] {
     Rng rng(9);
     // (m, k, n): a short batch's linear layer (Eigen's on one thread in a oneDNN build), others
-    // (oneDNN's), and A B^T with long rows (AVX-512's short products from 16 to 64 rows: two column
-    // slices, a last partial vector, rows of A and B past whole 4 x 4 blocks; 6 rows: oneDNN's)
-    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}, {37, 1043, 11}, {64, 2100, 8}, {16, 1024, 4}, {6, 1040, 5}}) {
+    // (oneDNN's), and A B^T as a batch's linear layer over large weights (in a oneDNN build C^T
+    // then a transpose: 16 and 64 rows, and sizes past whole 8 x 8 blocks; just below its size
+    // rule; 6 rows: oneDNN's C itself)
+    for (auto [m, k, n] : std::vector<std::array<int, 3>>{{32, 70, 19}, {7, 33, 5}, {300, 20, 9}, {37, 1043, 75}, {64, 2100, 70}, {16, 1024, 33}, {17, 300, 117}, {37, 1043, 72}, {6, 1040, 5}}) {
       CAPTURE(m);
       for (bool ta : {false, true})
         for (bool tb : {false, true})

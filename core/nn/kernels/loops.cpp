@@ -37,15 +37,6 @@ void transpose_block(const T* src, int src_stride, T* dst, int dst_stride) {
     for (int i = 0; i < 8; ++i) dst[j * dst_stride + i] = src[i * src_stride + j];
 }
 
-template <class T>
-void transpose(const T* src, int rows, int cols, T* dst) {
-  constexpr int B = 8;
-  const int full_rows = rows / B * B, full_cols = cols / B * B;
-  for (int i = 0; i < full_rows; i += B)
-    for (int j = 0; j < full_cols; j += B) transpose_block(src + at(i, cols) + j, cols, dst + at(j, rows) + i, rows);
-  for (int i = 0; i < rows; ++i)  // the edges
-    for (int j = i < full_rows ? full_cols : 0; j < cols; ++j) dst[at(j, rows) + static_cast<std::size_t>(i)] = src[at(i, cols) + static_cast<std::size_t>(j)];
-}
 
 template <class T>
 void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, T* y) {
@@ -207,10 +198,22 @@ void adam(const AdamConstants<T>& c, T* wp, T* mp, T* vp, const T* gp, std::size
 }  // namespace
 
 template <class T>
+void transpose(const T* src, int rows, int cols, T* dst) {
+  constexpr int B = 8;
+  const int full_rows = rows / B * B, full_cols = cols / B * B;
+  for (int i = 0; i < full_rows; i += B)
+    for (int j = 0; j < full_cols; j += B) transpose_block(src + at(i, cols) + j, cols, dst + at(j, rows) + i, rows);
+  for (int i = 0; i < rows; ++i)  // the edges
+    for (int j = i < full_rows ? full_cols : 0; j < cols; ++j) dst[at(j, rows) + static_cast<std::size_t>(i)] = src[at(i, cols) + static_cast<std::size_t>(j)];
+}
+
+template <class T>
 Kernels<T> table() {
   return {multiply<T>, im2row<T>, row2im<T>, rows_to_planes<T>, planes_to_rows<T>, column_sums<T>, add_to_rows<T>, relu<T>, relu_backward<T>, adam<T>};
 }
 
+template void transpose<float>(const float*, int, int, float*);
+template void transpose<double>(const double*, int, int, double*);
 template Kernels<float> table<float>();
 template Kernels<double> table<double>();
 

@@ -14,6 +14,22 @@
 namespace ta::nn::TASKALGEBRA_KERNELS {
 namespace {
 
+#ifdef TASKALGEBRA_ONEDNN
+// A batch's linear layer, C (m x n) = A (m x k) B^T with 16 to 64 rows of A against weights of at
+// least 2048 elements per row: oneDNN's sgemm computes C^T = B A^T, the weights as the long side,
+// 1.2-1.6x faster than C itself (cold caches: thesis linear1 0.30 vs 0.39 ms on 2 threads, compact
+// linear1 0.096 vs 0.113, its linear2 0.028 vs 0.038; docs/benchmarks.md), and C^T is small.
+bool weights_first_fits(int m, int k, int n) { return m >= 16 && m <= 64 && static_cast<double>(k) * n >= 2048.0 * m; }
+
+bool weights_first(const float* a, int m, int k, const float* b, int n, float* c) {
+  thread_local Vector<float> ct;  // the variant's own type (a std::vector's code would be shared)
+  ct.resize(static_cast<Eigen::Index>(m) * n);
+  if (dnnl_sgemm('N', 'T', n, m, k, 1.0f, b, k, a, k, 0.0f, ct.data(), m) != dnnl_success) return false;
+  transpose(ct.data(), n, m, c);
+  return true;
+}
+#endif
+
 template <class C, class A, class B>
 void assign(C& c, const A& a, const B& b, bool accumulate) {
   if (accumulate) c.noalias() += a * b;
@@ -25,14 +41,10 @@ void assign(C& c, const A& a, const B& b, bool accumulate) {
 template <class T>
 bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate) {
   if constexpr (std::is_same_v<T, float>) {
-    // a batch's linear layer over long rows: dot products streaming the weights once
-    if (!a_transposed && b_transposed && short_product_fits(a_rows, a_cols)) {
-      short_product(a, a_rows, a_cols, b, b_rows, c, accumulate);
-      return true;
-    }
 #ifdef TASKALGEBRA_ONEDNN
-    // on one thread (set_threads' count, kept by Eigen) Eigen's is the faster on a batch's linear
-    // layer, A B^T with 16 to 256 rows (by 3-10%); oneDNN's on the rest (conv1's patches 1.6x, a
+    if (!a_transposed && b_transposed && !accumulate && weights_first_fits(a_rows, a_cols, b_rows)) return weights_first(a, a_rows, a_cols, b, b_rows, c);
+    // on one thread (set_threads' count, kept by Eigen) Eigen's is the faster on the other batch
+    // linear layers, A B^T with 16 to 256 rows (by 3-10%); oneDNN's on the rest (conv1's patches 1.6x, a
     // 6-goal GPI's linear layers 2-3x) and on that too with more threads (a compact update's 1.2x:
     // Eigen's splits 32 rows badly)
     const int m = a_transposed ? a_cols : a_rows, k = a_transposed ? a_rows : a_cols, n = b_transposed ? b_rows : b_cols;

@@ -29,10 +29,9 @@ using Vector = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 template <class T>
 bool multiply(const T* a, bool a_transposed, int a_rows, int a_cols, const T* b, bool b_transposed, int b_rows, int b_cols, T* c, bool accumulate);
 void set_threads(int threads);
-// C (m x n) = A (m x k) B^T (B n x k), or C += it, for a short A (nn/kernels/short_products.cpp);
-// short_product_fits says whether this variant has it for those sizes
-bool short_product_fits(int m, int k);
-void short_product(const float* a, int m, int k, const float* b, int n, float* c, bool accumulate);
+// dst (cols x rows) = src (rows x cols) transposed, both row-major (nn/kernels/loops.cpp)
+template <class T>
+void transpose(const T* src, int rows, int cols, T* dst);
 
 }  // namespace ta::nn::TASKALGEBRA_KERNELS
 
