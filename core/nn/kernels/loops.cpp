@@ -37,7 +37,6 @@ void transpose_block(const T* src, int src_stride, T* dst, int dst_stride) {
     for (int i = 0; i < 8; ++i) dst[j * dst_stride + i] = src[i * src_stride + j];
 }
 
-
 template <class T>
 void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, T* y) {
 #pragma omp parallel for schedule(static)

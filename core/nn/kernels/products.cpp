@@ -17,8 +17,9 @@ namespace {
 #ifdef TASKALGEBRA_ONEDNN
 // A batch's linear layer, C (m x n) = A (m x k) B^T with 16 to 64 rows of A against weights of at
 // least 2048 elements per row: oneDNN's sgemm computes C^T = B A^T, the weights as the long side,
-// 1.2-1.6x faster than C itself (cold caches: thesis linear1 0.30 vs 0.39 ms on 2 threads, compact
-// linear1 0.096 vs 0.113, its linear2 0.028 vs 0.038; docs/benchmarks.md), and C^T is small.
+// faster than C itself (2 threads, hot: thesis linear1 0.26 vs 0.49 ms, compact linear1 0.076 vs
+// 0.120) and than dot products streaming the weights (cold: 0.30 vs 0.38, 0.096 vs 0.113;
+// docs/benchmarks.md); C^T is small, so its transpose costs little.
 bool weights_first_fits(int m, int k, int n) { return m >= 16 && m <= 64 && static_cast<double>(k) * n >= 2048.0 * m; }
 
 bool weights_first(const float* a, int m, int k, const float* b, int n, float* c) {
