@@ -172,6 +172,43 @@ TEST_CASE("the whole network's gradients equal finite differences, with MSE and 
   });
 }
 
+TEST_CASE("a ReLU folded into the layer before it gives the outputs and gradients of the layers run one by one, bit for bit") {
+  test::for_each_kernel_variant([] {
+    Rng rng(4);
+    Network<double> net(small_architecture());
+    net.init(rng);
+    // the same layers, each on its own: no ReLU folded (Network folds each one after a conv2d or linear)
+    Conv2d<double> c1("conv1", 2, 3, 3, 2, 1), c2("conv2", 3, 4, 2, 1, 0);
+    Linear<double> l1("linear1", 64, 6), l2("linear2", 6, 3);
+    Relu<double> r1, r2, r3;
+    Flatten<double> flat;
+    std::vector<Layer<double>*> chain{&c1, &r1, &c2, &r2, &flat, &l1, &r3, &l2};
+    c1.needs_input_grad = false;
+    std::vector<Parameter<double>*> own;
+    for (Layer<double>* l : chain)
+      for (auto* p : l->parameters()) own.push_back(p);
+    const auto theirs = net.parameters();
+    REQUIRE(own.size() == theirs.size());
+    for (std::size_t k = 0; k < own.size(); ++k) own[k]->value = theirs[k]->value;
+    const Tensor<double> x = random_tensor<double>({3, 2, 9, 9}, rng), g = random_tensor<double>({3, 3}, rng);
+    std::vector<Tensor<double>> out(chain.size()), grad(chain.size() + 1);
+    const Tensor<double>* in = &x;
+    for (std::size_t i = 0; i < chain.size(); ++i) {
+      chain[i]->forward(*in, out[i]);
+      in = &out[i];
+    }
+    grad[chain.size()] = g;
+    for (std::size_t i = chain.size(); i-- > 0;) chain[i]->backward(grad[i + 1], grad[i]);
+    CHECK(net.forward(x).data == out.back().data);
+    for (std::size_t i = 0; i < chain.size(); ++i) {  // a layer with its ReLU folded holds the ReLU's output
+      const bool producer = i + 1 < chain.size() && chain[i + 1]->type() == "relu";
+      CHECK(net.activation(i).data == out[producer ? i + 1 : i].data);
+    }
+    net.backward(g);
+    for (std::size_t k = 0; k < own.size(); ++k) CHECK(own[k]->grad.data == theirs[k]->grad.data);
+  });
+}
+
 TEST_CASE("float32 layers agree with the float64 reference") {
   test::for_each_kernel_variant([] {
     Rng rng(3);

@@ -40,7 +40,7 @@ struct DirectConv::Impl {
   std::optional<dnnl::reorder> src_in, weights_in, dst_out;
 };
 
-std::unique_ptr<DirectConv> DirectConv::make(const ConvShape& s, int out) {
+std::unique_ptr<DirectConv> DirectConv::make(const ConvShape& s, int out, bool relu) {
   if (s.kernel <= s.stride) return nullptr;  // patches that do not overlap: the product on them is the faster
   try {
     const memory::dims src_dims{s.n, s.in, s.h, s.w}, weight_dims{out, s.in, s.kernel, s.kernel}, bias_dims{out}, dst_dims{s.n, out, s.ho, s.wo};
@@ -50,7 +50,13 @@ std::unique_ptr<DirectConv> DirectConv::make(const ConvShape& s, int out) {
     const memory::desc src_any(src_dims, f32, s.in < 8 ? Tag::nchw : Tag::any), weight_any(weight_dims, f32, Tag::any), dst_any(dst_dims, f32, Tag::any);
     const dnnl::convolution_forward::desc desc(dnnl::prop_kind::forward_inference, dnnl::algorithm::convolution_direct, src_any, weight_any,
                                                memory::desc(bias_dims, f32, Tag::x), dst_any, strides, padding, padding);
-    const dnnl::convolution_forward::primitive_desc pd(desc, cpu_engine());
+    dnnl::primitive_attr attr;
+    if (relu) {  // the following ReLU, on each output as it is written
+      dnnl::post_ops ops;
+      ops.append_eltwise(1.0f, dnnl::algorithm::eltwise_relu, 0.0f, 0.0f);
+      attr.set_post_ops(ops);
+    }
+    const dnnl::convolution_forward::primitive_desc pd(desc, attr, cpu_engine());
     const std::string kind = pd.impl_info_str();
     if (kind.rfind("jit", 0) != 0 && kind.rfind("brg", 0) != 0) return nullptr;  // "gemm" or "ref": no gain
     auto impl = std::make_unique<Impl>();
@@ -92,7 +98,7 @@ void DirectConv::run(const float* x, const float* weight, const float* bias, flo
 #else
 
 struct DirectConv::Impl {};
-std::unique_ptr<DirectConv> DirectConv::make(const ConvShape&, int) { return nullptr; }
+std::unique_ptr<DirectConv> DirectConv::make(const ConvShape&, int, bool) { return nullptr; }
 void DirectConv::run(const float*, const float*, const float*, float*) {}
 
 #endif

@@ -14,13 +14,15 @@ namespace ta::nn {
 class DirectConv {
  public:
   // nullptr when this build has no oneDNN, the patches do not overlap, or oneDNN has no direct
-  // kernel for the shape here (its fallback is the same patch-matrix product, no faster)
-  static std::unique_ptr<DirectConv> make(const ConvShape& shape, int out);
+  // kernel for the shape here (its fallback is the same patch-matrix product, no faster); relu:
+  // the output is max(0, .) of the convolution's
+  static std::unique_ptr<DirectConv> make(const ConvShape& shape, int out, bool relu);
   ~DirectConv();
   DirectConv(const DirectConv&) = delete;
   DirectConv& operator=(const DirectConv&) = delete;
 
   // y (N, out, Ho, Wo) = the convolution of x (N, in, H, W) with weight [out, in, k, k] plus bias
+  // (then max(0, .) if made so)
   void run(const float* x, const float* weight, const float* bias, float* y);
 
  private:

@@ -29,11 +29,12 @@ struct Kernels {
   void (*im2row)(const ConvShape& shape, const T* x, T* patches);
   // gx = every patch entry's gradient added back to the pixel it was read from (im2row's adjoint)
   void (*row2im)(const ConvShape& shape, const T* patch_grads, T* gx);
-  // y[s, c, p] = rows[s * plane + p, c] + bias[c], and back (no bias)
-  void (*rows_to_planes)(const T* rows, const T* bias, int n, int plane, int channels, T* y);
-  void (*planes_to_rows)(const T* y, int n, int plane, int channels, T* rows);
+  // y[s, c, p] = rows[s * plane + p, c] + bias[c] (then max(0, .) when relu), and back: rows from
+  // y, no bias (0 where mask, of y's shape, is not positive, when mask is given)
+  void (*rows_to_planes)(const T* rows, const T* bias, int n, int plane, int channels, bool relu, T* y);
+  void (*planes_to_rows)(const T* y, const T* mask, int n, int plane, int channels, T* rows);
   void (*column_sums)(const T* m, int rows, int cols, T* sums);  // sums[j] = sum_i m[i, j]
-  void (*add_to_rows)(T* m, int rows, int cols, const T* row);       // m[i, j] += row[j]
+  void (*add_to_rows)(T* m, int rows, int cols, const T* row, bool relu);  // m[i, j] += row[j], then max(0, .) when relu
   void (*relu)(const T* x, std::size_t n, T* y);
   void (*relu_backward)(const T* y, const T* gy, std::size_t n, T* gx);  // gx = gy where y > 0
   void (*adam)(const AdamConstants<T>& c, T* w, T* m, T* v, const T* g, std::size_t n);

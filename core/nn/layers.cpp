@@ -60,7 +60,7 @@ DirectConv* Conv2d<T>::direct_for(const ConvShape& cs) {
   for (auto& [shape, conv] : direct_)
     if (shape == cs) return conv.get();
   if (direct_.size() == kShapes) direct_.erase(direct_.begin());  // the oldest
-  direct_.emplace_back(cs, DirectConv::make(cs, out));
+  direct_.emplace_back(cs, DirectConv::make(cs, out, this->relu_output));
   return direct_.back().second.get();
 }
 
@@ -71,6 +71,7 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   const ConvShape cs = shape_for(x.shape, os);
   kept_for_backward_ = !this->inference;
   input_ = nullptr;
+  output_ = &y;
   // oneDNN's direct kernels, where it has them, skip the patch matrix's round trip through memory
   // (the same values within float rounding): when no backward follows, and on the first layer,
   // whose backward needs the patches only for the weights' gradient and builds them again in
@@ -92,7 +93,7 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
   multiply(in_view(patches_, n * plane, ckk), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::Yes, out_view(rows_, n * plane, out), Accumulate::No);
   y.reshape(os);
-  kernels<T>().rows_to_planes(rows_.data(), bias.value.data.data(), n, plane, out, y.data.data());
+  kernels<T>().rows_to_planes(rows_.data(), bias.value.data.data(), n, plane, out, this->relu_output, y.data.data());
 }
 
 template <class T>
@@ -103,7 +104,8 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
   if (gy.shape != os) throw std::invalid_argument("conv2d " + weight.name + ": gradient of shape " + shape_text(gy.shape) + ", expected " + shape_text(os));
   if (!kept_for_backward_) throw std::logic_error("conv2d " + weight.name + ": backward() after a forward pass for inference");
   rows_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(plane) * static_cast<std::size_t>(out));
-  kernels<T>().planes_to_rows(gy.data.data(), n, plane, out, rows_.data());  // dLoss/dY as [N * plane, out]
+  // dLoss/dY as [N * plane, out], through the folded ReLU
+  kernels<T>().planes_to_rows(gy.data.data(), this->relu_output ? output_->data.data() : nullptr, n, plane, out, rows_.data());
   if (input_) weight_gradient_in_slices(cs);
   else multiply(in_view(rows_, n * plane, out), Transpose::Yes, in_view(patches_, n * plane, ckk), Transpose::No, out_view(weight.grad.data, out, ckk), Accumulate::No);
   kernels<T>().column_sums(rows_.data(), n * plane, out, bias.grad.data.data());
@@ -164,15 +166,21 @@ template <class T>
 void Linear<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   y.reshape(output_shape(x.shape));
   input_ = &x;
+  output_ = &y;
   const int n = x.shape[0];
   multiply(in_view(x.data, n, in), Transpose::No, in_view(weight.value.data, out, in), Transpose::Yes, out_view(y.data, n, out), Accumulate::No);
-  kernels<T>().add_to_rows(y.data.data(), n, out, bias.value.data.data());
+  kernels<T>().add_to_rows(y.data.data(), n, out, bias.value.data.data(), this->relu_output);
 }
 
 template <class T>
-void Linear<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
+void Linear<T>::backward(const Tensor<T>& gy_out, Tensor<T>& gx) {
   const int n = input_->shape[0];
-  if (gy.shape != std::vector<int>{n, out}) throw std::invalid_argument("linear " + weight.name + ": gradient of shape " + shape_text(gy.shape));
+  if (gy_out.shape != std::vector<int>{n, out}) throw std::invalid_argument("linear " + weight.name + ": gradient of shape " + shape_text(gy_out.shape));
+  if (this->relu_output) {  // through the folded ReLU
+    passed_.reshape(gy_out.shape);
+    kernels<T>().relu_backward(output_->data.data(), gy_out.data.data(), gy_out.size(), passed_.data.data());
+  }
+  const Tensor<T>& gy = this->relu_output ? passed_ : gy_out;
   multiply(in_view(gy.data, n, out), Transpose::Yes, in_view(input_->data, n, in), Transpose::No, out_view(weight.grad.data, out, in), Accumulate::No);
   kernels<T>().column_sums(gy.data.data(), n, out, bias.grad.data.data());
   gx.reshape(input_->shape);

@@ -41,6 +41,9 @@ class Layer {
   // True while no backward follows the forward passes (Network::infer): a layer may skip what
   // only backward needs and use forward-only kernels.
   bool inference = false;
+  // Conv2d and Linear: the ReLU after this layer is folded into it (Network's choice): forward
+  // writes max(0, .), and backward takes the gradient of that output, passing it where positive.
+  bool relu_output = false;
 };
 
 template <class T>
@@ -73,6 +76,7 @@ class Conv2d : public Layer<T> {
   // the first layer's training pass: the input (the caller's, alive until backward), whose
   // patches backward builds again slice by slice; null when the patches were kept
   const Tensor<T>* input_ = nullptr;
+  const Tensor<T>* output_ = nullptr;  // the last forward's output (the caller's): a folded ReLU's signs
   // oneDNN's forward-only convolutions for the last few input shapes (null: none faster here)
   std::vector<std::pair<ConvShape, std::unique_ptr<DirectConv>>> direct_;
   AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
@@ -95,6 +99,8 @@ class Linear : public Layer<T> {
 
  private:
   const Tensor<T>* input_ = nullptr;  // the last forward's input, alive until backward (the caller's)
+  const Tensor<T>* output_ = nullptr;  // and its output: a folded ReLU's signs
+  Tensor<T> passed_;                   // the gradient where the folded ReLU passes it
 };
 
 template <class T>

@@ -68,8 +68,9 @@ class Network {
   double multiply_adds() const { return std::accumulate(layer_multiply_adds_.begin(), layer_multiply_adds_.end(), 0.0); }
   const std::vector<double>& layer_multiply_adds() const { return layer_multiply_adds_; }  // per layer (0: relu, flatten)
   double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
-  // Layer i's output in the last forward (what a probe of dead ReLU units reads).
-  const Tensor<T>& activation(std::size_t i) const { return activations_.at(i); }
+  // Layer i's output in the last forward (what a probe of dead ReLU units reads); a layer whose
+  // ReLU is folded into it holds the ReLU's output, and the ReLU's is the same tensor.
+  const Tensor<T>& activation(std::size_t i) const { return activations_.at(i - folded_.at(i)); }
   std::size_t layer_count() const { return layers_.size(); }
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
@@ -89,6 +90,8 @@ class Network {
   std::vector<double> layer_multiply_adds_;  // per picture, each layer's
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
+  // folded_[i]: layer i is a ReLU that the layer before computes (one pass less each way)
+  std::vector<std::size_t> folded_;
   Tensor<T> grad_a_, grad_b_;
 };
 

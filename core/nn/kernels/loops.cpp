@@ -38,7 +38,10 @@ void transpose_block(const T* src, int src_stride, T* dst, int dst_stride) {
 }
 
 template <class T>
-void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, T* y) {
+T positive_part(T v) { return v > T(0) ? v : T(0); }  // as the ReLU layer: NaN and -0 give +0
+
+template <class T>
+void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, bool relu, T* y) {
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < n; ++s) {  // (pixel, channel) to (channel, pixel) per sample, plus the bias
     T* out = y + at(s, channels * plane);
@@ -46,13 +49,25 @@ void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels
     if (bias)
       for (int c = 0; c < channels; ++c)
         for (int p = 0; p < plane; ++p) out[at(c, plane) + static_cast<std::size_t>(p)] += bias[c];
+    if (relu)  // the following ReLU, while the sample is in cache
+      for (std::size_t i = 0; i < at(channels, plane); ++i) out[i] = positive_part(out[i]);
   }
 }
 
 template <class T>
-void planes_to_rows(const T* y, int n, int plane, int channels, T* rows) {
+void planes_to_rows(const T* y, const T* mask, int n, int plane, int channels, T* rows) {
 #pragma omp parallel for schedule(static)
-  for (int s = 0; s < n; ++s) transpose(y + at(s, channels * plane), channels, plane, rows + at(s, plane * channels));
+  for (int s = 0; s < n; ++s) {
+    const std::size_t first = at(s, channels * plane), size = at(channels, plane);
+    const T* from = y + first;
+    if (mask) {  // through the ReLU whose output `mask` is: the sample's gradient where it passes, then the transpose
+      thread_local Vector<T> passed;  // the variant's own type (a std::vector's code would be shared)
+      passed.resize(static_cast<Eigen::Index>(size));
+      for (std::size_t i = 0; i < size; ++i) passed[static_cast<Eigen::Index>(i)] = mask[first + i] > T(0) ? from[i] : T(0);
+      from = passed.data();
+    }
+    transpose(from, channels, plane, rows + first);
+  }
 }
 
 // One patch row of a picture without padding: `in` channels x K kernel rows of K contiguous
@@ -80,7 +95,7 @@ auto for_kernel_width(int k, Pick row) {
 template <class T>
 void im2row(const ConvShape& cs, const T* x, T* patches) {
   const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo;
-  if (k == 1 && cs.stride == 1 && cs.padding == 0) return planes_to_rows(x, cs.n, plane, cs.in, patches);  // a 1 x 1 kernel: a transpose
+  if (k == 1 && cs.stride == 1 && cs.padding == 0) return planes_to_rows<T>(x, nullptr, cs.n, plane, cs.in, patches);  // a 1 x 1 kernel: a transpose
   const auto row_without_padding = for_kernel_width(k, [](auto width) { return &patch_row<width(), T>; });
 #pragma omp parallel for schedule(static)
   for (int row = 0; row < cs.n * plane; ++row) {
@@ -120,7 +135,7 @@ void add_patch_row(const T* __restrict src, int in, int plane_in, int w, int k_r
 template <class T>
 void row2im(const ConvShape& cs, const T* dp, T* gx) {
   const int k = cs.kernel, ckk = cs.in * k * k, plane = cs.ho * cs.wo, h = cs.h, w = cs.w;
-  if (k == 1 && cs.stride == 1 && cs.padding == 0) return rows_to_planes<T>(dp, nullptr, cs.n, plane, cs.in, gx);  // each pixel read once
+  if (k == 1 && cs.stride == 1 && cs.padding == 0) return rows_to_planes<T>(dp, nullptr, cs.n, plane, cs.in, false, gx);  // each pixel read once
   const auto row_without_padding = for_kernel_width(k, [](auto width) { return &add_patch_row<width(), T>; });
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < cs.n; ++s) {  // a sample's pixels are its own: no two threads add to one
@@ -152,8 +167,13 @@ void column_sums(const T* m, int rows, int cols, T* sums) {
 }
 
 template <class T>
-void add_to_rows(T* m, int rows, int cols, const T* row) {
-  MatrixMap<T>(m, rows, cols).rowwise() += Eigen::Map<const Vector<T>>(row, cols).transpose();
+void add_to_rows(T* m, int rows, int cols, const T* row, bool relu) {
+  if (!relu) {
+    MatrixMap<T>(m, rows, cols).rowwise() += Eigen::Map<const Vector<T>>(row, cols).transpose();
+    return;
+  }
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) m[at(i, cols) + static_cast<std::size_t>(j)] = positive_part(m[at(i, cols) + static_cast<std::size_t>(j)] + row[j]);
 }
 
 // Element-wise loops split over the threads in fixed blocks (the same arithmetic on any count)
