@@ -61,10 +61,10 @@ void planes_to_rows(const T* y, const T* mask, int n, int plane, int channels, T
     const std::size_t first = at(s, channels * plane), size = at(channels, plane);
     const T* from = y + first;
     if (mask) {  // through the ReLU whose output `mask` is: the sample's gradient where it passes, then the transpose
-      thread_local Vector<T> passed;  // the variant's own type (a std::vector's code would be shared)
-      passed.resize(static_cast<Eigen::Index>(size));
-      for (std::size_t i = 0; i < size; ++i) passed[static_cast<Eigen::Index>(i)] = mask[first + i] > T(0) ? from[i] : T(0);
-      from = passed.data();
+      thread_local Scratch<T> scratch;
+      T* passed = scratch.get(size);
+      for (std::size_t i = 0; i < size; ++i) passed[i] = mask[first + i] > T(0) ? from[i] : T(0);
+      from = passed;
     }
     transpose(from, channels, plane, rows + first);
   }

@@ -23,10 +23,10 @@ namespace {
 bool weights_first_fits(int m, int k, int n) { return m >= 16 && m <= 64 && static_cast<double>(k) * n >= 2048.0 * m; }
 
 bool weights_first(const float* a, int m, int k, const float* b, int n, float* c) {
-  thread_local Vector<float> ct;  // the variant's own type (a std::vector's code would be shared)
-  ct.resize(static_cast<Eigen::Index>(m) * n);
-  if (dnnl_sgemm('N', 'T', n, m, k, 1.0f, b, k, a, k, 0.0f, ct.data(), m) != dnnl_success) return false;
-  transpose(ct.data(), n, m, c);
+  thread_local Scratch<float> scratch;  // the variant's own type (a std::vector's code would be shared)
+  float* ct = scratch.get(static_cast<std::size_t>(m) * static_cast<std::size_t>(n));
+  if (dnnl_sgemm('N', 'T', n, m, k, 1.0f, b, k, a, k, 0.0f, ct, m) != dnnl_success) return false;
+  transpose(ct, n, m, c);
   return true;
 }
 #endif
