@@ -99,12 +99,8 @@ void Network<T>::build() {
   if (shape.size() != 2) throw std::invalid_argument("a network must end in (N, outputs), not " + shape_text(shape));
   outputs_ = shape[1];
   if (!layers_.empty()) layers_.front()->needs_input_grad = false;
-  folded_.assign(layers_.size(), 0);
   for (std::size_t i = 1; i < layers_.size(); ++i)
-    if (layers_[i]->type() == "relu" && (layers_[i - 1]->type() == "conv2d" || layers_[i - 1]->type() == "linear")) {
-      layers_[i - 1]->relu_output = true;
-      folded_[i] = 1;
-    }
+    layers_[i - 1]->relu_output = layers_[i]->type() == "relu" && (layers_[i - 1]->type() == "conv2d" || layers_[i - 1]->type() == "linear");
   activations_.assign(layers_.size(), {});
 }
 
@@ -126,7 +122,7 @@ const Tensor<T>& Network<T>::pass(const Tensor<T>& x, bool inference) {
   apply_threads();
   const Tensor<T>* in = &x;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
-    if (folded_[i]) continue;  // the layer before wrote its output
+    if (folded(i)) continue;  // the layer before wrote its output
     layers_[i]->inference = inference;
     layers_[i]->forward(*in, activations_[i]);
     in = &activations_[i];
@@ -163,7 +159,7 @@ void Network<T>::backward(const Tensor<T>& grad_out) {
   apply_threads();
   const Tensor<T>* g = &grad_out;
   for (std::size_t i = layers_.size(); i-- > 0;) {
-    if (folded_[i]) continue;  // the layer before passes the gradient where its output is positive
+    if (folded(i)) continue;  // the layer before passes the gradient where its output is positive
     Tensor<T>& next = g == &grad_a_ ? grad_b_ : grad_a_;
     layers_[i]->backward(*g, next);
     g = &next;

@@ -70,7 +70,7 @@ class Network {
   double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
   // Layer i's output in the last forward (what a probe of dead ReLU units reads); a layer whose
   // ReLU is folded into it holds the ReLU's output, and the ReLU's is the same tensor.
-  const Tensor<T>& activation(std::size_t i) const { return activations_.at(i - folded_.at(i)); }
+  const Tensor<T>& activation(std::size_t i) const { return activations_.at(folded(i) ? i - 1 : i); }
   std::size_t layer_count() const { return layers_.size(); }
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
@@ -83,6 +83,8 @@ class Network {
 
  private:
   void build();
+  // layer i is a ReLU that the layer before computes (one pass less each way; build() chooses)
+  bool folded(std::size_t i) const { return i > 0 && i < layers_.size() && layers_[i - 1]->relu_output; }
   const Tensor<T>& pass(const Tensor<T>& x, bool inference);
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
@@ -90,8 +92,6 @@ class Network {
   std::vector<double> layer_multiply_adds_;  // per picture, each layer's
   std::vector<std::unique_ptr<Layer<T>>> layers_;
   std::vector<Tensor<T>> activations_;  // activations_[i] is layer i's output
-  // folded_[i]: layer i is a ReLU that the layer before computes (one pass less each way)
-  std::vector<std::size_t> folded_;
   Tensor<T> grad_a_, grad_b_;
 };
 

@@ -38,7 +38,10 @@ void transpose_block(const T* src, int src_stride, T* dst, int dst_stride) {
 }
 
 template <class T>
-T positive_part(T v) { return v > T(0) ? v : T(0); }  // as the ReLU layer: NaN and -0 give +0
+T positive_part(T v) { return v > T(0) ? v : T(0); }  // ReLU: NaN and -0 give +0
+
+template <class T>
+T passed(T relu_output, T g) { return relu_output > T(0) ? g : T(0); }  // ReLU's gradient
 
 template <class T>
 void rows_to_planes(const T* rows, const T* bias, int n, int plane, int channels, bool relu, T* y) {
@@ -62,9 +65,9 @@ void planes_to_rows(const T* y, const T* mask, int n, int plane, int channels, T
     const T* from = y + first;
     if (mask) {  // through the ReLU whose output `mask` is: the sample's gradient where it passes, then the transpose
       thread_local Scratch<T> scratch;
-      T* passed = scratch.get(size);
-      for (std::size_t i = 0; i < size; ++i) passed[i] = mask[first + i] > T(0) ? from[i] : T(0);
-      from = passed;
+      T* through = scratch.get(size);
+      for (std::size_t i = 0; i < size; ++i) through[i] = passed(mask[first + i], from[i]);
+      from = through;
     }
     transpose(from, channels, plane, rows + first);
   }
@@ -184,14 +187,14 @@ template <class T>
 void relu(const T* x, std::size_t n, T* y) {
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (count > kParallelElements)
-  for (std::ptrdiff_t i = 0; i < count; ++i) y[i] = x[i] > T(0) ? x[i] : T(0);
+  for (std::ptrdiff_t i = 0; i < count; ++i) y[i] = positive_part(x[i]);
 }
 
 template <class T>
 void relu_backward(const T* y, const T* gy, std::size_t n, T* gx) {
   const auto count = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static) if (count > kParallelElements)
-  for (std::ptrdiff_t i = 0; i < count; ++i) gx[i] = y[i] > T(0) ? gy[i] : T(0);
+  for (std::ptrdiff_t i = 0; i < count; ++i) gx[i] = passed(y[i], gy[i]);
 }
 
 // Block by block, so each block's four arrays stay in cache across the three statements (a thesis
