@@ -43,6 +43,7 @@ add_library(taskalgebra_core STATIC
   game/objects.cpp
   game/sprites.cpp
   nn/kernels.cpp
+  nn/conv2d.cpp
   nn/layers.cpp
   nn/matrix_product.cpp
   nn/direct_conv.cpp

@@ -192,15 +192,18 @@ TEST_CASE("infer() gives forward()'s outputs on every architecture, the same on 
   }
 }
 
-TEST_CASE("a first layer trained on oneDNN's direct convolution (its patches rebuilt in slices for the weights' gradient) gives float64's gradients, the same on every call") {
-  for (const nn::Architecture& arch : {nn::thesis_architecture(5), nn::strided_architecture(5)}) {
+TEST_CASE("13 samples (uneven thread shares) on 1 and 2 threads: every layer's gradients are float64's, the same on every call, on the direct and product paths") {
+  // thesis and strided: the first layer on oneDNN's direct convolution, its patches rebuilt in
+  // slices of 4 thesis samples for the weights' gradient; every other convolution (and compact's
+  // first) on patches and products, each thread on its own share of the samples
+  for (const nn::Architecture& arch : {nn::thesis_architecture(5), nn::strided_architecture(5), nn::compact_architecture(5)}) {
     CAPTURE(arch.name);
     Rng rng(13);
     nn::Network<double> ref(arch);
     ref.init(rng);
     nn::Network<float> net(arch);
     net.copy_weights(ref);
-    constexpr int n = 13;  // uneven shares of 2 threads, each more than one thesis slice of 4 samples
+    constexpr int n = 13;
     nn::Tensor<double> x({n, arch.input[0], arch.input[1], arch.input[2]}), gd({n, 5});
     for (double& v : x.data) v = rng.uniform();
     for (double& v : gd.data) v = 2 * rng.uniform() - 1;
@@ -221,15 +224,19 @@ TEST_CASE("a first layer trained on oneDNN's direct convolution (its patches reb
       };
       const std::vector<float> first = gradients();
       CHECK(gradients() == first);
-      // the first layer's weights and bias (what the slices compute), on the float64 test's scale
-      double worst = 0;
-      const auto want = ref.parameters();
-      REQUIRE(first.size() >= want[0]->grad.size() + want[1]->grad.size());
-      for (std::size_t i = 0; i < want[0]->grad.size() + want[1]->grad.size(); ++i) {
-        const double w = i < want[0]->grad.size() ? want[0]->grad.data[i] : want[1]->grad.data[i - want[0]->grad.size()];
-        worst = std::max(worst, std::abs(w - first[i]) / std::max(1e-2, std::abs(w)));
+      // each tensor's worst error on the scale of its largest gradient: float32's rounding gives
+      // up to 1.7e-6 here, a lost share or slice of the batch errors of 0.1 and more
+      std::size_t at = 0;
+      for (const auto* p : ref.parameters()) {
+        CAPTURE(p->name);
+        double largest = 0, worst = 0;
+        for (std::size_t i = 0; i < p->grad.size(); ++i, ++at) {
+          largest = std::max(largest, std::abs(p->grad.data[i]));
+          worst = std::max(worst, std::abs(p->grad.data[i] - first[at]));
+        }
+        CHECK(worst <= 1e-5 * largest);
       }
-      CHECK(worst < 1e-4);
+      CHECK(at == first.size());
     }
     nn::set_threads(1);
   }

@@ -70,7 +70,10 @@ class Conv2d : public Layer<T> {
  private:
   ConvShape shape_for(const std::vector<int>& input, const std::vector<int>& output) const;
   DirectConv* direct_for(const ConvShape& shape);
-  void weight_gradient_in_slices(const ConvShape& shape);
+  int rebuilt_slice(const ConvShape& shape) const;  // the samples whose patches backward builds again at a time
+  // one thread's share of the weights' gradient, samples [first, first + count), into `sum`
+  // (`patches`: that thread's room for a slice of patches built again)
+  void weight_gradient(const ConvShape& shape, int first, int count, T* patches, T* sum);
   std::vector<int> in_shape_;
   bool kept_for_backward_ = false;  // the last forward kept what backward needs (not an inference pass)
   // the first layer's training pass: the input (the caller's, alive until backward), whose
@@ -81,7 +84,7 @@ class Conv2d : public Layer<T> {
   std::vector<std::pair<ConvShape, std::unique_ptr<DirectConv>>> direct_;
   AlignedVector<T> patches_;  // the last input's patches: [N * Ho * Wo, in * k * k], row-major
   AlignedVector<T> rows_;     // the output or its gradient as [N * Ho * Wo, out]
-  AlignedVector<T> slices_;   // per thread: a few samples' patches, then that thread's weight gradient
+  AlignedVector<T> slices_;   // per thread: a few samples' patches built again, then its weights' and bias's gradients
 };
 
 template <class T>
