@@ -172,7 +172,7 @@ TEST_CASE("the whole network's gradients equal finite differences, with MSE and 
   });
 }
 
-TEST_CASE("a ReLU folded into the layer before it gives the outputs and gradients of the layers run one by one, bit for bit") {
+TEST_CASE("a ReLU folded into the layer before it, and a flatten into the linear layer after it, give the outputs and gradients of the layers run one by one, bit for bit") {
   test::for_each_kernel_variant([] {
     Rng rng(4);
     Network<double> net(small_architecture());
@@ -204,8 +204,14 @@ TEST_CASE("a ReLU folded into the layer before it gives the outputs and gradient
       const bool producer = i + 1 < chain.size() && chain[i + 1]->type() == "relu";
       CHECK(net.activation(i).data == out[producer ? i + 1 : i].data);
     }
+    CHECK(net.activation(4).shape == out[3].shape);  // the folded flatten's: its input, (N, C, H, W)
     net.backward(g);
     for (std::size_t k = 0; k < own.size(); ++k) CHECK(own[k]->grad.data == theirs[k]->grad.data);
+    // a flatten that ends the network is run: its output is (N, C * H * W)
+    Network<double> ends_flat({"custom", {2, 9, 9}, {{"conv2d", "conv1", 2, 3, 3, 2, 1}, {"relu", "", 0, 0, 0, 1, 0}, {"flatten", "", 0, 0, 0, 1, 0}}});
+    for (int k = 0; k < 2; ++k) ends_flat.parameters()[static_cast<std::size_t>(k)]->value = theirs[static_cast<std::size_t>(k)]->value;
+    CHECK(ends_flat.forward(x).shape == std::vector<int>{3, 75});
+    CHECK(ends_flat.forward(x).data == out[1].data);
   });
 }
 

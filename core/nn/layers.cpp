@@ -1,6 +1,8 @@
 #include "nn/layers.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <numeric>
 #include <stdexcept>
 
 #include "nn/kernels.hpp"
@@ -29,7 +31,9 @@ std::vector<int> Linear<T>::output_shape(const std::vector<int>& s) const {
 
 template <class T>
 void Linear<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
-  y.reshape(output_shape(x.shape));
+  // a flatten folded into this layer (Network's choice) hands over its (N, C, H, W) input
+  const int features = x.shape.size() > 2 ? std::accumulate(x.shape.begin() + 1, x.shape.end(), 1, std::multiplies<>()) : in;
+  y.reshape(output_shape(x.shape.size() > 2 ? std::vector<int>{x.shape[0], features} : x.shape));
   input_ = &x;
   output_ = &y;
   const int n = x.shape[0];

@@ -122,7 +122,7 @@ const Tensor<T>& Network<T>::pass(const Tensor<T>& x, bool inference) {
   apply_threads();
   const Tensor<T>* in = &x;
   for (std::size_t i = 0; i < layers_.size(); ++i) {
-    if (folded(i)) continue;  // the layer before wrote its output
+    if (folded(i)) continue;  // the layer before wrote its output, or it is its input
     layers_[i]->inference = inference;
     layers_[i]->forward(*in, activations_[i]);
     in = &activations_[i];
@@ -159,7 +159,7 @@ void Network<T>::backward(const Tensor<T>& grad_out) {
   apply_threads();
   const Tensor<T>* g = &grad_out;
   for (std::size_t i = layers_.size(); i-- > 0;) {
-    if (folded(i)) continue;  // the layer before passes the gradient where its output is positive
+    if (folded(i)) continue;  // the layer before passes the gradient where its output is positive, or it passes unchanged
     Tensor<T>& next = g == &grad_a_ ? grad_b_ : grad_a_;
     layers_[i]->backward(*g, next);
     g = &next;

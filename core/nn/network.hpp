@@ -69,8 +69,9 @@ class Network {
   const std::vector<double>& layer_multiply_adds() const { return layer_multiply_adds_; }  // per layer (0: relu, flatten)
   double activation_bytes() const { return activation_floats_ * sizeof(T); }  // outputs, conv patches and rows, the input
   // Layer i's output in the last forward (what a probe of dead ReLU units reads); a layer whose
-  // ReLU is folded into it holds the ReLU's output, and the ReLU's is the same tensor.
-  const Tensor<T>& activation(std::size_t i) const { return activations_.at(folded(i) ? i - 1 : i); }
+  // ReLU is folded into it holds the ReLU's output, and the ReLU's is the same tensor; a flatten
+  // before a linear layer gives its input, in its (N, C, H, W) shape.
+  const Tensor<T>& activation(std::size_t i) const { return activations_.at(producer(i)); }
   std::size_t layer_count() const { return layers_.size(); }
   std::vector<Parameter<T>*> parameters();
   std::vector<const Parameter<T>*> parameters() const;
@@ -83,8 +84,11 @@ class Network {
 
  private:
   void build();
-  // layer i is a ReLU that the layer before computes (one pass less each way; build() chooses)
-  bool folded(std::size_t i) const { return i > 0 && i < layers_.size() && layers_[i - 1]->relu_output; }
+  // layer i is not run: a ReLU that the layer before computes (one pass less each way; build()
+  // chooses), or a flatten before a linear layer, which reads (N, C, H, W) as (N, C * H * W)
+  bool folded(std::size_t i) const { return i > 0 && i < layers_.size() && (layers_[i - 1]->relu_output || flattens_for_linear(i)); }
+  bool flattens_for_linear(std::size_t i) const { return i + 1 < layers_.size() && layers_[i]->type() == "flatten" && layers_[i + 1]->type() == "linear"; }
+  std::size_t producer(std::size_t i) const { return folded(i) ? producer(i - 1) : i; }  // the layer whose output layer i's is
   const Tensor<T>& pass(const Tensor<T>& x, bool inference);
   Architecture arch_;
   int outputs_ = 0;  // the last layer's width, found when the layers are chained
