@@ -2,8 +2,8 @@
 // The layers' matrix views of their buffers, and a parameter with its gradient's storage.
 #include <cstddef>
 #include <stdexcept>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "nn/layers.hpp"
