@@ -92,7 +92,8 @@ class Linear : public Layer<T> {
  public:
   Linear(std::string name, int in, int out);
   std::string type() const override { return "linear"; }
-  std::vector<int> output_shape(const std::vector<int>& input) const override;
+  std::vector<int> output_shape(const std::vector<int>& input) const override;  // input (N, in)
+  // in: (N, in), or (N, C, H, W) with C * H * W = in from a flatten folded into this layer
   void forward(const Tensor<T>& in, Tensor<T>& out) override;
   void backward(const Tensor<T>& grad_out, Tensor<T>& grad_in) override;
   std::vector<Parameter<T>*> parameters() override { return {&weight, &bias}; }
