@@ -25,6 +25,11 @@ Share share(int part, int parts, int n) { return {part * n / parts, (part + 1) *
 
 std::size_t at(int i, std::size_t j) { return static_cast<std::size_t>(i) * j; }
 
+ConvShape of_samples(ConvShape cs, int count) {  // the same convolution over `count` of the samples
+  cs.n = count;
+  return cs;
+}
+
 }  // namespace
 
 template <class T>
@@ -86,14 +91,11 @@ void Conv2d<T>::forward(const Tensor<T>& x, Tensor<T>& y) {
   const std::size_t picture = x.size() / static_cast<std::size_t>(n), image = y.size() / static_cast<std::size_t>(n);
   parallel_for(parts, [&](int part) {
     const Share s = share(part, parts, n);
-    ConvShape some = cs;
-    some.n = s.count;
     const std::size_t row = at(s.first, static_cast<std::size_t>(plane));
-    kernels<T>().im2row(some, x.data.data() + at(s.first, picture), patches_.data() + row * static_cast<std::size_t>(ckk));
-    multiply(rows_of(std::as_const(patches_), row, s.count * plane, ckk), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::Yes,
-             rows_of(rows_, row, s.count * plane, out), Accumulate::No);
-    kernels<T>().rows_to_planes(rows_.data() + row * static_cast<std::size_t>(out), bias.value.data.data(), s.count, plane, out, this->relu_output,
-                                y.data.data() + at(s.first, image));
+    const MatrixRef<T> rows = rows_of(rows_, row, s.count * plane, out);
+    kernels<T>().im2row(of_samples(cs, s.count), x.data.data() + at(s.first, picture), rows_of(patches_, row, s.count * plane, ckk).data);
+    multiply(rows_of(std::as_const(patches_), row, s.count * plane, ckk), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::Yes, rows, Accumulate::No);
+    kernels<T>().rows_to_planes(rows.data, bias.value.data.data(), s.count, plane, out, this->relu_output, y.data.data() + at(s.first, image));
   });
 }
 
@@ -123,28 +125,28 @@ void Conv2d<T>::backward(const Tensor<T>& gy, Tensor<T>& gx) {
     T* own = slices_.data() + per_part * static_cast<std::size_t>(part);
     T* weight_sum = own + rebuilt;
     const std::size_t row = at(s.first, static_cast<std::size_t>(plane));
-    T* rows = rows_.data() + row * static_cast<std::size_t>(out);
+    const MatrixRef<const T> rows = rows_of(std::as_const(rows_), row, s.count * plane, out);
     // dLoss/dY as [samples * plane, out], through the folded ReLU
-    kernels<T>().planes_to_rows(gy.data.data() + at(s.first, image), this->relu_output ? output_->data.data() + at(s.first, image) : nullptr, s.count, plane, out, rows);
-    kernels<T>().column_sums(rows, s.count * plane, out, weight_sum + weight.grad.size());
+    kernels<T>().planes_to_rows(gy.data.data() + at(s.first, image), this->relu_output ? output_->data.data() + at(s.first, image) : nullptr, s.count, plane, out,
+                                rows_.data() + row * static_cast<std::size_t>(out));
+    kernels<T>().column_sums(rows.data, rows.rows, out, weight_sum + weight.grad.size());
     weight_gradient(cs, s.first, s.count, own, weight_sum);
     if (!this->needs_input_grad) return;  // the network's input: nobody reads its gradient
     // dLoss/d(patches), over this share's patches (no longer needed), then every patch entry adds
     // back to the pixel it was read from
-    multiply(rows_of(std::as_const(rows_), row, s.count * plane, out), Transpose::No, in_view(weight.value.data, out, ckk), Transpose::No,
-             rows_of(patches_, row, s.count * plane, ckk), Accumulate::No);
-    ConvShape some = cs;
-    some.n = s.count;
-    kernels<T>().row2im(some, patches_.data() + row * static_cast<std::size_t>(ckk), gx.data.data() + at(s.first, picture));
+    const MatrixRef<T> patch_grads = rows_of(patches_, row, s.count * plane, ckk);
+    multiply(rows, Transpose::No, in_view(weight.value.data, out, ckk), Transpose::No, patch_grads, Accumulate::No);
+    kernels<T>().row2im(of_samples(cs, s.count), patch_grads.data, gx.data.data() + at(s.first, picture));
   });
   // the threads' sums added in thread order: the result depends on the thread count only, as the products' blocking does
-  for (int part = 0; part < parts; ++part) {
-    const T* sum = slices_.data() + per_part * static_cast<std::size_t>(part) + rebuilt;
-    T* const grads[] = {weight.grad.data.data(), bias.grad.data.data()};
-    const std::size_t sizes[] = {weight.grad.size(), bias.grad.size()};
-    for (int p = 0; p < 2; sum += sizes[p], ++p)
-      for (std::size_t i = 0; i < sizes[p]; ++i) grads[p][i] = part ? grads[p][i] + sum[i] : sum[i];
-  }
+  auto add_in_order = [&](Tensor<T>& grad, std::size_t offset) {
+    for (int part = 0; part < parts; ++part) {
+      const T* sum = slices_.data() + per_part * static_cast<std::size_t>(part) + rebuilt + offset;
+      for (std::size_t i = 0; i < grad.size(); ++i) grad.data[i] = part ? grad.data[i] + sum[i] : sum[i];
+    }
+  };
+  add_in_order(weight.grad, 0);
+  add_in_order(bias.grad, weight.grad.size());
 }
 
 template <class T>
@@ -161,11 +163,10 @@ void Conv2d<T>::weight_gradient(const ConvShape& cs, int first, int count, T* pa
   const std::size_t picture = at(in * cs.h, static_cast<std::size_t>(cs.w)), patch_rows = at(plane, static_cast<std::size_t>(ckk));
   std::fill_n(sum, weight.grad.size(), T(0));
   for (int s = first; s < first + count; s += slice) {
-    ConvShape some = cs;
-    some.n = std::min(slice, first + count - s);
-    kernels<T>().im2row(some, input_->data.data() + at(s, picture), patches);
-    multiply(rows_of(std::as_const(rows_), at(s, static_cast<std::size_t>(plane)), some.n * plane, out), Transpose::Yes,
-             MatrixRef<const T>{patches, at(some.n, patch_rows), some.n * plane, ckk}, Transpose::No, into, Accumulate::Yes);
+    const int some = std::min(slice, first + count - s);
+    kernels<T>().im2row(of_samples(cs, some), input_->data.data() + at(s, picture), patches);
+    multiply(rows_of(std::as_const(rows_), at(s, static_cast<std::size_t>(plane)), some * plane, out), Transpose::Yes,
+             MatrixRef<const T>{patches, at(some, patch_rows), some * plane, ckk}, Transpose::No, into, Accumulate::Yes);
   }
 }
 
